@@ -1,0 +1,66 @@
+cmake_minimum_required(VERSION 3.25)
+project(scriptmotion VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(SCRIPTMOTION_BUILD_TESTS "Build the test suite" ON)
+option(SCRIPTMOTION_BUILD_BENCH "Build the benchmark program" ON)
+
+include(GNUInstallDirs)
+
+find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(CLI11 REQUIRED)
+# Debian's yaml-cpp 0.7 names its target plain yaml-cpp; 0.8 adds yaml-cpp::yaml-cpp.
+if(TARGET yaml-cpp::yaml-cpp)
+  set(SCRIPTMOTION_YAML_TARGET yaml-cpp::yaml-cpp)
+else()
+  set(SCRIPTMOTION_YAML_TARGET yaml-cpp)
+endif()
+
+# Results must not depend on whether the compiler fuses a*b+c.
+set(SCRIPTMOTION_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
+set(SCRIPTMOTION_FP_FLAGS -ffp-contract=off)
+
+configure_file(src/include/scriptmotion/version.hpp.in
+               ${CMAKE_CURRENT_BINARY_DIR}/include/scriptmotion/version.hpp @ONLY)
+
+file(GLOB SCRIPTMOTION_LIB_SOURCES CONFIGURE_DEPENDS src/lib/*.cpp)
+add_library(scriptmotion STATIC ${SCRIPTMOTION_LIB_SOURCES})
+add_library(scriptmotion::scriptmotion ALIAS scriptmotion)
+target_include_directories(scriptmotion
+  PUBLIC
+    $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/src/include>
+    $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/include>
+    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
+  PRIVATE src/lib)
+target_compile_options(scriptmotion PRIVATE ${SCRIPTMOTION_WARNINGS} PUBLIC ${SCRIPTMOTION_FP_FLAGS})
+target_link_libraries(scriptmotion PRIVATE ${SCRIPTMOTION_YAML_TARGET} nlohmann_json::nlohmann_json)
+set_target_properties(scriptmotion PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+file(GLOB SCRIPTMOTION_CLI_SOURCES CONFIGURE_DEPENDS src/cli/*.cpp)
+add_executable(scriptmotion_cli ${SCRIPTMOTION_CLI_SOURCES})
+set_target_properties(scriptmotion_cli PROPERTIES OUTPUT_NAME scriptmotion)
+target_compile_options(scriptmotion_cli PRIVATE ${SCRIPTMOTION_WARNINGS})
+target_link_libraries(scriptmotion_cli PRIVATE scriptmotion::scriptmotion CLI11::CLI11)
+
+install(TARGETS scriptmotion scriptmotion_cli
+  EXPORT scriptmotionTargets
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY src/include/scriptmotion DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
+  FILES_MATCHING PATTERN "*.hpp")
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/include/scriptmotion/version.hpp
+  DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/scriptmotion)
+install(FILES man/scriptmotion.1 DESTINATION ${CMAKE_INSTALL_MANDIR}/man1 OPTIONAL)
+install(FILES man/scriptmotion-spec.5 DESTINATION ${CMAKE_INSTALL_MANDIR}/man5 OPTIONAL)
+
+if(SCRIPTMOTION_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

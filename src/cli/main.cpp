@@ -1,0 +1,57 @@
+// scriptmotion: the command line over the library. Parses options, runs one command and
+// maps failures to exit statuses (cli.md): 2 for bad usage or a bad spec, 3 for I/O.
+#include "eval_command.hpp"
+#include "exit_codes.hpp"
+#include "validate_command.hpp"
+
+#include <scriptmotion/error.hpp>
+#include <scriptmotion/version.hpp>
+
+#include <CLI/CLI.hpp>
+#include <iostream>
+
+using namespace scriptmotion;
+using namespace scriptmotion::cli;
+
+int main(int argc, char** argv) {
+    CLI::App app{"scriptmotion: the exact motion state Y(t) of a spline-driven scripted body"};
+    app.set_version_flag("--version", std::string("scriptmotion ") + kVersion);
+    app.require_subcommand(1);
+    EvalOptions eval;
+    setup_eval(*app.add_subcommand("eval", "sample the motion state Y(t) and write it"), eval);
+    ValidateOptions validate;
+    setup_validate(*app.add_subcommand("validate", "check a spec; print its errors and warnings"), validate);
+
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::CallForHelp& e) {
+        return app.exit(e);
+    } catch (const CLI::CallForAllHelp& e) {
+        return app.exit(e);
+    } catch (const CLI::CallForVersion& e) {
+        return app.exit(e);
+    } catch (const CLI::ParseError& e) {
+        std::cerr << "scriptmotion: error: " << e.what() << "\n";
+        return kExitBadInput;
+    }
+    try {
+        if (app.got_subcommand("eval")) return run_eval(eval);
+        if (app.got_subcommand("validate")) return run_validate(validate);
+    } catch (const SpecError& e) {
+        std::cerr << e.what() << '\n';
+        return kExitBadInput;
+    } catch (const InputError& e) {
+        std::cerr << "scriptmotion: error: " << e.what() << '\n';
+        return kExitIo;
+    } catch (const IoFailure& e) {
+        std::cerr << "scriptmotion: error: " << e.what() << '\n';
+        return kExitIo;
+    } catch (const UsageError& e) {
+        std::cerr << "scriptmotion: error: " << e.what() << '\n';
+        return kExitBadInput;
+    } catch (const std::bad_alloc&) {
+        std::cerr << "scriptmotion: error: out of memory\n";
+        return kExitBadInput;
+    }
+    return kExitBadInput;
+}

@@ -1,0 +1,25 @@
+#include "spec_input.hpp"
+
+#include <scriptmotion/spec.hpp>
+
+#include <charconv>
+#include <cmath>
+
+namespace scriptmotion::cli {
+
+Motion load_motion(const std::string& path) { return build_motion(load_spec(path)); }
+
+std::optional<double> parse_time(const std::string& text) {
+    const auto first = text.find_first_not_of(" \t");
+    const auto last = text.find_last_not_of(" \t");
+    if (first == std::string::npos) return std::nullopt;
+    const char* begin = text.data() + first;
+    const char* end = text.data() + last + 1;
+    if (*begin == '+') ++begin;
+    double value = 0;
+    const auto result = std::from_chars(begin, end, value);
+    if (result.ec != std::errc() || result.ptr != end || !std::isfinite(value)) return std::nullopt;
+    return value;
+}
+
+}  // namespace scriptmotion::cli

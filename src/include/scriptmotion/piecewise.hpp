@@ -1,0 +1,58 @@
+#pragma once
+// A piecewise polynomial curve in Dim dimensions: the form every spline of a spec is turned
+// into once, at build time. Piece j covers the spline parameter [begin_j, end_j] and is a
+// polynomial of degree <= kMaxDegree in its local variable x = (u - begin_j) / (end_j - begin_j)
+// in [0, 1]. Derivatives are taken with respect to x: the arc-length and time
+// reparameterisations only use ratios of them, which do not depend on the scale of x.
+
+#include <array>
+#include <cstddef>
+#include <vector>
+
+namespace scriptmotion {
+
+/// The highest polynomial degree a piece may have.
+inline constexpr int kMaxDegree = 5;
+
+/// A point of a curve and its first three derivatives with respect to the local variable x.
+template <int Dim>
+struct Jet {
+    std::array<double, Dim> value{}, d1{}, d2{}, d3{};
+};
+
+/// One polynomial piece: value(x) = sum_k coefficients[k] x^k, x in [0, 1].
+template <int Dim>
+struct PolynomialPiece {
+    int degree = 3;    ///< highest power used
+    double begin = 0;  ///< spline parameter at x = 0
+    double end = 1;    ///< spline parameter at x = 1
+    std::array<std::array<double, Dim>, kMaxDegree + 1> coefficients{};
+
+    /// Value and derivatives at x by Horner's rule (exact for any x, also outside [0, 1]).
+    Jet<Dim> jet(double x) const {
+        Jet<Dim> j;
+        for (int k = degree; k >= 0; --k) {
+            for (int i = 0; i < Dim; ++i) {
+                j.d3[i] = j.d3[i] * x + 3 * j.d2[i];
+                j.d2[i] = j.d2[i] * x + 2 * j.d1[i];
+                j.d1[i] = j.d1[i] * x + j.value[i];
+                j.value[i] = j.value[i] * x + coefficients[k][i];
+            }
+        }
+        return j;
+    }
+    /// The spline parameter at local x.
+    double parameter(double x) const { return begin + (end - begin) * x; }
+};
+
+/// A curve made of polynomial pieces joined end to end, in order of increasing parameter.
+template <int Dim>
+struct PiecewisePolynomial {
+    int degree = 3;
+    std::vector<PolynomialPiece<Dim>> pieces;
+
+    double begin() const { return pieces.front().begin; }
+    double end() const { return pieces.back().end; }
+};
+
+}  // namespace scriptmotion

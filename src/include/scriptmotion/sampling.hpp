@@ -1,0 +1,57 @@
+#pragma once
+// Which times to sample (cli.md "Sample times") and the loop that samples a motion in order,
+// warm-starting every sample from the one before and keeping the quaternion's sign continuous.
+
+#include <scriptmotion/motion.hpp>
+
+#include <cstddef>
+#include <vector>
+
+namespace scriptmotion {
+
+/// A list of sample times, computed on demand (never accumulated) so memory does not grow.
+class SampleTimes {
+public:
+    /// t_k = t0 + k dt while t_k <= t1; the last time is exactly t1 when |t0 + n dt - t1| <= 1e-9 dt.
+    static SampleTimes every(double t0, double t1, double dt);
+    /// n >= 2 times evenly spaced over [t0, t1], the first exactly t0, the last exactly t1.
+    static SampleTimes evenly(double t0, double t1, std::size_t n);
+    /// Exactly these times, in this order.
+    static SampleTimes listed(std::vector<double> times);
+
+    std::size_t size() const { return count_; }
+    double operator[](std::size_t k) const;
+
+private:
+    enum class Kind { step, even, list } kind_ = Kind::list;
+    double t0_ = 0, t1_ = 0, step_ = 0;
+    std::size_t count_ = 0;
+    bool exact_end_ = false;
+    std::vector<double> list_;
+};
+
+/// Receives samples in order (writers implement it).
+class SampleSink {
+public:
+    virtual ~SampleSink() = default;
+    virtual void write(const State& state) = 0;
+};
+
+/// Samples the motion at each time in order and hands each state to `sink`. The first
+/// quaternion has w >= 0; each later one is the sign closest to the one before.
+class Sampler {
+public:
+    explicit Sampler(const Motion& motion) : motion_(&motion) {}
+    /// The state at t, sign-continuous with the previous sample.
+    State next(double t);
+    /// All of `times`, to sink.
+    void run(const SampleTimes& times, SampleSink& sink);
+
+private:
+    const Motion* motion_;
+    SampleHint hint_;
+    Quat previous_;
+    bool first_ = true;
+};
+
+}  // namespace scriptmotion

@@ -1,0 +1,47 @@
+#pragma once
+// Writers of sampled states (cli.md "Columns"). A writer takes a std::ostream& and formats
+// into a large block buffer, so that output is streamed with no allocation per sample;
+// numbers are shortest round trip (std::to_chars) unless a precision is asked for.
+
+#include <scriptmotion/sampling.hpp>
+
+#include <iosfwd>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace scriptmotion {
+
+/// One output column.
+enum class Column {
+    t, px, py, pz, vx, vy, vz, ax, ay, az, qw, qx, qy, qz, wx, wy, wz, alphax, alphay, alphaz,
+    s, u, speed,
+};
+
+/// The column's name in headers, e.g. "alphax".
+const char* column_name(Column column);
+/// t through alphaz, in the order of cli.md.
+std::vector<Column> default_columns();
+/// "t,px,speed" -> columns. Throws std::invalid_argument naming an unknown or repeated column.
+std::vector<Column> parse_columns(const std::string& list);
+
+/// How to write samples.
+struct WriterOptions {
+    std::vector<Column> columns = default_columns();
+    int precision = 0;        ///< significant digits; 0: shortest round trip
+    bool body_frame = false;  ///< angular velocity and acceleration in the body frame
+};
+
+/// A SampleSink that formats into an ostream. finish() must be called after the last sample.
+class Writer : public SampleSink {
+public:
+    /// Writes whatever is still buffered and any trailer; call once, after the last sample.
+    virtual void finish() = 0;
+    /// Pushes buffered rows to the stream and flushes it (co-process mode).
+    virtual void flush() = 0;
+};
+
+/// CSV (separator ',') or TSV ('\t'), one header line.
+std::unique_ptr<Writer> make_delimited_writer(std::ostream& out, const WriterOptions& options, char separator);
+
+}  // namespace scriptmotion

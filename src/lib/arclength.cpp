@@ -1,0 +1,189 @@
+#include <scriptmotion/arclength.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+namespace scriptmotion {
+namespace {
+
+constexpr int kN = kPanelDegree;
+constexpr int kMaxDepth = 48;            // a panel is never split below 2^-48 of its piece
+constexpr double kTailTolerance = 1e-15;  // relative size of the last two Chebyshev coefficients
+
+double speed(const PolynomialPiece<3>& piece, double x) {
+    const auto j = piece.jet(x);
+    return std::sqrt(j.d1[0] * j.d1[0] + j.d1[1] * j.d1[1] + j.d1[2] * j.d1[2]);
+}
+
+// The Chebyshev points cos(pi k / N) and the DCT-I matrix, computed once.
+struct ChebyshevTables {
+    std::array<double, kN + 1> node{};
+    std::array<std::array<double, kN + 1>, kN + 1> cosine{};
+    ChebyshevTables() {
+        for (int k = 0; k <= kN; ++k) {
+            node[k] = std::cos(std::numbers::pi * k / kN);
+            for (int j = 0; j <= kN; ++j) cosine[j][k] = std::cos(std::numbers::pi * ((j * k) % (2 * kN)) / kN);
+        }
+    }
+};
+const ChebyshevTables& tables() {
+    static const ChebyshevTables t;
+    return t;
+}
+
+// Sum of sum_k c_k T_k(y) by Clenshaw's recurrence.
+template <std::size_t M>
+double clenshaw(const std::array<double, M>& c, double y) {
+    double b1 = 0, b2 = 0;
+    for (std::size_t k = M - 1; k >= 1; --k) {
+        const double b0 = c[k] + 2 * y * b1 - b2;
+        b2 = b1;
+        b1 = b0;
+    }
+    return c[0] + y * b1 - b2;
+}
+
+// Neumaier's compensated running sum: the cumulative lengths stay exact to rounding
+// however many panels the path has.
+struct CompensatedSum {
+    double sum = 0, compensation = 0;
+    void add(double v) {
+        const double t = sum + v;
+        compensation += std::abs(sum) >= std::abs(v) ? (sum - t) + v : (v - t) + sum;
+        sum = t;
+    }
+    double value() const { return sum + compensation; }
+};
+
+}  // namespace
+
+ArcLength::ArcLength(const PiecewisePolynomial<3>& path) : path_(path) {
+    for (std::size_t i = 0; i < path_.pieces.size(); ++i) {
+        piece_first_panel_.push_back(panels_.size());
+        add_panels(i, 0.0, 1.0, 0);
+    }
+    piece_first_panel_.push_back(panels_.size());
+    CompensatedSum running;
+    std::size_t piece = 0;
+    for (auto& panel : panels_) {
+        while (piece <= panel.piece) {
+            if (piece == panel.piece) piece_start_.push_back(running.value());
+            ++piece;
+        }
+        panel.s0 = running.value();
+        panel_start_.push_back(panel.s0);
+        running.add(panel.length);
+    }
+    total_ = running.value();
+    piece_start_.push_back(total_);
+}
+
+void ArcLength::add_panels(std::size_t piece, double x0, double x1, int depth) {
+    const auto& t = tables();
+    const auto& poly = path_.pieces[piece];
+    std::array<double, kN + 1> f{};
+    double largest = 0;
+    for (int k = 0; k <= kN; ++k) {
+        f[k] = speed(poly, x0 + (x1 - x0) * (t.node[k] + 1) / 2);
+        largest = std::max(largest, f[k]);
+    }
+    std::array<double, kN + 1> a{};
+    for (int j = 0; j <= kN; ++j) {
+        double sum = 0;
+        for (int k = 0; k <= kN; ++k) sum += (k == 0 || k == kN ? 0.5 : 1.0) * f[k] * t.cosine[j][k];
+        a[j] = sum * 2 / kN;
+    }
+    a[0] /= 2;
+    a[kN] /= 2;
+    const double tail = std::abs(a[kN - 1]) + std::abs(a[kN]);
+    if (tail > kTailTolerance * largest && depth < kMaxDepth) {
+        const double mid = (x0 + x1) / 2;
+        add_panels(piece, x0, mid, depth + 1);
+        add_panels(piece, mid, x1, depth + 1);
+        return;
+    }
+    // Antiderivative of sum a_j T_j: int T_0 = T_1, int T_1 = T_2/4 + c,
+    // int T_j = T_{j+1}/(2(j+1)) - T_{j-1}/(2(j-1)); scaled by dx/dy and pinned to 0 at y = -1.
+    Panel panel;
+    panel.piece = piece;
+    panel.x0 = x0;
+    panel.x1 = x1;
+    auto& b = panel.antiderivative;
+    b[1] += a[0];
+    b[2] += a[1] / 4;
+    for (int j = 2; j <= kN; ++j) {
+        b[j + 1] += a[j] / (2.0 * (j + 1));
+        b[j - 1] -= a[j] / (2.0 * (j - 1));
+    }
+    const double half_width = (x1 - x0) / 2;
+    double at_minus_one = 0;
+    for (int k = 1; k <= kN + 1; ++k) {
+        b[k] *= half_width;
+        at_minus_one += (k % 2 == 0 ? 1.0 : -1.0) * b[k];
+    }
+    b[0] = -at_minus_one;
+    panel.length = clenshaw(b, 1.0);
+    panels_.push_back(panel);
+}
+
+double ArcLength::panel_length_to(const Panel& panel, double y) const { return clenshaw(panel.antiderivative, y); }
+
+double ArcLength::at(const PathLocation& where) const {
+    const auto first = panels_.begin() + static_cast<std::ptrdiff_t>(piece_first_panel_[where.piece]);
+    const auto last = panels_.begin() + static_cast<std::ptrdiff_t>(piece_first_panel_[where.piece + 1]);
+    auto it = std::upper_bound(first, last, where.x, [](double x, const Panel& p) { return x < p.x0; });
+    const Panel& panel = it == first ? *first : *(it - 1);
+    const double y = std::clamp(2 * (where.x - panel.x0) / (panel.x1 - panel.x0) - 1, -1.0, 1.0);
+    return panel.s0 + panel_length_to(panel, y);
+}
+
+std::size_t ArcLength::find_panel(double s, const ArcLengthHint& hint, bool left) const {
+    const std::size_t n = panels_.size();
+    auto contains = [&](std::size_t k) {
+        const double lo = panel_start_[k];
+        const double hi = k + 1 < n ? panel_start_[k + 1] : total_;
+        return left ? (lo < s && s <= hi) || (k == 0 && s <= hi) : (lo <= s && s < hi) || (k + 1 == n && s >= lo);
+    };
+    if (hint.panel < n) {
+        if (contains(hint.panel)) return hint.panel;
+        if (hint.panel + 1 < n && contains(hint.panel + 1)) return hint.panel + 1;
+        if (hint.panel > 0 && contains(hint.panel - 1)) return hint.panel - 1;
+    }
+    auto it = left ? std::lower_bound(panel_start_.begin(), panel_start_.end(), s)
+                   : std::upper_bound(panel_start_.begin(), panel_start_.end(), s);
+    const auto k = static_cast<std::size_t>(it - panel_start_.begin());
+    return k == 0 ? 0 : std::min(k - 1, n - 1);
+}
+
+PathLocation ArcLength::locate(double s, ArcLengthHint& hint, bool left) const {
+    s = std::clamp(s, 0.0, total_);
+    const std::size_t k = find_panel(s, hint, left);
+    const Panel& panel = panels_[k];
+    const auto& poly = path_.pieces[panel.piece];
+    const double half_width = (panel.x1 - panel.x0) / 2;
+    const double target = s - panel.s0;
+
+    double y = hint.panel == k && hint.ds_dy > 0 ? hint.y + (s - hint.s) / hint.ds_dy
+                                                 : 2 * target / panel.length - 1;
+    if (!(y > -1 && y < 1)) y = std::clamp(y, -1.0, 1.0);
+    double lo = -1, hi = 1, slope = 0;
+    for (int iteration = 0; iteration < 200; ++iteration) {
+        const double residual = panel_length_to(panel, y) - target;
+        if (residual > 0) hi = y; else if (residual < 0) lo = y; else break;
+        slope = speed(poly, panel.x0 + half_width * (y + 1)) * half_width;
+        double next = y - residual / slope;
+        if (!(next > lo && next < hi)) next = (lo + hi) / 2;  // also catches slope == 0
+        const double step = next - y;
+        y = next;
+        // Quadratic convergence: after a step this small the error is below rounding.
+        if (std::abs(step) < 1e-10 || hi - lo < 4e-16) break;
+    }
+    hint.panel = k;
+    hint.y = y;
+    hint.s = s;
+    hint.ds_dy = slope;
+    return {panel.piece, std::clamp(panel.x0 + half_width * (y + 1), 0.0, 1.0)};
+}
+
+}  // namespace scriptmotion

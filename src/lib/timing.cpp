@@ -1,0 +1,77 @@
+#include <scriptmotion/timing.hpp>
+
+#include <algorithm>
+#include <cmath>
+
+namespace scriptmotion {
+
+Timing::Timing(PiecewisePolynomial<2> curve, int repeat) : curve_(std::move(curve)), repeat_(repeat) {
+    for (const auto& piece : curve_.pieces) piece_begin_.push_back(piece.jet(0).value[0]);
+    const auto first = curve_.pieces.front().jet(0).value;
+    const auto last = curve_.pieces.back().jet(1).value;
+    begin_ = first[0];
+    cycle_duration_ = last[0] - first[0];
+    cycle_advance_ = last[1] - first[1];
+    end_ = begin_ + cycle_duration_ * repeat_;
+}
+
+std::size_t Timing::find_piece(double t, const TimingHint& hint, bool left) const {
+    const std::size_t n = piece_begin_.size();
+    if (hint.piece < n) {
+        const double lo = piece_begin_[hint.piece];
+        const double hi = hint.piece + 1 < n ? piece_begin_[hint.piece + 1] : t + 1;
+        if (left ? (lo < t && t <= hi) : (lo <= t && t < hi)) return hint.piece;
+    }
+    auto it = left ? std::lower_bound(piece_begin_.begin(), piece_begin_.end(), t)
+                   : std::upper_bound(piece_begin_.begin(), piece_begin_.end(), t);
+    const auto k = static_cast<std::size_t>(it - piece_begin_.begin());
+    return k == 0 ? 0 : std::min(k - 1, n - 1);
+}
+
+TimingJet Timing::at(double t, TimingHint& hint, bool left) const {
+    t = std::clamp(t, begin_, end_);
+    // Which cycle: the one starting at t, unless `left` or at the very end.
+    double cycle = 0;
+    if (repeat_ > 1) {
+        const double position = (t - begin_) / cycle_duration_;
+        cycle = left ? std::ceil(position) - 1 : std::floor(position);
+        cycle = std::clamp(cycle, 0.0, static_cast<double>(repeat_ - 1));
+        t -= cycle * cycle_duration_;
+    }
+    const bool at_end = t >= curve_.pieces.back().jet(1).value[0];
+    const std::size_t k = find_piece(t, hint, left || at_end);
+    const auto& piece = curve_.pieces[k];
+    const double t0 = piece_begin_[k];
+    const double t1 = k + 1 < piece_begin_.size() ? piece_begin_[k + 1] : piece.jet(1).value[0];
+
+    double x = hint.piece == k && hint.dt_dx > 0 ? hint.x + (t - hint.t) / hint.dt_dx : (t - t0) / (t1 - t0);
+    if (!(x > 0 && x < 1)) x = std::clamp(x, 0.0, 1.0);
+    double lo = 0, hi = 1;
+    Jet<2> j = piece.jet(x);
+    for (int iteration = 0; iteration < 200; ++iteration) {
+        const double residual = j.value[0] - t;
+        if (residual > 0) hi = x; else if (residual < 0) lo = x; else break;
+        double next = x - residual / j.d1[0];
+        if (!(next > lo && next < hi)) next = (lo + hi) / 2;
+        const double step = next - x;
+        x = next;
+        j = piece.jet(x);
+        if (std::abs(step) < 1e-10 || hi - lo < 4e-16) break;
+    }
+    hint.piece = k;
+    hint.x = x;
+    hint.t = t;
+    hint.dt_dx = j.d1[0];
+
+    const double t1d = j.d1[0], t2d = j.d2[0], t3d = j.d3[0];
+    const double s1d = j.d1[1], s2d = j.d2[1], s3d = j.d3[1];
+    const double cross = s2d * t1d - s1d * t2d;
+    TimingJet out;
+    out.distance = j.value[1] + cycle * cycle_advance_;
+    out.speed = s1d / t1d;
+    out.acceleration = cross / (t1d * t1d * t1d);
+    out.jerk = (s3d * t1d - s1d * t3d) / (t1d * t1d * t1d * t1d) - 3 * t2d * cross / std::pow(t1d, 5);
+    return out;
+}
+
+}  // namespace scriptmotion

@@ -30,13 +30,18 @@ struct PolynomialPiece {
 
     /// Value and derivatives at x by Horner's rule (exact for any x, also outside [0, 1]).
     Jet<Dim> jet(double x) const {
+        // Each derivative by its own Horner sum of k c_k x^(k-1), ...: then the derivative at
+        // x = 0 or 1 is exactly the sum of its coefficients (0 where the ends are at rest),
+        // which the joint Horner recurrence would miss by rounding.
         Jet<Dim> j;
         for (int k = degree; k >= 0; --k) {
+            const double f1 = k, f2 = k * (k - 1), f3 = k * (k - 1) * (k - 2);
             for (int i = 0; i < Dim; ++i) {
-                j.d3[i] = j.d3[i] * x + 3 * j.d2[i];
-                j.d2[i] = j.d2[i] * x + 2 * j.d1[i];
-                j.d1[i] = j.d1[i] * x + j.value[i];
-                j.value[i] = j.value[i] * x + coefficients[k][i];
+                const double c = coefficients[k][i];
+                if (k >= 3) j.d3[i] = j.d3[i] * x + f3 * c;
+                if (k >= 2) j.d2[i] = j.d2[i] * x + f2 * c;
+                if (k >= 1) j.d1[i] = j.d1[i] * x + f1 * c;
+                j.value[i] = j.value[i] * x + c;
             }
         }
         return j;

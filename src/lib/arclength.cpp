@@ -157,7 +157,9 @@ std::size_t ArcLength::find_panel(double s, const ArcLengthHint& hint, bool left
 }
 
 PathLocation ArcLength::locate(double s, ArcLengthHint& hint, bool left) const {
-    s = std::clamp(s, 0.0, total_);
+    // The ends exactly, so that the body starts and stops on the path's end points.
+    if (!(s > 0)) return {panels_.front().piece, panels_.front().x0};
+    if (!(s < total_)) return {panels_.back().piece, panels_.back().x1};
     const std::size_t k = find_panel(s, hint, left);
     const Panel& panel = panels_[k];
     const auto& poly = path_.pieces[panel.piece];

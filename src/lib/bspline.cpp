@@ -135,6 +135,14 @@ PiecewisePolynomial<Dim> to_piecewise(const BSpline<Dim>& spline) {
         }
         out.pieces.push_back(piece);
     }
+    // Exact joins: each piece ends where the next starts, the last where the spline ends
+    // (its last control point when clamped), not at the rounded sum of its coefficients.
+    for (std::size_t k = 0; k < out.pieces.size(); ++k) {
+        auto& piece = out.pieces[k];
+        piece.end_value = k + 1 < out.pieces.size() ? out.pieces[k + 1].coefficients[0]
+                                                    : evaluate(spline, piece.end)[0];
+        piece.has_end_value = true;
+    }
     return out;
 }
 

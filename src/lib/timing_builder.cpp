@@ -15,7 +15,8 @@ Polynomial coordinate(const PolynomialPiece<2>& piece, int i) {
 }
 
 // A single polynomial piece over time [start, start + duration] with s given in x.
-PiecewisePolynomial<2> single_piece(double start, double duration, std::array<double, 4> s) {
+// s_end: the exact value at the end (the power-basis sum may round away from it).
+PiecewisePolynomial<2> single_piece(double start, double duration, std::array<double, 4> s, double s_end) {
     PolynomialPiece<2> piece;
     piece.degree = 3;
     piece.begin = 0;
@@ -24,6 +25,8 @@ PiecewisePolynomial<2> single_piece(double start, double duration, std::array<do
     piece.coefficients[1] = {duration, s[1]};
     piece.coefficients[2] = {0, s[2]};
     piece.coefficients[3] = {0, s[3]};
+    piece.end_value = {start + duration, s_end};
+    piece.has_end_value = true;
     PiecewisePolynomial<2> curve;
     curve.degree = 3;
     curve.pieces.push_back(piece);
@@ -101,12 +104,12 @@ Timing build_timing(const TimingSpec& spec, double length, const SourceMap& sour
         case TimingSpec::Form::constant_speed:
             key = "timing.constant_speed";
             if (!(spec.duration > 0)) source.fail(key + ".duration", "duration must be > 0, found " + number_text(spec.duration));
-            curve = single_piece(spec.start, spec.duration, {0, length, 0, 0});
+            curve = single_piece(spec.start, spec.duration, {0, length, 0, 0}, length);
             break;
         case TimingSpec::Form::ease_in_out:
             key = "timing.ease_in_out";
             if (!(spec.duration > 0)) source.fail(key + ".duration", "duration must be > 0, found " + number_text(spec.duration));
-            curve = single_piece(spec.start, spec.duration, {0, 0, 3 * length, -2 * length});  // L (3x^2 - 2x^3)
+            curve = single_piece(spec.start, spec.duration, {0, 0, 3 * length, -2 * length}, length);  // L (3x^2 - 2x^3)
             break;
     }
     check_velocity_curve(curve, length, key, source, warnings);

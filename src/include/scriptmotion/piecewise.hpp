@@ -27,6 +27,8 @@ struct PolynomialPiece {
     double begin = 0;  ///< spline parameter at x = 0
     double end = 1;    ///< spline parameter at x = 1
     std::array<std::array<double, Dim>, kMaxDegree + 1> coefficients{};
+    std::array<double, Dim> end_value{};  ///< the value at x = 1 exactly, when has_end_value
+    bool has_end_value = false;
 
     /// Value and derivatives at x by Horner's rule (exact for any x, also outside [0, 1]).
     Jet<Dim> jet(double x) const {
@@ -44,6 +46,7 @@ struct PolynomialPiece {
                 j.value[i] = j.value[i] * x + c;
             }
         }
+        if (has_end_value && x == 1) j.value = end_value;
         return j;
     }
     /// The spline parameter at local x.

@@ -1,0 +1,43 @@
+# Shared by the scripts in scripts/: installs what a fresh Debian 12 machine lacks and builds.
+# Source it; do not run it.
+
+SCRIPTMOTION_ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+SCRIPTMOTION_BUILD="${SCRIPTMOTION_BUILD:-$SCRIPTMOTION_ROOT/build}"
+# Debian packages the build and the tests need.
+SCRIPTMOTION_DEBS="cmake ninja-build g++ libcli11-dev nlohmann-json3-dev libyaml-cpp-dev doctest-dev python3-venv groff-base"
+
+as_root() {
+    if [ "$(id -u)" = 0 ]; then "$@"; else sudo "$@"; fi
+}
+
+# Installs the Debian packages that are missing (apt-get as root, sudo otherwise).
+install_debs() {
+    local missing=""
+    for pkg in "$@"; do
+        dpkg-query -W -f='${Status}' "$pkg" 2>/dev/null | grep -q "install ok installed" || missing="$missing $pkg"
+    done
+    if [ -n "$missing" ]; then
+        echo "scripts: installing Debian packages:$missing" >&2
+        as_root apt-get update -q >/dev/null
+        # shellcheck disable=SC2086
+        DEBIAN_FRONTEND=noninteractive as_root apt-get install -y -q $missing >/dev/null
+    fi
+}
+
+# Configures and builds into $SCRIPTMOTION_BUILD.
+build_project() {
+    install_debs $SCRIPTMOTION_DEBS
+    cmake -S "$SCRIPTMOTION_ROOT" -B "$SCRIPTMOTION_BUILD" -G Ninja -DCMAKE_BUILD_TYPE=Release "$@" >/dev/null
+    cmake --build "$SCRIPTMOTION_BUILD" -j "$(nproc)"
+}
+
+# A Python virtual environment with the pinned packages of scripts/requirements.txt.
+python_env() {
+    local venv="$SCRIPTMOTION_ROOT/.venv"
+    if [ ! -x "$venv/bin/python" ] || ! cmp -s "$SCRIPTMOTION_ROOT/scripts/requirements.txt" "$venv/requirements.txt"; then
+        python3 -m venv "$venv"
+        "$venv/bin/pip" install -q --disable-pip-version-check -r "$SCRIPTMOTION_ROOT/scripts/requirements.txt"
+        cp "$SCRIPTMOTION_ROOT/scripts/requirements.txt" "$venv/requirements.txt"
+    fi
+    SCRIPTMOTION_PYTHON="$venv/bin/python"
+}

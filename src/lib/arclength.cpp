@@ -174,12 +174,14 @@ PathLocation ArcLength::locate(double s, ArcLengthHint& hint, bool left) const {
         const double residual = panel_length_to(panel, y) - target;
         if (residual > 0) hi = y; else if (residual < 0) lo = y; else break;
         slope = speed(poly, panel.x0 + half_width * (y + 1)) * half_width;
-        double next = y - residual / slope;
-        if (!(next > lo && next < hi)) next = (lo + hi) / 2;  // also catches slope == 0
+        const double newton = y - residual / slope;
+        if (newton == y) break;  // converged to rounding
+        const bool inside = newton > lo && newton < hi;  // false also for slope == 0
+        const double next = inside ? newton : (lo + hi) / 2;
         const double step = next - y;
         y = next;
-        // Quadratic convergence: after a step this small the error is below rounding.
-        if (std::abs(step) < 1e-10 || hi - lo < 4e-16) break;
+        // Quadratic convergence: after a Newton step this small the error is below rounding.
+        if ((inside && std::abs(step) < 1e-10) || hi - lo < 4e-16) break;
     }
     hint.panel = k;
     hint.y = y;

@@ -51,12 +51,15 @@ TimingJet Timing::at(double t, TimingHint& hint, bool left) const {
     for (int iteration = 0; iteration < 200; ++iteration) {
         const double residual = j.value[0] - t;
         if (residual > 0) hi = x; else if (residual < 0) lo = x; else break;
-        double next = x - residual / j.d1[0];
-        if (!(next > lo && next < hi)) next = (lo + hi) / 2;
+        const double newton = x - residual / j.d1[0];
+        if (newton == x) break;  // converged to rounding
+        const bool inside = newton > lo && newton < hi;
+        const double next = inside ? newton : (lo + hi) / 2;
         const double step = next - x;
         x = next;
         j = piece.jet(x);
-        if (std::abs(step) < 1e-10 || hi - lo < 4e-16) break;
+        // Quadratic convergence: after a Newton step this small the error is below rounding.
+        if ((inside && std::abs(step) < 1e-10) || hi - lo < 4e-16) break;
     }
     hint.piece = k;
     hint.x = x;

@@ -1,0 +1,118 @@
+// Arc length S(u) and its inverse U(s) against closed forms and an independent long-double
+// Gauss-Legendre quadrature (test_support.hpp).
+
+#include "test_support.hpp"
+
+#include <scriptmotion/arclength.hpp>
+#include <scriptmotion/bspline.hpp>
+
+#include <doctest/doctest.h>
+
+#include <algorithm>
+#include <random>
+
+using namespace scriptmotion;
+using namespace scriptmotion::test;
+
+namespace {
+
+BSpline<3> clamped(std::vector<std::array<double, 3>> points) {
+    BSpline<3> spline;
+    spline.degree = 3;
+    spline.knots = clamped_uniform_knots(points.size(), 3);
+    spline.points = std::move(points);
+    return spline;
+}
+
+// A random walk of control points: steps of length 0.5 to 1.5, turning by less than 90 degrees.
+BSpline<3> random_path(std::size_t count, unsigned seed) {
+    std::mt19937_64 rng(seed);
+    std::uniform_real_distribution<double> unit(-1, 1), step(0.5, 1.5);
+    std::vector<std::array<double, 3>> points{{0, 0, 0}};
+    std::array<double, 3> direction{1, 0, 0};
+    while (points.size() < count) {
+        std::array<double, 3> turn{direction[0] + 0.8 * unit(rng), direction[1] + 0.8 * unit(rng), direction[2] + 0.8 * unit(rng)};
+        const double n = std::sqrt(turn[0] * turn[0] + turn[1] * turn[1] + turn[2] * turn[2]);
+        const double h = step(rng);
+        for (int i = 0; i < 3; ++i) direction[static_cast<std::size_t>(i)] = turn[static_cast<std::size_t>(i)] / n;
+        const auto& last = points.back();
+        points.push_back({last[0] + h * direction[0], last[1] + h * direction[1], last[2] + h * direction[2]});
+    }
+    return clamped(points);
+}
+
+// max |S(U(s)) - s| / L over n arc lengths, S by the reference quadrature; in order or shuffled.
+double inversion_error(const ArcLength& arc, int n, bool shuffled) {
+    std::vector<double> targets;
+    for (int i = 0; i <= n; ++i) targets.push_back(arc.length() * i / n);
+    if (shuffled) std::shuffle(targets.begin(), targets.end(), std::mt19937_64(7));
+    ArcLengthHint hint;
+    double worst = 0;
+    for (double s : targets) {
+        const PathLocation where = arc.locate(s, hint);
+        const long double reference = reference_arc_length(arc.path(), where.piece, where.x);
+        worst = std::max(worst, static_cast<double>(std::fabs(reference - s)) / arc.length());
+    }
+    return worst;
+}
+
+}  // namespace
+
+TEST_CASE("arc length: a straight line has its exact length and uniform inverse") {
+    // Unevenly spaced collinear control points: the parameterisation is not uniform in u,
+    // but the arc length is |P3 - P0| and U(s) must place the point at distance s.
+    const ArcLength arc(to_piecewise(clamped({{0, 0, 0}, {0.2, 0.4, 0.4}, {2.4, 4.8, 4.8}, {3, 6, 6}})));
+    CHECK(arc.length() == doctest::Approx(9.0).epsilon(1e-15));
+    ArcLengthHint hint;
+    for (int i = 0; i <= 100; ++i) {
+        const double s = 9.0 * i / 100;
+        const auto where = arc.locate(s, hint);
+        const auto p = arc.path().pieces[where.piece].jet(where.x).value;
+        CHECK(std::abs(p[0] - s / 3) < 1e-14 * 9);
+        CHECK(std::abs(p[1] - 2 * s / 3) < 1e-14 * 9);
+    }
+}
+
+TEST_CASE("arc length: a parabola matches the closed form") {
+    // Degree-elevated quadratic Bezier of y = x^2 on [0, 1]: length sqrt(5)/2 + asinh(2)/4.
+    const ArcLength arc(to_piecewise(clamped({{0, 0, 0}, {1.0 / 3, 0, 0}, {2.0 / 3, 1.0 / 3, 0}, {1, 1, 0}})));
+    const double exact = std::sqrt(5.0) / 2 + std::asinh(2.0) / 4;
+    CHECK(std::abs(arc.length() - exact) <= 2e-16 * exact);
+    // The point at half the length: x solves x sqrt(1+4x^2)/2 + asinh(2x)/4 = exact/2.
+    ArcLengthHint hint;
+    const auto where = arc.locate(exact / 2, hint);
+    const double x = arc.path().pieces[where.piece].jet(where.x).value[0];
+    const double s_of_x = x * std::sqrt(1 + 4 * x * x) / 2 + std::asinh(2 * x) / 4;
+    CHECK(std::abs(s_of_x - exact / 2) <= 1e-15 * exact);
+}
+
+TEST_CASE("arc length: inversion is exact to 1e-14 of the length on a 200-point path") {
+    const ArcLength arc(to_piecewise(random_path(200, 42)));
+    const long double total = reference_arc_length(arc.path(), arc.path().pieces.size() - 1, 1.0L);
+    const double total_error = static_cast<double>(std::fabs(total - arc.length()) / total);
+    const double in_order = inversion_error(arc, 20000, false);
+    const double shuffled = inversion_error(arc, 5000, true);
+    MESSAGE("200-point path: length " << arc.length() << ", " << arc.panel_count() << " panels; relative errors: length "
+                                      << total_error << ", |S(U(s)) - s|/L in order " << in_order << ", shuffled "
+                                      << shuffled);
+    CHECK(total_error <= 1e-14);
+    CHECK(in_order <= 1e-14);
+    CHECK(shuffled <= 1e-14);
+}
+
+TEST_CASE("arc length: the examples' paths invert to 1e-14 of their length") {
+    for (unsigned seed : {1u, 2u, 3u}) {
+        const ArcLength arc(to_piecewise(random_path(8, seed)));
+        CHECK(inversion_error(arc, 2000, false) <= 1e-14);
+    }
+}
+
+TEST_CASE("arc length: locate at the ends gives the end points exactly") {
+    const BSpline<3> spline = random_path(12, 5);
+    const ArcLength arc(to_piecewise(spline));
+    ArcLengthHint hint;
+    const auto start = arc.locate(0, hint);
+    const auto end = arc.locate(arc.length(), hint);
+    CHECK(arc.path().pieces[start.piece].jet(start.x).value == spline.points.front());
+    CHECK(arc.path().pieces[end.piece].jet(end.x).value == spline.points.back());
+}

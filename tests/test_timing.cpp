@@ -1,0 +1,115 @@
+// The time reparameterisation S(t): inversion of t(v) and the derivatives S', S'', S'''.
+
+#include "test_support.hpp"
+
+#include <scriptmotion/timing.hpp>
+
+#include <doctest/doctest.h>
+
+#include <algorithm>
+#include <random>
+
+using namespace scriptmotion;
+using namespace scriptmotion::test;
+
+namespace {
+
+// t(x), s(x) and derivatives of a timing piece in long double.
+struct LongJet {
+    long double t, s, t1, s1, t2, s2;
+};
+LongJet long_jet(const PolynomialPiece<2>& piece, long double x) {
+    LongJet j{0, 0, 0, 0, 0, 0};
+    for (int k = piece.degree; k >= 0; --k) {
+        const long double ct = piece.coefficients[k][0], cs = piece.coefficients[k][1];
+        j.t2 = j.t2 * x + (k >= 2 ? k * (k - 1) * ct : 0);
+        j.s2 = j.s2 * x + (k >= 2 ? k * (k - 1) * cs : 0);
+        j.t1 = j.t1 * x + (k >= 1 ? k * ct : 0);
+        j.s1 = j.s1 * x + (k >= 1 ? k * cs : 0);
+        j.t = j.t * x + ct;
+        j.s = j.s * x + cs;
+    }
+    return j;
+}
+
+// A velocity spline whose control points' t spacing varies 1000-fold: fast then slow then fast.
+const char* const kVariedTiming = R"(scriptmotion: 1
+path:
+  bspline:
+    points: [[0, 0, 0], [1, 2, 0], [3, 3, 1], [4, 1, 2]]
+timing:
+  bspline:
+    points: [[0, 0], [0.001, 0.1], [0.002, 0.2], [1.002, 0.3], [2.002, 0.4], [2.003, 0.5], [2.004, 0.6], [2.005, 1]]
+  distance: fraction
+)";
+
+}  // namespace
+
+TEST_CASE("timing: t(v(t)) = t to 1e-14 of the duration with a 1000-fold speed variation") {
+    const Motion motion = motion_from_yaml(kVariedTiming);
+    const Timing& timing = motion.timing();
+    const double duration = timing.end() - timing.begin();
+    double worst_time = 0, worst_speed = 0, min_speed = 1e300, max_speed = 0;
+    for (bool shuffled : {false, true}) {
+        std::vector<double> times;
+        for (int i = 0; i <= 20000; ++i) times.push_back(timing.begin() + duration * i / 20000);
+        if (shuffled) std::shuffle(times.begin(), times.end(), std::mt19937_64(3));
+        TimingHint hint;
+        for (double t : times) {
+            const TimingJet jet = timing.at(t, hint);
+            const LongJet ref = long_jet(timing.curve().pieces[hint.piece], hint.x);
+            worst_time = std::max(worst_time, static_cast<double>(std::fabs(ref.t - t)) / duration);
+            const long double speed = ref.s1 / ref.t1;  // S' = s'/t' (article 1.4.37)
+            worst_speed = std::max(worst_speed, static_cast<double>(std::fabs(speed - jet.speed) / std::fabs(speed) ));
+            min_speed = std::min(min_speed, jet.speed);
+            max_speed = std::max(max_speed, jet.speed);
+        }
+    }
+    MESSAGE("1000-fold timing: max |t(v(t)) - t| / duration " << worst_time << ", speed relative error "
+                                                             << worst_speed << ", speed range " << min_speed << " .. "
+                                                             << max_speed);
+    CHECK(max_speed / min_speed > 1000);
+    CHECK(worst_time <= 1e-14);
+    CHECK(worst_speed <= 1e-12);
+}
+
+TEST_CASE("timing: S'' and S''' agree with finite differences of S' and S''") {
+    const Motion motion = motion_from_yaml(kVariedTiming);
+    const Timing& timing = motion.timing();
+    // Inside the slow middle stretch, where the polynomial pieces are smooth.
+    for (double t : {0.3, 0.9, 1.5}) {
+        double previous_error[2] = {0, 0};
+        for (double h : {1e-3, 5e-4, 2.5e-4}) {
+            TimingHint hint;
+            const TimingJet centre = timing.at(t, hint);
+            const TimingJet plus = timing.at(t + h, hint), minus = timing.at(t - h, hint);
+            const double errors[2] = {std::abs((plus.speed - minus.speed) / (2 * h) - centre.acceleration),
+                                      std::abs((plus.acceleration - minus.acceleration) / (2 * h) - centre.jerk)};
+            for (int k = 0; k < 2; ++k) {
+                // A central difference errs by O(h^2): halving h quarters the error.
+                if (previous_error[k] > 1e-9) CHECK(errors[k] < previous_error[k] / 3);
+                previous_error[k] = errors[k];
+            }
+        }
+    }
+}
+
+TEST_CASE("timing: constant speed and ease in-out follow their closed forms") {
+    const Motion motion = motion_from_yaml(R"(scriptmotion: 1
+path: {bspline: {points: [[0, 0, 0], [1, 0, 0], [2, 0, 0], [3, 0, 0]]}}
+timing: {ease_in_out: {start: 2, duration: 4}}
+)");
+    const double length = motion.path_length();
+    TimingHint hint;
+    for (int i = 0; i <= 40; ++i) {
+        const double t = 2 + 4.0 * i / 40, x = (t - 2) / 4;
+        const TimingJet jet = motion.timing().at(t, hint);
+        CHECK(jet.distance == doctest::Approx(length * (3 * x * x - 2 * x * x * x)).epsilon(1e-14));
+        CHECK(std::abs(jet.speed - length * (6 * x - 6 * x * x) / 4) <= 1e-14 * length);
+        CHECK(std::abs(jet.acceleration - length * (6 - 12 * x) / 16) <= 1e-14 * length);
+        CHECK(std::abs(jet.jerk - length * -12 / 64) <= 1e-13 * length);
+    }
+    CHECK(motion.timing().at(2, hint).speed == 0);
+    CHECK(motion.timing().at(6, hint).speed == 0);
+    CHECK(motion.timing().at(6, hint).distance == length);
+}

@@ -110,12 +110,14 @@ inline void write_file(const std::filesystem::path& path, const std::string& tex
     std::ofstream(path, std::ios::binary) << text;
 }
 
-/// Runs `scriptmotion ARGS` through the shell (ARGS quoted by the caller), with stdin_text as input.
-inline CommandResult run_cli(const std::string& args, const std::string& stdin_text = "") {
+/// Runs `scriptmotion ARGS` through the shell in directory dir (ARGS quoted by the caller),
+/// with stdin_text as input.
+inline CommandResult run_cli_in(const std::filesystem::path& dir_to_run_in, const std::string& args,
+                                const std::string& stdin_text = "") {
     static int counter = 0;
     const auto dir = temp_dir("cli" + std::to_string(counter++));
     write_file(dir / "in", stdin_text);
-    const std::string command = std::string("'") + SCRIPTMOTION_CLI + "' " + args + " <'" + (dir / "in").string() +
+    const std::string command = "cd '" + dir_to_run_in.string() + "' && '" + std::string(SCRIPTMOTION_CLI) + "' " + args + " <'" + (dir / "in").string() +
                                 "' >'" + (dir / "out").string() + "' 2>'" + (dir / "err").string() + "'";
     const int raw = std::system(command.c_str());
     CommandResult result;
@@ -124,6 +126,11 @@ inline CommandResult run_cli(const std::string& args, const std::string& stdin_t
     result.err = read_file(dir / "err");
     std::filesystem::remove_all(dir);
     return result;
+}
+
+/// Runs `scriptmotion ARGS` in the current directory.
+inline CommandResult run_cli(const std::string& args, const std::string& stdin_text = "") {
+    return run_cli_in(std::filesystem::current_path(), args, stdin_text);
 }
 
 /// Splits a CSV text into rows of numbers (header skipped).

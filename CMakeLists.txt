@@ -25,6 +25,10 @@ endif()
 
 # Results must not depend on whether the compiler fuses a*b+c.
 set(SCRIPTMOTION_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
+# g++ 12 warns falsely on std::string concatenation at -O2 (GCC bug 105329).
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  list(APPEND SCRIPTMOTION_WARNINGS -Wno-restrict)
+endif()
 set(SCRIPTMOTION_FP_FLAGS -ffp-contract=off)
 
 configure_file(src/include/scriptmotion/version.hpp.in

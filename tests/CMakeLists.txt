@@ -4,9 +4,17 @@ file(GLOB SCRIPTMOTION_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR
 add_executable(scriptmotion_tests test_main.cpp ${SCRIPTMOTION_TEST_SOURCES})
 target_compile_options(scriptmotion_tests PRIVATE ${SCRIPTMOTION_WARNINGS})
 target_include_directories(scriptmotion_tests PRIVATE ${PROJECT_SOURCE_DIR}/src/lib)
-target_link_libraries(scriptmotion_tests PRIVATE scriptmotion::scriptmotion doctest::doctest)
+target_link_libraries(scriptmotion_tests PRIVATE scriptmotion::scriptmotion doctest::doctest nlohmann_json::nlohmann_json)
 target_compile_definitions(scriptmotion_tests PRIVATE
   SCRIPTMOTION_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   SCRIPTMOTION_CLI="$<TARGET_FILE:scriptmotion_cli>")
 add_dependencies(scriptmotion_tests scriptmotion_cli)
 add_test(NAME unit COMMAND scriptmotion_tests)
+
+# The golden numbers, recomputed independently with scipy (scripts/test passes the Python of
+# its virtual environment; without one the test is not defined).
+set(SCRIPTMOTION_PYTHON "" CACHE FILEPATH "Python with numpy, scipy and PyYAML for the reference checks")
+if(SCRIPTMOTION_PYTHON)
+  add_test(NAME golden_independent
+    COMMAND ${SCRIPTMOTION_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/reference/check_golden.py ${PROJECT_SOURCE_DIR})
+endif()

@@ -1,0 +1,45 @@
+// Golden files: every example spec, sampled with tests/golden/options.txt, must reproduce its
+// tests/golden/<example>.csv byte for byte. The golden numbers themselves are checked
+// independently by tests/reference/check_golden.py (a CTest test of its own).
+
+#include "test_support.hpp"
+
+#include <doctest/doctest.h>
+
+#include <algorithm>
+#include <filesystem>
+
+using namespace scriptmotion::test;
+namespace fs = std::filesystem;
+
+TEST_CASE("golden: every example reproduces its golden file exactly") {
+    const fs::path root(SCRIPTMOTION_SOURCE_DIR);
+    std::string options = read_file(root / "tests" / "golden" / "options.txt");
+    options.erase(options.find_last_not_of("\n") + 1);
+    std::vector<fs::path> specs;
+    for (const auto& entry : fs::directory_iterator(root / "specs" / "examples")) {
+        if (entry.path().extension() == ".yaml") specs.push_back(entry.path());
+    }
+    std::sort(specs.begin(), specs.end());
+    REQUIRE(specs.size() >= 4);
+    for (const fs::path& spec : specs) {
+        const fs::path golden = root / "tests" / "golden" / (spec.stem().string() + ".csv");
+        INFO(spec.filename().string());
+        REQUIRE_MESSAGE(fs::exists(golden), "missing " << golden.string() << ": run scripts/update-golden "
+                                                       << "specs/examples/" << spec.filename().string()
+                                                       << " and check the numbers it prints");
+        const CommandResult r = run_cli("eval '" + spec.string() + "' " + options);
+        CHECK(r.status == 0);
+        CHECK(r.err.empty());
+        CHECK_MESSAGE(r.out == read_file(golden), "output differs from " << golden.string());
+    }
+}
+
+TEST_CASE("golden: the same input gives byte-identical output twice") {
+    const fs::path spec = fs::path(SCRIPTMOTION_SOURCE_DIR) / "specs" / "examples" / "04_advanced_ease_in_out.yaml";
+    const CommandResult first = run_cli("eval '" + spec.string() + "' --dt 0.001");
+    const CommandResult second = run_cli("eval '" + spec.string() + "' --dt 0.001");
+    CHECK(first.status == 0);
+    CHECK(first.out.size() > 100000);
+    CHECK(first.out == second.out);
+}

@@ -46,11 +46,12 @@ double inversion_error(const ArcLength& arc, int n, bool shuffled) {
     std::vector<double> targets;
     for (int i = 0; i <= n; ++i) targets.push_back(arc.length() * i / n);
     if (shuffled) std::shuffle(targets.begin(), targets.end(), std::mt19937_64(7));
+    const ReferenceArcLength reference_arc_length(arc.path());
     ArcLengthHint hint;
     double worst = 0;
     for (double s : targets) {
         const PathLocation where = arc.locate(s, hint);
-        const long double reference = reference_arc_length(arc.path(), where.piece, where.x);
+        const long double reference = reference_arc_length(where.piece, where.x);
         worst = std::max(worst, static_cast<double>(std::fabs(reference - s)) / arc.length());
     }
     return worst;
@@ -88,7 +89,7 @@ TEST_CASE("arc length: a parabola matches the closed form") {
 
 TEST_CASE("arc length: inversion is exact to 1e-14 of the length on a 200-point path") {
     const ArcLength arc(to_piecewise(random_path(200, 42)));
-    const long double total = reference_arc_length(arc.path(), arc.path().pieces.size() - 1, 1.0L);
+    const long double total = ReferenceArcLength(arc.path()).total();
     const double total_error = static_cast<double>(std::fabs(total - arc.length()) / total);
     const double in_order = inversion_error(arc, 20000, false);
     const double shuffled = inversion_error(arc, 5000, true);

@@ -68,16 +68,23 @@ inline long double piece_speed(const PolynomialPiece<3>& piece, long double x) {
     return std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
 }
 
-/// Arc length of a path from its start to (piece, x), by the reference quadrature.
-inline long double reference_arc_length(const PiecewisePolynomial<3>& path, std::size_t piece, long double x) {
-    long double s = 0;
-    for (std::size_t k = 0; k <= piece; ++k) {
-        const long double end = k == piece ? x : 1.0L;
-        const auto& p = path.pieces[k];
-        s += integrate([&](long double w) { return piece_speed(p, w); }, 0, end);
+/// Arc length of a path from its start to (piece, x), by the reference quadrature. The
+/// lengths of the whole pieces are computed once per path and kept.
+class ReferenceArcLength {
+public:
+    explicit ReferenceArcLength(const PiecewisePolynomial<3>& path) : path_(path), start_{0} {
+        for (const auto& p : path.pieces) start_.push_back(start_.back() + integrate([&](long double w) { return piece_speed(p, w); }, 0, 1));
     }
-    return s;
-}
+    long double operator()(std::size_t piece, long double x) const {
+        const auto& p = path_.pieces[piece];
+        return start_[piece] + integrate([&](long double w) { return piece_speed(p, w); }, 0, x);
+    }
+    long double total() const { return start_.back(); }
+
+private:
+    const PiecewisePolynomial<3>& path_;
+    std::vector<long double> start_;
+};
 
 /// build_motion(parse_spec(yaml)).
 inline Motion motion_from_yaml(const std::string& yaml, const std::string& name = "test.yaml") {

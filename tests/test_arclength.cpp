@@ -117,3 +117,25 @@ TEST_CASE("arc length: locate at the ends gives the end points exactly") {
     CHECK(arc.path().pieces[start.piece].jet(start.x).value == spline.points.front());
     CHECK(arc.path().pieces[end.piece].jet(end.x).value == spline.points.back());
 }
+
+TEST_CASE("arc length: inversion is exact to 1e-14 of the length where |C'(u)| varies 1000-fold") {
+    // Control points crowded at the start, then spread out: the speed along u varies 1000-fold.
+    BSpline<3> spline = clamped({{0, 0, 0}, {0.001, 0.0005, 0}, {0.002, 0.001, 0.0005}, {0.003, 0, 0.001},
+                                 {1, 1, 0}, {2, -1, 1}, {3, 1, 2}, {4, 0, 1}});
+    const ArcLength arc(to_piecewise(spline));
+    double lowest = 1e300, highest = 0;
+    for (const auto& piece : arc.path().pieces) {
+        for (int i = 0; i <= 1000; ++i) {
+            const double v = static_cast<double>(piece_speed(piece, i / 1000.0L)) / (piece.end - piece.begin);
+            lowest = std::min(lowest, v);
+            highest = std::max(highest, v);
+        }
+    }
+    const double in_order = inversion_error(arc, 20000, false), shuffled = inversion_error(arc, 5000, true);
+    MESSAGE("path with |C'| from " << lowest << " to " << highest << " (ratio " << highest / lowest << "): "
+                                   << arc.panel_count() << " panels; |S(U(s)) - s|/L in order " << in_order
+                                   << ", shuffled " << shuffled);
+    CHECK(highest / lowest >= 1000);
+    CHECK(in_order <= 1e-14);
+    CHECK(shuffled <= 1e-14);
+}

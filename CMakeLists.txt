@@ -61,8 +61,22 @@ install(DIRECTORY src/include/scriptmotion DESTINATION ${CMAKE_INSTALL_INCLUDEDI
   FILES_MATCHING PATTERN "*.hpp")
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/include/scriptmotion/version.hpp
   DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/scriptmotion)
-install(FILES man/scriptmotion.1 DESTINATION ${CMAKE_INSTALL_MANDIR}/man1 OPTIONAL)
-install(FILES man/scriptmotion-spec.5 DESTINATION ${CMAKE_INSTALL_MANDIR}/man5 OPTIONAL)
+install(FILES man/scriptmotion.1 DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
+install(FILES man/scriptmotion-spec.5 DESTINATION ${CMAKE_INSTALL_MANDIR}/man5)
+install(FILES scripts/completion/scriptmotion.bash
+  DESTINATION ${CMAKE_INSTALL_DATADIR}/bash-completion/completions RENAME scriptmotion)
+
+# The CMake package: find_package(scriptmotion) gives scriptmotion::scriptmotion. The library
+# is static, so its private dependencies are found again by the package config.
+include(CMakePackageConfigHelpers)
+set(SCRIPTMOTION_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/scriptmotion)
+install(EXPORT scriptmotionTargets NAMESPACE scriptmotion:: DESTINATION ${SCRIPTMOTION_CMAKE_DIR})
+configure_package_config_file(src/scriptmotion-config.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/scriptmotion-config.cmake INSTALL_DESTINATION ${SCRIPTMOTION_CMAKE_DIR})
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/scriptmotion-config-version.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/scriptmotion-config.cmake
+  ${CMAKE_CURRENT_BINARY_DIR}/scriptmotion-config-version.cmake DESTINATION ${SCRIPTMOTION_CMAKE_DIR})
 
 if(SCRIPTMOTION_BUILD_TESTS)
   enable_testing()

@@ -18,3 +18,11 @@ if(SCRIPTMOTION_PYTHON)
   add_test(NAME golden_independent
     COMMAND ${SCRIPTMOTION_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/reference/check_golden.py ${PROJECT_SOURCE_DIR})
 endif()
+
+# cmake --install, then a consumer project built with find_package(scriptmotion).
+add_test(NAME install_consumer
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+
+add_test(NAME bash_completion COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/completion_test.sh ${PROJECT_SOURCE_DIR})
+
+add_test(NAME man_pages COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/man_test.sh $<TARGET_FILE:scriptmotion_cli> ${PROJECT_SOURCE_DIR})

@@ -1,0 +1,54 @@
+# bash completion for scriptmotion: commands, options, formats, columns and spec files.
+# Installed as share/bash-completion/completions/scriptmotion; or: source this file.
+
+_scriptmotion() {
+    local cur prev command i
+    cur="${COMP_WORDS[COMP_CWORD]}"
+    prev="${COMP_WORDS[COMP_CWORD-1]}"
+    command=""
+    for ((i = 1; i < COMP_CWORD; i++)); do
+        case "${COMP_WORDS[i]}" in
+            eval|validate|diff|info|plot) command="${COMP_WORDS[i]}"; break ;;
+        esac
+    done
+    if [ -z "$command" ]; then
+        COMPREPLY=($(compgen -W "eval validate diff info plot --help --version" -- "$cur"))
+        return
+    fi
+    case "$prev" in
+        --format) COMPREPLY=($(compgen -W "csv tsv json jsonl gltf glb" -- "$cur")); return ;;
+        --interpolation) COMPREPLY=($(compgen -W "cubic linear" -- "$cur")); return ;;
+        --view) COMPREPLY=($(compgen -W "xy xz yz iso" -- "$cur")); return ;;
+        --up) COMPREPLY=($(compgen -W "y z" -- "$cur")); return ;;
+        --columns)
+            local columns="t px py pz vx vy vz ax ay az qw qx qy qz wx wy wz alphax alphay alphaz s u speed"
+            local prefix="${cur%"${cur##*,}"}"
+            COMPREPLY=($(compgen -P "$prefix" -W "$columns" -- "${cur##*,}"))
+            compopt -o nospace 2>/dev/null
+            return ;;
+        -o|--output|--times) COMPREPLY=($(compgen -f -- "$cur")); return ;;
+        --dt|--rate|--samples|--at|--from|--to|--precision|--max-samples|--abs|--rel|--tolerance|--mesh-size|--scale-v|--scale-a)
+            return ;;
+    esac
+    if [[ "$cur" == -* ]]; then
+        local options
+        case "$command" in
+            eval) options="--dt --rate --samples --at --times --from --to --format --columns --precision --body-frame -o --output --max-samples --interpolation --tolerance --mesh-size --no-mesh --path-line --up --help" ;;
+            validate) options="--help" ;;
+            diff) options="--abs --rel --columns --help" ;;
+            info) options="--json --help" ;;
+            plot) options="-o --output --dt --view --scale-v --scale-a --from --to --help" ;;
+        esac
+        COMPREPLY=($(compgen -W "$options" -- "$cur"))
+        return
+    fi
+    if [ "$command" = diff ]; then
+        COMPREPLY=($(compgen -f -- "$cur"))
+    else
+        local f
+        for f in $(compgen -f -- "$cur"); do
+            if [ -d "$f" ] || [[ "$f" == *.yaml || "$f" == *.yml ]] || [ "$f" = - ]; then COMPREPLY+=("$f"); fi
+        done
+    fi
+}
+complete -F _scriptmotion scriptmotion

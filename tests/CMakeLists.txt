@@ -17,6 +17,8 @@ set(SCRIPTMOTION_PYTHON "" CACHE FILEPATH "Python with numpy, scipy and PyYAML f
 if(SCRIPTMOTION_PYTHON)
   add_test(NAME golden_independent
     COMMAND ${SCRIPTMOTION_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/reference/check_golden.py ${PROJECT_SOURCE_DIR})
+  add_test(NAME json_schema
+    COMMAND ${SCRIPTMOTION_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/reference/check_schema.py ${PROJECT_SOURCE_DIR})
 endif()
 
 # cmake --install, then a consumer project built with find_package(scriptmotion).

@@ -10,6 +10,7 @@ endif()
 
 option(SCRIPTMOTION_BUILD_TESTS "Build the test suite" ON)
 option(SCRIPTMOTION_BUILD_BENCH "Build the benchmark program" ON)
+option(SCRIPTMOTION_FUZZ "Build the libFuzzer target (clang)" OFF)
 
 include(GNUInstallDirs)
 
@@ -77,6 +78,10 @@ write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/scriptmotion-config
   COMPATIBILITY SameMinorVersion)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/scriptmotion-config.cmake
   ${CMAKE_CURRENT_BINARY_DIR}/scriptmotion-config-version.cmake DESTINATION ${SCRIPTMOTION_CMAKE_DIR})
+
+if(SCRIPTMOTION_FUZZ)
+  add_subdirectory(tests/fuzz)
+endif()
 
 if(SCRIPTMOTION_BUILD_TESTS)
   enable_testing()

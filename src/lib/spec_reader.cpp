@@ -525,10 +525,12 @@ Spec load_spec(const std::string& path) {
     const std::string name = from_stdin ? "<stdin>" : path;
     std::string text;
     auto read_all = [&](std::istream& in) {
-        // Read one byte past the limit so that an oversized file is refused without reading it all.
-        text.resize(kMaxSpecBytes + 1);
-        in.read(text.data(), static_cast<std::streamsize>(text.size()));
-        text.resize(static_cast<std::size_t>(in.gcount()));
+        // In blocks, stopping one byte past the limit: an oversized file is refused without
+        // reading it all, and memory grows with the file, not with the limit.
+        char block[1 << 16];
+        while (text.size() <= kMaxSpecBytes && in.read(block, sizeof block).gcount() > 0) {
+            text.append(block, static_cast<std::size_t>(in.gcount()));
+        }
         if (in.bad()) throw InputError(name + ": cannot read: " + std::strerror(errno));
     };
     if (from_stdin) {

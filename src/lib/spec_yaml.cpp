@@ -145,7 +145,7 @@ YamlTree parse_yaml(const std::string& text, const std::string& file) {
     if (text.size() > kMaxSpecBytes) {
         throw SpecError(Diagnostic{Severity::error, file, {}, "",
                                    "the spec is larger than " + std::to_string(kMaxSpecBytes >> 20) +
-                                       " MiB (" + std::to_string(text.size()) + " bytes)"});
+                                       " MiB, the limit for a spec"});
     }
     if (text.find('\0') != std::string::npos) {
         throw SpecError(Diagnostic{Severity::error, file, {}, "", "the spec is not text (it contains NUL bytes)"});

@@ -79,6 +79,10 @@ write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/scriptmotion-config
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/scriptmotion-config.cmake
   ${CMAKE_CURRENT_BINARY_DIR}/scriptmotion-config-version.cmake DESTINATION ${SCRIPTMOTION_CMAKE_DIR})
 
+if(SCRIPTMOTION_BUILD_BENCH)
+  add_subdirectory(tests/bench)
+endif()
+
 if(SCRIPTMOTION_FUZZ)
   add_subdirectory(tests/fuzz)
 endif()

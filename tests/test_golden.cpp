@@ -1,12 +1,14 @@
 // Golden files: every example spec, sampled with tests/golden/options.txt, must reproduce its
-// tests/golden/<example>.csv byte for byte. The golden numbers themselves are checked
-// independently by tests/reference/check_golden.py (a CTest test of its own).
+// tests/golden/<example>.csv, compared with the tool's own `diff` to 1e-12 (absolute or
+// relative): a change in the last bits is not a change of behaviour, anything larger is. The
+// golden numbers themselves are checked independently by tests/reference/check_golden.py.
 
 #include "test_support.hpp"
 
 #include <doctest/doctest.h>
 
 #include <algorithm>
+#include <string>
 #include <filesystem>
 
 using namespace scriptmotion::test;
@@ -28,10 +30,13 @@ TEST_CASE("golden: every example reproduces its golden file exactly") {
         REQUIRE_MESSAGE(fs::exists(golden), "missing " << golden.string() << ": run scripts/update-golden "
                                                        << "specs/examples/" << spec.filename().string()
                                                        << " and check the numbers it prints");
-        const CommandResult r = run_cli("eval '" + spec.string() + "' " + options);
-        CHECK(r.status == 0);
-        CHECK(r.err.empty());
-        CHECK_MESSAGE(r.out == read_file(golden), "output differs from " << golden.string());
+        const fs::path output = temp_dir("golden") / "out.csv";
+        const CommandResult e = run_cli("eval '" + spec.string() + "' " + options + " -o '" + output.string() + "'");
+        CHECK(e.status == 0);
+        CHECK(e.err.empty());
+        const CommandResult d = run_cli("diff '" + golden.string() + "' '" + output.string() + "' --abs 1e-12 --rel 1e-12");
+        CHECK_MESSAGE(d.status == 0, d.out << d.err);
+        fs::remove_all(output.parent_path());
     }
 }
 

@@ -46,7 +46,7 @@ TEST_CASE("hostile input: an alias bomb is refused before it expands") {
 }
 
 TEST_CASE("hostile input: deep nesting is an error, not a stack overflow") {
-    for (const std::string& open : {"[", "{a: ", "- "}) {
+    for (const std::string open : {"[", "{a: ", "- "}) {
         std::string text = "scriptmotion: 1\npath: ";
         for (int i = 0; i < 100000; ++i) text += open == "- " ? "\n" + std::string(static_cast<std::size_t>(i % 50), ' ') + "- " : open;
         const CommandResult r = run_cli("validate -", text);

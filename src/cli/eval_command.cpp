@@ -8,6 +8,7 @@
 #include <scriptmotion/sampling.hpp>
 #include <scriptmotion/writers.hpp>
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <fstream>
@@ -25,12 +26,12 @@ std::string format_from_extension(const std::string& path) {
     return "csv";
 }
 
-std::unique_ptr<Writer> make_writer(const std::string& format, std::ostream& out, const WriterOptions& options) {
+std::unique_ptr<Writer> make_writer(const std::string& format, std::ostream& out, const WriterOptions& options,
+                                    const DocumentInfo& info) {
     if (format == "csv") return make_delimited_writer(out, options, ',');
     if (format == "tsv") return make_delimited_writer(out, options, '\t');
-    if (format == "json" || format == "jsonl" || format == "gltf" || format == "glb") {
-        throw UsageError("--format " + format + " is not supported yet");
-    }
+    if (format == "jsonl") return make_json_lines_writer(out, options);
+    if (format == "json") return make_json_writer(out, options, info);
     throw UsageError("--format: unknown format '" + format + "' (expected csv, tsv, json, jsonl, gltf or glb)");
 }
 
@@ -56,12 +57,20 @@ std::vector<double> parse_time_list(const std::string& list, const Motion& motio
     return times;
 }
 
-SampleTimes sample_times(const EvalOptions& o, const Motion& motion) {
-    const double t0 = o.from.value_or(motion.start_time());
-    const double t1 = o.to.value_or(motion.end_time());
-    if (o.from) check_in_range(t0, motion, "--from");
-    if (o.to) check_in_range(t1, motion, "--to");
-    if (t0 > t1) throw UsageError("--from " + number_text(t0) + " is after --to " + number_text(t1));
+// The window [t0, t1] of cli.md: --from/--to, by default the motion's whole time range.
+DocumentInfo window(const EvalOptions& o, const Motion& motion) {
+    DocumentInfo info;
+    info.name = motion.name();
+    info.t0 = o.from.value_or(motion.start_time());
+    info.t1 = o.to.value_or(motion.end_time());
+    if (o.from) check_in_range(info.t0, motion, "--from");
+    if (o.to) check_in_range(info.t1, motion, "--to");
+    if (info.t0 > info.t1) throw UsageError("--from " + number_text(info.t0) + " is after --to " + number_text(info.t1));
+    return info;
+}
+
+SampleTimes sample_times(const EvalOptions& o, const Motion& motion, const DocumentInfo& info) {
+    const double t0 = info.t0, t1 = info.t1;
     if (!o.at.empty()) return SampleTimes::listed(parse_time_list(o.at, motion));
     if (o.samples) {
         if (*o.samples < 2) throw UsageError("--samples must be at least 2");
@@ -82,10 +91,53 @@ SampleTimes sample_times(const EvalOptions& o, const Motion& motion) {
     return SampleTimes::every(t0, t1, dt);
 }
 
+// The glTF writer's options, checked; text-only options are refused.
+GltfOptions gltf_options(const EvalOptions& o, const std::string& format) {
+    if (!o.columns.empty() || o.precision != 0 || o.body_frame) {
+        throw UsageError("--columns, --precision and --body-frame do not apply to --format " + format);
+    }
+    if (o.tolerance && (!(*o.tolerance > 0) || !std::isfinite(*o.tolerance))) {
+        throw UsageError("--tolerance must be a positive number");
+    }
+    GltfOptions g;
+    g.binary = format == "glb";
+    g.interpolation = o.interpolation == "linear" ? GltfInterpolation::linear : GltfInterpolation::cubic;
+    g.mesh = !o.no_mesh;
+    if (o.mesh_size) {
+        if (!(*o.mesh_size > 0) || !std::isfinite(*o.mesh_size)) throw UsageError("--mesh-size must be a positive number");
+        g.mesh_size = *o.mesh_size;
+    }
+    g.path_line = o.path_line;
+    g.z_up = o.up == "z";
+    return g;
+}
+
+// What --verbose prints about a glTF file, and the warning when --tolerance was not reached
+// (float32 resolution, or intervals too short to split in float32).
+void report_gltf(const EvalOptions& o, const GltfReport& r) {
+    if (o.verbose) {
+        std::cerr << "scriptmotion: glTF: " << r.keys << " keys; largest error found at 1/4, 1/2 and 3/4 of the "
+                  << "key intervals: position " << number_text(r.position_error);
+        if (r.position_error > 0) std::cerr << " at t = " << number_text(r.position_error_time);
+        std::cerr << ", rotation " << number_text(r.rotation_error) << " rad";
+        if (r.rotation_error > 0) std::cerr << " at t = " << number_text(r.rotation_error_time);
+        if (r.time_offset != 0) std::cerr << "; glTF times are t - (" << number_text(r.time_offset) << ")";
+        std::cerr << '\n';
+    }
+    if (o.tolerance && (r.position_error > *o.tolerance || r.rotation_error > *o.tolerance)) {
+        std::cerr << "scriptmotion: warning: --tolerance " << number_text(*o.tolerance)
+                  << " not reached (float32 resolution): the largest error found is " << number_text(r.position_error)
+                  << " in position, " << number_text(r.rotation_error) << " rad in rotation\n";
+    }
+}
+
 // Co-process mode: answer each line as it arrives and flush, so a driver can wait for it.
-void answer_times(std::istream& in, const std::string& name, const Motion& motion, Writer& writer) {
+// The header (CSV/TSV) or document opening (JSON) is flushed before the first line is read.
+void answer_times(std::istream& in, const std::string& name, const Motion& motion, Writer& writer,
+                  std::ostream& out) {
     Sampler sampler(motion);
     std::string line;
+    writer.flush();
     for (std::size_t number = 1; std::getline(in, line); ++number) {
         if (!line.empty() && line.back() == '\r') line.pop_back();
         if (line.find_first_not_of(" \t") == std::string::npos) continue;
@@ -94,7 +146,9 @@ void answer_times(std::istream& in, const std::string& name, const Motion& motio
         check_in_range(*t, motion, name + ":" + std::to_string(number) + ": t");
         writer.write(sampler.next(*t));
         writer.flush();
+        if (!out) throw IoFailure("cannot write the answer to " + name + ":" + std::to_string(number));
     }
+    if (in.bad()) throw IoFailure(name + ": cannot read");
 }
 
 }  // namespace
@@ -106,8 +160,11 @@ void setup_eval(CLI::App& app, EvalOptions& o) {
     auto* samples = app.add_option("--samples", o.samples, "N samples evenly over the range, both ends included");
     auto* at = app.add_option("--at", o.at, "just these times, comma-separated");
     auto* times = app.add_option("--times", o.times, "times listed in FILE, one per line (- for standard input)");
-    for (auto* a : {dt, rate, samples, at, times})
-        for (auto* b : {dt, rate, samples, at, times})
+    auto* tolerance = app.add_option("--tolerance", o.tolerance,
+                                     "glTF: choose the keys so that the viewer's curve stays within TOL of the motion "
+                                     "(length units; radians for rotation)");
+    for (auto* a : {dt, rate, samples, at, times, tolerance})
+        for (auto* b : {dt, rate, samples, at, times, tolerance})
             if (a != b) a->excludes(b);
     app.add_option("--from", o.from, "start of the window to sample");
     app.add_option("--to", o.to, "end of the window to sample");
@@ -118,10 +175,18 @@ void setup_eval(CLI::App& app, EvalOptions& o) {
     app.add_flag("--body-frame", o.body_frame, "angular velocity and acceleration in the body frame");
     app.add_option("-o,--output", o.output, "write to FILE (atomically) instead of standard output");
     app.add_option("--max-samples", o.max_samples, "refuse to write more samples than this (default 1e8)");
+    app.add_option("--interpolation", o.interpolation, "glTF: cubic (CUBICSPLINE with exact tangents, default) or linear")
+        ->check(CLI::IsMember({"cubic", "linear"}));
+    app.add_option("--mesh-size", o.mesh_size, "glTF: the body box's longest edge (default 5% of the path's size)");
+    app.add_flag("--no-mesh", o.no_mesh, "glTF: no box on the animated node");
+    app.add_flag("--path-line", o.path_line, "glTF: add the path as a line");
+    app.add_option("--up", o.up, "glTF: the spec's up axis: y (default) or z (adds a parent node turning Z-up into Y-up)")
+        ->check(CLI::IsMember({"y", "z"}));
+    app.add_flag("--verbose", o.verbose, "glTF: print the key count and the largest error found");
 }
 
 int run_eval(const EvalOptions& o) {
-    if (!o.dt && !o.rate && !o.samples && o.at.empty() && o.times.empty()) {
+    if (!o.dt && !o.rate && !o.samples && o.at.empty() && o.times.empty() && !o.tolerance) {
         throw UsageError("give one of --dt, --rate, --samples, --at, --times");
     }
     if (o.times == "-" && o.spec == "-") throw UsageError("SPEC and --times cannot both be standard input");
@@ -138,28 +203,51 @@ int run_eval(const EvalOptions& o) {
     writer_options.precision = o.precision;
     writer_options.body_frame = o.body_frame;
     const std::string format = o.format.empty() ? format_from_extension(o.output) : o.format;
-
-    if (!o.times.empty()) {
-        std::ifstream file;
-        if (o.times != "-") {
-            file.open(o.times);
-            if (!file) throw IoFailure(o.times + ": cannot read");
+    const DocumentInfo info = window(o, motion);
+    const bool gltf = format == "gltf" || format == "glb";
+    if (!gltf && (o.tolerance || o.mesh_size || o.no_mesh || o.path_line || o.interpolation != "cubic" || o.up != "y")) {
+        throw UsageError("--tolerance, --interpolation, --mesh-size, --no-mesh, --path-line and --up apply to "
+                         "--format gltf and glb only");
+    }
+    GltfWriter* gltf_writer = nullptr;
+    const auto open_writer = [&](std::ostream& out) -> std::unique_ptr<Writer> {
+        if (!gltf) return make_writer(format, out, writer_options, info);
+        auto writer = make_gltf_writer(out, motion, gltf_options(o, format), info);
+        gltf_writer = writer.get();
+        return writer;
+    };
+    // The glTF writer refuses times that float32 cannot tell apart, or fewer than two.
+    try {
+        if (!o.times.empty()) {
+            std::ifstream file;
+            if (o.times != "-") {
+                file.open(o.times);
+                if (!file) throw IoFailure(o.times + ": cannot read");
+            }
+            std::istream& in = o.times == "-" ? std::cin : file;
+            OutputFile output(o.output);
+            auto writer = open_writer(output.stream());
+            answer_times(in, o.times == "-" ? "<stdin>" : o.times, motion, *writer, output.stream());
+            writer->finish();
+            output.commit();
+            if (gltf_writer) report_gltf(o, gltf_writer->report());
+            return kExitOk;
         }
-        std::istream& in = o.times == "-" ? std::cin : file;
+        const SampleTimes times =
+            o.tolerance ? SampleTimes::listed(gltf_tolerance_times(motion, info.t0, info.t1, *o.tolerance,
+                                                                   gltf_options(o, format).interpolation,
+                                                                   static_cast<std::size_t>(std::clamp(o.max_samples, 2.0, 1e15))))
+                        : sample_times(o, motion, info);
         OutputFile output(o.output);
-        auto writer = make_writer(format, output.stream(), writer_options);
-        answer_times(in, o.times == "-" ? "<stdin>" : o.times, motion, *writer);
+        auto writer = open_writer(output.stream());
+        Sampler(motion).run(times, *writer);
         writer->finish();
         output.commit();
+        if (gltf_writer) report_gltf(o, gltf_writer->report());
         return kExitOk;
+    } catch (const std::invalid_argument& e) {
+        throw UsageError(e.what());
     }
-    const SampleTimes times = sample_times(o, motion);
-    OutputFile output(o.output);
-    auto writer = make_writer(format, output.stream(), writer_options);
-    Sampler(motion).run(times, *writer);
-    writer->finish();
-    output.commit();
-    return kExitOk;
 }
 
 }  // namespace scriptmotion::cli

@@ -19,6 +19,12 @@ struct EvalOptions {
     int precision = 0;
     bool body_frame = false;
     double max_samples = 1e8;  ///< refuse larger requests (they would run for hours)
+    // glTF and GLB only (cli.md "glTF")
+    std::optional<double> tolerance;    ///< choose the keys adaptively instead of a sampling option
+    std::optional<double> mesh_size;    ///< longest edge of the body's box
+    bool no_mesh = false, path_line = false, verbose = false;
+    std::string interpolation = "cubic";  ///< cubic or linear
+    std::string up = "y";                 ///< y, or z for a parent node turning Z-up into Y-up
 };
 
 void setup_eval(CLI::App& app, EvalOptions& options);

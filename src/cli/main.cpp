@@ -1,5 +1,6 @@
 // scriptmotion: the command line over the library. Parses options, runs one command and
 // maps failures to exit statuses (cli.md): 2 for bad usage or a bad spec, 3 for I/O.
+#include "diff_command.hpp"
 #include "eval_command.hpp"
 #include "exit_codes.hpp"
 #include "validate_command.hpp"
@@ -21,6 +22,8 @@ int main(int argc, char** argv) {
     setup_eval(*app.add_subcommand("eval", "sample the motion state Y(t) and write it"), eval);
     ValidateOptions validate;
     setup_validate(*app.add_subcommand("validate", "check a spec; print its errors and warnings"), validate);
+    DiffOptions diff;
+    setup_diff(*app.add_subcommand("diff", "compare two outputs of eval column by column"), diff);
 
     try {
         app.parse(argc, argv);
@@ -37,6 +40,7 @@ int main(int argc, char** argv) {
     try {
         if (app.got_subcommand("eval")) return run_eval(eval);
         if (app.got_subcommand("validate")) return run_validate(validate);
+        if (app.got_subcommand("diff")) return run_diff(diff);
     } catch (const SpecError& e) {
         std::cerr << e.what() << '\n';
         return kExitBadInput;

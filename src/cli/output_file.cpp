@@ -5,6 +5,7 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
+#include <sys/stat.h>
 #include <iostream>
 #include <unistd.h>
 
@@ -15,6 +16,10 @@ OutputFile::OutputFile(const std::string& path) : path_(path == "-" ? std::strin
     std::string pattern = path_ + ".tmp.XXXXXX";
     const int fd = mkstemp(pattern.data());
     if (fd < 0) throw IoFailure(path_ + ": cannot write: " + std::strerror(errno));
+    // mkstemp creates the file 0600; the output should get the mode any new file gets (umask).
+    const mode_t mask = ::umask(0);
+    ::umask(mask);
+    ::fchmod(fd, 0666 & ~mask);
     ::close(fd);
     temporary_ = pattern;
     file_.open(temporary_, std::ios::binary | std::ios::trunc);

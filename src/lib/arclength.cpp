@@ -2,14 +2,20 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <numbers>
 
 namespace scriptmotion {
 namespace {
 
 constexpr int kN = kPanelDegree;
-constexpr int kMaxDepth = 48;            // a panel is never split below 2^-48 of its piece
-constexpr double kTailTolerance = 1e-15;  // relative size of the last two Chebyshev coefficients
+constexpr int kM = kInverseDegree;
+constexpr int kMaxDepth = 40;              // a panel is never split below 2^-40 of its piece
+constexpr std::size_t kPanelBudget = 4096;  // panels per piece, whatever the shape
+// Size of the last two Chebyshev coefficients relative to the piece's largest speed: the
+// rounding noise of |C'| is relative to the piece's scale, not to the panel's (a panel near
+// a near cusp, where the speed is small, would otherwise be split for ever).
+constexpr double kTailTolerance = 1e-15;
 
 double speed(const PolynomialPiece<3>& piece, double x) {
     const auto j = piece.jet(x);
@@ -32,16 +38,45 @@ const ChebyshevTables& tables() {
     return t;
 }
 
+// The Chebyshev points cos(pi k / M) and DCT-I matrix of the inverse interpolant.
+struct InverseTables {
+    std::array<double, kM + 1> node{};
+    std::array<std::array<double, kM + 1>, kM + 1> cosine{};
+    InverseTables() {
+        for (int k = 0; k <= kM; ++k) {
+            node[k] = std::cos(std::numbers::pi * k / kM);
+            for (int j = 0; j <= kM; ++j) cosine[j][k] = std::cos(std::numbers::pi * ((j * k) % (2 * kM)) / kM);
+        }
+    }
+};
+const InverseTables& inverse_tables() {
+    static const InverseTables t;
+    return t;
+}
+
 // Sum of sum_k c_k T_k(y) by Clenshaw's recurrence.
+// Only the first `terms` coefficients are summed (the rest are negligible: see trimmed()).
 template <std::size_t M>
-double clenshaw(const std::array<double, M>& c, double y) {
+double clenshaw(const std::array<double, M>& c, double y, std::size_t terms = M) {
     double b1 = 0, b2 = 0;
-    for (std::size_t k = M - 1; k >= 1; --k) {
+    for (std::size_t k = terms - 1; k >= 1; --k) {
         const double b0 = c[k] + 2 * y * b1 - b2;
         b2 = b1;
         b1 = b0;
     }
     return c[0] + y * b1 - b2;
+}
+
+// How many leading coefficients matter: trailing ones whose sum is below 2^-60 of the
+// largest change no sum by more than a rounding error, and are skipped when evaluating.
+template <std::size_t M>
+std::uint8_t trimmed(const std::array<double, M>& c) {
+    double largest = 0;
+    for (double v : c) largest = std::max(largest, std::abs(v));
+    std::size_t terms = M;
+    double tail = 0;
+    while (terms > 2 && tail + std::abs(c[terms - 1]) <= 0x1p-60 * largest) tail += std::abs(c[--terms]);
+    return static_cast<std::uint8_t>(terms);
 }
 
 // Neumaier's compensated running sum: the cumulative lengths stay exact to rounding
@@ -61,7 +96,10 @@ struct CompensatedSum {
 ArcLength::ArcLength(const PiecewisePolynomial<3>& path) : path_(path) {
     for (std::size_t i = 0; i < path_.pieces.size(); ++i) {
         piece_first_panel_.push_back(panels_.size());
-        add_panels(i, 0.0, 1.0, 0);
+        double scale = 0;
+        for (int k = 0; k <= 64; ++k) scale = std::max(scale, speed(path_.pieces[i], k / 64.0));
+        std::size_t budget = kPanelBudget;
+        add_panels(i, 0.0, 1.0, 0, scale, budget);
     }
     piece_first_panel_.push_back(panels_.size());
     CompensatedSum running;
@@ -79,7 +117,7 @@ ArcLength::ArcLength(const PiecewisePolynomial<3>& path) : path_(path) {
     piece_start_.push_back(total_);
 }
 
-void ArcLength::add_panels(std::size_t piece, double x0, double x1, int depth) {
+void ArcLength::add_panels(std::size_t piece, double x0, double x1, int depth, double scale, std::size_t& budget) {
     const auto& t = tables();
     const auto& poly = path_.pieces[piece];
     std::array<double, kN + 1> f{};
@@ -97,10 +135,11 @@ void ArcLength::add_panels(std::size_t piece, double x0, double x1, int depth) {
     a[0] /= 2;
     a[kN] /= 2;
     const double tail = std::abs(a[kN - 1]) + std::abs(a[kN]);
-    if (tail > kTailTolerance * largest && depth < kMaxDepth) {
+    if (tail > kTailTolerance * std::max(largest, scale) && depth < kMaxDepth && budget >= 2) {
+        --budget;  // one panel becomes two
         const double mid = (x0 + x1) / 2;
-        add_panels(piece, x0, mid, depth + 1);
-        add_panels(piece, mid, x1, depth + 1);
+        add_panels(piece, x0, mid, depth + 1, scale, budget);
+        add_panels(piece, mid, x1, depth + 1, scale, budget);
         return;
     }
     // Antiderivative of sum a_j T_j: int T_0 = T_1, int T_1 = T_2/4 + c,
@@ -124,10 +163,57 @@ void ArcLength::add_panels(std::size_t piece, double x0, double x1, int depth) {
     }
     b[0] = -at_minus_one;
     panel.length = clenshaw(b, 1.0);
+    panel.terms = trimmed(b);
+    fit_inverse(panel);
     panels_.push_back(panel);
 }
 
-double ArcLength::panel_length_to(const Panel& panel, double y) const { return clenshaw(panel.antiderivative, y); }
+// Chebyshev interpolant of y(sigma), sigma = 2 (s - s0) / length - 1, from exact inverses at
+// the Chebyshev points: a start for Newton that depends only on s, so that an answer does not
+// depend on what was asked before it, and that is usually within 1e-12 so one step finishes.
+void ArcLength::fit_inverse(Panel& panel) const {
+    const auto& t = inverse_tables();
+    std::array<double, kM + 1> f{};
+    for (int k = 0; k <= kM; ++k) {
+        const double target = (t.node[k] + 1) / 2 * panel.length;
+        f[k] = solve(panel, target, t.node[k]);
+    }
+    for (int j = 0; j <= kM; ++j) {
+        double sum = 0;
+        for (int k = 0; k <= kM; ++k) sum += (k == 0 || k == kM ? 0.5 : 1.0) * f[k] * t.cosine[j][k];
+        panel.inverse[j] = sum * 2 / kM;
+    }
+    panel.inverse[0] /= 2;
+    panel.inverse[kM] /= 2;
+    panel.inverse_terms = trimmed(panel.inverse);
+}
+
+// Solves panel_length_to(y) = target by Newton's method from y, kept inside the bracket
+// (bisection fallback). The iterates depend only on (target, y).
+double ArcLength::solve(const Panel& panel, double target, double y) const {
+    const auto& poly = path_.pieces[panel.piece];
+    const double half_width = (panel.x1 - panel.x0) / 2;
+    if (!(y > -1 && y < 1)) y = std::clamp(y, -1.0, 1.0);
+    double lo = -1, hi = 1;
+    for (int iteration = 0; iteration < 200; ++iteration) {
+        const double residual = panel_length_to(panel, y) - target;
+        if (residual > 0) hi = y; else if (residual < 0) lo = y; else break;
+        const double slope = speed(poly, panel.x0 + half_width * (y + 1)) * half_width;
+        const double newton = y - residual / slope;
+        if (newton == y) break;  // converged to rounding
+        const bool inside = newton > lo && newton < hi;  // false also for slope == 0
+        const double next = inside ? newton : (lo + hi) / 2;
+        const double step = next - y;
+        y = next;
+        // Quadratic convergence: after a Newton step this small the error is below rounding.
+        if ((inside && std::abs(step) < 1e-10) || hi - lo < 4e-16) break;
+    }
+    return y;
+}
+
+double ArcLength::panel_length_to(const Panel& panel, double y) const {
+    return clenshaw(panel.antiderivative, y, panel.terms);
+}
 
 double ArcLength::at(const PathLocation& where) const {
     const auto first = panels_.begin() + static_cast<std::ptrdiff_t>(piece_first_panel_[where.piece]);
@@ -162,31 +248,10 @@ PathLocation ArcLength::locate(double s, ArcLengthHint& hint, bool left) const {
     if (!(s < total_)) return {panels_.back().piece, panels_.back().x1};
     const std::size_t k = find_panel(s, hint, left);
     const Panel& panel = panels_[k];
-    const auto& poly = path_.pieces[panel.piece];
     const double half_width = (panel.x1 - panel.x0) / 2;
     const double target = s - panel.s0;
-
-    double y = hint.panel == k && hint.ds_dy > 0 ? hint.y + (s - hint.s) / hint.ds_dy
-                                                 : 2 * target / panel.length - 1;
-    if (!(y > -1 && y < 1)) y = std::clamp(y, -1.0, 1.0);
-    double lo = -1, hi = 1, slope = 0;
-    for (int iteration = 0; iteration < 200; ++iteration) {
-        const double residual = panel_length_to(panel, y) - target;
-        if (residual > 0) hi = y; else if (residual < 0) lo = y; else break;
-        slope = speed(poly, panel.x0 + half_width * (y + 1)) * half_width;
-        const double newton = y - residual / slope;
-        if (newton == y) break;  // converged to rounding
-        const bool inside = newton > lo && newton < hi;  // false also for slope == 0
-        const double next = inside ? newton : (lo + hi) / 2;
-        const double step = next - y;
-        y = next;
-        // Quadratic convergence: after a Newton step this small the error is below rounding.
-        if ((inside && std::abs(step) < 1e-10) || hi - lo < 4e-16) break;
-    }
+    const double y = solve(panel, target, clenshaw(panel.inverse, 2 * target / panel.length - 1, panel.inverse_terms));
     hint.panel = k;
-    hint.y = y;
-    hint.s = s;
-    hint.ds_dy = slope;
     return {panel.piece, std::clamp(panel.x0 + half_width * (y + 1), 0.0, 1.0)};
 }
 

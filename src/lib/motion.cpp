@@ -1,5 +1,6 @@
 #include <scriptmotion/motion.hpp>
 
+#include <algorithm>
 #include <cmath>
 
 namespace scriptmotion {
@@ -21,16 +22,33 @@ State Motion::at(double t, SampleHint& hint) const {
     const TimingJet timing = timing_.at(t, hint.timing, at_end);
     // The limit from the right in t is the limit from the left in s where s decreases.
     const bool left = (timing.speed < 0) != at_end;
-    const PathLocation where = arc_length_.locate(timing.distance, hint.arc_length, left);
+    double s = timing.distance;
+    if (closed_path_) {
+        // Round a closed path: s modulo the length, the seam seen from the side the body comes from.
+        const double length = arc_length_.length();
+        s = std::fmod(s, length);
+        if (s < 0) s += length;
+        if (left && s == 0) s = length;
+    }
+    const PathLocation where = arc_length_.locate(s, hint.arc_length, left);
     const auto& piece = arc_length_.path().pieces[where.piece];
     const auto jet = piece.jet(where.x);
 
     const Vec3 d1 = vec(jet.d1), d2 = vec(jet.d2);
     const double speed_squared = dot(d1, d1);
-    Vec3 tangent, curvature;  // T and K = dT/ds
+    Vec3 tangent, curvature, curvature_derivative;  // T, K = dT/ds and dK/ds
     if (speed_squared > 0) {
         tangent = d1 / std::sqrt(speed_squared);
         curvature = (d2 - tangent * dot(d2, tangent)) / speed_squared;
+        if (rotation_form_ == RotationSpec::Form::follow_path) {
+            // dK/ds = C'''U'^3 + 3C''U'U'' + C'U''' (math.md 1.1) in the piece's own x, with
+            // n = |C'| and g = C'.C''/n^2: [C''' - 3g C'' + T (4g^2 n^2 - |C''|^2 - C'.C''') / n] / n^3.
+            const Vec3 d3 = vec(jet.d3);
+            const double n = std::sqrt(speed_squared), g = dot(d1, d2) / speed_squared;
+            curvature_derivative =
+                (d3 - d2 * (3 * g) + tangent * ((4 * g * g * speed_squared - dot(d2, d2) - dot(d1, d3)) / n)) /
+                (speed_squared * n);
+        }
     } else {
         // A stop of the parameterisation: the tangent is the limit of the first nonzero derivative.
         const Vec3 d3 = vec(jet.d3);
@@ -41,7 +59,29 @@ State Motion::at(double t, SampleHint& hint) const {
     state.position = vec(jet.value);
     state.velocity = tangent * timing.speed;
     state.acceleration = tangent * timing.acceleration + curvature * (timing.speed * timing.speed);
-    state.orientation = fixed_orientation_;
+    switch (rotation_form_) {
+        case RotationSpec::Form::none:
+        case RotationSpec::Form::fixed:
+            state.orientation = fixed_orientation_;
+            break;
+        case RotationSpec::Form::through: {
+            // The curve is C2, so the side taken at its knots does not matter.
+            const RotationState r = rotation_spline_.at(std::clamp(t, start_time(), end_time()), at_end);
+            state.orientation = r.orientation;
+            state.angular_velocity = r.angular_velocity;
+            state.angular_acceleration = r.angular_acceleration;
+            break;
+        }
+        case RotationSpec::Form::follow_path: {
+            // At a stop of the parameterisation (C' = 0) K and dK/ds are taken as 0, as for a straight piece.
+            const RotationState r =
+                follow_path_.at(tangent, curvature, curvature_derivative, timing.speed, timing.acceleration);
+            state.orientation = r.orientation;
+            state.angular_velocity = r.angular_velocity;
+            state.angular_acceleration = r.angular_acceleration;
+            break;
+        }
+    }
     state.distance = timing.distance;
     state.path_parameter = piece.parameter(where.x);
     return state;

@@ -58,14 +58,14 @@ void check_path_speed(PiecewisePolynomial<3>& path, const std::string& key, cons
         minima.push_back(speed_extremes(piece));
         largest = std::max(largest, minima.back().largest / (piece.end - piece.begin));
     }
-    if (!(largest > 0)) source.fail(key + ".points", "the path has zero length: all control points coincide");
+    if (!(largest > 0)) source.fail(key, "the path has zero length: all control points coincide");
 
     // Zero-length pieces (all derivatives vanish) carry no motion: drop them.
     std::vector<PolynomialPiece<3>> kept;
     std::vector<SpeedMinimum> kept_minima;
     for (std::size_t i = 0; i < path.pieces.size(); ++i) {
         if (minima[i].largest == 0) {
-            warnings.push_back(source.diagnose(Severity::warning, key + ".points",
+            warnings.push_back(source.diagnose(Severity::warning, key,
                                                "the path's piece on u in [" + number_text(path.pieces[i].begin) + ", " +
                                                    number_text(path.pieces[i].end) +
                                                    "] has zero length and is skipped: the direction may jump there"));
@@ -98,12 +98,12 @@ void check_path_speed(PiecewisePolynomial<3>& path, const std::string& key, cons
             // C' vanishes: a cusp unless C'' vanishes too (a straight stop of the parameterisation).
             const double second = norm(vec(j.d2)), third = norm(vec(j.d3));
             if (second > 1e-6 * third) {
-                source.fail(key + ".points", "the path has a cusp at " + where +
+                source.fail(key, "the path has a cusp at " + where +
                                                  ": its direction reverses there, so the velocity would jump; "
                                                  "move the control points apart");
             }
         } else if (speed < 0.05 * mean_speed) {
-            warnings.push_back(source.diagnose(Severity::warning, key + ".points",
+            warnings.push_back(source.diagnose(Severity::warning, key,
                                                "near cusp at " + where + ": |C'(u)| = " + number_text(speed) +
                                                    " is below 5% of the path's mean " + number_text(mean_speed)));
         }

@@ -12,7 +12,8 @@ Timing::Timing(PiecewisePolynomial<2> curve, int repeat) : curve_(std::move(curv
     begin_ = first[0];
     cycle_duration_ = last[0] - first[0];
     cycle_advance_ = last[1] - first[1];
-    end_ = begin_ + cycle_duration_ * repeat_;
+    end_ = repeat_ == 1 ? last[0] : begin_ + cycle_duration_ * repeat_;  // one cycle ends exactly at its last key
+    cycle_end_ = last[0];
 }
 
 std::size_t Timing::find_piece(double t, const TimingHint& hint, bool left) const {
@@ -38,29 +39,35 @@ TimingJet Timing::at(double t, TimingHint& hint, bool left) const {
         cycle = std::clamp(cycle, 0.0, static_cast<double>(repeat_ - 1));
         t -= cycle * cycle_duration_;
     }
-    const bool at_end = t >= curve_.pieces.back().jet(1).value[0];
+    const bool at_end = t >= cycle_end_;
     const std::size_t k = find_piece(t, hint, left || at_end);
     const auto& piece = curve_.pieces[k];
     const double t0 = piece_begin_[k];
-    const double t1 = k + 1 < piece_begin_.size() ? piece_begin_[k + 1] : piece.jet(1).value[0];
+    const double t1 = k + 1 < piece_begin_.size() ? piece_begin_[k + 1] : cycle_end_;
 
-    double x = hint.piece == k && hint.dt_dx > 0 ? hint.x + (t - hint.t) / hint.dt_dx : (t - t0) / (t1 - t0);
-    if (!(x > 0 && x < 1)) x = std::clamp(x, 0.0, 1.0);
+    // Newton on t(x) = t from the linear guess, which depends only on t (not on the hint), so
+    // the same t gives the same bits whatever was sampled before; exact at once for a linear t(x).
+    double x = std::clamp((t - t0) / (t1 - t0), 0.0, 1.0);
     double lo = 0, hi = 1;
-    Jet<2> j = piece.jet(x);
     for (int iteration = 0; iteration < 200; ++iteration) {
-        const double residual = j.value[0] - t;
+        double value = 0, slope = 0;  // t(x) and t'(x) by Horner
+        for (int c = piece.degree; c >= 0; --c) {
+            slope = slope * x + value;
+            value = value * x + piece.coefficients[c][0];
+        }
+        if (piece.has_end_value && x == 1) value = piece.end_value[0];
+        const double residual = value - t;
         if (residual > 0) hi = x; else if (residual < 0) lo = x; else break;
-        const double newton = x - residual / j.d1[0];
+        const double newton = x - residual / slope;
         if (newton == x) break;  // converged to rounding
         const bool inside = newton > lo && newton < hi;
         const double next = inside ? newton : (lo + hi) / 2;
         const double step = next - x;
         x = next;
-        j = piece.jet(x);
         // Quadratic convergence: after a Newton step this small the error is below rounding.
         if ((inside && std::abs(step) < 1e-10) || hi - lo < 4e-16) break;
     }
+    const Jet<2> j = piece.jet(x);
     hint.piece = k;
     hint.x = x;
     hint.t = t;
@@ -73,7 +80,8 @@ TimingJet Timing::at(double t, TimingHint& hint, bool left) const {
     out.distance = j.value[1] + cycle * cycle_advance_;
     out.speed = s1d / t1d;
     out.acceleration = cross / (t1d * t1d * t1d);
-    out.jerk = (s3d * t1d - s1d * t3d) / (t1d * t1d * t1d * t1d) - 3 * t2d * cross / std::pow(t1d, 5);
+    const double t1d2 = t1d * t1d, t1d4 = t1d2 * t1d2;
+    out.jerk = (s3d * t1d - s1d * t3d) / t1d4 - 3 * t2d * cross / (t1d4 * t1d);
     return out;
 }
 

@@ -14,12 +14,15 @@
 
 #include <array>
 #include <cstddef>
+#include <cstdint>
 #include <vector>
 
 namespace scriptmotion {
 
 /// Degree of the Chebyshev interpolant of the speed on a panel.
 inline constexpr int kPanelDegree = 20;
+/// Degree of the Chebyshev interpolant of the inverse y(s) on a panel (the Newton start).
+inline constexpr int kInverseDegree = 16;
 
 /// Where the arc length s falls on the path: a piece and its local variable.
 struct PathLocation {
@@ -27,12 +30,10 @@ struct PathLocation {
     double x = 0;           ///< local variable of the piece, in [0, 1]
 };
 
-/// The state of the last inversion, so the next one can start from it (sequential sampling).
+/// The panel of the last inversion, so that sequential lookups skip the binary search. The
+/// answer itself never depends on the hint: the same s gives the same bits in any order.
 struct ArcLengthHint {
     std::size_t panel = static_cast<std::size_t>(-1);  ///< panel of the last answer, or -1 for none
-    double y = 0;           ///< last answer, in the panel's variable y in [-1, 1]
-    double s = 0;           ///< arc length at y
-    double ds_dy = 0;       ///< dS/dy at y
 };
 
 /// S(u) and U(s) for one path.
@@ -63,9 +64,14 @@ private:
         double s0 = 0;          // arc length at x0
         double length = 0;      // arc length of the panel
         std::array<double, kPanelDegree + 2> antiderivative{};  // Chebyshev series in y, zero at y = -1
+        std::array<double, kInverseDegree + 1> inverse{};       // y as a Chebyshev series in the panel's s
+        std::uint8_t terms = kPanelDegree + 2;                  // coefficients of antiderivative that matter
+        std::uint8_t inverse_terms = kInverseDegree + 1;        // coefficients of inverse that matter
     };
 
-    void add_panels(std::size_t piece, double x0, double x1, int depth);
+    void add_panels(std::size_t piece, double x0, double x1, int depth, double scale, std::size_t& budget);
+    void fit_inverse(Panel& panel) const;
+    double solve(const Panel& panel, double target, double y) const;
     double panel_length_to(const Panel& panel, double y) const;
     std::size_t find_panel(double s, const ArcLengthHint& hint, bool left) const;
 

@@ -9,10 +9,17 @@
 //
 // Linear motion: r = C(U(S(t))) (article eq. 1.4.10), v = T S', a = T S'' + K S'^2 (the
 // Frenet form of eq. 1.4.12, math.md 1.1), T the unit tangent, K = dT/ds the curvature vector.
+//
+// Rotation (rotation.hpp; w, x, y, z, world frame, q' = omega q / 2): fixed; through, the C2
+// KKS curve through key orientations; or follow_path, the frame of math.md 3.5, whose
+// omega = Omega(s) S' and alpha = Omega'(s) S'^2 + Omega(s) S'' need dK/ds, so C''' of the
+// path: with a cubic path alpha is continuous between the path's knots and may jump at them.
+// at() returns q with either sign; Sampler (sampling.hpp) makes the sign continuous.
 
 #include <scriptmotion/arclength.hpp>
 #include <scriptmotion/error.hpp>
 #include <scriptmotion/math.hpp>
+#include <scriptmotion/rotation.hpp>
 #include <scriptmotion/spec.hpp>
 #include <scriptmotion/timing.hpp>
 
@@ -59,6 +66,11 @@ public:
     const std::vector<Diagnostic>& warnings() const { return warnings_; }
     const ArcLength& arc_length() const { return arc_length_; }
     const Timing& timing() const { return timing_; }
+    /// The rotation.through curve (its knots are where the rotation's pieces join), or nullptr
+    /// when the rotation is fixed or follows the path.
+    const QuaternionSpline* rotation_spline() const {
+        return rotation_form_ == RotationSpec::Form::through ? &rotation_spline_ : nullptr;
+    }
 
 private:
     friend Motion build_motion(const Spec& spec);
@@ -67,6 +79,10 @@ private:
     ArcLength arc_length_;
     Timing timing_;
     Quat fixed_orientation_;
+    RotationSpec::Form rotation_form_ = RotationSpec::Form::none;  // none and fixed use fixed_orientation_
+    QuaternionSpline rotation_spline_;                              // rotation.through
+    FollowPathFrame follow_path_;                                   // rotation.follow_path
+    bool closed_path_ = false;  // s is taken modulo the path length
     std::vector<Diagnostic> warnings_;
 };
 

@@ -32,11 +32,23 @@ struct PolynomialPiece {
 
     /// Value and derivatives at x by Horner's rule (exact for any x, also outside [0, 1]).
     Jet<Dim> jet(double x) const {
+        switch (degree) {  // unrolled for each degree: this is the innermost loop of sampling
+            case 2: return jet_of_degree<2>(x);
+            case 3: return jet_of_degree<3>(x);
+            case 4: return jet_of_degree<4>(x);
+            case 5: return jet_of_degree<5>(x);
+            default: return jet_of_degree<1>(x);
+        }
+    }
+
+    /// jet() for a known degree D (<= kMaxDegree).
+    template <int D>
+    Jet<Dim> jet_of_degree(double x) const {
         // Each derivative by its own Horner sum of k c_k x^(k-1), ...: then the derivative at
         // x = 0 or 1 is exactly the sum of its coefficients (0 where the ends are at rest),
         // which the joint Horner recurrence would miss by rounding.
         Jet<Dim> j;
-        for (int k = degree; k >= 0; --k) {
+        for (int k = D; k >= 0; --k) {
             const double f1 = k, f2 = k * (k - 1), f3 = k * (k - 1) * (k - 2);
             for (int i = 0; i < Dim; ++i) {
                 const double c = coefficients[k][i];

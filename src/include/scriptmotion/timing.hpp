@@ -60,6 +60,7 @@ private:
     int repeat_ = 1;
     double begin_ = 0, end_ = 0;
     double cycle_duration_ = 0, cycle_advance_ = 0;
+    double cycle_end_ = 0;  // t at the end of one cycle of the curve
 };
 
 }  // namespace scriptmotion

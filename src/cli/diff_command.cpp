@@ -1,0 +1,117 @@
+#include "diff_command.hpp"
+
+#include "exit_codes.hpp"
+
+#include <scriptmotion/number_format.hpp>
+#include <scriptmotion/output_table.hpp>
+
+#include <array>
+#include <cmath>
+#include <iostream>
+#include <vector>
+
+namespace scriptmotion::cli {
+namespace {
+
+OutputTable read_table(const std::string& path) {
+    try {
+        return read_output_table(path);
+    } catch (const OutputTableError& e) {
+        throw UsageError(e.what());
+    }
+}
+
+void check_tolerance(double value, const char* name) {
+    if (!(value >= 0) || !std::isfinite(value)) {
+        throw UsageError(std::string(name) + " must be a finite number >= 0");
+    }
+}
+
+// Writes rows of cells with each column padded to its widest cell.
+void print_aligned(std::ostream& out, const std::vector<std::vector<std::string>>& rows) {
+    std::vector<std::size_t> width;
+    for (const auto& row : rows) {
+        width.resize(std::max(width.size(), row.size()));
+        for (std::size_t i = 0; i < row.size(); ++i) width[i] = std::max(width[i], row[i].size());
+    }
+    for (const auto& row : rows) {
+        std::string line;
+        for (std::size_t i = 0; i < row.size(); ++i) {
+            line += row[i];
+            if (i + 1 < row.size()) line += std::string(width[i] - row[i].size() + 2, ' ');
+        }
+        out << line << '\n';
+    }
+}
+
+}  // namespace
+
+void setup_diff(CLI::App& app, DiffOptions& o) {
+    app.add_option("A", o.a, "first output of eval (csv, tsv, json or jsonl; - for standard input)")->required();
+    app.add_option("B", o.b, "second output of eval")->required();
+    app.add_option("--abs", o.abs, "absolute tolerance (default 0)");
+    app.add_option("--rel", o.rel, "relative tolerance, of the larger magnitude (default 0)");
+    app.add_option("--columns", o.columns, "comma-separated columns to compare (default all)");
+}
+
+int run_diff(const DiffOptions& o) {
+    check_tolerance(o.abs, "--abs");
+    check_tolerance(o.rel, "--rel");
+    if (o.a == "-" && o.b == "-") throw UsageError("A and B cannot both be standard input");
+    std::vector<Column> only;
+    if (!o.columns.empty()) {
+        try {
+            only = parse_columns(o.columns);
+        } catch (const std::invalid_argument& e) {
+            throw UsageError(std::string("--columns: ") + e.what());
+        }
+    }
+    const OutputTable a = read_table(o.a);
+    const OutputTable b = read_table(o.b);
+    const Tolerance tolerance{o.abs, o.rel};
+    Comparison comparison;
+    try {
+        comparison = compare_tables(a, b, tolerance, only);
+    } catch (const NotComparableError& e) {
+        throw UsageError(a.source + " and " + b.source + " cannot be compared: " + e.what());
+    }
+
+    std::ostream& out = std::cout;
+    out << "A: " << a.source << " (" << format_name(a.format) << ")\n"
+        << "B: " << b.source << " (" << format_name(b.format) << ")\n"
+        << "tolerance: abs " << number_text(o.abs) << ", rel " << number_text(o.rel) << "\n";
+    const auto time_at = [&](std::size_t row) {
+        return comparison.time_column ? number_text(a.at(row, *comparison.time_column)) : std::string("-");
+    };
+    std::vector<std::vector<std::string>> table = {
+        {"column", "max_abs_diff", "row", "t", "A", "B", "max_rel_diff", "beyond"}};
+    std::size_t beyond = 0, failing = 0;
+    const ColumnDifference* first = nullptr;
+    for (const ColumnDifference& d : comparison.columns) {
+        const bool located = comparison.rows > 0 && d.max_abs > 0;
+        table.push_back({column_name(d.column), number_text(d.max_abs),
+                         located ? std::to_string(d.row + 1) : "-", located ? time_at(d.row) : "-",
+                         located ? number_text(d.a) : "-", located ? number_text(d.b) : "-",
+                         number_text(d.max_rel), std::to_string(d.beyond)});
+        if (d.beyond > 0) {
+            beyond += d.beyond;
+            ++failing;
+            if (first == nullptr || d.first_beyond < first->first_beyond) first = &d;
+        }
+    }
+    print_aligned(out, table);
+    const std::size_t values = comparison.rows * comparison.columns.size();
+    if (first == nullptr) {
+        out << "agree: " << comparison.rows << " rows, " << comparison.columns.size()
+            << (comparison.columns.size() == 1 ? " column" : " columns") << ", all "
+            << values << " values within tolerance\n";
+        return kExitOk;
+    }
+    out << "differ: " << beyond << " of " << values << " values beyond tolerance, in " << failing
+        << (failing == 1 ? " column" : " columns") << "; the first at row " << first->first_beyond + 1;
+    if (comparison.time_column) out << ", t = " << time_at(first->first_beyond);
+    out << " (" << column_name(first->column) << ")\n";
+    return kExitDiffer;
+}
+
+}  // namespace scriptmotion::cli

@@ -1,0 +1,311 @@
+// scriptmotion benchmark (scripts/bench): the exact evaluation against a lookup table and a
+// naive exact method on the reference path of the performance issue, their accuracy against
+// a 40-digit reference (reference_path.txt), and `eval` to CSV against a to_chars floor.
+// Rounds are interleaved and medians reported; only ratios within one run mean anything.
+
+#include <scriptmotion/bspline.hpp>
+#include <scriptmotion/motion.hpp>
+#include <scriptmotion/spec.hpp>
+
+#include <algorithm>
+#include <charconv>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <fcntl.h>
+#include <fstream>
+#include <functional>
+#include <random>
+#include <spawn.h>
+#include <sstream>
+#include <string>
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+#include <vector>
+
+extern char** environ;
+
+using namespace scriptmotion;
+
+namespace {
+
+const char* const kSpec = R"(scriptmotion: 1
+name: reference
+path:
+  bspline:
+    points: [[0,0,0],[1,2,0],[3,3,1],[4,1,2],[6,0,2],[7,2,1],[9,3,0],[10,1,-1],[12,0,0],[13,2,1]]
+timing:
+  constant_speed: {start: 0, duration: 10}
+)";
+
+using Clock = std::chrono::steady_clock;
+
+double seconds_of(const std::function<void()>& f) {
+    const auto start = Clock::now();
+    f();
+    return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+double median(std::vector<double> v) {
+    std::sort(v.begin(), v.end());
+    return v[v.size() / 2];
+}
+
+// The linear state from a path location and the constant speed c: v = T c, a = K c^2.
+struct Linear {
+    Vec3 p, v, a;
+};
+Linear linear_state(const PolynomialPiece<3>& piece, double x, double c) {
+    const auto j = piece.jet(x);
+    const double h = piece.end - piece.begin;
+    const Vec3 d1{j.d1[0] / h, j.d1[1] / h, j.d1[2] / h}, d2{j.d2[0] / (h * h), j.d2[1] / (h * h), j.d2[2] / (h * h)};
+    const double n2 = dot(d1, d1), n = std::sqrt(n2);
+    const Vec3 T = d1 * (1 / n);
+    const Vec3 K = (d2 - T * dot(d2, T)) * (1 / n2);
+    return {{j.value[0], j.value[1], j.value[2]}, T * c, K * (c * c)};
+}
+
+// Unreal-style table: 10 (s, u) samples per span, linear interpolation of u in s.
+class LookupTable {
+public:
+    LookupTable(const ArcLength& arc, int per_span) : arc_(arc) {
+        const auto& pieces = arc.path().pieces;
+        for (std::size_t k = 0; k < pieces.size(); ++k) {
+            for (int i = 0; i < per_span; ++i) {
+                const double x = static_cast<double>(i) / per_span;
+                s_.push_back(arc.at({k, x}));
+                where_.push_back({k, x});
+            }
+        }
+        s_.push_back(arc.length());
+        where_.push_back({pieces.size() - 1, 1.0});
+    }
+    PathLocation locate(double s) const {
+        const auto it = std::upper_bound(s_.begin(), s_.end(), s);
+        const std::size_t i = std::min<std::size_t>(static_cast<std::size_t>(std::max<std::ptrdiff_t>(it - s_.begin() - 1, 0)), s_.size() - 2);
+        const double w = (s - s_[i]) / (s_[i + 1] - s_[i]);
+        const PathLocation a = where_[i], b = where_[i + 1];
+        const double xb = b.piece == a.piece ? b.x : 1.0;
+        return {a.piece, a.x + w * (xb - a.x)};
+    }
+
+private:
+    const ArcLength& arc_;
+    std::vector<double> s_;
+    std::vector<PathLocation> where_;
+};
+
+// The naive exact method: S(u) integrated from the path start for every evaluation
+// (16-point Gauss-Legendre per span, as GetTime-style code does), bisection on u.
+class NaiveExact {
+public:
+    explicit NaiveExact(const PiecewisePolynomial<3>& path) : path_(path) {}
+    double length_to(std::size_t piece, double x) const {
+        static const double node[8] = {0.0950125098376374, 0.2816035507792589, 0.4580167776572274, 0.6178762444026438,
+                                       0.7554044083550030, 0.8656312023878318, 0.9445750230732326, 0.9894009349916499};
+        static const double weight[8] = {0.1894506104550685, 0.1826034150449236, 0.1691565193950025, 0.1495959888165767,
+                                         0.1246289712555339, 0.0951585116824928, 0.0622535239386479, 0.0271524594117541};
+        double s = 0;
+        for (std::size_t k = 0; k <= piece; ++k) {
+            const double end = k == piece ? x : 1.0, half = end / 2;
+            for (int i = 0; i < 8; ++i) {
+                for (double sign : {-1.0, 1.0}) {
+                    const auto j = path_.pieces[k].jet(half + sign * half * node[i]);
+                    s += weight[i] * half * std::sqrt(j.d1[0] * j.d1[0] + j.d1[1] * j.d1[1] + j.d1[2] * j.d1[2]);
+                }
+            }
+        }
+        return s;
+    }
+    PathLocation locate(double s) const {
+        double lo = 0, hi = static_cast<double>(path_.pieces.size());
+        for (int i = 0; i < 60 && hi - lo > 1e-15; ++i) {
+            const double mid = (lo + hi) / 2;
+            const auto piece = std::min<std::size_t>(static_cast<std::size_t>(mid), path_.pieces.size() - 1);
+            (length_to(piece, mid - static_cast<double>(piece)) < s ? lo : hi) = mid;
+        }
+        const auto piece = std::min<std::size_t>(static_cast<std::size_t>(lo), path_.pieces.size() - 1);
+        return {piece, lo - static_cast<double>(piece)};
+    }
+
+private:
+    const PiecewisePolynomial<3>& path_;
+};
+
+struct Reference {
+    double length = 0;
+    std::vector<double> s, u;
+    std::vector<Vec3> p;
+};
+
+Reference read_reference(const std::string& file) {
+    std::ifstream in(file);
+    if (!in) throw std::runtime_error("cannot read " + file);
+    Reference r;
+    std::string line;
+    std::getline(in, line);
+    in >> r.length;
+    double s, u, x, y, z;
+    while (in >> s >> u >> x >> y >> z) {
+        r.s.push_back(s);
+        r.u.push_back(u);
+        r.p.push_back({x, y, z});
+    }
+    return r;
+}
+
+struct Accuracy {
+    double arc = 0, position = 0;
+};
+
+// max |S(u) - s| / L ~ |u - u*| |C'(u*)| / L, and max |C(u) - C(u*)| / L.
+Accuracy accuracy(const Reference& ref, const PiecewisePolynomial<3>& path, const std::function<PathLocation(double)>& locate) {
+    Accuracy a;
+    for (std::size_t k = 0; k < ref.s.size(); ++k) {
+        const PathLocation where = locate(ref.s[k]);
+        const auto& piece = path.pieces[where.piece];
+        const auto j = piece.jet(where.x);
+        const double h = piece.end - piece.begin;
+        const double speed = std::sqrt(j.d1[0] * j.d1[0] + j.d1[1] * j.d1[1] + j.d1[2] * j.d1[2]) / h;
+        const double u = piece.parameter(where.x);
+        a.arc = std::max(a.arc, std::abs(u - ref.u[k]) * speed / ref.length);
+        const Vec3 p{j.value[0], j.value[1], j.value[2]};
+        a.position = std::max(a.position, norm(p - ref.p[k]) / ref.length);
+    }
+    return a;
+}
+
+// Runs the CLI with stdout to /dev/null; returns wall seconds and peak RSS in KiB.
+std::pair<double, long> run_eval(const std::string& cli, const std::vector<std::string>& args) {
+    std::vector<char*> argv{const_cast<char*>(cli.c_str())};
+    for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+    argv.push_back(nullptr);
+    posix_spawn_file_actions_t actions;
+    posix_spawn_file_actions_init(&actions);
+    posix_spawn_file_actions_addopen(&actions, 1, "/dev/null", O_WRONLY, 0);
+    pid_t pid = 0;
+    const auto start = Clock::now();
+    if (posix_spawn(&pid, cli.c_str(), &actions, nullptr, argv.data(), environ) != 0) throw std::runtime_error("cannot run " + cli);
+    int status = 0;
+    rusage usage{};
+    wait4(pid, &status, 0, &usage);
+    const double wall = std::chrono::duration<double>(Clock::now() - start).count();
+    posix_spawn_file_actions_destroy(&actions);
+    if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) throw std::runtime_error("eval failed");
+    return {wall, usage.ru_maxrss};
+}
+
+// The floor: format the same doubles as eval writes (20 columns) with to_chars, write them.
+double format_floor(const Motion& motion, int samples) {
+    std::vector<double> values;
+    values.reserve(static_cast<std::size_t>(samples) * 20);
+    SampleHint hint;
+    for (int k = 0; k < samples; ++k) {
+        const double t = motion.start_time() + (motion.end_time() - motion.start_time()) * k / (samples - 1);
+        const State s = motion.at(t, hint);
+        const double row[20] = {t, s.position.x, s.position.y, s.position.z, s.velocity.x, s.velocity.y, s.velocity.z,
+                                s.acceleration.x, s.acceleration.y, s.acceleration.z, s.orientation.w, s.orientation.x,
+                                s.orientation.y, s.orientation.z, s.angular_velocity.x, s.angular_velocity.y,
+                                s.angular_velocity.z, s.angular_acceleration.x, s.angular_acceleration.y,
+                                s.angular_acceleration.z};
+        values.insert(values.end(), row, row + 20);
+    }
+    const int fd = ::open("/dev/null", O_WRONLY);
+    std::vector<char> buffer(1 << 16);
+    return seconds_of([&] {
+        std::size_t used = 0;
+        for (std::size_t i = 0; i < values.size(); ++i) {
+            if (used + 32 > buffer.size()) {
+                if (::write(fd, buffer.data(), used) < 0) std::abort();
+                used = 0;
+            }
+            used = static_cast<std::size_t>(std::to_chars(buffer.data() + used, buffer.data() + buffer.size(), values[i]).ptr - buffer.data());
+            buffer[used++] = (i % 20 == 19) ? '\n' : ',';
+        }
+        if (::write(fd, buffer.data(), used) < 0) std::abort();
+        ::close(fd);
+    });
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    const std::string cli = argc > 1 ? argv[1] : SCRIPTMOTION_CLI;
+    const std::string reference_file = argc > 2 ? argv[2] : SCRIPTMOTION_BENCH_REFERENCE;
+    const int rounds = argc > 3 ? std::atoi(argv[3]) : 5;
+    const Motion motion = build_motion(parse_spec(kSpec, "reference.yaml"));
+    const ArcLength& arc = motion.arc_length();
+    const auto& path = arc.path();
+    const double L = arc.length(), c = L / 10;
+    const LookupTable table(arc, 10);
+    const NaiveExact naive(path);
+    const Reference ref = read_reference(reference_file);
+
+    constexpr int kN = 1000000, kNaiveN = 2000;
+    std::vector<double> times(kN), shuffled;
+    for (int i = 0; i < kN; ++i) times[static_cast<std::size_t>(i)] = 10.0 * i / (kN - 1);
+    shuffled = times;
+    std::shuffle(shuffled.begin(), shuffled.end(), std::mt19937_64(1));
+
+    double sink = 0;
+    std::vector<double> sequential, random_order, lut, naive_time;
+    for (int r = 0; r < rounds; ++r) {
+        sequential.push_back(seconds_of([&] {
+            SampleHint hint;
+            for (double t : times) sink += motion.at(t, hint).acceleration.x;
+        }) / kN);
+        random_order.push_back(seconds_of([&] {
+            for (double t : shuffled) sink += motion.at(t).acceleration.x;
+        }) / kN);
+        lut.push_back(seconds_of([&] {
+            for (double t : times) {
+                const PathLocation w = table.locate(c * t);
+                sink += linear_state(path.pieces[w.piece], w.x, c).a.x;
+            }
+        }) / kN);
+        naive_time.push_back(seconds_of([&] {
+            for (int i = 0; i < kNaiveN; ++i) {
+                const PathLocation w = naive.locate(c * times[static_cast<std::size_t>(i) * (kN / kNaiveN)]);
+                sink += linear_state(path.pieces[w.piece], w.x, c).a.x;
+            }
+        }) / kNaiveN);
+    }
+    const Accuracy exact = accuracy(ref, path, [&](double s) { ArcLengthHint h; return arc.locate(s, h); });
+    const Accuracy exact_warm = [&] { ArcLengthHint h; return accuracy(ref, path, [&](double s) { return arc.locate(s, h); }); }();
+    const Accuracy table_accuracy = accuracy(ref, path, [&](double s) { return table.locate(s); });
+    const Accuracy naive_accuracy = accuracy(ref, path, [&](double s) { return naive.locate(s); });
+
+    // End to end: eval to CSV (default 20 columns) into /dev/null, against the to_chars floor.
+    char spec_file[] = "/tmp/scriptmotion-bench-XXXXXX.yaml";
+    const int fd = mkstemps(spec_file, 5);
+    if (fd < 0 || ::write(fd, kSpec, std::strlen(kSpec)) < 0) return 3;
+    ::close(fd);
+    std::vector<double> eval_time, floor_time;
+    constexpr int kEvalN = 1000000;
+    for (int r = 0; r < rounds; ++r) {
+        eval_time.push_back(run_eval(cli, {"eval", spec_file, "--samples", std::to_string(kEvalN)}).first);
+        floor_time.push_back(format_floor(motion, kEvalN));
+    }
+    const long rss_small = run_eval(cli, {"eval", spec_file, "--samples", "1000"}).second;
+    const long rss_large = run_eval(cli, {"eval", spec_file, "--samples", "10000000"}).second;
+    std::remove(spec_file);
+
+    const double seq = median(sequential), rnd = median(random_order), tab = median(lut), nai = median(naive_time);
+    std::printf("scriptmotion benchmark: reference path (10 control points, 7 spans, length %.6f), %d rounds, medians\n\n", L, rounds);
+    std::printf("%-34s %12s %14s %14s\n", "method (position, velocity, accel)", "ns/sample", "max|S(u)-s|/L", "max|dp|/L");
+    std::printf("%-34s %12.1f %14.1e %14.1e\n", "exact, sequential (warm start)", seq * 1e9, exact_warm.arc, exact_warm.position);
+    std::printf("%-34s %12.1f %14.1e %14.1e\n", "exact, random order (cold)", rnd * 1e9, exact.arc, exact.position);
+    std::printf("%-34s %12.1f %14.1e %14.1e\n", "lookup table, 10 per span", tab * 1e9, table_accuracy.arc, table_accuracy.position);
+    std::printf("%-34s %12.1f %14.1e %14.1e\n", "naive exact (integrate + bisect)", nai * 1e9, naive_accuracy.arc, naive_accuracy.position);
+    std::printf("\nratios: sequential / LUT %.2f (target <= 3), naive / sequential %.0f (target >= 1000), "
+                "random / sequential %.2f (target <= 3)\n", seq / tab, nai / seq, rnd / seq);
+    const double ev = median(eval_time), fl = median(floor_time);
+    std::printf("eval to CSV, %d samples x 20 columns: %.3f s; to_chars floor %.3f s; throughput ratio %.2f (target >= 0.85)\n",
+                kEvalN, ev, fl, fl / ev);
+    std::printf("eval peak RSS: 1e3 samples %ld KiB, 1e7 samples %ld KiB, ratio %.3f (target <= 1.10)\n", rss_small,
+                rss_large, static_cast<double>(rss_large) / static_cast<double>(rss_small));
+    std::printf("(checksum %g)\n", sink);
+    return 0;
+}

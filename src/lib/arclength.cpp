@@ -22,39 +22,39 @@ double speed(const PolynomialPiece<3>& piece, double x) {
     return std::sqrt(j.d1[0] * j.d1[0] + j.d1[1] * j.d1[1] + j.d1[2] * j.d1[2]);
 }
 
-// The Chebyshev points cos(pi k / N) and the DCT-I matrix, computed once.
+// The Chebyshev points cos(pi k / N) and the DCT-I matrix, computed once per degree N.
+template <int N>
 struct ChebyshevTables {
-    std::array<double, kN + 1> node{};
-    std::array<std::array<double, kN + 1>, kN + 1> cosine{};
+    std::array<double, N + 1> node{};
+    std::array<std::array<double, N + 1>, N + 1> cosine{};
     ChebyshevTables() {
-        for (int k = 0; k <= kN; ++k) {
-            node[k] = std::cos(std::numbers::pi * k / kN);
-            for (int j = 0; j <= kN; ++j) cosine[j][k] = std::cos(std::numbers::pi * ((j * k) % (2 * kN)) / kN);
+        for (int k = 0; k <= N; ++k) {
+            node[k] = std::cos(std::numbers::pi * k / N);
+            for (int j = 0; j <= N; ++j) cosine[j][k] = std::cos(std::numbers::pi * ((j * k) % (2 * N)) / N);
         }
     }
 };
-const ChebyshevTables& tables() {
-    static const ChebyshevTables t;
+template <int N>
+const ChebyshevTables<N>& tables() {
+    static const ChebyshevTables<N> t;
     return t;
 }
 
-// The Chebyshev points cos(pi k / M) and DCT-I matrix of the inverse interpolant.
-struct InverseTables {
-    std::array<double, kM + 1> node{};
-    std::array<std::array<double, kM + 1>, kM + 1> cosine{};
-    InverseTables() {
-        for (int k = 0; k <= kM; ++k) {
-            node[k] = std::cos(std::numbers::pi * k / kM);
-            for (int j = 0; j <= kM; ++j) cosine[j][k] = std::cos(std::numbers::pi * ((j * k) % (2 * kM)) / kM);
-        }
+// Chebyshev coefficients of the interpolant through values f at the points cos(pi k / N).
+template <int N>
+std::array<double, N + 1> chebyshev_coefficients(const std::array<double, N + 1>& f) {
+    const auto& t = tables<N>();
+    std::array<double, N + 1> a{};
+    for (int j = 0; j <= N; ++j) {
+        double sum = 0;
+        for (int k = 0; k <= N; ++k) sum += (k == 0 || k == N ? 0.5 : 1.0) * f[k] * t.cosine[j][k];
+        a[j] = sum * 2 / N;
     }
-};
-const InverseTables& inverse_tables() {
-    static const InverseTables t;
-    return t;
+    a[0] /= 2;
+    a[N] /= 2;
+    return a;
 }
 
-// Sum of sum_k c_k T_k(y) by Clenshaw's recurrence.
 // Only the first `terms` coefficients are summed (the rest are negligible: see trimmed()).
 template <std::size_t M>
 double clenshaw(const std::array<double, M>& c, double y, std::size_t terms = M) {
@@ -118,7 +118,7 @@ ArcLength::ArcLength(const PiecewisePolynomial<3>& path) : path_(path) {
 }
 
 void ArcLength::add_panels(std::size_t piece, double x0, double x1, int depth, double scale, std::size_t& budget) {
-    const auto& t = tables();
+    const auto& t = tables<kN>();
     const auto& poly = path_.pieces[piece];
     std::array<double, kN + 1> f{};
     double largest = 0;
@@ -126,14 +126,7 @@ void ArcLength::add_panels(std::size_t piece, double x0, double x1, int depth, d
         f[k] = speed(poly, x0 + (x1 - x0) * (t.node[k] + 1) / 2);
         largest = std::max(largest, f[k]);
     }
-    std::array<double, kN + 1> a{};
-    for (int j = 0; j <= kN; ++j) {
-        double sum = 0;
-        for (int k = 0; k <= kN; ++k) sum += (k == 0 || k == kN ? 0.5 : 1.0) * f[k] * t.cosine[j][k];
-        a[j] = sum * 2 / kN;
-    }
-    a[0] /= 2;
-    a[kN] /= 2;
+    const std::array<double, kN + 1> a = chebyshev_coefficients<kN>(f);
     const double tail = std::abs(a[kN - 1]) + std::abs(a[kN]);
     if (tail > kTailTolerance * std::max(largest, scale) && depth < kMaxDepth && budget >= 2) {
         --budget;  // one panel becomes two
@@ -172,19 +165,13 @@ void ArcLength::add_panels(std::size_t piece, double x0, double x1, int depth, d
 // the Chebyshev points: a start for Newton that depends only on s, so that an answer does not
 // depend on what was asked before it, and that is usually within 1e-12 so one step finishes.
 void ArcLength::fit_inverse(Panel& panel) const {
-    const auto& t = inverse_tables();
+    const auto& t = tables<kM>();
     std::array<double, kM + 1> f{};
     for (int k = 0; k <= kM; ++k) {
         const double target = (t.node[k] + 1) / 2 * panel.length;
         f[k] = solve(panel, target, t.node[k]);
     }
-    for (int j = 0; j <= kM; ++j) {
-        double sum = 0;
-        for (int k = 0; k <= kM; ++k) sum += (k == 0 || k == kM ? 0.5 : 1.0) * f[k] * t.cosine[j][k];
-        panel.inverse[j] = sum * 2 / kM;
-    }
-    panel.inverse[0] /= 2;
-    panel.inverse[kM] /= 2;
+    panel.inverse = chebyshev_coefficients<kM>(f);
     panel.inverse_terms = trimmed(panel.inverse);
 }
 

@@ -243,6 +243,16 @@ int main(int argc, char** argv) {
     const NaiveExact naive(path);
     const Reference ref = read_reference(reference_file);
 
+    // End to end: eval to CSV (default 20 columns) into /dev/null, against the to_chars floor.
+    char spec_file[] = "/tmp/scriptmotion-bench-XXXXXX.yaml";
+    const int fd = mkstemps(spec_file, 5);
+    if (fd < 0 || ::write(fd, kSpec, std::strlen(kSpec)) < 0) return 3;
+    ::close(fd);
+    // Peak memory first, while this process is small: a spawned child's maximum RSS counts
+    // what it shared with the parent before exec.
+    const long rss_small = run_eval(cli, {"eval", spec_file, "--samples", "1000"}).second;
+    const long rss_large = run_eval(cli, {"eval", spec_file, "--samples", "10000000"}).second;
+
     constexpr int kN = 1000000, kNaiveN = 2000;
     std::vector<double> times(kN), shuffled;
     for (int i = 0; i < kN; ++i) times[static_cast<std::size_t>(i)] = 10.0 * i / (kN - 1);
@@ -277,19 +287,12 @@ int main(int argc, char** argv) {
     const Accuracy table_accuracy = accuracy(ref, path, [&](double s) { return table.locate(s); });
     const Accuracy naive_accuracy = accuracy(ref, path, [&](double s) { return naive.locate(s); });
 
-    // End to end: eval to CSV (default 20 columns) into /dev/null, against the to_chars floor.
-    char spec_file[] = "/tmp/scriptmotion-bench-XXXXXX.yaml";
-    const int fd = mkstemps(spec_file, 5);
-    if (fd < 0 || ::write(fd, kSpec, std::strlen(kSpec)) < 0) return 3;
-    ::close(fd);
     std::vector<double> eval_time, floor_time;
     constexpr int kEvalN = 1000000;
     for (int r = 0; r < rounds; ++r) {
         eval_time.push_back(run_eval(cli, {"eval", spec_file, "--samples", std::to_string(kEvalN)}).first);
         floor_time.push_back(format_floor(motion, kEvalN));
     }
-    const long rss_small = run_eval(cli, {"eval", spec_file, "--samples", "1000"}).second;
-    const long rss_large = run_eval(cli, {"eval", spec_file, "--samples", "10000000"}).second;
     std::remove(spec_file);
 
     const double seq = median(sequential), rnd = median(random_order), tab = median(lut), nai = median(naive_time);

@@ -36,7 +36,7 @@ _scriptmotion() {
             eval) options="--dt --rate --samples --at --times --from --to --format --columns --precision --body-frame -o --output --max-samples --interpolation --tolerance --mesh-size --no-mesh --path-line --up --help" ;;
             validate) options="--help" ;;
             diff) options="--abs --rel --columns --help" ;;
-            info) options="--json --help" ;;
+            info) options="--json --max-speed --max-accel --max-angular-speed --max-angular-accel --help" ;;
             plot) options="-o --output --dt --view --scale-v --scale-a --from --to --help" ;;
         esac
         COMPREPLY=($(compgen -W "$options" -- "$cur"))

@@ -3,6 +3,7 @@
 #include "diff_command.hpp"
 #include "eval_command.hpp"
 #include "exit_codes.hpp"
+#include "info_command.hpp"
 #include "validate_command.hpp"
 
 #include <scriptmotion/error.hpp>
@@ -22,6 +23,8 @@ int main(int argc, char** argv) {
     setup_eval(*app.add_subcommand("eval", "sample the motion state Y(t) and write it"), eval);
     ValidateOptions validate;
     setup_validate(*app.add_subcommand("validate", "check a spec; print its errors and warnings"), validate);
+    InfoOptions info;
+    setup_info(*app.add_subcommand("info", "time range, path length, extremes of the motion; --max-* limits"), info);
     DiffOptions diff;
     setup_diff(*app.add_subcommand("diff", "compare two outputs of eval column by column"), diff);
 
@@ -41,6 +44,7 @@ int main(int argc, char** argv) {
         if (app.got_subcommand("eval")) return run_eval(eval);
         if (app.got_subcommand("validate")) return run_validate(validate);
         if (app.got_subcommand("diff")) return run_diff(diff);
+        if (app.got_subcommand("info")) return run_info(info, std::cout);
     } catch (const SpecError& e) {
         std::cerr << e.what() << '\n';
         return kExitBadInput;

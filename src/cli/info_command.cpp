@@ -1,0 +1,99 @@
+#include "info_command.hpp"
+
+#include "exit_codes.hpp"
+#include "spec_input.hpp"
+
+#include <scriptmotion/number_format.hpp>
+#include <scriptmotion/summary.hpp>
+
+#include <iostream>
+#include <vector>
+
+namespace scriptmotion::cli {
+namespace {
+
+std::string point(const Vec3& p) {
+    return "[" + number_text(p.x) + ", " + number_text(p.y) + ", " + number_text(p.z) + "]";
+}
+
+std::string json_extreme(const Extreme& e) {
+    return "{\"value\":" + number_text(e.value) + ",\"t\":" + number_text(e.time) + ",\"position\":[" +
+           number_text(e.position.x) + "," + number_text(e.position.y) + "," + number_text(e.position.z) + "]}";
+}
+
+std::string json_string(const std::string& s) {
+    std::string out = "\"";
+    for (const char c : s) {
+        if (c == '"' || c == '\\') out += '\\';
+        if (static_cast<unsigned char>(c) < 0x20) {
+            const char* hex = "0123456789abcdef";
+            out += std::string("\\u00") + hex[(c >> 4) & 15] + hex[c & 15];
+            continue;
+        }
+        out += c;
+    }
+    return out + "\"";
+}
+
+}  // namespace
+
+void setup_info(CLI::App& app, InfoOptions& o) {
+    app.add_option("SPEC", o.spec, "spec file (YAML), - for standard input")->required();
+    app.add_flag("--json", o.json, "machine-readable output");
+    app.add_option("--max-speed", o.max_speed, "exit 1 if |v| exceeds this anywhere");
+    app.add_option("--max-accel", o.max_accel, "exit 1 if |a| exceeds this anywhere");
+    app.add_option("--max-angular-speed", o.max_angular_speed, "exit 1 if |omega| exceeds this anywhere");
+    app.add_option("--max-angular-accel", o.max_angular_accel, "exit 1 if |alpha| exceeds this anywhere");
+}
+
+int run_info(const InfoOptions& o, std::ostream& out) {
+    const Motion motion = load_motion(o.spec);
+    const MotionSummary s = summarize(motion);
+    const struct {
+        const char* name;
+        const char* option;
+        const Extreme& extreme;
+        const std::optional<double>& limit;
+    } limits[] = {{"speed", "--max-speed", s.max_speed, o.max_speed},
+                  {"acceleration", "--max-accel", s.max_acceleration, o.max_accel},
+                  {"angular speed", "--max-angular-speed", s.max_angular_speed, o.max_angular_speed},
+                  {"angular acceleration", "--max-angular-accel", s.max_angular_acceleration, o.max_angular_accel}};
+    if (o.json) {
+        out << "{\"name\":" << json_string(motion.name()) << ",\"t0\":" << number_text(s.start_time)
+            << ",\"t1\":" << number_text(s.end_time) << ",\"path_length\":" << number_text(s.path_length)
+            << ",\"path_spans\":" << s.path_spans << ",\"timing_spans\":" << s.timing_spans
+            << ",\"repeat\":" << s.repeat << ",\"min_speed\":" << json_extreme(s.min_speed)
+            << ",\"max_speed\":" << json_extreme(s.max_speed) << ",\"max_acceleration\":" << json_extreme(s.max_acceleration)
+            << ",\"max_angular_speed\":" << json_extreme(s.max_angular_speed)
+            << ",\"max_angular_acceleration\":" << json_extreme(s.max_angular_acceleration)
+            << ",\"max_curvature\":" << json_extreme(s.max_curvature) << "}\n";
+    } else {
+        auto line = [&](const char* what, const Extreme& e) {
+            out << what << number_text(e.value) << " at t = " << number_text(e.time) << ", position " << point(e.position)
+                << '\n';
+        };
+        out << "name: " << motion.name() << '\n'
+            << "time range: [" << number_text(s.start_time) << ", " << number_text(s.end_time) << "]\n"
+            << "path length: " << number_text(s.path_length) << " (" << s.path_spans << " spans)\n"
+            << "timing: " << s.timing_spans << " spans x " << s.repeat << (s.repeat == 1 ? " cycle\n" : " cycles\n");
+        line("min speed: ", s.min_speed);
+        line("max speed: ", s.max_speed);
+        line("max acceleration: ", s.max_acceleration);
+        line("max angular speed: ", s.max_angular_speed);
+        line("max angular acceleration: ", s.max_angular_acceleration);
+        line("max curvature: ", s.max_curvature);
+    }
+    out.flush();
+    int status = kExitOk;
+    for (const auto& l : limits) {
+        if (l.limit && l.extreme.value > *l.limit) {
+            std::cerr << "scriptmotion: limit exceeded: " << l.name << " " << number_text(l.extreme.value) << " > "
+                      << l.option << " " << number_text(*l.limit) << " at t = " << number_text(l.extreme.time)
+                      << ", position " << point(l.extreme.position) << '\n';
+            status = 1;
+        }
+    }
+    return status;
+}
+
+}  // namespace scriptmotion::cli

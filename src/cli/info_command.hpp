@@ -1,0 +1,21 @@
+#pragma once
+// `scriptmotion info SPEC`: time range, path length, spans and the extremes of the motion;
+// with --max-* limits for CI (exit 1 and say where a limit is exceeded).
+
+#include <CLI/CLI.hpp>
+
+#include <optional>
+#include <string>
+
+namespace scriptmotion::cli {
+
+struct InfoOptions {
+    std::string spec;
+    bool json = false;
+    std::optional<double> max_speed, max_accel, max_angular_speed, max_angular_accel;
+};
+
+void setup_info(CLI::App& app, InfoOptions& options);
+int run_info(const InfoOptions& options, std::ostream& out);
+
+}  // namespace scriptmotion::cli

@@ -9,5 +9,6 @@
 #include <scriptmotion/motion.hpp>
 #include <scriptmotion/sampling.hpp>
 #include <scriptmotion/spec.hpp>
+#include <scriptmotion/summary.hpp>
 #include <scriptmotion/version.hpp>
 #include <scriptmotion/writers.hpp>

@@ -79,8 +79,9 @@ void check_path_speed(PiecewisePolynomial<3>& path, const std::string& key, cons
     double length_estimate = 0, parameter_range = 0;
     for (std::size_t i = 0; i < path.pieces.size(); ++i) {
         const auto& piece = path.pieces[i];
-        const auto j0 = piece.jet(0.5);
-        length_estimate += norm(vec(j0.d1));  // midpoint rule: enough to scale a warning threshold
+        // A 16-point midpoint sum: enough to scale a warning threshold (a single midpoint can sit
+        // exactly on the minimum it is meant to judge).
+        for (int k = 0; k < 16; ++k) length_estimate += norm(vec(piece.jet((k + 0.5) / 16).d1)) / 16;
         parameter_range += piece.end - piece.begin;
     }
     const double mean_speed = length_estimate / parameter_range;

@@ -42,3 +42,24 @@ if(SCRIPTMOTION_NODE_MODULES)
             -DWORK=${CMAKE_CURRENT_BINARY_DIR}/gltf_validator
             -P ${CMAKE_CURRENT_SOURCE_DIR}/gltf/validate_examples.cmake)
 endif()
+
+# `scriptmotion plot`: the figures of the four article examples are valid XML (xmllint, Debian
+# libxml2-utils) and render without error (rsvg-convert, Debian librsvg2-bin). Each test is
+# defined only where its tool is installed.
+find_program(SCRIPTMOTION_XMLLINT xmllint)
+find_program(SCRIPTMOTION_RSVG_CONVERT rsvg-convert)
+foreach(example 01_simple_constant_speed 02_simple_ease_in_out 03_advanced_constant_speed 04_advanced_ease_in_out)
+  set(svg ${CMAKE_CURRENT_BINARY_DIR}/plot_${example}.svg)
+  add_test(NAME plot_${example}
+    COMMAND scriptmotion_cli plot ${PROJECT_SOURCE_DIR}/specs/examples/${example}.yaml -o ${svg})
+  set_tests_properties(plot_${example} PROPERTIES FIXTURES_SETUP plot_${example})
+  if(SCRIPTMOTION_XMLLINT)
+    add_test(NAME plot_xmllint_${example} COMMAND ${SCRIPTMOTION_XMLLINT} --noout ${svg})
+    set_tests_properties(plot_xmllint_${example} PROPERTIES FIXTURES_REQUIRED plot_${example})
+  endif()
+  if(SCRIPTMOTION_RSVG_CONVERT)
+    add_test(NAME plot_rsvg_${example}
+      COMMAND ${SCRIPTMOTION_RSVG_CONVERT} -o ${CMAKE_CURRENT_BINARY_DIR}/plot_${example}.png ${svg})
+    set_tests_properties(plot_rsvg_${example} PROPERTIES FIXTURES_REQUIRED plot_${example})
+  endif()
+endforeach()

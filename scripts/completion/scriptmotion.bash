@@ -18,7 +18,7 @@ _scriptmotion() {
     case "$prev" in
         --format) COMPREPLY=($(compgen -W "csv tsv json jsonl gltf glb" -- "$cur")); return ;;
         --interpolation) COMPREPLY=($(compgen -W "cubic linear" -- "$cur")); return ;;
-        --view) COMPREPLY=($(compgen -W "xy xz yz iso" -- "$cur")); return ;;
+        --view) COMPREPLY=($(compgen -W "auto xy xz yz iso" -- "$cur")); return ;;
         --up) COMPREPLY=($(compgen -W "y z" -- "$cur")); return ;;
         --columns)
             local columns="t px py pz vx vy vz ax ay az qw qx qy qz wx wy wz alphax alphay alphaz s u speed"

@@ -3,6 +3,7 @@
 #include "diff_command.hpp"
 #include "eval_command.hpp"
 #include "exit_codes.hpp"
+#include "plot_command.hpp"
 #include "info_command.hpp"
 #include "validate_command.hpp"
 
@@ -27,6 +28,8 @@ int main(int argc, char** argv) {
     setup_info(*app.add_subcommand("info", "time range, path length, extremes of the motion; --max-* limits"), info);
     DiffOptions diff;
     setup_diff(*app.add_subcommand("diff", "compare two outputs of eval column by column"), diff);
+    PlotCommandOptions plot;
+    setup_plot(*app.add_subcommand("plot", "draw the motion as an SVG figure"), plot);
 
     try {
         app.parse(argc, argv);
@@ -45,6 +48,7 @@ int main(int argc, char** argv) {
         if (app.got_subcommand("validate")) return run_validate(validate);
         if (app.got_subcommand("diff")) return run_diff(diff);
         if (app.got_subcommand("info")) return run_info(info, std::cout);
+        if (app.got_subcommand("plot")) return run_plot(plot);
     } catch (const SpecError& e) {
         std::cerr << e.what() << '\n';
         return kExitBadInput;

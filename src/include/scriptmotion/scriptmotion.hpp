@@ -7,6 +7,7 @@
 
 #include <scriptmotion/error.hpp>
 #include <scriptmotion/motion.hpp>
+#include <scriptmotion/plot.hpp>
 #include <scriptmotion/sampling.hpp>
 #include <scriptmotion/spec.hpp>
 #include <scriptmotion/summary.hpp>

@@ -1,0 +1,49 @@
+#include "plot_command.hpp"
+
+#include "exit_codes.hpp"
+#include "output_file.hpp"
+#include "spec_input.hpp"
+
+#include <scriptmotion/plot.hpp>
+
+#include <stdexcept>
+
+namespace scriptmotion::cli {
+
+void setup_plot(CLI::App& app, PlotCommandOptions& o) {
+    app.add_option("SPEC", o.spec, "spec file (YAML), - for standard input")->required();
+    app.add_option("-o,--output", o.output, "write the SVG to FILE (atomically) instead of standard output");
+    app.add_option("--dt", o.dt, "a ball every SECONDS (default: the window's duration / 24)");
+    app.add_option("--from", o.from, "start of the window to draw");
+    app.add_option("--to", o.to, "end of the window to draw");
+    app.add_option("--view", o.view, "projection: xy, xz, yz or iso (default: the plane where the path is largest)")
+        ->check(CLI::IsMember({"auto", "xy", "xz", "yz", "iso"}));
+    app.add_option("--scale-v", o.scale_v, "velocity arrow length per unit of speed (default 1/12)");
+    app.add_option("--scale-a", o.scale_a, "acceleration arrow length per unit of acceleration (default 1/12)");
+}
+
+int run_plot(const PlotCommandOptions& o) {
+    const Motion motion = load_motion(o.spec);
+    PlotOptions options;
+    options.from = o.from;
+    options.to = o.to;
+    options.dt = o.dt;
+    options.view = o.view == "xy"   ? PlotView::xy
+                   : o.view == "xz" ? PlotView::xz
+                   : o.view == "yz" ? PlotView::yz
+                   : o.view == "iso" ? PlotView::iso
+                                    : PlotView::automatic;
+    options.scale_velocity = o.scale_v;
+    options.scale_acceleration = o.scale_a;
+    try {
+        plot_ball_times(motion, options);  // check the options before any file is made
+        OutputFile output(o.output);
+        write_svg_plot(output.stream(), motion, options);
+        output.commit();
+    } catch (const std::invalid_argument& e) {
+        throw UsageError(e.what());
+    }
+    return kExitOk;
+}
+
+}  // namespace scriptmotion::cli

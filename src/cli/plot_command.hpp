@@ -1,0 +1,23 @@
+#pragma once
+// `scriptmotion plot SPEC -o FILE.svg`: draw the motion as an SVG figure (plot.hpp).
+
+#include <CLI/CLI.hpp>
+
+#include <optional>
+#include <string>
+
+namespace scriptmotion::cli {
+
+struct PlotCommandOptions {
+    std::string spec;
+    std::string output;                ///< FILE.svg, or - / empty for standard output
+    std::optional<double> dt;          ///< time between balls; default (to - from) / 24
+    std::optional<double> from, to;
+    std::string view = "auto";         ///< auto, xy, xz, yz or iso
+    double scale_v = 1.0 / 12, scale_a = 1.0 / 12;
+};
+
+void setup_plot(CLI::App& app, PlotCommandOptions& options);
+int run_plot(const PlotCommandOptions& options);
+
+}  // namespace scriptmotion::cli

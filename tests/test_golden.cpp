@@ -40,6 +40,25 @@ TEST_CASE("golden: every example reproduces its golden file exactly") {
     }
 }
 
+TEST_CASE("golden: one example in every other format reproduces its golden file") {
+    const fs::path root(SCRIPTMOTION_SOURCE_DIR);
+    const fs::path spec = root / "specs" / "examples" / "02_simple_ease_in_out.yaml";
+    for (const std::string format : {"tsv", "json", "jsonl", "gltf"}) {
+        const fs::path golden = root / "tests" / "golden" / "formats" / ("02_simple_ease_in_out." + format);
+        INFO(golden.string());
+        REQUIRE_MESSAGE(fs::exists(golden), "missing: run scripts/update-golden");
+        const fs::path output = temp_dir("golden-" + format) / ("out." + format);
+        CHECK(run_cli("eval '" + spec.string() + "' --samples 11 -o '" + output.string() + "'").status == 0);
+        if (format == "gltf") {
+            CHECK(read_file(output) == read_file(golden));  // float32 buffers: exact
+        } else {
+            const CommandResult d = run_cli("diff '" + golden.string() + "' '" + output.string() + "' --abs 1e-12 --rel 1e-12");
+            CHECK_MESSAGE(d.status == 0, d.out << d.err);
+        }
+        fs::remove_all(output.parent_path());
+    }
+}
+
 TEST_CASE("golden: the same input gives byte-identical output twice") {
     const fs::path spec = fs::path(SCRIPTMOTION_SOURCE_DIR) / "specs" / "examples" / "04_advanced_ease_in_out.yaml";
     const CommandResult first = run_cli("eval '" + spec.string() + "' --dt 0.001");

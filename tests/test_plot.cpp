@@ -128,3 +128,16 @@ TEST_CASE("plot: bad options exit 2 and write nothing") {
     }
     CHECK(run_cli("plot").status == 2);
 }
+
+TEST_CASE("plot: a turning body gets its axes drawn at every ball, an unrotated one none") {
+    const std::string dir = std::string(SCRIPTMOTION_SOURCE_DIR) + "/specs/examples/";
+    const CommandResult turning = run_cli("plot '" + dir + "10_follow_path_helix.yaml' --dt 1");
+    REQUIRE(turning.status == 0);
+    std::size_t balls = 0, axes = 0;
+    for (std::size_t at = 0; (at = turning.out.find("class=\"ball\"", at)) != std::string::npos; ++at) ++balls;
+    for (std::size_t at = 0; (at = turning.out.find("class=\"body-axis\"", at)) != std::string::npos; ++at) ++axes;
+    CHECK(balls == 9);
+    CHECK(axes == 3 * balls);
+    const CommandResult still = run_cli("plot '" + dir + "02_simple_ease_in_out.yaml'");
+    CHECK(still.out.find("body-axis") == std::string::npos);
+}

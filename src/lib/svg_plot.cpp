@@ -293,6 +293,24 @@ void write_svg_plot(std::ostream& out, const Motion& motion, const PlotOptions& 
         out << "<circle class=\"ball\" cx=\"" << fixed(p.u) << "\" cy=\"" << fixed(p.v) << "\" r=\"" << fixed(kBallRadius) << "\"/>\n";
     }
     out << "</g>\n";
+    // Small body axes (x red, y green, z blue) at the balls when the body is not in the
+    // identity orientation somewhere: how it turns along the path.
+    bool oriented = turns;
+    for (const State& s : ball_states) oriented = oriented || !(s.orientation == Quat{1, 0, 0, 0});
+    if (oriented) {
+        const double length = 0.04 * span;
+        out << "<g class=\"body-axes\" stroke-width=\"1.5\">\n";
+        for (const State& s : ball_states) {
+            const Point2 a = page(s.position);
+            const std::array<std::pair<Vec3, const char*>, 3> axes{{{{1, 0, 0}, "#d62728"}, {{0, 1, 0}, "#2ca02c"}, {{0, 0, 1}, "#1f77b4"}}};
+            for (const auto& [axis, colour] : axes) {
+                const Point2 b = page(s.position + rotate(s.orientation, axis) * length);
+                out << "<line class=\"body-axis\" x1=\"" << fixed(a.u) << "\" y1=\"" << fixed(a.v) << "\" x2=\"" << fixed(b.u)
+                    << "\" y2=\"" << fixed(b.v) << "\" stroke=\"" << colour << "\"/>\n";
+            }
+        }
+        out << "</g>\n";
+    }
     // Legend, top left of the panel.
     const double lx = kLeft + 10, ly = kTrajectoryTop + 10;
     const int rows = 4;

@@ -6,6 +6,7 @@
 #include <doctest/doctest.h>
 
 #include <algorithm>
+#include <random>
 
 using namespace scriptmotion;
 using namespace scriptmotion::test;
@@ -111,13 +112,24 @@ TEST_CASE("motion: times outside the range are clamped, and the ends are the pat
     CHECK(motion.at(0).orientation == Quat{1, 0, 0, 0});
 }
 
-TEST_CASE("motion: warm-started sampling gives the same numbers as cold calls") {
-    const Motion motion = motion_from_yaml(kArc);
+TEST_CASE("motion: an answer does not depend on what was asked before (warm start or not)") {
+    const Motion motion = motion_from_yaml(R"(scriptmotion: 1
+path:
+  bspline:
+    points: [[0, 0, 0], [2, 3, 0], [4, 4, 1], [6, 1, 2], [8, 0, 1], [9, 3, 0], [11, 5, 1], [13, 4, 2]]
+timing:
+  bspline:
+    points: [[0, 0], [1, 0], [2, 0.2], [3, 0.5], [4, 0.9], [5, 1]]
+  distance: fraction
+)");
     SampleHint hint;
-    for (int i = 0; i <= 200; ++i) {
-        const double t = 2.0 * i / 200;
+    std::mt19937_64 rng(5);
+    for (int i = 0; i <= 400; ++i) {
+        const double t = 5.0 * i / 400;
+        motion.at(5.0 * static_cast<double>(rng() % 1000) / 1000, hint);  // visit somewhere else first
         const State warm = motion.at(t, hint), cold = motion.at(t);
-        CHECK(max_abs(warm.position - cold.position) <= 1e-15);
-        CHECK(max_abs(warm.acceleration - cold.acceleration) <= 1e-13);
+        CHECK(warm.position == cold.position);  // bit for bit
+        CHECK(warm.velocity == cold.velocity);
+        CHECK(warm.acceleration == cold.acceleration);
     }
 }

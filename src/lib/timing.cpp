@@ -14,6 +14,11 @@ Timing::Timing(PiecewisePolynomial<2> curve, int repeat) : curve_(std::move(curv
     cycle_advance_ = last[1] - first[1];
     end_ = repeat_ == 1 ? last[0] : begin_ + cycle_duration_ * repeat_;  // one cycle ends exactly at its last key
     cycle_end_ = last[0];
+    for (const auto& piece : curve_.pieces) {
+        bool linear = true;
+        for (int c = 2; c <= piece.degree; ++c) linear = linear && piece.coefficients[c][0] == 0;
+        piece_linear_.push_back(linear);
+    }
 }
 
 std::size_t Timing::find_piece(double t, const TimingHint& hint, bool left) const {
@@ -49,7 +54,8 @@ TimingJet Timing::at(double t, TimingHint& hint, bool left) const {
     // the same t gives the same bits whatever was sampled before; exact at once for a linear t(x).
     double x = std::clamp((t - t0) / (t1 - t0), 0.0, 1.0);
     double lo = 0, hi = 1;
-    for (int iteration = 0; iteration < 200; ++iteration) {
+    const bool linear = piece_linear_[k];  // t(x) = t0 + (t1 - t0) x: the guess is the answer
+    for (int iteration = 0; iteration < 200 && !linear; ++iteration) {
         double value = 0, slope = 0;  // t(x) and t'(x) by Horner
         for (int c = piece.degree; c >= 0; --c) {
             slope = slope * x + value;

@@ -391,33 +391,6 @@ TEST_CASE("interpolation: keys are hit at their times to 1e-12 of the path lengt
         lines.push_back(std::string("parameterization: ") + parameterizations[trial % 3]);
         if (trial % 2 == 0) lines.push_back("start_speed: 0");
         if (trial % 4 < 2) lines.push_back("end_speed: 0");
-        {
-            // WORKAROUND, to be removed: ArcLength's adaptive panels do not converge on a piece
-            // whose speed dips far below its coefficients' scale (a near cusp) and exhaust memory
-            // (reported; a near cusp is a legal path). Skip such sets until that is fixed.
-            std::vector<Vec3> p;
-            for (const auto& q : points) p.push_back({q[0], q[1], q[2]});
-            Diagnostics ignored;
-            const auto path = build_through_path(p, trial % 3 == 0 ? Parameterization::centripetal
-                                                     : trial % 3 == 1 ? Parameterization::chord
-                                                                      : Parameterization::uniform,
-                                                 false, "keys", [](std::size_t) { return std::string("keys"); },
-                                                 SourceMap{}, ignored);
-            bool dips = false;
-            for (const auto& piece : path.pieces) {
-                double lo = INFINITY, hi = 0;
-                for (int i = 0; i <= 2000; ++i) {
-                    const double v = magnitude(piece.jet(i / 2000.0).d1);
-                    lo = std::min(lo, v);
-                    hi = std::max(hi, v);
-                }
-                dips = dips || lo < 0.1 * hi;
-            }
-            if (dips) {
-                ++skipped;
-                continue;
-            }
-        }
         Motion motion;
         try {
             motion = motion_from_yaml(spec_text(lines));

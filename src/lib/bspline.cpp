@@ -1,11 +1,13 @@
 #include <scriptmotion/bspline.hpp>
 
+#include "bspline_basis.hpp"
+
 #include <algorithm>
 
 namespace scriptmotion {
 namespace {
 
-constexpr int kMaxOrder = kMaxDegree + 1;
+constexpr int kMaxOrder = kMaxBasisOrder;
 
 // The span index j with knots[j] <= u < knots[j+1], clamped into the domain (NURBS Book A2.1),
 // so that an interior knot belongs to the span on its right and the domain end to the last span.
@@ -28,7 +30,24 @@ std::size_t find_span(const BSpline<Dim>& s, double u) {
     return static_cast<std::size_t>(it - s.knots.begin()) - 1;
 }
 
-// ders[k][r] = d^k/du^k N_{span-p+r,p}(u) for k <= p (NURBS Book A2.3).
+// All derivatives 0..p at u on the given span.
+template <int Dim>
+std::array<std::array<double, Dim>, kMaxOrder> derivatives_on_span(const BSpline<Dim>& s, std::size_t span,
+                                                                   double u) {
+    double ders[kMaxOrder][kMaxOrder] = {};
+    basis_derivatives(s.knots, s.degree, span, u, ders);
+    std::array<std::array<double, Dim>, kMaxOrder> out{};
+    for (int k = 0; k <= s.degree; ++k) {
+        for (int r = 0; r <= s.degree; ++r) {
+            const auto& point = s.points[span - static_cast<std::size_t>(s.degree) + static_cast<std::size_t>(r)];
+            for (int i = 0; i < Dim; ++i) out[k][i] += ders[k][r] * point[i];
+        }
+    }
+    return out;
+}
+
+}  // namespace
+
 void basis_derivatives(const std::vector<double>& knots, int p, std::size_t span, double u,
                        double ders[kMaxOrder][kMaxOrder]) {
     double ndu[kMaxOrder][kMaxOrder] = {};
@@ -78,24 +97,6 @@ void basis_derivatives(const std::vector<double>& knots, int p, std::size_t span
         factor *= p - k;
     }
 }
-
-// All derivatives 0..p at u on the given span.
-template <int Dim>
-std::array<std::array<double, Dim>, kMaxOrder> derivatives_on_span(const BSpline<Dim>& s, std::size_t span,
-                                                                   double u) {
-    double ders[kMaxOrder][kMaxOrder] = {};
-    basis_derivatives(s.knots, s.degree, span, u, ders);
-    std::array<std::array<double, Dim>, kMaxOrder> out{};
-    for (int k = 0; k <= s.degree; ++k) {
-        for (int r = 0; r <= s.degree; ++r) {
-            const auto& point = s.points[span - static_cast<std::size_t>(s.degree) + static_cast<std::size_t>(r)];
-            for (int i = 0; i < Dim; ++i) out[k][i] += ders[k][r] * point[i];
-        }
-    }
-    return out;
-}
-
-}  // namespace
 
 std::vector<double> clamped_uniform_knots(std::size_t count, int degree) {
     const std::size_t p = static_cast<std::size_t>(degree);

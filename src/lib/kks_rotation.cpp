@@ -1,5 +1,6 @@
 #include <scriptmotion/rotation.hpp>
 
+#include "bspline_basis.hpp"
 #include "kks_basis.hpp"
 
 #include <algorithm>
@@ -17,57 +18,16 @@ CumulativeBasis cumulative_basis(const std::vector<double>& knots, double t, boo
     while (r > 3 && !(knots[r] < knots[r + 1])) --r;   // an empty span at the end of the domain
     while (r < n && !(knots[r] < knots[r + 1])) ++r;   // or at its start
 
-    // ders[k][j] = d^k/dt^k N_{r-3+j,3}(t), k <= 2 (NURBS Book A2.3 for p = 3).
-    constexpr int p = 3;
-    double ndu[p + 1][p + 1] = {}, behind[p + 1] = {}, ahead[p + 1] = {};
-    ndu[0][0] = 1;
-    for (int j = 1; j <= p; ++j) {
-        behind[j] = t - knots[r + 1 - static_cast<std::size_t>(j)];
-        ahead[j] = knots[r + static_cast<std::size_t>(j)] - t;
-        double saved = 0;
-        for (int k = 0; k < j; ++k) {
-            ndu[j][k] = ahead[k + 1] + behind[j - k];
-            const double tmp = ndu[k][j - 1] / ndu[j][k];
-            ndu[k][j] = saved + ahead[k + 1] * tmp;
-            saved = behind[j - k] * tmp;
-        }
-        ndu[j][j] = saved;
-    }
-    double ders[3][p + 1] = {};
-    for (int j = 0; j <= p; ++j) ders[0][j] = ndu[j][p];
-    for (int k0 = 0; k0 <= p; ++k0) {
-        double a[2][p + 1] = {};
-        int s1 = 0, s2 = 1;
-        a[0][0] = 1;
-        for (int k = 1; k <= 2; ++k) {
-            double d = 0;
-            const int rk = k0 - k, pk = p - k;
-            if (k0 >= k) {
-                a[s2][0] = a[s1][0] / ndu[pk + 1][rk];
-                d = a[s2][0] * ndu[rk][pk];
-            }
-            const int j1 = rk >= -1 ? 1 : -rk;
-            const int j2 = (k0 - 1 <= pk) ? k - 1 : p - k0;
-            for (int j = j1; j <= j2; ++j) {
-                a[s2][j] = (a[s1][j] - a[s1][j - 1]) / ndu[pk + 1][rk + j];
-                d += a[s2][j] * ndu[rk + j][pk];
-            }
-            if (k0 <= pk) {
-                a[s2][k] = -a[s1][k - 1] / ndu[pk + 1][k0];
-                d += a[s2][k] * ndu[k0][pk];
-            }
-            ders[k][k0] = d;
-            std::swap(s1, s2);
-        }
-    }
+    // ders[k][j] = d^k/dt^k N_{r-3+j,3}(t).
+    double ders[kMaxBasisOrder][kMaxBasisOrder] = {};
+    basis_derivatives(knots, 3, r, t, ders);
     CumulativeBasis out;
     out.span = r;
-    const double factor[3] = {1, p, p * (p - 1)};
     for (int k = 0; k < 3; ++k) {
         // Btilde_{r-2} = N_{r-2} + N_{r-1} + N_r, Btilde_{r-1} = N_{r-1} + N_r, Btilde_r = N_r.
-        out.b[k][2] = factor[k] * ders[k][3];
-        out.b[k][1] = factor[k] * (ders[k][2] + ders[k][3]);
-        out.b[k][0] = factor[k] * (ders[k][1] + ders[k][2] + ders[k][3]);
+        out.b[k][2] = ders[k][3];
+        out.b[k][1] = ders[k][2] + ders[k][3];
+        out.b[k][0] = ders[k][1] + ders[k][2] + ders[k][3];
     }
     return out;
 }

@@ -9,6 +9,7 @@
 #include <scriptmotion/writers.hpp>
 
 #include <algorithm>
+#include <stdexcept>
 #include <charconv>
 #include <cmath>
 #include <fstream>
@@ -35,10 +36,12 @@ std::unique_ptr<Writer> make_writer(const std::string& format, std::ostream& out
     throw UsageError("--format: unknown format '" + format + "' (expected csv, tsv, json, jsonl, gltf or glb)");
 }
 
+// The library's range checks, as usage errors (exit 2).
 void check_in_range(double t, const Motion& motion, const std::string& what) {
-    if (!(t >= motion.start_time() && t <= motion.end_time())) {
-        throw UsageError(what + " = " + number_text(t) + " is outside the motion's time range [" +
-                         number_text(motion.start_time()) + ", " + number_text(motion.end_time()) + "]");
+    try {
+        check_in_time_range(motion, t, what);
+    } catch (const std::invalid_argument& e) {
+        throw UsageError(e.what());
     }
 }
 
@@ -61,11 +64,13 @@ std::vector<double> parse_time_list(const std::string& list, const Motion& motio
 DocumentInfo window(const EvalOptions& o, const Motion& motion) {
     DocumentInfo info;
     info.name = motion.name();
-    info.t0 = o.from.value_or(motion.start_time());
-    info.t1 = o.to.value_or(motion.end_time());
-    if (o.from) check_in_range(info.t0, motion, "--from");
-    if (o.to) check_in_range(info.t1, motion, "--to");
-    if (info.t0 > info.t1) throw UsageError("--from " + number_text(info.t0) + " is after --to " + number_text(info.t1));
+    try {
+        const TimeWindow w = checked_window(motion, o.from, o.to);
+        info.t0 = w.t0;
+        info.t1 = w.t1;
+    } catch (const std::invalid_argument& e) {
+        throw UsageError(e.what());
+    }
     return info;
 }
 

@@ -1,5 +1,6 @@
 #include <scriptmotion/number_format.hpp>
 #include <scriptmotion/plot.hpp>
+#include <scriptmotion/sampling.hpp>
 
 #include <algorithm>
 #include <array>
@@ -99,18 +100,8 @@ struct Window {
 };
 
 Window window_of(const Motion& motion, const PlotOptions& o) {
-    const auto check = [&](double t, const char* what) {
-        if (!(t >= motion.start_time() && t <= motion.end_time())) {
-            throw std::invalid_argument(std::string(what) + " = " + number_text(t) +
-                                        " is outside the motion's time range [" + number_text(motion.start_time()) +
-                                        ", " + number_text(motion.end_time()) + "]");
-        }
-    };
-    Window w{o.from.value_or(motion.start_time()), o.to.value_or(motion.end_time())};
-    if (o.from) check(w.t0, "--from");
-    if (o.to) check(w.t1, "--to");
-    if (w.t0 > w.t1) throw std::invalid_argument("--from " + number_text(w.t0) + " is after --to " + number_text(w.t1));
-    return w;
+    const TimeWindow w = checked_window(motion, o.from, o.to);
+    return {w.t0, w.t1};
 }
 
 std::vector<double> dense_times(const Window& w) {

@@ -5,6 +5,8 @@
 #include <scriptmotion/motion.hpp>
 
 #include <cstddef>
+#include <optional>
+#include <string>
 #include <vector>
 
 namespace scriptmotion {
@@ -53,5 +55,18 @@ private:
     Quat previous_;
     bool first_ = true;
 };
+
+/// A window [t0, t1] of a motion's time range.
+struct TimeWindow {
+    double t0 = 0, t1 = 0;  ///< [T]
+};
+
+/// Throws std::invalid_argument "WHAT = t is outside the motion's time range [t0, t1]" unless
+/// t is within the motion's time range.
+void check_in_time_range(const Motion& motion, double t, const std::string& what);
+
+/// The window of cli.md: from/to (named --from/--to in messages), by default the motion's whole
+/// time range. Throws std::invalid_argument when one is outside the range or from is after to.
+TimeWindow checked_window(const Motion& motion, std::optional<double> from, std::optional<double> to);
 
 }  // namespace scriptmotion

@@ -1,6 +1,7 @@
 // Arc length S(u) and its inverse U(s) against closed forms and an independent long-double
 // Gauss-Legendre quadrature (test_support.hpp).
 
+#include "double_double.hpp"
 #include "test_support.hpp"
 
 #include <scriptmotion/arclength.hpp>
@@ -93,9 +94,13 @@ TEST_CASE("arc length: inversion is exact to 1e-14 of the length on a 200-point 
     const double total_error = static_cast<double>(std::fabs(total - arc.length()) / total);
     const double in_order = inversion_error(arc, 20000, false);
     const double shuffled = inversion_error(arc, 5000, true);
-    MESSAGE("200-point path: length " << arc.length() << ", " << arc.panel_count() << " panels; relative errors: length "
+    MESSAGE("200-point path: length " << arc.length() << ", " << arc.panel_count() << " panels, " << arc.segment_count()
+                                      << " segments of U (" << arc.newton_segment_count() << " with Newton); relative errors: length "
                                       << total_error << ", |S(U(s)) - s|/L in order " << in_order << ", shuffled "
                                       << shuffled);
+    // A smooth path needs no root finding at run time: every segment's polynomial is within rounding.
+    CHECK(arc.newton_segment_count() == 0);
+    CHECK(arc.segment_count() <= 8 * arc.panel_count());
     CHECK(total_error <= 1e-14);
     CHECK(in_order <= 1e-14);
     CHECK(shuffled <= 1e-14);
@@ -105,7 +110,27 @@ TEST_CASE("arc length: the examples' paths invert to 1e-14 of their length") {
     for (unsigned seed : {1u, 2u, 3u}) {
         const ArcLength arc(to_piecewise(random_path(8, seed)));
         CHECK(inversion_error(arc, 2000, false) <= 1e-14);
+        CHECK(arc.newton_segment_count() == 0);
     }
+}
+
+TEST_CASE("arc length: U increases with s across the joins of its segments and stays exact") {
+    // Dense sampling crosses every join of the segments of U: the located u never steps back.
+    const ArcLength arc(to_piecewise(random_path(12, 9)));
+    ArcLengthHint hint;
+    const int n = 200000;
+    double previous_u = 0, worst = 0;
+    const ReferenceArcLength reference(arc.path());
+    for (int i = 0; i <= n; ++i) {
+        const double s = arc.length() * i / n;
+        const auto where = arc.locate(s, hint);
+        const double u = arc.path().pieces[where.piece].parameter(where.x);
+        if (i > 0) CHECK(u >= previous_u);  // monotone: s increases, so does u
+        previous_u = u;
+        worst = std::max(worst, static_cast<double>(std::fabs(reference(where.piece, where.x) - s)) / arc.length());
+    }
+    MESSAGE(arc.segment_count() << " segments, max |S(U(s)) - s|/L " << worst);
+    CHECK(worst <= 1e-15);
 }
 
 TEST_CASE("arc length: locate at the ends gives the end points exactly") {
@@ -133,9 +158,28 @@ TEST_CASE("arc length: inversion is exact to 1e-14 of the length where |C'(u)| v
     }
     const double in_order = inversion_error(arc, 20000, false), shuffled = inversion_error(arc, 5000, true);
     MESSAGE("path with |C'| from " << lowest << " to " << highest << " (ratio " << highest / lowest << "): "
-                                   << arc.panel_count() << " panels; |S(U(s)) - s|/L in order " << in_order
+                                   << arc.panel_count() << " panels, " << arc.segment_count() << " segments of U ("
+                                   << arc.newton_segment_count() << " with Newton); |S(U(s)) - s|/L in order " << in_order
                                    << ", shuffled " << shuffled);
+    CHECK(arc.newton_segment_count() == 0);
     CHECK(highest / lowest >= 1000);
     CHECK(in_order <= 1e-14);
     CHECK(shuffled <= 1e-14);
+}
+
+TEST_CASE("arc length: double-double arithmetic of the fits is exact where it must be") {
+    // (1 + 2^-30)^2 = 1 + 2^-29 + 2^-60: the product's rounding error is kept in lo.
+    const DoubleDouble p = DoubleDouble::two_product(1 + 0x1p-30, 1 + 0x1p-30);
+    CHECK(p.hi == 1 + 0x1p-29);
+    CHECK(p.lo == 0x1p-60);
+    // 1/3 to about 106 bits: 3 * (1/3) - 1 is below 2^-100, where a double leaves 2^-54.
+    const DoubleDouble third = DoubleDouble(1) / 3;
+    const DoubleDouble residual = third * 3 - 1;
+    CHECK(std::abs(residual.hi) <= 0x1p-100);
+    CHECK(third.lo != 0);
+    const DoubleDouble sum = DoubleDouble(1) + 0x1p-80;  // far below an ulp of 1, kept
+    CHECK(sum.hi == 1);
+    CHECK(sum.lo == 0x1p-80);
+    CHECK(sum > DoubleDouble(1));
+    CHECK(static_cast<double>(sum - 1) == 0x1p-80);
 }

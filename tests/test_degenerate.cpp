@@ -30,7 +30,9 @@ path: {bspline: {points: [[0, 0, 0], [3, 0, 0], [0, 0.02, 0], [3, 0.04, 0]]}}
 timing: {constant_speed: {duration: 1}}
 )");
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    MESSAGE("near cusp: " << motion.arc_length().panel_count() << " panels, built in " << seconds << " s");
+    MESSAGE("near cusp: " << motion.arc_length().panel_count() << " panels, " << motion.arc_length().segment_count()
+                          << " segments of U (" << motion.arc_length().newton_segment_count() << " with Newton), built in "
+                          << seconds << " s");
     CHECK(motion.arc_length().panel_count() <= 4096);
     CHECK(warnings_of(motion).find("near cusp") != std::string::npos);
     const ReferenceArcLength reference(motion.arc_length().path());

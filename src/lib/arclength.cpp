@@ -1,8 +1,11 @@
 #include <scriptmotion/arclength.hpp>
 
+#include "double_double.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <type_traits>
 #include <numbers>
 
 namespace scriptmotion {
@@ -10,6 +13,7 @@ namespace {
 
 constexpr int kN = kPanelDegree;
 constexpr int kM = kInverseDegree;
+constexpr int kMaxSegmentDepth = 12;       // a segment is at least 2^-12 of its panel
 constexpr int kMaxDepth = 40;              // a panel is never split below 2^-40 of its piece
 constexpr std::size_t kPanelBudget = 4096;  // panels per piece, whatever the shape
 // Size of the last two Chebyshev coefficients relative to the piece's largest speed: the
@@ -56,11 +60,11 @@ std::array<double, N + 1> chebyshev_coefficients(const std::array<double, N + 1>
 }
 
 // Only the first `terms` coefficients are summed (the rest are negligible: see trimmed()).
-template <std::size_t M>
-double clenshaw(const std::array<double, M>& c, double y, std::size_t terms = M) {
-    double b1 = 0, b2 = 0;
+template <class Real, std::size_t M>
+Real clenshaw(const std::array<double, M>& c, Real y, std::size_t terms = M) {
+    Real b1 = 0, b2 = 0;
     for (std::size_t k = terms - 1; k >= 1; --k) {
-        const double b0 = c[k] + 2 * y * b1 - b2;
+        const Real b0 = c[k] + Real{2} * y * b1 - b2;
         b2 = b1;
         b1 = b0;
     }
@@ -77,6 +81,34 @@ std::uint8_t trimmed(const std::array<double, M>& c) {
     double tail = 0;
     while (terms > 2 && tail + std::abs(c[terms - 1]) <= 0x1p-60 * largest) tail += std::abs(c[--terms]);
     return static_cast<std::uint8_t>(terms);
+}
+
+// The coefficients of the powers of x in T_0(x) .. T_M(x) (integers, exact in double).
+const std::array<std::array<double, kM + 1>, kM + 1>& chebyshev_powers() {
+    static const auto powers = [] {
+        std::array<std::array<double, kM + 1>, kM + 1> p{};
+        p[0][0] = 1;
+        p[1][1] = 1;
+        for (int k = 2; k <= kM; ++k) {  // T_k = 2x T_(k-1) - T_(k-2)
+            for (int j = 0; j <= k; ++j) p[k][j] = (j > 0 ? 2 * p[k - 1][j - 1] : 0) - p[k - 2][j];
+        }
+        return p;
+    }();
+    return powers;
+}
+
+// sum c_k x^k by Estrin's scheme: pairs c_2i + c_2i+1 x, then pairs of those in x^2, ...; a
+// tree of depth log2(N) instead of Horner's chain of N dependent steps.
+template <std::size_t N>
+double estrin(const std::array<double, N>& c, double x) {
+    if constexpr (N == 1) {
+        return c[0];
+    } else {
+        std::array<double, (N + 1) / 2> pairs{};
+        for (std::size_t i = 0; i < N / 2; ++i) pairs[i] = c[2 * i] + c[2 * i + 1] * x;
+        if constexpr (N % 2 == 1) pairs[N / 2] = c[N - 1];
+        return estrin(pairs, x * x);
+    }
 }
 
 // Neumaier's compensated running sum: the cumulative lengths stay exact to rounding
@@ -115,6 +147,99 @@ ArcLength::ArcLength(const PiecewisePolynomial<3>& path) : path_(path) {
     }
     total_ = running.value();
     piece_start_.push_back(total_);
+    for (std::size_t k = 0; k < panels_.size(); ++k) add_segments(k, panel_start_[k], panel_end(k), 0);
+    for (const auto& segment : segments_) segment_start_.push_back(segment.s_begin);
+}
+
+double ArcLength::panel_end(std::size_t k) const { return k + 1 < panels_.size() ? panel_start_[k + 1] : total_; }
+
+// Halves [s_begin, s_end] until the polynomial of each half is within rounding of U, or the
+// depth limit is reached (then the segment polishes its polynomial by Newton's method).
+void ArcLength::add_segments(std::size_t k, double s_begin, double s_end, int depth) {
+    const Panel& panel = panels_[k];
+    Segment segment;
+    segment.s_begin = s_begin;
+    segment.s_end = s_end;
+    segment.center = (s_begin + s_end) / 2;
+    segment.inverse_half = 2 / (s_end - s_begin);
+    segment.piece = static_cast<std::uint32_t>(panel.piece);
+    segment.panel = static_cast<std::uint32_t>(k);
+    segment.x_begin = s_begin == panel_start_[k] ? panel.x0 : root(panel, s_begin);
+    segment.x_end = s_end == panel_end(k) ? panel.x1 : root(panel, s_end);
+    if (!(s_end > s_begin)) {  // a panel of zero length: s_begin is its only point
+        segments_.push_back(segment);
+        return;
+    }
+    const Fit fit = fit_segment(panel, segment);
+    const double mid = segment.center;
+    if (fit == Fit::too_coarse && depth < kMaxSegmentDepth && mid > s_begin && mid < s_end) {
+        add_segments(k, s_begin, mid, depth + 1);
+        add_segments(k, mid, s_end, depth + 1);
+        return;
+    }
+    segment.newton = fit != Fit::within_rounding;
+    segments_.push_back(segment);
+}
+
+// Interpolates the exact roots x(sigma) at the Chebyshev points, turns the series into powers
+// of sigma (evaluated by Estrin's scheme at run time) and checks the result, evaluated exactly
+// as locate() does, against exact roots between the nodes: |x - U(s)| |dS/dx| must be within
+// 2^-51 of |x| dS/dx and of the panel's length. That is the rounding of the Newton iteration
+// it replaces, whose root is rounded in x (and in the panel's y) and whose S has the rounding
+// of the panel's series; the polynomial's own sum rounds by an ulp or two of x. A fit that
+// fails although its series has converged (its last two coefficients are below 2^-56 of x)
+// fails by rounding, which halving would not cure.
+ArcLength::Fit ArcLength::fit_segment(const Panel& panel, Segment& segment) const {
+    // sigma as locate() computes it, from the rounded center and scale: s = center + sigma / scale.
+    // The roots in double-double; the series of their differences from one of them in double.
+    const auto& t = tables<kM>();
+    std::array<DoubleDouble, kM + 1> roots{};
+    for (int k = 0; k <= kM; ++k) roots[k] = x_of(panel, root_y(panel, DoubleDouble(segment.center) + DoubleDouble(t.node[k]) / segment.inverse_half));
+    const DoubleDouble reference = roots[kM / 2];
+    std::array<double, kM + 1> f{};
+    double largest = 0;
+    for (int k = 0; k <= kM; ++k) {
+        f[k] = static_cast<double>(roots[k] - reference);
+        largest = std::max(largest, std::abs(static_cast<double>(roots[k])));
+    }
+    const std::array<double, kM + 1> chebyshev = chebyshev_coefficients<kM>(f);
+    const auto& powers = chebyshev_powers();
+    std::array<double, kM + 1> monomial{};
+    for (int k = kM; k >= 0; --k) {
+        for (int j = 0; j <= k; ++j) monomial[j] += chebyshev[k] * powers[k][j];
+    }
+    segment.x = monomial;
+    segment.x[0] = static_cast<double>(reference + monomial[0]);
+    const Fit failure = std::abs(chebyshev[kM]) + std::abs(chebyshev[kM - 1]) <= 0x1p-56 * largest ? Fit::rounding : Fit::too_coarse;
+
+    const auto& poly = path_.pieces[panel.piece];
+    constexpr int kChecks = 4 * kM;
+    for (int j = 0; j < kChecks; ++j) {
+        const double s = segment.center + (segment.s_end - segment.s_begin) / 2 * std::cos(std::numbers::pi * (j + 0.5) / kChecks);
+        const DoubleDouble exact = x_of(panel, root_y(panel, s));
+        const double slope = speed(poly, static_cast<double>(exact));
+        const double error = std::abs(static_cast<double>(DoubleDouble(evaluate(segment, s)) - exact)) * slope;
+        const double tolerance = 0x1p-51 * (std::abs(static_cast<double>(exact)) * slope + panel.length);
+        if (!(error <= tolerance)) return failure;
+    }
+    return Fit::within_rounding;
+}
+
+// The root at s in the panel's y, in double-double for the fits.
+DoubleDouble ArcLength::root_y(const Panel& panel, const DoubleDouble& s) const {
+    const DoubleDouble target = s - panel.s0;
+    return solve(panel, target, target / panel.length * 2 - 1);
+}
+
+double ArcLength::root(const Panel& panel, double s) const { return static_cast<double>(x_of(panel, root_y(panel, s))); }
+
+template <class Real>
+Real ArcLength::x_of(const Panel& panel, Real y) {
+    return panel.x0 + (Real{panel.x1} - panel.x0) / 2 * (y + 1);
+}
+
+double ArcLength::evaluate(const Segment& segment, double s) {
+    return estrin(segment.x, (s - segment.center) * segment.inverse_half);
 }
 
 void ArcLength::add_panels(std::size_t piece, double x0, double x1, int depth, double scale, std::size_t& budget) {
@@ -157,48 +282,43 @@ void ArcLength::add_panels(std::size_t piece, double x0, double x1, int depth, d
     b[0] = -at_minus_one;
     panel.length = clenshaw(b, 1.0);
     panel.terms = trimmed(b);
-    fit_inverse(panel);
     panels_.push_back(panel);
-}
-
-// Chebyshev interpolant of y(sigma), sigma = 2 (s - s0) / length - 1, from exact inverses at
-// the Chebyshev points: a start for Newton that depends only on s, so that an answer does not
-// depend on what was asked before it, and that is usually within 1e-12 so one step finishes.
-void ArcLength::fit_inverse(Panel& panel) const {
-    const auto& t = tables<kM>();
-    std::array<double, kM + 1> f{};
-    for (int k = 0; k <= kM; ++k) {
-        const double target = (t.node[k] + 1) / 2 * panel.length;
-        f[k] = solve(panel, target, t.node[k]);
-    }
-    panel.inverse = chebyshev_coefficients<kM>(f);
-    panel.inverse_terms = trimmed(panel.inverse);
 }
 
 // Solves panel_length_to(y) = target by Newton's method from y, kept inside the bracket
 // (bisection fallback). The iterates depend only on (target, y).
-double ArcLength::solve(const Panel& panel, double target, double y) const {
+template <class Real>
+Real ArcLength::solve(const Panel& panel, Real target, Real y) const {
     const auto& poly = path_.pieces[panel.piece];
     const double half_width = (panel.x1 - panel.x0) / 2;
-    if (!(y > -1 && y < 1)) y = std::clamp(y, -1.0, 1.0);
-    double lo = -1, hi = 1;
+    // A bracket this narrow has reached rounding; after a Newton step this small, the next
+    // error (the step squared, by quadratic convergence) is below rounding.
+    constexpr bool precise = std::is_same_v<Real, DoubleDouble>;
+    const Real resolution = precise ? 1e-31 : 4e-16, small_step = precise ? 1e-17 : 1e-10;
+    // The fits look a little past the panel's end: the next panel starts at the running sum
+    // of the lengths, which may exceed s0 + length by an ulp, and a root clamped there would
+    // put a kink into the function being fitted.
+    const Real edge = precise ? 1 + 0x1p-40 : 1;
+    if (!(y > -edge && y < edge)) y = std::clamp(y, -edge, edge);
+    Real lo = -edge, hi = edge;
     for (int iteration = 0; iteration < 200; ++iteration) {
-        const double residual = panel_length_to(panel, y) - target;
+        const Real residual = panel_length_to(panel, y) - target;
         if (residual > 0) hi = y; else if (residual < 0) lo = y; else break;
-        const double slope = speed(poly, panel.x0 + half_width * (y + 1)) * half_width;
-        const double newton = y - residual / slope;
+        const double slope = speed(poly, panel.x0 + half_width * static_cast<double>(y + 1)) * half_width;
+        const Real newton = y - residual / slope;
         if (newton == y) break;  // converged to rounding
         const bool inside = newton > lo && newton < hi;  // false also for slope == 0
-        const double next = inside ? newton : (lo + hi) / 2;
-        const double step = next - y;
+        const Real next = inside ? newton : (lo + hi) / 2;
+        const Real step = next - y;
         y = next;
-        // Quadratic convergence: after a Newton step this small the error is below rounding.
-        if ((inside && std::abs(step) < 1e-10) || hi - lo < 4e-16) break;
+        using std::abs;
+        if ((inside && abs(step) < small_step) || hi - lo < resolution) break;
     }
     return y;
 }
 
-double ArcLength::panel_length_to(const Panel& panel, double y) const {
+template <class Real>
+Real ArcLength::panel_length_to(const Panel& panel, Real y) const {
     return clenshaw(panel.antiderivative, y, panel.terms);
 }
 
@@ -211,21 +331,24 @@ double ArcLength::at(const PathLocation& where) const {
     return panel.s0 + panel_length_to(panel, y);
 }
 
-std::size_t ArcLength::find_panel(double s, const ArcLengthHint& hint, bool left) const {
-    const std::size_t n = panels_.size();
+std::size_t ArcLength::newton_segment_count() const {
+    return static_cast<std::size_t>(std::count_if(segments_.begin(), segments_.end(), [](const Segment& g) { return g.newton; }));
+}
+
+std::size_t ArcLength::find_segment(double s, const ArcLengthHint& hint, bool left) const {
+    const std::size_t n = segments_.size();
     auto contains = [&](std::size_t k) {
-        const double lo = panel_start_[k];
-        const double hi = k + 1 < n ? panel_start_[k + 1] : total_;
+        const double lo = segments_[k].s_begin, hi = segments_[k].s_end;
         return left ? (lo < s && s <= hi) || (k == 0 && s <= hi) : (lo <= s && s < hi) || (k + 1 == n && s >= lo);
     };
-    if (hint.panel < n) {
-        if (contains(hint.panel)) return hint.panel;
-        if (hint.panel + 1 < n && contains(hint.panel + 1)) return hint.panel + 1;
-        if (hint.panel > 0 && contains(hint.panel - 1)) return hint.panel - 1;
+    if (hint.segment < n) {
+        if (contains(hint.segment)) return hint.segment;
+        if (hint.segment + 1 < n && contains(hint.segment + 1)) return hint.segment + 1;
+        if (hint.segment > 0 && contains(hint.segment - 1)) return hint.segment - 1;
     }
-    auto it = left ? std::lower_bound(panel_start_.begin(), panel_start_.end(), s)
-                   : std::upper_bound(panel_start_.begin(), panel_start_.end(), s);
-    const auto k = static_cast<std::size_t>(it - panel_start_.begin());
+    auto it = left ? std::lower_bound(segment_start_.begin(), segment_start_.end(), s)
+                   : std::upper_bound(segment_start_.begin(), segment_start_.end(), s);
+    const auto k = static_cast<std::size_t>(it - segment_start_.begin());
     return k == 0 ? 0 : std::min(k - 1, n - 1);
 }
 
@@ -233,13 +356,22 @@ PathLocation ArcLength::locate(double s, ArcLengthHint& hint, bool left) const {
     // The ends exactly, so that the body starts and stops on the path's end points.
     if (!(s > 0)) return {panels_.front().piece, panels_.front().x0};
     if (!(s < total_)) return {panels_.back().piece, panels_.back().x1};
-    const std::size_t k = find_panel(s, hint, left);
-    const Panel& panel = panels_[k];
-    const double half_width = (panel.x1 - panel.x0) / 2;
-    const double target = s - panel.s0;
-    const double y = solve(panel, target, clenshaw(panel.inverse, 2 * target / panel.length - 1, panel.inverse_terms));
-    hint.panel = k;
-    return {panel.piece, std::clamp(panel.x0 + half_width * (y + 1), 0.0, 1.0)};
+    const std::size_t k = find_segment(s, hint, left);
+    hint.segment = k;
+    const Segment& segment = segments_[k];
+    double x;
+    if (s == segment.s_begin) {
+        x = segment.x_begin;
+    } else if (s == segment.s_end) {
+        x = segment.x_end;
+    } else {
+        x = evaluate(segment, s);
+        if (segment.newton) {
+            const Panel& panel = panels_[segment.panel];
+            x = x_of(panel, solve(panel, s - panel.s0, (x - panel.x0) / ((panel.x1 - panel.x0) / 2) - 1));
+        }
+    }
+    return {segment.piece, std::clamp(x, 0.0, 1.0)};
 }
 
 }  // namespace scriptmotion

@@ -32,26 +32,30 @@ State Motion::at(double t, SampleHint& hint) const {
     }
     const PathLocation where = arc_length_.locate(s, hint.arc_length, left);
     const auto& piece = arc_length_.path().pieces[where.piece];
-    const auto jet = piece.jet(where.x);
+    // C''' only where it is used: dK/ds of follow_path, and the tangent at a stop of the path.
+    const bool follow_path = rotation_form_ == RotationSpec::Form::follow_path;
+    const auto jet = follow_path ? piece.jet<3>(where.x) : piece.jet<2>(where.x);
 
     const Vec3 d1 = vec(jet.d1), d2 = vec(jet.d2);
     const double speed_squared = dot(d1, d1);
     Vec3 tangent, curvature, curvature_derivative;  // T, K = dT/ds and dK/ds
     if (speed_squared > 0) {
-        tangent = d1 / std::sqrt(speed_squared);
-        curvature = (d2 - tangent * dot(d2, tangent)) / speed_squared;
-        if (rotation_form_ == RotationSpec::Form::follow_path) {
+        // K = (C'' - T (C''.T)) / |C'|^2 = (C'' - C' g) / |C'|^2, g = C'.C''/|C'|^2: written
+        // so that the square root and the one division run side by side instead of in turn.
+        const double n = std::sqrt(speed_squared), r2 = 1 / speed_squared, g = dot(d1, d2) * r2;
+        tangent = d1 * (n * r2);  // 1/n = n/n^2
+        curvature = (d2 - d1 * g) * r2;
+        if (follow_path) {
             // dK/ds = C'''U'^3 + 3C''U'U'' + C'U''' (math.md 1.1) in the piece's own x, with
-            // n = |C'| and g = C'.C''/n^2: [C''' - 3g C'' + T (4g^2 n^2 - |C''|^2 - C'.C''') / n] / n^3.
+            // n = |C'|: [C''' - 3g C'' + T (4g^2 n^2 - |C''|^2 - C'.C''') / n] / n^3.
             const Vec3 d3 = vec(jet.d3);
-            const double n = std::sqrt(speed_squared), g = dot(d1, d2) / speed_squared;
             curvature_derivative =
-                (d3 - d2 * (3 * g) + tangent * ((4 * g * g * speed_squared - dot(d2, d2) - dot(d1, d3)) / n)) /
-                (speed_squared * n);
+                (d3 - d2 * (3 * g) + tangent * ((4 * g * g * speed_squared - dot(d2, d2) - dot(d1, d3)) / n)) *
+                (r2 / n);
         }
     } else {
         // A stop of the parameterisation: the tangent is the limit of the first nonzero derivative.
-        const Vec3 d3 = vec(jet.d3);
+        const Vec3 d3 = vec(piece.jet<3>(where.x).d3);
         const Vec3 limit = dot(d2, d2) > 0 ? d2 : d3;
         const double n = norm(limit);
         tangent = n > 0 ? limit / n : Vec3{1, 0, 0};

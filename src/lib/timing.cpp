@@ -6,6 +6,11 @@
 namespace scriptmotion {
 
 Timing::Timing(PiecewisePolynomial<2> curve, int repeat) : curve_(std::move(curve)), repeat_(repeat) {
+    // Drop leading zero coefficients (a constant speed is a cubic with two): the same values
+    // with fewer steps of Horner's rule.
+    for (auto& piece : curve_.pieces) {
+        while (piece.degree > 1 && piece.coefficients[piece.degree] == std::array<double, 2>{}) --piece.degree;
+    }
     for (const auto& piece : curve_.pieces) piece_begin_.push_back(piece.jet(0).value[0]);
     const auto first = curve_.pieces.front().jet(0).value;
     const auto last = curve_.pieces.back().jet(1).value;
@@ -82,12 +87,13 @@ TimingJet Timing::at(double t, TimingHint& hint, bool left) const {
     const double t1d = j.d1[0], t2d = j.d2[0], t3d = j.d3[0];
     const double s1d = j.d1[1], s2d = j.d2[1], s3d = j.d3[1];
     const double cross = s2d * t1d - s1d * t2d;
+    // One division: the chain of a sample's dependent divisions is its longest latency.
+    const double r = 1 / t1d, r2 = r * r, r3 = r2 * r, r4 = r2 * r2;
     TimingJet out;
     out.distance = j.value[1] + cycle * cycle_advance_;
-    out.speed = s1d / t1d;
-    out.acceleration = cross / (t1d * t1d * t1d);
-    const double t1d2 = t1d * t1d, t1d4 = t1d2 * t1d2;
-    out.jerk = (s3d * t1d - s1d * t3d) / t1d4 - 3 * t2d * cross / (t1d4 * t1d);
+    out.speed = s1d * r;
+    out.acceleration = cross * r3;
+    out.jerk = (s3d * t1d - s1d * t3d) * r4 - 3 * t2d * cross * (r4 * r);
     return out;
 }
 

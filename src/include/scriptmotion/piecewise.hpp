@@ -30,19 +30,21 @@ struct PolynomialPiece {
     std::array<double, Dim> end_value{};  ///< the value at x = 1 exactly, when has_end_value
     bool has_end_value = false;
 
-    /// Value and derivatives at x by Horner's rule (exact for any x, also outside [0, 1]).
+    /// Value and derivatives up to Order (<= 3; the higher ones are left 0) at x by Horner's
+    /// rule (exact for any x, also outside [0, 1]).
+    template <int Order = 3>
     Jet<Dim> jet(double x) const {
         switch (degree) {  // unrolled for each degree: this is the innermost loop of sampling
-            case 2: return jet_of_degree<2>(x);
-            case 3: return jet_of_degree<3>(x);
-            case 4: return jet_of_degree<4>(x);
-            case 5: return jet_of_degree<5>(x);
-            default: return jet_of_degree<1>(x);
+            case 2: return jet_of_degree<2, Order>(x);
+            case 3: return jet_of_degree<3, Order>(x);
+            case 4: return jet_of_degree<4, Order>(x);
+            case 5: return jet_of_degree<5, Order>(x);
+            default: return jet_of_degree<1, Order>(x);
         }
     }
 
     /// jet() for a known degree D (<= kMaxDegree).
-    template <int D>
+    template <int D, int Order = 3>
     Jet<Dim> jet_of_degree(double x) const {
         // Each derivative by its own Horner sum of k c_k x^(k-1), ...: then the derivative at
         // x = 0 or 1 is exactly the sum of its coefficients (0 where the ends are at rest),
@@ -52,9 +54,9 @@ struct PolynomialPiece {
             const double f1 = k, f2 = k * (k - 1), f3 = k * (k - 1) * (k - 2);
             for (int i = 0; i < Dim; ++i) {
                 const double c = coefficients[k][i];
-                if (k >= 3) j.d3[i] = j.d3[i] * x + f3 * c;
-                if (k >= 2) j.d2[i] = j.d2[i] * x + f2 * c;
-                if (k >= 1) j.d1[i] = j.d1[i] * x + f1 * c;
+                if (Order >= 3 && k >= 3) j.d3[i] = j.d3[i] * x + f3 * c;
+                if (Order >= 2 && k >= 2) j.d2[i] = j.d2[i] * x + f2 * c;
+                if (Order >= 1 && k >= 1) j.d1[i] = j.d1[i] * x + f1 * c;
                 j.value[i] = j.value[i] * x + c;
             }
         }

@@ -17,6 +17,9 @@ using namespace scriptmotion;
 using namespace scriptmotion::cli;
 
 int main(int argc, char** argv) {
+    // Nothing here uses C stdio: unsynchronised, std::cout's large writes go straight to the
+    // file descriptor instead of being copied through stdout's buffer first.
+    std::ios::sync_with_stdio(false);
     CLI::App app{"scriptmotion: the exact motion state Y(t) of a spline-driven scripted body"};
     app.set_version_flag("--version", std::string("scriptmotion ") + kVersion);
     app.require_subcommand(1);

@@ -18,12 +18,15 @@ public:
         buffer_.put('\n');
     }
     void write(const State& state) override {
+        // The row straight into the buffer: one check for room per row, not per character.
         const auto& values = row_.values(state);
+        char* out = buffer_.room(values.size() * (kMaxNumberChars + 1) + 1);
         for (std::size_t i = 0; i < values.size(); ++i) {
-            if (i > 0) buffer_.put(separator_);
-            buffer_.number(values[i], row_.precision());
+            if (i > 0) *out++ = separator_;
+            out = write_number(out, values[i], row_.precision());
         }
-        buffer_.put('\n');
+        *out++ = '\n';
+        buffer_.commit(out);
     }
     void finish() override { buffer_.drain(); out_.flush(); }
     void flush() override { buffer_.drain(); out_.flush(); }

@@ -46,6 +46,12 @@ public:
         reserve(kMaxNumberChars);
         used_ = static_cast<std::size_t>(write_number(data_.data() + used_, value, precision) - data_.data());
     }
+    /// Room for n characters at the returned pointer; commit() the end of what was written.
+    char* room(std::size_t n) {
+        reserve(n);
+        return data_.data() + used_;
+    }
+    void commit(const char* end) { used_ = static_cast<std::size_t>(end - data_.data()); }
     /// Writes what is buffered to the stream.
     void drain() {
         out_.write(data_.data(), static_cast<std::streamsize>(used_));

@@ -13,7 +13,10 @@ inline constexpr int kMaxNumberChars = 32;
 /// Writes value at out (shortest round trip, or `precision` significant digits when > 0)
 /// and returns the end. out must have kMaxNumberChars of room.
 inline char* write_number(char* out, double value, int precision = 0) {
-    if (value == 0) value = 0;  // -0 -> 0
+    if (value == 0) {  // -0 too; what to_chars writes for +0 in any format, without the call
+        *out = '0';
+        return out + 1;
+    }
     const auto result = precision > 0
                             ? std::to_chars(out, out + kMaxNumberChars, value, std::chars_format::general, precision)
                             : std::to_chars(out, out + kMaxNumberChars, value);

@@ -97,27 +97,36 @@ private:
     std::vector<PathLocation> where_;
 };
 
-// The naive exact method: S(u) integrated from the path start for every evaluation
-// (16-point Gauss-Legendre per span, as GetTime-style code does), bisection on u.
+// The naive exact method: S(u) integrated from the path start for every evaluation, with
+// 16-point Gauss-Legendre on `subdivisions` equal parts of every span, and bisection on u.
+// main() takes the fewest parts that reach the library's accuracy (1e-15 L), so that both
+// methods are exact to the same standard.
 class NaiveExact {
 public:
-    explicit NaiveExact(const PiecewisePolynomial<3>& path) : path_(path) {}
+    NaiveExact(const PiecewisePolynomial<3>& path, int subdivisions) : path_(path), subdivisions_(subdivisions) {}
     double length_to(std::size_t piece, double x) const {
         static const double node[8] = {0.0950125098376374, 0.2816035507792589, 0.4580167776572274, 0.6178762444026438,
                                        0.7554044083550030, 0.8656312023878318, 0.9445750230732326, 0.9894009349916499};
         static const double weight[8] = {0.1894506104550685, 0.1826034150449236, 0.1691565193950025, 0.1495959888165767,
                                          0.1246289712555339, 0.0951585116824928, 0.0622535239386479, 0.0271524594117541};
-        double s = 0;
+        double s = 0, compensation = 0;  // Neumaier's sum over the parts: rounding stays below 1e-16 L
         for (std::size_t k = 0; k <= piece; ++k) {
-            const double end = k == piece ? x : 1.0, half = end / 2;
-            for (int i = 0; i < 8; ++i) {
-                for (double sign : {-1.0, 1.0}) {
-                    const auto j = path_.pieces[k].jet(half + sign * half * node[i]);
-                    s += weight[i] * half * std::sqrt(j.d1[0] * j.d1[0] + j.d1[1] * j.d1[1] + j.d1[2] * j.d1[2]);
+            const double end = k == piece ? x : 1.0, part = end / subdivisions_;
+            for (int m = 0; m < subdivisions_; ++m) {
+                const double half = part / 2, mid = part * m + half;
+                double sum = 0;
+                for (int i = 0; i < 8; ++i) {
+                    for (double sign : {-1.0, 1.0}) {
+                        const auto j = path_.pieces[k].jet<1>(mid + sign * half * node[i]);
+                        sum += weight[i] * std::sqrt(j.d1[0] * j.d1[0] + j.d1[1] * j.d1[1] + j.d1[2] * j.d1[2]);
+                    }
                 }
+                const double v = sum * half, t = s + v;
+                compensation += std::abs(s) >= std::abs(v) ? (s - t) + v : (v - t) + s;
+                s = t;
             }
         }
-        return s;
+        return s + compensation;
     }
     PathLocation locate(double s) const {
         double lo = 0, hi = static_cast<double>(path_.pieces.size());
@@ -129,9 +138,64 @@ public:
         const auto piece = std::min<std::size_t>(static_cast<std::size_t>(lo), path_.pieces.size() - 1);
         return {piece, lo - static_cast<double>(piece)};
     }
+    int subdivisions() const { return subdivisions_; }
 
 private:
     const PiecewisePolynomial<3>& path_;
+    int subdivisions_;
+};
+
+// Geometric Tools' ParametricCurve::GetTime as the issue describes it (the "exact library
+// approach"): F(u) = Romberg integral of order 8 (129 speeds) of |C'| from the start of the
+// curve to u, minus s; a first guess u = s/L, then bisection until the midpoint equals an
+// end. Speeds come from the same polynomial pieces as the library's (GTE evaluates its
+// B-spline, which is slower), so the ratio favours this baseline.
+class RombergFromStart {
+public:
+    explicit RombergFromStart(const PiecewisePolynomial<3>& path, double length) : path_(path), length_(length) {}
+    double speed(double u) const {
+        std::size_t k = 0;
+        while (k + 1 < path_.pieces.size() && u >= path_.pieces[k].end) ++k;
+        const auto& piece = path_.pieces[k];
+        const double h = piece.end - piece.begin;
+        const auto j = piece.jet<1>((u - piece.begin) / h);
+        return std::sqrt(j.d1[0] * j.d1[0] + j.d1[1] * j.d1[1] + j.d1[2] * j.d1[2]) / h;
+    }
+    double romberg(double a, double b) const {
+        constexpr int kOrder = 8;
+        double previous[kOrder] = {}, current[kOrder] = {};
+        double h = b - a;
+        previous[0] = 0.5 * h * (speed(a) + speed(b));
+        for (int i0 = 2, p0 = 1; i0 <= kOrder; ++i0, p0 *= 2, h *= 0.5) {
+            double sum = 0;
+            for (int i1 = 1; i1 <= p0; ++i1) sum += speed(a + h * (i1 - 0.5));
+            current[0] = 0.5 * (previous[0] + h * sum);
+            for (int i2 = 1, p2 = 4; i2 < i0; ++i2, p2 *= 4) current[i2] = (p2 * current[i2 - 1] - previous[i2 - 1]) / (p2 - 1);
+            for (int i1 = 0; i1 < i0; ++i1) previous[i1] = current[i1];
+        }
+        return previous[kOrder - 1];
+    }
+    PathLocation locate(double s) const {
+        const double u0 = path_.begin(), u1 = path_.end();
+        double lo = u0, hi = u1;
+        const double guess = u0 + (u1 - u0) * (s / length_);
+        (romberg(u0, guess) - s > 0 ? hi : lo) = guess;
+        for (int i = 0; i < 1024; ++i) {
+            const double mid = (lo + hi) / 2;
+            if (mid == lo || mid == hi) break;
+            const double f = romberg(u0, mid) - s;
+            if (f == 0) { lo = hi = mid; break; }
+            (f < 0 ? lo : hi) = mid;
+        }
+        std::size_t k = 0;
+        while (k + 1 < path_.pieces.size() && lo >= path_.pieces[k].end) ++k;
+        const auto& piece = path_.pieces[k];
+        return {k, std::clamp((lo - piece.begin) / (piece.end - piece.begin), 0.0, 1.0)};
+    }
+
+private:
+    const PiecewisePolynomial<3>& path_;
+    double length_;
 };
 
 struct Reference {
@@ -240,8 +304,12 @@ int main(int argc, char** argv) {
     const auto& path = arc.path();
     const double L = arc.length(), c = L / 10;
     const LookupTable table(arc, 10);
-    const NaiveExact naive(path);
     const Reference ref = read_reference(reference_file);
+    // The naive method with the fewest Gauss-Legendre parts per span that is exact to 1e-15 L.
+    int parts = 1;
+    while (parts < 16 && accuracy(ref, path, [&](double s) { return NaiveExact(path, parts).locate(s); }).arc > 1e-15) ++parts;
+    const NaiveExact naive(path, parts);
+    const RombergFromStart romberg(path, L);
 
     // End to end: eval to CSV (default 20 columns) into /dev/null, against the to_chars floor.
     char spec_file[] = "/tmp/scriptmotion-bench-XXXXXX.yaml";
@@ -253,14 +321,14 @@ int main(int argc, char** argv) {
     const long rss_small = run_eval(cli, {"eval", spec_file, "--samples", "1000"}).second;
     const long rss_large = run_eval(cli, {"eval", spec_file, "--samples", "10000000"}).second;
 
-    constexpr int kN = 1000000, kNaiveN = 2000;
+    constexpr int kN = 1000000, kNaiveN = 2000, kRombergN = 200;
     std::vector<double> times(kN), shuffled;
     for (int i = 0; i < kN; ++i) times[static_cast<std::size_t>(i)] = 10.0 * i / (kN - 1);
     shuffled = times;
     std::shuffle(shuffled.begin(), shuffled.end(), std::mt19937_64(1));
 
     double sink = 0;
-    std::vector<double> sequential, random_order, lut, naive_time;
+    std::vector<double> sequential, random_order, lut, naive_time, romberg_time;
     for (int r = 0; r < rounds; ++r) {
         sequential.push_back(seconds_of([&] {
             SampleHint hint;
@@ -281,11 +349,18 @@ int main(int argc, char** argv) {
                 sink += linear_state(path.pieces[w.piece], w.x, c).a.x;
             }
         }) / kNaiveN);
+        romberg_time.push_back(seconds_of([&] {
+            for (int i = 0; i < kRombergN; ++i) {
+                const PathLocation w = romberg.locate(c * times[static_cast<std::size_t>(i) * (kN / kRombergN)]);
+                sink += linear_state(path.pieces[w.piece], w.x, c).a.x;
+            }
+        }) / kRombergN);
     }
     const Accuracy exact = accuracy(ref, path, [&](double s) { ArcLengthHint h; return arc.locate(s, h); });
     const Accuracy exact_warm = [&] { ArcLengthHint h; return accuracy(ref, path, [&](double s) { return arc.locate(s, h); }); }();
     const Accuracy table_accuracy = accuracy(ref, path, [&](double s) { return table.locate(s); });
     const Accuracy naive_accuracy = accuracy(ref, path, [&](double s) { return naive.locate(s); });
+    const Accuracy romberg_accuracy = accuracy(ref, path, [&](double s) { return romberg.locate(s); });
 
     std::vector<double> eval_time, floor_time;
     constexpr int kEvalN = 1000000;
@@ -295,15 +370,21 @@ int main(int argc, char** argv) {
     }
     std::remove(spec_file);
 
-    const double seq = median(sequential), rnd = median(random_order), tab = median(lut), nai = median(naive_time);
+    const double seq = median(sequential), rnd = median(random_order), tab = median(lut), nai = median(naive_time),
+                 rom = median(romberg_time);
     std::printf("scriptmotion benchmark: reference path (10 control points, 7 spans, length %.6f), %d rounds, medians\n\n", L, rounds);
-    std::printf("%-34s %12s %14s %14s\n", "method (position, velocity, accel)", "ns/sample", "max|S(u)-s|/L", "max|dp|/L");
-    std::printf("%-34s %12.1f %14.1e %14.1e\n", "exact, sequential (warm start)", seq * 1e9, exact_warm.arc, exact_warm.position);
-    std::printf("%-34s %12.1f %14.1e %14.1e\n", "exact, random order (cold)", rnd * 1e9, exact.arc, exact.position);
-    std::printf("%-34s %12.1f %14.1e %14.1e\n", "lookup table, 10 per span", tab * 1e9, table_accuracy.arc, table_accuracy.position);
-    std::printf("%-34s %12.1f %14.1e %14.1e\n", "naive exact (integrate + bisect)", nai * 1e9, naive_accuracy.arc, naive_accuracy.position);
+    const std::string naive_name = "naive exact, GL16 x" + std::to_string(naive.subdivisions()) + " per span";
+    std::printf("%-36s %12s %14s %14s\n", "method (position, velocity, accel)", "ns/sample", "max|S(u)-s|/L", "max|dp|/L");
+    std::printf("%-36s %12.1f %14.1e %14.1e\n", "exact, sequential (warm start)", seq * 1e9, exact_warm.arc, exact_warm.position);
+    std::printf("%-36s %12.1f %14.1e %14.1e\n", "exact, random order (cold)", rnd * 1e9, exact.arc, exact.position);
+    std::printf("%-36s %12.1f %14.1e %14.1e\n", "lookup table, 10 per span", tab * 1e9, table_accuracy.arc, table_accuracy.position);
+    std::printf("%-36s %12.1f %14.1e %14.1e\n", naive_name.c_str(), nai * 1e9, naive_accuracy.arc, naive_accuracy.position);
+    std::printf("%-36s %12.1f %14.1e %14.1e\n", "GTE GetTime style (Romberg 8, bisect)", rom * 1e9, romberg_accuracy.arc,
+                romberg_accuracy.position);
+    std::printf("\n(the naive method integrates from the path start with the fewest 16-point Gauss-Legendre parts per\n"
+                " span that reach 1e-15 L, then bisects; the GTE-style row integrates the whole curve by Romberg)\n");
     std::printf("\nratios: sequential / LUT %.2f (target <= 3), naive / sequential %.0f (target >= 1000), "
-                "random / sequential %.2f (target <= 3)\n", seq / tab, nai / seq, rnd / seq);
+                "GTE-style / sequential %.0f, random / sequential %.2f (target <= 3)\n", seq / tab, nai / seq, rom / seq, rnd / seq);
     const double ev = median(eval_time), fl = median(floor_time);
     std::printf("eval to CSV, %d samples x 20 columns: %.3f s; to_chars floor %.3f s; throughput ratio %.2f (target >= 0.85)\n",
                 kEvalN, ev, fl, fl / ev);

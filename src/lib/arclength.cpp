@@ -60,15 +60,17 @@ std::array<double, N + 1> chebyshev_coefficients(const std::array<double, N + 1>
 }
 
 // Only the first `terms` coefficients are summed (the rest are negligible: see trimmed()).
-template <class Real, std::size_t M>
-Real clenshaw(const std::array<double, M>& c, Real y, std::size_t terms = M) {
+// Real is the arithmetic, Arg the argument's type (a double y in double-double arithmetic
+// costs a third less than a double-double one).
+template <class Real, class Arg, std::size_t M>
+Real clenshaw(const std::array<double, M>& c, Arg y, std::size_t terms = M) {
     Real b1 = 0, b2 = 0;
     for (std::size_t k = terms - 1; k >= 1; --k) {
-        const Real b0 = c[k] + Real{2} * y * b1 - b2;
+        const Real b0 = c[k] + b1 * (2 * y) - b2;
         b2 = b1;
         b1 = b0;
     }
-    return c[0] + y * b1 - b2;
+    return c[0] + b1 * y - b2;
 }
 
 // How many leading coefficients matter: trailing ones whose sum is below 2^-60 of the
@@ -213,7 +215,7 @@ ArcLength::Fit ArcLength::fit_segment(const Panel& panel, Segment& segment) cons
     const Fit failure = std::abs(chebyshev[kM]) + std::abs(chebyshev[kM - 1]) <= 0x1p-56 * largest ? Fit::rounding : Fit::too_coarse;
 
     const auto& poly = path_.pieces[panel.piece];
-    constexpr int kChecks = 4 * kM;
+    constexpr int kChecks = 3 * kM;  // three between each pair of nodes, on average
     for (int j = 0; j < kChecks; ++j) {
         const double s = segment.center + (segment.s_end - segment.s_begin) / 2 * std::cos(std::numbers::pi * (j + 0.5) / kChecks);
         const DoubleDouble exact = x_of(panel, root_y(panel, s));
@@ -225,10 +227,19 @@ ArcLength::Fit ArcLength::fit_segment(const Panel& panel, Segment& segment) cons
     return Fit::within_rounding;
 }
 
-// The root at s in the panel's y, in double-double for the fits.
+// The root at s in the panel's y, in double-double for the fits: the double root y, then one
+// Newton step from it on the series evaluated in double-double at that double y (quadratic
+// convergence takes its error of about 1e-16 to about 1e-32), or the whole bracketed
+// iteration in double-double should the step not be that small.
 DoubleDouble ArcLength::root_y(const Panel& panel, const DoubleDouble& s) const {
     const DoubleDouble target = s - panel.s0;
-    return solve(panel, target, target / panel.length * 2 - 1);
+    const double start = static_cast<double>(target);
+    const double y = solve(panel, start, 2 * start / panel.length - 1);
+    const double half_width = (panel.x1 - panel.x0) / 2;
+    const double slope = speed(path_.pieces[panel.piece], panel.x0 + half_width * (y + 1)) * half_width;
+    const DoubleDouble correction = (clenshaw<DoubleDouble>(panel.antiderivative, y, panel.terms) - target) / slope;
+    if (!(std::abs(correction.hi) < 1e-12)) return solve(panel, target, target / panel.length * 2 - 1);
+    return DoubleDouble(y) - correction;
 }
 
 double ArcLength::root(const Panel& panel, double s) const { return static_cast<double>(x_of(panel, root_y(panel, s))); }
@@ -280,7 +291,7 @@ void ArcLength::add_panels(std::size_t piece, double x0, double x1, int depth, d
         at_minus_one += (k % 2 == 0 ? 1.0 : -1.0) * b[k];
     }
     b[0] = -at_minus_one;
-    panel.length = clenshaw(b, 1.0);
+    panel.length = clenshaw<double>(b, 1.0);
     panel.terms = trimmed(b);
     panels_.push_back(panel);
 }
@@ -319,7 +330,7 @@ Real ArcLength::solve(const Panel& panel, Real target, Real y) const {
 
 template <class Real>
 Real ArcLength::panel_length_to(const Panel& panel, Real y) const {
-    return clenshaw(panel.antiderivative, y, panel.terms);
+    return clenshaw<Real>(panel.antiderivative, y, panel.terms);
 }
 
 double ArcLength::at(const PathLocation& where) const {

@@ -45,6 +45,10 @@ struct DoubleDouble {
         const DoubleDouble p = two_product(a.hi, b.hi);
         return quick_two_sum(p.hi, p.lo + (a.hi * b.lo + a.lo * b.hi));
     }
+    friend constexpr DoubleDouble operator*(const DoubleDouble& a, double b) {
+        const DoubleDouble p = two_product(a.hi, b);
+        return quick_two_sum(p.hi, p.lo + a.lo * b);
+    }
     // Division by a double, to double-double accuracy: a correction from the remainder.
     friend constexpr DoubleDouble operator/(const DoubleDouble& a, double b) {
         const double q1 = a.hi / b;

@@ -8,7 +8,7 @@
 // U(s) = S^-1(s) is the root of S(u) = s (article 1.4.22; errata 1.4.31: dU/ds = 1 / |C'(U(s))|).
 // At build time each panel's s range is cut into segments on which a polynomial of degree
 // kInverseDegree in s, fitted to exact roots (Newton's method on the panel's series in
-// double-double, kept inside a bracket by bisection), is verified against exact roots at 4 kInverseDegree points
+// double-double, kept inside a bracket by bisection), is verified against exact roots at 3 kInverseDegree points
 // between its nodes to be within rounding of U (see ArcLength::fit_segment); a segment is
 // halved until it is. Then locate() costs one polynomial (Estrin's scheme) and no root
 // finding. Where no fit is good enough (near cusps, where dU/ds is huge) the polynomial is

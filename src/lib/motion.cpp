@@ -16,8 +16,6 @@ State Motion::at(double t) const {
 }
 
 State Motion::at(double t, SampleHint& hint) const {
-    State state;
-    state.time = t;
     const bool at_end = t >= end_time();
     const TimingJet timing = timing_.at(t, hint.timing, at_end);
     // The limit from the right in t is the limit from the left in s where s decreases.
@@ -60,32 +58,23 @@ State Motion::at(double t, SampleHint& hint) const {
         const double n = norm(limit);
         tangent = n > 0 ? limit / n : Vec3{1, 0, 0};
     }
+    RotationState rotation{fixed_orientation_, {}, {}};
+    if (rotation_form_ == RotationSpec::Form::through) {
+        // The curve is C2, so the side taken at its knots does not matter.
+        rotation = rotation_spline_.at(std::clamp(t, start_time(), end_time()), at_end);
+    } else if (follow_path) {
+        // At a stop of the parameterisation (C' = 0) K and dK/ds are taken as 0, as for a straight piece.
+        rotation = follow_path_.at(tangent, curvature, curvature_derivative, timing.speed, timing.acceleration);
+    }
+    // The state is written once, after every call: then its stores are not made twice.
+    State state;
+    state.time = t;
     state.position = vec(jet.value);
     state.velocity = tangent * timing.speed;
     state.acceleration = tangent * timing.acceleration + curvature * (timing.speed * timing.speed);
-    switch (rotation_form_) {
-        case RotationSpec::Form::none:
-        case RotationSpec::Form::fixed:
-            state.orientation = fixed_orientation_;
-            break;
-        case RotationSpec::Form::through: {
-            // The curve is C2, so the side taken at its knots does not matter.
-            const RotationState r = rotation_spline_.at(std::clamp(t, start_time(), end_time()), at_end);
-            state.orientation = r.orientation;
-            state.angular_velocity = r.angular_velocity;
-            state.angular_acceleration = r.angular_acceleration;
-            break;
-        }
-        case RotationSpec::Form::follow_path: {
-            // At a stop of the parameterisation (C' = 0) K and dK/ds are taken as 0, as for a straight piece.
-            const RotationState r =
-                follow_path_.at(tangent, curvature, curvature_derivative, timing.speed, timing.acceleration);
-            state.orientation = r.orientation;
-            state.angular_velocity = r.angular_velocity;
-            state.angular_acceleration = r.angular_acceleration;
-            break;
-        }
-    }
+    state.orientation = rotation.orientation;
+    state.angular_velocity = rotation.angular_velocity;
+    state.angular_acceleration = rotation.angular_acceleration;
     state.distance = timing.distance;
     state.path_parameter = piece.parameter(where.x);
     return state;

@@ -19,10 +19,11 @@ Timing::Timing(PiecewisePolynomial<2> curve, int repeat) : curve_(std::move(curv
     cycle_advance_ = last[1] - first[1];
     end_ = repeat_ == 1 ? last[0] : begin_ + cycle_duration_ * repeat_;  // one cycle ends exactly at its last key
     cycle_end_ = last[0];
-    for (const auto& piece : curve_.pieces) {
-        bool linear = true;
-        for (int c = 2; c <= piece.degree; ++c) linear = linear && piece.coefficients[c][0] == 0;
-        piece_linear_.push_back(linear);
+    for (std::size_t k = 0; k < curve_.pieces.size(); ++k) {
+        const auto& piece = curve_.pieces[k];
+        Span span{piece_begin_[k], k + 1 < piece_begin_.size() ? piece_begin_[k + 1] : cycle_end_, true};
+        for (int c = 2; c <= piece.degree; ++c) span.linear = span.linear && piece.coefficients[c][0] == 0;
+        spans_.push_back(span);
     }
 }
 
@@ -52,14 +53,13 @@ TimingJet Timing::at(double t, TimingHint& hint, bool left) const {
     const bool at_end = t >= cycle_end_;
     const std::size_t k = find_piece(t, hint, left || at_end);
     const auto& piece = curve_.pieces[k];
-    const double t0 = piece_begin_[k];
-    const double t1 = k + 1 < piece_begin_.size() ? piece_begin_[k + 1] : cycle_end_;
+    const double t0 = spans_[k].t0, t1 = spans_[k].t1;
 
     // Newton on t(x) = t from the linear guess, which depends only on t (not on the hint), so
     // the same t gives the same bits whatever was sampled before; exact at once for a linear t(x).
     double x = std::clamp((t - t0) / (t1 - t0), 0.0, 1.0);
     double lo = 0, hi = 1;
-    const bool linear = piece_linear_[k];  // t(x) = t0 + (t1 - t0) x: the guess is the answer
+    const bool linear = spans_[k].linear;  // t(x) = t0 + (t1 - t0) x: the guess is the answer
     for (int iteration = 0; iteration < 200 && !linear; ++iteration) {
         double value = 0, slope = 0;  // t(x) and t'(x) by Horner
         for (int c = piece.degree; c >= 0; --c) {

@@ -49,15 +49,17 @@ struct PolynomialPiece {
         // Each derivative by its own Horner sum of k c_k x^(k-1), ...: then the derivative at
         // x = 0 or 1 is exactly the sum of its coefficients (0 where the ends are at rest),
         // which the joint Horner recurrence would miss by rounding.
+        // Each sum starts at its leading term (not at 0 x + c, which costs the same steps again
+        // and differs at most in the sign of a zero).
         Jet<Dim> j;
         for (int k = D; k >= 0; --k) {
             const double f1 = k, f2 = k * (k - 1), f3 = k * (k - 1) * (k - 2);
             for (int i = 0; i < Dim; ++i) {
                 const double c = coefficients[k][i];
-                if (Order >= 3 && k >= 3) j.d3[i] = j.d3[i] * x + f3 * c;
-                if (Order >= 2 && k >= 2) j.d2[i] = j.d2[i] * x + f2 * c;
-                if (Order >= 1 && k >= 1) j.d1[i] = j.d1[i] * x + f1 * c;
-                j.value[i] = j.value[i] * x + c;
+                if (Order >= 3 && k >= 3) j.d3[i] = k == D ? f3 * c : j.d3[i] * x + f3 * c;
+                if (Order >= 2 && k >= 2) j.d2[i] = k == D ? f2 * c : j.d2[i] * x + f2 * c;
+                if (Order >= 1 && k >= 1) j.d1[i] = k == D ? f1 * c : j.d1[i] * x + f1 * c;
+                j.value[i] = k == D ? c : j.value[i] * x + c;
             }
         }
         if (has_end_value && x == 1) j.value = end_value;

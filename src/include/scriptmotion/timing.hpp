@@ -61,7 +61,11 @@ private:
     double begin_ = 0, end_ = 0;
     double cycle_duration_ = 0, cycle_advance_ = 0;
     double cycle_end_ = 0;  // t at the end of one cycle of the curve
-    std::vector<bool> piece_linear_;  // t(x) of the piece is linear in x
+    struct Span {
+        double t0 = 0, t1 = 0;  // the piece's time range
+        bool linear = false;    // t(x) of the piece is linear in x
+    };
+    std::vector<Span> spans_;
 };
 
 }  // namespace scriptmotion

@@ -32,7 +32,10 @@ State Motion::at(double t, SampleHint& hint) const {
     const auto& piece = arc_length_.path().pieces[where.piece];
     // C''' only where it is used: dK/ds of follow_path, and the tangent at a stop of the path.
     const bool follow_path = rotation_form_ == RotationSpec::Form::follow_path;
-    const auto jet = follow_path ? piece.jet<3>(where.x) : piece.jet<2>(where.x);
+    // (a cubic, the common case, inline: its jet then stays in registers)
+    const auto jet = follow_path          ? piece.jet<3>(where.x)
+                     : piece.degree == 3 ? piece.jet_of_degree<3, 2>(where.x)
+                                         : piece.jet<2>(where.x);
 
     const Vec3 d1 = vec(jet.d1), d2 = vec(jet.d2);
     const double speed_squared = dot(d1, d1);

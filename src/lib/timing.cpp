@@ -78,7 +78,8 @@ TimingJet Timing::at(double t, TimingHint& hint, bool left) const {
         // Quadratic convergence: after a Newton step this small the error is below rounding.
         if ((inside && std::abs(step) < 1e-10) || hi - lo < 4e-16) break;
     }
-    const Jet<2> j = piece.jet(x);
+    // (the two common degrees inline: a constant speed is linear, keyed timings are cubic)
+    const Jet<2> j = piece.degree == 1 ? piece.jet_of_degree<1>(x) : piece.degree == 3 ? piece.jet_of_degree<3>(x) : piece.jet(x);
     hint.piece = k;
     hint.x = x;
     hint.t = t;

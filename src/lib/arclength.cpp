@@ -367,7 +367,9 @@ PathLocation ArcLength::locate(double s, ArcLengthHint& hint, bool left) const {
     // The ends exactly, so that the body starts and stops on the path's end points.
     if (!(s > 0)) return {panels_.front().piece, panels_.front().x0};
     if (!(s < total_)) return {panels_.back().piece, panels_.back().x1};
-    const std::size_t k = find_segment(s, hint, left);
+    // Strictly inside the hint's segment (the common case in order) left and right agree.
+    std::size_t k = hint.segment;
+    if (!(k < segments_.size() && s > segments_[k].s_begin && s < segments_[k].s_end)) k = find_segment(s, hint, left);
     hint.segment = k;
     const Segment& segment = segments_[k];
     double x;

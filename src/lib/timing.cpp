@@ -51,7 +51,9 @@ TimingJet Timing::at(double t, TimingHint& hint, bool left) const {
         t -= cycle * cycle_duration_;
     }
     const bool at_end = t >= cycle_end_;
-    const std::size_t k = find_piece(t, hint, left || at_end);
+    // Strictly inside the hint's piece (the common case in order) left and right agree.
+    std::size_t k = hint.piece;
+    if (!(k < spans_.size() && t > spans_[k].t0 && t < spans_[k].t1)) k = find_piece(t, hint, left || at_end);
     const auto& piece = curve_.pieces[k];
     const double t0 = spans_[k].t0, t1 = spans_[k].t1;
 

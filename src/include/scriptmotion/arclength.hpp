@@ -6,15 +6,15 @@
 // magnitude, and the panel stores the Chebyshev series of the antiderivative (the article's
 // eq. 1.4.16, corrected per the errata: the integral runs per segment in the local variable).
 // U(s) = S^-1(s) is the root of S(u) = s (article 1.4.22; errata 1.4.31: dU/ds = 1 / |C'(U(s))|).
-// At build time each panel's s range is cut into segments on which a polynomial of degree
-// kInverseDegree in s, fitted to exact roots (Newton's method on the panel's series in
-// double-double, kept inside a bracket by bisection), is verified against exact roots at 3 kInverseDegree points
-// between its nodes to be within rounding of U (see ArcLength::fit_segment); a segment is
-// halved until it is. Then locate() costs one polynomial (Estrin's scheme) and no root
-// finding. Where no fit is good enough (near cusps, where dU/ds is huge) the polynomial is
-// the start of Newton's method instead. Sequential lookups pass an ArcLengthHint, so that the
-// segment is found without a search. (math: the roots are those of the same series S that
-// at() evaluates, so S(U(s)) = s holds to rounding for the S the library reports.)
+// At build time each panel's s range is cut into segments, on each of which a polynomial of
+// degree kInverseDegree in s is fitted to roots of the panel's series found to double-double
+// precision (Newton's method in double, kept inside a bracket by bisection, then one Newton
+// step in double-double) and verified against such roots at 3 kInverseDegree points between
+// its nodes to be within rounding of U (ArcLength::fit_segment); a segment is halved until it
+// is. locate() then costs one polynomial (Estrin's scheme) and no root finding. Where no fit
+// is good enough the polynomial is the start of Newton's method instead. The roots are those
+// of the series that at() evaluates, so S(U(s)) = s to rounding for the S the library reports.
+// Sequential lookups pass an ArcLengthHint, so that the segment is found without a search.
 
 #include <scriptmotion/piecewise.hpp>
 

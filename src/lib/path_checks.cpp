@@ -48,6 +48,9 @@ SpeedMinimum speed_extremes(const PolynomialPiece<3>& piece) {
     return out;
 }
 
+// The largest |dC/dx| of a piece in its own variable x: its square stays below 1e300.
+constexpr double kLargestPieceSpeed = 1e150;
+
 }  // namespace
 
 void check_path_speed(PiecewisePolynomial<3>& path, const std::string& key, const SourceMap& source,
@@ -59,6 +62,16 @@ void check_path_speed(PiecewisePolynomial<3>& path, const std::string& key, cons
         largest = std::max(largest, minima.back().largest / (piece.end - piece.begin));
     }
     if (!(largest > 0)) source.fail(key, "the path has zero length: all control points coincide");
+    // Squares of the derivatives (|C'|^2, C'.C'') must not overflow a double: that bounds the
+    // derivatives in each piece's own variable, which are about the span between the points.
+    for (std::size_t i = 0; i < path.pieces.size(); ++i) {
+        if (!(minima[i].largest <= kLargestPieceSpeed)) {
+            source.fail(key, "the path is too large for double precision: the control points of its piece on u in [" +
+                                 number_text(path.pieces[i].begin) + ", " + number_text(path.pieces[i].end) +
+                                 "] are more than about 1e150 length units apart (the squares of its derivatives "
+                                 "would overflow); choose larger units");
+        }
+    }
 
     // Zero-length pieces (all derivatives vanish) carry no motion: drop them.
     std::vector<PolynomialPiece<3>> kept;

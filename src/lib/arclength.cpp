@@ -5,8 +5,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
-#include <type_traits>
 #include <numbers>
+#include <type_traits>
 
 namespace scriptmotion {
 namespace {
@@ -166,13 +166,8 @@ void ArcLength::add_segments(std::size_t k, double s_begin, double s_end, int de
     segment.inverse_half = 2 / (s_end - s_begin);
     segment.piece = static_cast<std::uint32_t>(panel.piece);
     segment.panel = static_cast<std::uint32_t>(k);
-    segment.x_begin = s_begin == panel_start_[k] ? panel.x0 : root(panel, s_begin);
-    segment.x_end = s_end == panel_end(k) ? panel.x1 : root(panel, s_end);
-    if (!(s_end > s_begin)) {  // a panel of zero length: s_begin is its only point
-        segments_.push_back(segment);
-        return;
-    }
-    const Fit fit = fit_segment(panel, segment);
+    // A panel of zero length has one point, s_begin, which locate() answers from x_begin.
+    const Fit fit = s_end > s_begin ? fit_segment(panel, segment) : Fit::within_rounding;
     const double mid = segment.center;
     if (fit == Fit::too_coarse && depth < kMaxSegmentDepth && mid > s_begin && mid < s_end) {
         add_segments(k, s_begin, mid, depth + 1);
@@ -180,6 +175,8 @@ void ArcLength::add_segments(std::size_t k, double s_begin, double s_end, int de
         return;
     }
     segment.newton = fit != Fit::within_rounding;
+    segment.x_begin = s_begin == panel_start_[k] ? panel.x0 : root(panel, s_begin);
+    segment.x_end = s_end == panel_end(k) ? panel.x1 : root(panel, s_end);
     segments_.push_back(segment);
 }
 
@@ -196,7 +193,9 @@ ArcLength::Fit ArcLength::fit_segment(const Panel& panel, Segment& segment) cons
     // The roots in double-double; the series of their differences from one of them in double.
     const auto& t = tables<kM>();
     std::array<DoubleDouble, kM + 1> roots{};
-    for (int k = 0; k <= kM; ++k) roots[k] = x_of(panel, root_y(panel, DoubleDouble(segment.center) + DoubleDouble(t.node[k]) / segment.inverse_half));
+    for (int k = 0; k <= kM; ++k) {
+        roots[k] = x_of(panel, root_y(panel, DoubleDouble(segment.center) + DoubleDouble(t.node[k]) / segment.inverse_half));
+    }
     const DoubleDouble reference = roots[kM / 2];
     std::array<double, kM + 1> f{};
     double largest = 0;
@@ -212,12 +211,14 @@ ArcLength::Fit ArcLength::fit_segment(const Panel& panel, Segment& segment) cons
     }
     segment.x = monomial;
     segment.x[0] = static_cast<double>(reference + monomial[0]);
-    const Fit failure = std::abs(chebyshev[kM]) + std::abs(chebyshev[kM - 1]) <= 0x1p-56 * largest ? Fit::rounding : Fit::too_coarse;
+    const bool converged = std::abs(chebyshev[kM]) + std::abs(chebyshev[kM - 1]) <= 0x1p-56 * largest;
+    const Fit failure = converged ? Fit::rounding : Fit::too_coarse;
 
     const auto& poly = path_.pieces[panel.piece];
     constexpr int kChecks = 3 * kM;  // three between each pair of nodes, on average
     for (int j = 0; j < kChecks; ++j) {
-        const double s = segment.center + (segment.s_end - segment.s_begin) / 2 * std::cos(std::numbers::pi * (j + 0.5) / kChecks);
+        const double half = (segment.s_end - segment.s_begin) / 2;
+        const double s = segment.center + half * std::cos(std::numbers::pi * (j + 0.5) / kChecks);
         const DoubleDouble exact = x_of(panel, root_y(panel, s));
         const double slope = speed(poly, static_cast<double>(exact));
         const double error = std::abs(static_cast<double>(DoubleDouble(evaluate(segment, s)) - exact)) * slope;

@@ -21,17 +21,20 @@ std::size_t edit_distance(const std::string& a, const std::string& b) {
 }
 
 std::optional<std::string> closest_name(const std::string& name, const std::vector<std::string>& candidates) {
+    // A typo changes a few letters; beyond a third of the name it is another word.
+    const std::size_t limit = std::max<std::size_t>(1, std::min<std::size_t>(3, name.size() / 3 + 1));
     std::optional<std::string> best;
     std::size_t best_distance = 0;
     for (const std::string& candidate : candidates) {
+        // The distance is at least the difference in length: a 10 MB key costs no 10 MB x 20 table.
+        const std::size_t gap = name.size() > candidate.size() ? name.size() - candidate.size() : candidate.size() - name.size();
+        if (gap > limit) continue;
         const std::size_t d = edit_distance(name, candidate);
         if (!best || d < best_distance) {
             best = candidate;
             best_distance = d;
         }
     }
-    // A typo changes a few letters; beyond a third of the name it is another word.
-    const std::size_t limit = std::max<std::size_t>(1, std::min<std::size_t>(3, name.size() / 3 + 1));
     if (!best || best_distance > limit) return std::nullopt;
     return best;
 }

@@ -3,8 +3,10 @@
 
 #include <scriptmotion/number_format.hpp>
 #include <scriptmotion/spec.hpp>
+#include <scriptmotion/text_quote.hpp>
 
 #include "edit_distance.hpp"
+#include "yaml_core_schema.hpp"
 #include "yaml_tree.hpp"
 
 #include <algorithm>
@@ -35,48 +37,6 @@ std::string item_path(const std::string& parent, std::size_t index) {
 
 bool is_plain(const YamlNode& node) { return node.kind == Kind::scalar && !node.quoted; }
 
-// YAML 1.2 core schema: [-+]?(\.[0-9]+|[0-9]+(\.[0-9]*)?)([eE][-+]?[0-9]+)? and the integers
-// 0o.. and 0x...; .inf and .nan are numbers too (rejected by the caller as not finite).
-enum class NumberKind { none, integer, real, not_finite };
-
-NumberKind classify_number(const std::string& s) {
-    static const char* const kSpecial[] = {".inf", ".Inf", ".INF", "+.inf", "+.Inf", "+.INF",
-                                           "-.inf", "-.Inf", "-.INF", ".nan", ".NaN", ".NAN"};
-    for (const char* special : kSpecial) {
-        if (s == special) return NumberKind::not_finite;
-    }
-    if (s.size() > 2 && s[0] == '0' && (s[1] == 'x' || s[1] == 'o')) {
-        const bool hex = s[1] == 'x';
-        for (std::size_t i = 2; i < s.size(); ++i) {
-            const char c = s[i];
-            const bool ok = hex ? std::isxdigit(static_cast<unsigned char>(c)) != 0 : (c >= '0' && c <= '7');
-            if (!ok) return NumberKind::none;
-        }
-        return NumberKind::integer;
-    }
-    std::size_t i = 0;
-    if (i < s.size() && (s[i] == '+' || s[i] == '-')) ++i;
-    std::size_t digits = 0, fraction_digits = 0;
-    while (i < s.size() && std::isdigit(static_cast<unsigned char>(s[i]))) ++i, ++digits;
-    bool real = false;
-    if (i < s.size() && s[i] == '.') {
-        real = true;
-        ++i;
-        while (i < s.size() && std::isdigit(static_cast<unsigned char>(s[i]))) ++i, ++fraction_digits;
-    }
-    if (digits == 0 && fraction_digits == 0) return NumberKind::none;
-    if (i < s.size() && (s[i] == 'e' || s[i] == 'E')) {
-        real = true;
-        ++i;
-        if (i < s.size() && (s[i] == '+' || s[i] == '-')) ++i;
-        std::size_t exponent_digits = 0;
-        while (i < s.size() && std::isdigit(static_cast<unsigned char>(s[i]))) ++i, ++exponent_digits;
-        if (exponent_digits == 0) return NumberKind::none;
-    }
-    if (i != s.size()) return NumberKind::none;
-    return real ? NumberKind::real : NumberKind::integer;
-}
-
 // What a node is, for "expected X, found Y" messages.
 std::string describe(const YamlNode& node) {
     switch (node.kind) {
@@ -86,10 +46,13 @@ std::string describe(const YamlNode& node) {
         case Kind::alias: return "an alias";
         case Kind::scalar: break;
     }
-    std::string text = node.value.size() > 40 ? node.value.substr(0, 40) + "..." : node.value;
-    if (node.quoted) return "the string \"" + text + "\"";
-    return "'" + text + "'";
+    const std::string tagged = node.tag.empty() || node.tag == "!" ? "" : " (tagged " + node.tag + ")";
+    if (node.quoted) return "the string " + quote_text(node.value, '"') + tagged;
+    return quote_text(node.value) + tagged;
 }
+
+// A number's text in a message, cut short when it is long (1 followed by a million zeros).
+std::string number_shown(const std::string& text) { return quote_text(text, 0); }
 
 class SpecReader {
 public:
@@ -179,7 +142,7 @@ SpecReader::Mapping SpecReader::mapping(std::uint32_t index, const std::string& 
         const std::string& name = key.value;
         if (std::find(allowed.begin(), allowed.end(), name) == allowed.end()) {
             std::vector<std::string> candidates(allowed.begin(), allowed.end());
-            std::string message = "unknown key '" + name + "'";
+            std::string message = "unknown key " + quote_text(name);
             if (auto suggestion = closest_name(name, candidates)) message += ", did you mean '" + *suggestion + "'?";
             std::string list;
             for (const auto& c : candidates) list += (list.empty() ? "" : ", ") + c;
@@ -207,7 +170,7 @@ double SpecReader::number(std::uint32_t index, const std::string& path) {
     if (s.size() > 2 && s[0] == '0' && (s[1] == 'x' || s[1] == 'o')) {
         unsigned long long v = 0;
         const auto r = std::from_chars(s.data() + 2, s.data() + s.size(), v, s[1] == 'x' ? 16 : 8);
-        if (r.ec != std::errc()) fail(path, "the number " + s + " is out of range");
+        if (r.ec != std::errc()) fail(path, "the number " + number_shown(s) + " is out of range");
         value = static_cast<double>(v);
     } else {
         const char* begin = s.data() + (s[0] == '+' ? 1 : 0);
@@ -217,23 +180,26 @@ double SpecReader::number(std::uint32_t index, const std::string& path) {
             if (std::strtod(s.c_str(), nullptr) == 0.0 && errno == ERANGE) {
                 value = 0;
             } else {
-                fail(path, "the number " + s + " does not fit in a double");
+                fail(path, "the number " + number_shown(s) + " does not fit in a double");
             }
         } else if (r.ec != std::errc()) {
             wrong_type(index, path, "a number");
         }
     }
-    if (!std::isfinite(value)) fail(path, "the number " + s + " does not fit in a double");
+    if (!std::isfinite(value)) fail(path, "the number " + number_shown(s) + " does not fit in a double");
     return value;
 }
 
 int SpecReader::integer(std::uint32_t index, const std::string& path, int min, int max) {
     const YamlNode& n = at(index, path);
-    if (!is_plain(n) || classify_number(n.value) != NumberKind::integer) wrong_type(index, path, "an integer");
+    // !!float 3 is the real 3.0, not an integer.
+    if (!is_plain(n) || classify_number(n.value) != NumberKind::integer || n.tag == "!!float") {
+        wrong_type(index, path, "an integer");
+    }
     const double value = number(index, path);
     if (value < min || value > max) {
         fail(path, "expected an integer from " + std::to_string(min) + " to " + std::to_string(max) +
-                       ", found " + n.value);
+                       ", found " + number_shown(n.value));
     }
     return static_cast<int>(value);
 }
@@ -241,8 +207,7 @@ int SpecReader::integer(std::uint32_t index, const std::string& path, int min, i
 bool SpecReader::boolean(std::uint32_t index, const std::string& path) {
     const YamlNode& n = at(index, path);
     if (is_plain(n)) {
-        if (n.value == "true" || n.value == "True" || n.value == "TRUE") return true;
-        if (n.value == "false" || n.value == "False" || n.value == "FALSE") return false;
+        if (const auto value = boolean_value(n.value)) return *value;
     }
     wrong_type(index, path, "true or false");
 }
@@ -481,7 +446,8 @@ Spec SpecReader::read() {
     if (!version) fail("", "missing key 'scriptmotion' (the format version: write 'scriptmotion: 1' first)");
     {
         const YamlNode& n = at(*version, "scriptmotion");
-        if (!(is_plain(n) && classify_number(n.value) == NumberKind::integer && number(*version, "scriptmotion") == 1)) {
+        if (!(is_plain(n) && classify_number(n.value) == NumberKind::integer && n.tag != "!!float" &&
+              number(*version, "scriptmotion") == 1)) {
             fail("scriptmotion", "expected the format version, the integer 1, found " + describe(n));
         }
     }

@@ -5,6 +5,11 @@
 
 #include "yaml_tree.hpp"
 
+#include "spec_encoding.hpp"
+#include "yaml_core_schema.hpp"
+
+#include <scriptmotion/text_quote.hpp>
+
 #include <yaml-cpp/depthguard.h>
 #include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/exceptions.h>
@@ -14,11 +19,19 @@
 #include <algorithm>
 #include <map>
 #include <sstream>
+#include <string_view>
 
 namespace scriptmotion {
 namespace {
 
-constexpr const char* kYamlTag = "tag:yaml.org,2002:";
+constexpr std::string_view kYamlTag = "tag:yaml.org,2002:";
+constexpr const char* kAllowedTags = "!!str, !!int, !!float, !!bool, !!null, !!seq and !!map";
+
+// tag:yaml.org,2002:int is written !!int.
+std::string short_tag(const std::string& tag) {
+    if (tag.rfind(kYamlTag, 0) == 0) return "!!" + tag.substr(kYamlTag.size());
+    return tag;
+}
 
 SourceLocation location_of(const YAML::Mark& mark) {
     if (mark.is_null()) return {};
@@ -51,29 +64,45 @@ public:
 
     void OnScalar(const YAML::Mark& mark, const std::string& tag, YAML::anchor_t anchor,
                   const std::string& value) override {
+        // yaml-cpp tags plain scalars "?" and quoted ones "!" (YAML's non-specific tags).
+        const std::string t = tag == "?" ? "" : short_tag(tag);
+        if (t == "!!null") {
+            if (!is_null_text(value)) mismatch(mark, t, value, "a null (~, null, or nothing)");
+            finish(add(YamlNode::Kind::null, mark, anchor));
+            return;
+        }
+        if (t == "!!int" && classify_number(value) != NumberKind::integer) {
+            mismatch(mark, t, value, "an integer (such as 4, -7, 0x1f or 0o17)");
+        }
+        if (t == "!!float") {
+            const NumberKind kind = classify_number(value);
+            if (kind == NumberKind::none || (kind == NumberKind::integer && is_hex_or_octal(value))) {
+                mismatch(mark, t, value, "a number (such as 4.5, 1e-3 or 4)");
+            }
+        }
+        if (t == "!!bool" && !boolean_value(value)) mismatch(mark, t, value, "true or false");
+        if (t == "!!seq" || t == "!!map") mismatch(mark, t, value, t == "!!seq" ? "a list" : "a mapping");
+        if (!(t.empty() || t == "!" || t == "!!str" || t == "!!int" || t == "!!float" || t == "!!bool")) {
+            unsupported(mark, t);
+        }
         const std::uint32_t index = add(YamlNode::Kind::scalar, mark, anchor);
         YamlNode& node = tree_.nodes[index];
         node.value = value;
-        // yaml-cpp tags plain scalars "?" and quoted ones "!" (YAML's non-specific tags).
-        if (tag == "!" || tag == std::string(kYamlTag) + "str") {
-            node.quoted = true;
-        } else if (!(tag.empty() || tag == "?" || tag == std::string(kYamlTag) + "int" ||
-                     tag == std::string(kYamlTag) + "float")) {
-            fail(mark, "unsupported tag '" + tag + "'");
-        }
+        node.tag = t;
+        node.quoted = t == "!" || t == "!!str";
         finish(index);
     }
 
     void OnSequenceStart(const YAML::Mark& mark, const std::string& tag, YAML::anchor_t anchor,
                          YAML::EmitterStyle::value) override {
-        check_collection_tag(mark, tag, "seq");
+        check_collection_tag(mark, tag, "!!seq", "a list");
         open_.push_back(add(YamlNode::Kind::sequence, mark, anchor));
     }
     void OnSequenceEnd() override { close(); }
 
     void OnMapStart(const YAML::Mark& mark, const std::string& tag, YAML::anchor_t anchor,
                     YAML::EmitterStyle::value) override {
-        check_collection_tag(mark, tag, "map");
+        check_collection_tag(mark, tag, "!!map", "a mapping");
         open_.push_back(add(YamlNode::Kind::mapping, mark, anchor));
     }
     void OnMapEnd() override { close(); }
@@ -85,10 +114,54 @@ private:
         throw SpecError(Diagnostic{Severity::error, tree_.file, location_of(mark), "", message});
     }
 
-    void check_collection_tag(const YAML::Mark& mark, const std::string& tag, const char* kind) const {
-        if (!(tag.empty() || tag == "?" || tag == "!" || tag == std::string(kYamlTag) + kind)) {
-            fail(mark, "unsupported tag '" + tag + "'");
+    [[noreturn]] void fail_at_next(const YAML::Mark& mark, const std::string& message) const {
+        throw SpecError(Diagnostic{Severity::error, tree_.file, location_of(mark), next_path(), message});
+    }
+
+    [[noreturn]] void mismatch(const YAML::Mark& mark, const std::string& tag, const std::string& value,
+                               const std::string& fits) const {
+        const std::string found = value.empty() ? "an empty value" : quote_text(value);
+        fail_at_next(mark, "the tag " + tag + " does not fit " + found + ": " + tag + " is for " + fits);
+    }
+
+    [[noreturn]] void unsupported(const YAML::Mark& mark, const std::string& tag) const {
+        fail_at_next(mark, "unsupported tag " + quote_text(tag) + " (the tags allowed are YAML's own " + kAllowedTags +
+                               ", where they fit the value)");
+    }
+
+    void check_collection_tag(const YAML::Mark& mark, const std::string& tag, const char* own, const char* what) const {
+        const std::string t = tag == "?" ? "" : short_tag(tag);
+        if (t.empty() || t == "!" || t == own) return;
+        if (t == "!!str" || t == "!!int" || t == "!!float" || t == "!!bool" || t == "!!null" || t == "!!seq" ||
+            t == "!!map") {
+            fail_at_next(mark, "the tag " + t + " does not fit " + what + ": " + t + " is for " +
+                                   (t == "!!seq" ? "a list" : t == "!!map" ? "a mapping" : "a scalar"));
         }
+        unsupported(mark, t);
+    }
+
+    // The key path of the node about to be added, as spec_reader.cpp names it: a mapping's value
+    // by its key, a list's item by its index, a key by the mapping that holds it.
+    std::string next_path() const {
+        std::string path;
+        for (const std::uint32_t open : open_) {
+            const YamlNode& parent = tree_.nodes[open];
+            if (parent.kind == YamlNode::Kind::sequence) {
+                path += "[" + std::to_string(parent.items.size()) + "]";
+                continue;
+            }
+            if (parent.items.size() % 2 == 0) break;  // inside a key
+            const YamlNode& key = tree_.resolve(parent.items.back());
+            path += (path.empty() ? "" : ".") + (key.kind == YamlNode::Kind::scalar ? escape_text(key.value, 40, 0) : "?");
+        }
+        // Deep nesting: the innermost part of the path says the most.
+        constexpr std::size_t kLongest = 200;
+        if (path.size() > kLongest) {
+            std::size_t cut = path.size() - kLongest;
+            while (cut < path.size() && (static_cast<unsigned char>(path[cut]) & 0xC0) == 0x80) ++cut;
+            path = "..." + path.substr(cut);
+        }
+        return path;
     }
 
     std::uint32_t add(YamlNode::Kind kind, const YAML::Mark& mark, YAML::anchor_t anchor) {
@@ -147,10 +220,7 @@ YamlTree parse_yaml(const std::string& text, const std::string& file) {
                                    "the spec is larger than " + std::to_string(kMaxSpecBytes >> 20) +
                                        " MiB, the limit for a spec"});
     }
-    if (text.find('\0') != std::string::npos) {
-        throw SpecError(Diagnostic{Severity::error, file, {}, "", "the spec is not text (it contains NUL bytes)"});
-    }
-    std::istringstream stream(text);
+    std::istringstream stream(checked_spec_text(text, file));
     try {
         YAML::Parser parser(stream);
         TreeBuilder builder(tree);
@@ -172,7 +242,7 @@ YamlTree parse_yaml(const std::string& text, const std::string& file) {
                                        std::to_string(e.depth()) + " levels)"});
     } catch (const YAML::Exception& e) {
         throw SpecError(Diagnostic{Severity::error, file, location_of(e.mark), "",
-                                   "YAML syntax error: " + e.msg});
+                                   "YAML syntax error: " + quote_text(e.msg, 0, 200)});
     }
     return tree;
 }

@@ -18,6 +18,7 @@ struct YamlNode {
     Kind kind = Kind::null;
     SourceLocation where;            ///< 1-based position of the node (of the alias, for an alias)
     bool quoted = false;             ///< scalar written in quotes (or tagged !!str): always a string
+    std::string tag;                 ///< the node's tag: !!int, !!float, !!str, ..., "!"; empty when it has none
     std::string value;               ///< scalar text
     std::vector<std::uint32_t> items;  ///< sequence: items; mapping: key, value, key, value, ...
     std::uint32_t target = 0;        ///< alias: the anchored node it stands for
@@ -40,8 +41,9 @@ struct YamlTree {
 inline constexpr std::size_t kMaxSpecBytes = 16u << 20;        ///< 16 MiB of YAML text
 inline constexpr std::uint64_t kMaxExpandedNodes = 1000000;    ///< nodes after alias expansion
 
-/// Parses exactly one YAML document. Throws SpecError for syntax errors, several documents,
-/// unsupported tags, recursive aliases and documents above the limits.
+/// Parses exactly one YAML document. Throws SpecError for text that is not UTF-8
+/// (spec_encoding.hpp), syntax errors, several documents, tags other than YAML's own or that
+/// do not fit their node (naming its key path), recursive aliases and documents above the limits.
 YamlTree parse_yaml(const std::string& text, const std::string& file);
 
 }  // namespace scriptmotion

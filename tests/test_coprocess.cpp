@@ -244,10 +244,10 @@ TEST_CASE("coprocess: a bad line stops the tool with its line number and exit st
     struct Case {
         std::string bad, message;
     };
-    for (const Case& c : std::vector<Case>{{"abc", "scriptmotion: error: <stdin>:3: 'abc' is not a number\n"},
-                                           {"2.5", "scriptmotion: error: <stdin>:3: t = 2.5 is outside the motion's time range [0, 2]\n"},
-                                           {"nan", "scriptmotion: error: <stdin>:3: 'nan' is not a number\n"},
-                                           {"1 2", "scriptmotion: error: <stdin>:3: '1 2' is not a number\n"}}) {
+    for (const Case& c : std::vector<Case>{{"abc", "scriptmotion: error: <stdin>:3:1: 'abc' is not a number\n"},
+                                           {"2.5", "scriptmotion: error: <stdin>:3:1: t = 2.5 is outside the motion's time range [0, 2]\n"},
+                                           {"nan", "scriptmotion: error: <stdin>:3:1: 'nan' is not a number\n"},
+                                           {"1 2", "scriptmotion: error: <stdin>:3:1: '1 2' is not a number\n"}}) {
         CAPTURE(c.bad);
         CoProcess tool({"eval", spec, "--times", "-", "--columns", "t,s"});
         REQUIRE(tool.read_line());  // header
@@ -273,7 +273,7 @@ TEST_CASE("coprocess: --times FILE names the file in its messages") {
     write_file(dir / "bad.txt", "0\n1\n1.5x\n");
     const CommandResult bad = run_cli("eval " + spec + " --times '" + (dir / "bad.txt").string() + "' --columns t");
     CHECK(bad.status == 2);
-    CHECK(bad.err == "scriptmotion: error: " + (dir / "bad.txt").string() + ":3: '1.5x' is not a number\n");
+    CHECK(bad.err == "scriptmotion: error: " + (dir / "bad.txt").string() + ":3:1: '1.5x' is not a number\n");
     const CommandResult missing = run_cli("eval " + spec + " --times '" + (dir / "none.txt").string() + "'");
     CHECK(missing.status == 3);
     const CommandResult both = run_cli("eval - --times -", kSpec);

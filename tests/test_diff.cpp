@@ -159,10 +159,10 @@ TEST_CASE("diff: inputs that are not outputs of eval, and files that cannot be r
     write_file(dir / "bad.csv", "t,px\n0,1\n0.5,x\n");
     const CommandResult bad = diff(a, dir / "bad.csv");
     CHECK(bad.status == 2);
-    CHECK(bad.err == "scriptmotion: error: " + (dir / "bad.csv").string() + ":3: px: 'x' is not a number\n");
+    CHECK(bad.err == "scriptmotion: error: " + (dir / "bad.csv").string() + ":3:5: px: 'x' is not a number\n");
     const CommandResult spec = diff(dir / "spec.yaml", a);
     CHECK(spec.status == 2);
-    CHECK(contains(spec.err, "spec.yaml:1: unknown column 'scriptmotion: 1' in the header"));
+    CHECK(contains(spec.err, "spec.yaml:1:1: unknown column 'scriptmotion: 1' in the header"));
     const CommandResult missing = diff(a, dir / "nothing.csv");
     CHECK(missing.status == 3);
     CHECK(contains(missing.err, "nothing.csv: cannot read"));
@@ -180,11 +180,11 @@ TEST_CASE("output table: the reader's messages name the file, line or sample, an
     };
     const std::vector<Case> cases = {
         {"", "f: empty (not an output of eval)"},
-        {"t,px\n0,1,2\n", "f:2: more values than the 2 columns of the header"},
-        {"t,px,py\n0,1\n", "f:2: 2 values, but the header has 3 columns"},
-        {"t,px,t\n", "f:1: column 't' is given twice in the header"},
-        {"t,px\n0,\n", "f:2: px: '' is not a number"},
-        {"t\tpx\n0\t1e999\n", "f:2: px: '1e999' is not a number"},
+        {"t,px\n0,1,2\n", "f:2:5: more values than the 2 columns of the header"},
+        {"t,px,py\n0,1\n", "f:2:4: 2 values, but the header has 3 columns"},
+        {"t,px,t\n", "f:1:6: column 't' is given twice in the header"},
+        {"t,px\n0,\n", "f:2:3: px: '' is not a number"},
+        {"t\tpx\n0\t1e999\n", "f:2:3: px: '1e999' is not a number"},
         {"{\"t\":0,\"p\":[1,2]}\n", "f:1: 'p' must be an array of 3 numbers"},
         {"{\"t\":0,\"p\":3}\n", "f:1: 'p' must be an array of 3 numbers"},
         {"{\"t\":0}\n{\"t\":1,\"px\":2}\n", "f:2: 'px' is not in the first sample"},

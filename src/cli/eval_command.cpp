@@ -6,6 +6,7 @@
 
 #include <scriptmotion/motion.hpp>
 #include <scriptmotion/sampling.hpp>
+#include <scriptmotion/text_quote.hpp>
 #include <scriptmotion/writers.hpp>
 
 #include <algorithm>
@@ -33,7 +34,7 @@ std::unique_ptr<Writer> make_writer(const std::string& format, std::ostream& out
     if (format == "tsv") return make_delimited_writer(out, options, '\t');
     if (format == "jsonl") return make_json_lines_writer(out, options);
     if (format == "json") return make_json_writer(out, options, info);
-    throw UsageError("--format: unknown format '" + format + "' (expected csv, tsv, json, jsonl, gltf or glb)");
+    throw UsageError("--format: unknown format " + quote_text(format) + " (expected csv, tsv, json, jsonl, gltf or glb)");
 }
 
 // The library's range checks, as usage errors (exit 2).
@@ -52,7 +53,9 @@ std::vector<double> parse_time_list(const std::string& list, const Motion& motio
         const std::size_t end = std::min(list.find(',', begin), list.size());
         const std::string item = list.substr(begin, end - begin);
         const auto t = parse_time(item);
-        if (!t) throw UsageError("--at: '" + item + "' is not a number");
+        if (!t) {
+            throw UsageError("--at item " + std::to_string(times.size() + 1) + ": " + quote_text(item) + " is not a number");
+        }
         check_in_range(*t, motion, "--at");
         times.push_back(*t);
         begin = end + 1;
@@ -145,10 +148,17 @@ void answer_times(std::istream& in, const std::string& name, const Motion& motio
     writer.flush();
     for (std::size_t number = 1; std::getline(in, line); ++number) {
         if (!line.empty() && line.back() == '\r') line.pop_back();
-        if (line.find_first_not_of(" \t") == std::string::npos) continue;
+        const std::size_t first = line.find_first_not_of(" \t");
+        if (first == std::string::npos) continue;
+        // FILE:LINE:COL of the time, its first character (columns count bytes, as for specs).
+        const std::string where = name + ":" + std::to_string(number) + ":" + std::to_string(first + 1);
         const auto t = parse_time(line);
-        if (!t) throw UsageError(name + ":" + std::to_string(number) + ": '" + line + "' is not a number");
-        check_in_range(*t, motion, name + ":" + std::to_string(number) + ": t");
+        if (!t) {
+            const std::size_t last = line.find_last_not_of(" \t");
+            throw UsageError(where + ": " + quote_text(std::string_view(line).substr(first, last + 1 - first)) +
+                             " is not a number");
+        }
+        check_in_range(*t, motion, where + ": t");
         writer.write(sampler.next(*t));
         writer.flush();
         if (!out) throw IoFailure("cannot write the answer to " + name + ":" + std::to_string(number));

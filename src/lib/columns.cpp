@@ -1,5 +1,7 @@
 #include <scriptmotion/writers.hpp>
 
+#include <scriptmotion/text_quote.hpp>
+
 #include "row_formatter.hpp"
 
 #include <algorithm>
@@ -34,7 +36,7 @@ std::vector<Column> parse_columns(const std::string& list) {
         if (it == kNames.end()) {
             std::string known;
             for (const char* n : kNames) known += std::string(known.empty() ? "" : ", ") + n;
-            throw std::invalid_argument("unknown column '" + name + "' (columns: " + known + ")");
+            throw std::invalid_argument("unknown column " + quote_text(name) + " (columns: " + known + ")");
         }
         const auto column = static_cast<Column>(it - kNames.begin());
         if (std::find(columns.begin(), columns.end(), column) != columns.end()) {

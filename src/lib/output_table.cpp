@@ -2,6 +2,7 @@
 
 #include <scriptmotion/error.hpp>
 #include <scriptmotion/number_format.hpp>
+#include <scriptmotion/text_quote.hpp>
 
 #include <nlohmann/json.hpp>
 
@@ -69,8 +70,10 @@ void parse_delimited(std::string_view text, OutputTable& table) {
     std::string_view line;
     while (lines.next(line) && blank(line)) {
     }
-    auto fail = [&](const std::string& message) -> OutputTableError {
-        return OutputTableError(table.source + ":" + std::to_string(lines.number()) + ": " + message);
+    // FILE:LINE:COL, the column (in bytes, from 1) of the cell that starts at `begin`.
+    auto fail = [&](std::size_t begin, const std::string& message) -> OutputTableError {
+        return OutputTableError(table.source + ":" + std::to_string(lines.number()) + ":" + std::to_string(begin + 1) +
+                                ": " + message);
     };
     const char separator = line.find('\t') != std::string_view::npos ? '\t' : ',';
     table.format = separator == '\t' ? TableFormat::tsv : TableFormat::csv;
@@ -80,9 +83,9 @@ void parse_delimited(std::string_view text, OutputTable& table) {
         const std::string_view name = line.substr(begin, end - begin);
         const auto column = column_named(name);
         if (!column) {
-            throw fail("unknown column '" + std::string(name) + "' in the header (columns: " + known_columns() + ")");
+            throw fail(begin, "unknown column " + quote_text(name) + " in the header (columns: " + known_columns() + ")");
         }
-        if (seen[index_of(*column)]) throw fail("column '" + std::string(name) + "' is given twice in the header");
+        if (seen[index_of(*column)]) throw fail(begin, "column '" + std::string(name) + "' is given twice in the header");
         seen[index_of(*column)] = true;
         table.columns.push_back(*column);
         if (end == line.size()) break;
@@ -95,21 +98,22 @@ void parse_delimited(std::string_view text, OutputTable& table) {
         for (std::size_t begin = 0;; ++field) {
             const std::size_t end = std::min(line.find(separator, begin), line.size());
             if (field >= width) {
-                throw fail("more values than the " + std::to_string(width) + " columns of the header");
+                throw fail(begin, "more values than the " + std::to_string(width) + " columns of the header");
             }
             const std::string_view item = line.substr(begin, end - begin);
             double value = 0;
             const auto result = std::from_chars(item.data(), item.data() + item.size(), value);
             if (item.empty() || result.ec != std::errc() || result.ptr != item.data() + item.size()) {
-                throw fail(std::string(column_name(table.columns[field])) + ": '" + std::string(item) +
-                           "' is not a number");
+                throw fail(begin, std::string(column_name(table.columns[field])) + ": " + quote_text(item) +
+                                      " is not a number");
             }
             table.values.push_back(value);
             if (end == line.size()) break;
             begin = end + 1;
         }
         if (field + 1 < width) {
-            throw fail(std::to_string(field + 1) + " values, but the header has " + std::to_string(width) + " columns");
+            throw fail(line.size(), std::to_string(field + 1) + " values, but the header has " + std::to_string(width) +
+                                        " columns");
         }
     }
 }
@@ -207,7 +211,7 @@ public:
         }
         if (skipping() || depth_ != sample_depth_) return true;
         const auto meaning = sample_key(name);
-        if (!meaning) return fail("unknown key '" + name + "' (keys: t, p, v, a, q, w, alpha, s, u, speed, " +
+        if (!meaning) return fail("unknown key " + quote_text(name) + " (keys: t, p, v, a, q, w, alpha, s, u, speed, " +
                                   "or a column name: " + known_columns() + ")");
         key_ = *meaning;
         key_name_ = name;
@@ -217,7 +221,8 @@ public:
         std::string message = e.what();
         const auto bracket = message.find("] ");
         if (message.rfind("[json.exception", 0) == 0 && bracket != std::string::npos) message.erase(0, bracket + 2);
-        error_ = "invalid JSON: " + message;
+        // nlohmann quotes the token it stopped in whole and raw (a 10 MB string, bytes that are not UTF-8).
+        error_ = "invalid JSON: " + quote_text(message, 0, 4 * kQuoteLimit);
         return false;
     }
 

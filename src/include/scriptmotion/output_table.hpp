@@ -20,7 +20,9 @@
 
 namespace scriptmotion {
 
-/// Text that is not an output of eval. what() reads "FILE:LINE: message" (or "FILE: sample N: ...").
+/// Text that is not an output of eval. what() reads "FILE:LINE:COL: message" for CSV and TSV (COL
+/// in bytes, of the cell at fault), "FILE:LINE: message" for JSON Lines, "FILE: sample N: ..." for
+/// JSON. Text from the file is quoted by quote_text (text_quote.hpp): escaped and cut short.
 class OutputTableError : public std::runtime_error {
 public:
     using std::runtime_error::runtime_error;

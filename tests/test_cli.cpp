@@ -36,15 +36,15 @@ TEST_CASE("cli: bad option values exit 2 with a message and write nothing") {
         std::string options, message;
     };
     const Case cases[] = {
-        {"--dt -1", "scriptmotion: error: --dt must be a positive number\n"},
-        {"--dt 0", "scriptmotion: error: --dt must be a positive number\n"},
-        {"--rate 0", "scriptmotion: error: --rate must be a positive number\n"},
+        {"--dt -1", "scriptmotion: error: --dt '-1': expected a positive number of seconds\n"},
+        {"--dt 0", "scriptmotion: error: --dt '0': expected a positive number of seconds\n"},
+        {"--rate 0", "scriptmotion: error: --rate '0': expected a positive number of samples per second (at least 1e-308, so that 1/HZ is finite)\n"},
         {"--at abc", "scriptmotion: error: --at item 1: 'abc' is not a number\n"},
         {"--at 1,2,x", "scriptmotion: error: --at item 3: 'x' is not a number\n"},
         {"--at 9", "scriptmotion: error: --at = 9 is outside the motion's time range [0, 4]\n"},
         {"--from 3 --to 1 --dt 0.1", "scriptmotion: error: --from 3 is after --to 1\n"},
         {"--from -1 --dt 0.1", "scriptmotion: error: --from = -1 is outside the motion's time range [0, 4]\n"},
-        {"--samples 1", "scriptmotion: error: --samples must be at least 2\n"},
+        {"--samples 1", "scriptmotion: error: --samples '1': expected an integer from 2 to 1e15\n"},
         {"--dt 0.1 --samples 3", "scriptmotion: error: --dt excludes --samples\n"},
         {"", "scriptmotion: error: give one of --dt, --rate, --samples, --at, --times\n"},
         {"--dt 1e-12", "scriptmotion: error: --dt asks for 4000000000001 samples, above the limit of 1e+08 (raise it with --max-samples)\n"},

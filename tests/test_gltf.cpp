@@ -647,11 +647,11 @@ TEST_CASE("gltf: refused requests exit 2 and leave no file") {
         {"--dt 0.1 --path-line", "apply to --format gltf and glb only"},
         {"--dt 0.1 --columns t,px -o out.gltf", "do not apply to --format gltf"},
         {"--dt 0.1 --format glb --precision 3", "do not apply to --format glb"},
-        {"--tolerance 0 -o out.gltf", "tolerance must be a positive number"},
+        {"--tolerance 0 -o out.gltf", "--tolerance '0': expected a positive finite number"},
         {"--tolerance 1e-3 --dt 0.1 -o out.gltf", "--dt excludes --tolerance"},
         {"--at 1 -o out.gltf", "at least two sample times"},
         {"--dt 1e-8 --from 1 --to 1.000001 -o out.glb", "float32"},
-        {"--dt 0.1 --mesh-size -1 -o out.gltf", "--mesh-size must be a positive number"},
+        {"--dt 0.1 --mesh-size -1 -o out.gltf", "--mesh-size '-1': expected a positive finite number"},
         {"--dt 0.1 --interpolation quadratic -o out.gltf", "--interpolation"},
         {"--dt 0.1 --up x -o out.gltf", "--up"},
     };

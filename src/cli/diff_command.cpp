@@ -1,6 +1,7 @@
 #include "diff_command.hpp"
 
 #include "exit_codes.hpp"
+#include "option_checks.hpp"
 
 #include <scriptmotion/number_format.hpp>
 #include <scriptmotion/output_table.hpp>
@@ -18,12 +19,6 @@ OutputTable read_table(const std::string& path) {
         return read_output_table(path);
     } catch (const OutputTableError& e) {
         throw UsageError(e.what());
-    }
-}
-
-void check_tolerance(double value, const char* name) {
-    if (!(value >= 0) || !std::isfinite(value)) {
-        throw UsageError(std::string(name) + " must be a finite number >= 0");
     }
 }
 
@@ -49,14 +44,12 @@ void print_aligned(std::ostream& out, const std::vector<std::vector<std::string>
 void setup_diff(CLI::App& app, DiffOptions& o) {
     app.add_option("A", o.a, "first output of eval (csv, tsv, json or jsonl; - for standard input)")->required();
     app.add_option("B", o.b, "second output of eval")->required();
-    app.add_option("--abs", o.abs, "absolute tolerance (default 0)");
-    app.add_option("--rel", o.rel, "relative tolerance, of the larger magnitude (default 0)");
+    add_number_option(app, "--abs", o.abs, kNotNegative, "absolute tolerance (default 0)");
+    add_number_option(app, "--rel", o.rel, kNotNegative, "relative tolerance, of the larger magnitude (default 0)");
     app.add_option("--columns", o.columns, "comma-separated columns to compare (default all)");
 }
 
 int run_diff(const DiffOptions& o) {
-    check_tolerance(o.abs, "--abs");
-    check_tolerance(o.rel, "--rel");
     if (o.a == "-" && o.b == "-") throw UsageError("A and B cannot both be standard input");
     std::vector<Column> only;
     if (!o.columns.empty()) {

@@ -1,6 +1,7 @@
 #include "eval_command.hpp"
 
 #include "exit_codes.hpp"
+#include "option_checks.hpp"
 #include "output_file.hpp"
 #include "spec_input.hpp"
 
@@ -80,21 +81,22 @@ DocumentInfo window(const EvalOptions& o, const Motion& motion) {
 SampleTimes sample_times(const EvalOptions& o, const Motion& motion, const DocumentInfo& info) {
     const double t0 = info.t0, t1 = info.t1;
     if (!o.at.empty()) return SampleTimes::listed(parse_time_list(o.at, motion));
-    if (o.samples) {
-        if (*o.samples < 2) throw UsageError("--samples must be at least 2");
+    if (o.samples) {  // 2 <= N <= 1e15 (option_checks.hpp)
         if (static_cast<double>(*o.samples) > o.max_samples) {
             throw UsageError("--samples " + std::to_string(*o.samples) + " is above the limit of " +
                              number_text(o.max_samples) + " (raise it with --max-samples)");
         }
         return SampleTimes::evenly(t0, t1, *o.samples);
     }
-    const double dt = o.dt ? *o.dt : 1 / *o.rate;
+    const double dt = o.dt ? *o.dt : 1 / *o.rate;  // positive and finite (option_checks.hpp)
     const char* name = o.dt ? "--dt" : "--rate";
-    if (!(dt > 0) || !std::isfinite(dt)) throw UsageError(std::string(name) + " must be a positive number");
-    const double count = std::floor((t1 - t0) / dt) + 1;
+    // At least t0 and t1 (SampleTimes::every); a tiny dt can ask for more than a double counts.
+    const double count = std::max(std::floor((t1 - t0) / dt) + 1, t1 > t0 ? 2.0 : 1.0);
     if (!(count <= o.max_samples)) {
-        throw UsageError(std::string(name) + " asks for " + number_text(count) + " samples, above the limit of " +
-                         number_text(o.max_samples) + " (raise it with --max-samples)");
+        throw UsageError(std::string(name) + " asks for " +
+                         (std::isfinite(count) ? number_text(count) : "more than " + number_text(kMaxCount)) +
+                         " samples, above the limit of " + number_text(o.max_samples) +
+                         " (raise it with --max-samples)");
     }
     return SampleTimes::every(t0, t1, dt);
 }
@@ -104,17 +106,11 @@ GltfOptions gltf_options(const EvalOptions& o, const std::string& format) {
     if (!o.columns.empty() || o.precision != 0 || o.body_frame) {
         throw UsageError("--columns, --precision and --body-frame do not apply to --format " + format);
     }
-    if (o.tolerance && (!(*o.tolerance > 0) || !std::isfinite(*o.tolerance))) {
-        throw UsageError("--tolerance must be a positive number");
-    }
     GltfOptions g;
     g.binary = format == "glb";
     g.interpolation = o.interpolation == "linear" ? GltfInterpolation::linear : GltfInterpolation::cubic;
     g.mesh = !o.no_mesh;
-    if (o.mesh_size) {
-        if (!(*o.mesh_size > 0) || !std::isfinite(*o.mesh_size)) throw UsageError("--mesh-size must be a positive number");
-        g.mesh_size = *o.mesh_size;
-    }
+    if (o.mesh_size) g.mesh_size = *o.mesh_size;
     g.path_line = o.path_line;
     g.z_up = o.up == "z";
     return g;
@@ -170,29 +166,30 @@ void answer_times(std::istream& in, const std::string& name, const Motion& motio
 
 void setup_eval(CLI::App& app, EvalOptions& o) {
     app.add_option("SPEC", o.spec, "spec file (YAML), - for standard input")->required();
-    auto* dt = app.add_option("--dt", o.dt, "sample every SECONDS");
-    auto* rate = app.add_option("--rate", o.rate, "sample at HZ samples per second");
-    auto* samples = app.add_option("--samples", o.samples, "N samples evenly over the range, both ends included");
+    auto* dt = add_number_option(app, "--dt", o.dt, kPositiveSeconds, "sample every SECONDS");
+    auto* rate = add_number_option(app, "--rate", o.rate, kRate, "sample at HZ samples per second");
+    auto* samples = add_number_option(app, "--samples", o.samples, kSampleCount,
+                                      "N samples evenly over the range, both ends included");
     auto* at = app.add_option("--at", o.at, "just these times, comma-separated");
     auto* times = app.add_option("--times", o.times, "times listed in FILE, one per line (- for standard input)");
-    auto* tolerance = app.add_option("--tolerance", o.tolerance,
-                                     "glTF: choose the keys so that the viewer's curve stays within TOL of the motion "
-                                     "(length units; radians for rotation)");
+    auto* tolerance = add_number_option(app, "--tolerance", o.tolerance, kPositiveLength,
+                                        "glTF: choose the keys so that the viewer's curve stays within TOL of the "
+                                        "motion (length units; radians for rotation)");
     for (auto* a : {dt, rate, samples, at, times, tolerance})
         for (auto* b : {dt, rate, samples, at, times, tolerance})
             if (a != b) a->excludes(b);
-    app.add_option("--from", o.from, "start of the window to sample");
-    app.add_option("--to", o.to, "end of the window to sample");
+    add_number_option(app, "--from", o.from, kAnyTime, "start of the window to sample");
+    add_number_option(app, "--to", o.to, kAnyTime, "end of the window to sample");
     app.add_option("--format", o.format, "csv, tsv, json, jsonl, gltf or glb (default from -o's extension, else csv)");
     app.add_option("--columns", o.columns, "comma-separated columns to write, in order");
-    app.add_option("--precision", o.precision, "N significant digits instead of shortest round trip")
-        ->check(CLI::Range(1, 17));
+    add_number_option(app, "--precision", o.precision, kPrecision, "N significant digits instead of shortest round trip");
     app.add_flag("--body-frame", o.body_frame, "angular velocity and acceleration in the body frame");
     app.add_option("-o,--output", o.output, "write to FILE (atomically) instead of standard output");
-    app.add_option("--max-samples", o.max_samples, "refuse to write more samples than this (default 1e8)");
+    add_number_option(app, "--max-samples", o.max_samples, kSampleLimit, "refuse to write more samples than this (default 1e8)");
     app.add_option("--interpolation", o.interpolation, "glTF: cubic (CUBICSPLINE with exact tangents, default) or linear")
         ->check(CLI::IsMember({"cubic", "linear"}));
-    app.add_option("--mesh-size", o.mesh_size, "glTF: the body box's longest edge (default 5% of the path's size)");
+    add_number_option(app, "--mesh-size", o.mesh_size, kPositiveLength,
+                      "glTF: the body box's longest edge (default 5% of the path's size)");
     app.add_flag("--no-mesh", o.no_mesh, "glTF: no box on the animated node");
     app.add_flag("--path-line", o.path_line, "glTF: add the path as a line");
     app.add_option("--up", o.up, "glTF: the spec's up axis: y (default) or z (adds a parent node turning Z-up into Y-up)")

@@ -1,6 +1,7 @@
 #include "info_command.hpp"
 
 #include "exit_codes.hpp"
+#include "option_checks.hpp"
 #include "spec_input.hpp"
 
 #include <scriptmotion/number_format.hpp>
@@ -40,10 +41,12 @@ std::string json_string(const std::string& s) {
 void setup_info(CLI::App& app, InfoOptions& o) {
     app.add_option("SPEC", o.spec, "spec file (YAML), - for standard input")->required();
     app.add_flag("--json", o.json, "machine-readable output");
-    app.add_option("--max-speed", o.max_speed, "exit 1 if |v| exceeds this anywhere");
-    app.add_option("--max-accel", o.max_accel, "exit 1 if |a| exceeds this anywhere");
-    app.add_option("--max-angular-speed", o.max_angular_speed, "exit 1 if |omega| exceeds this anywhere");
-    app.add_option("--max-angular-accel", o.max_angular_accel, "exit 1 if |alpha| exceeds this anywhere");
+    add_number_option(app, "--max-speed", o.max_speed, kNotNegative, "exit 1 if |v| exceeds this anywhere");
+    add_number_option(app, "--max-accel", o.max_accel, kNotNegative, "exit 1 if |a| exceeds this anywhere");
+    add_number_option(app, "--max-angular-speed", o.max_angular_speed, kNotNegative,
+                      "exit 1 if |omega| exceeds this anywhere");
+    add_number_option(app, "--max-angular-accel", o.max_angular_accel, kNotNegative,
+                      "exit 1 if |alpha| exceeds this anywhere");
 }
 
 int run_info(const InfoOptions& o, std::ostream& out) {

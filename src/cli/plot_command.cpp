@@ -1,6 +1,7 @@
 #include "plot_command.hpp"
 
 #include "exit_codes.hpp"
+#include "option_checks.hpp"
 #include "output_file.hpp"
 #include "spec_input.hpp"
 
@@ -13,13 +14,14 @@ namespace scriptmotion::cli {
 void setup_plot(CLI::App& app, PlotCommandOptions& o) {
     app.add_option("SPEC", o.spec, "spec file (YAML), - for standard input")->required();
     app.add_option("-o,--output", o.output, "write the SVG to FILE (atomically) instead of standard output");
-    app.add_option("--dt", o.dt, "a ball every SECONDS (default: the window's duration / 24)");
-    app.add_option("--from", o.from, "start of the window to draw");
-    app.add_option("--to", o.to, "end of the window to draw");
+    add_number_option(app, "--dt", o.dt, kPositiveSeconds, "a ball every SECONDS (default: the window's duration / 24)");
+    add_number_option(app, "--from", o.from, kAnyTime, "start of the window to draw");
+    add_number_option(app, "--to", o.to, kAnyTime, "end of the window to draw");
     app.add_option("--view", o.view, "projection: xy, xz, yz or iso (default: the plane where the path is largest)")
         ->check(CLI::IsMember({"auto", "xy", "xz", "yz", "iso"}));
-    app.add_option("--scale-v", o.scale_v, "velocity arrow length per unit of speed (default 1/12)");
-    app.add_option("--scale-a", o.scale_a, "acceleration arrow length per unit of acceleration (default 1/12)");
+    add_number_option(app, "--scale-v", o.scale_v, kNotNegative, "velocity arrow length per unit of speed (default 1/12)");
+    add_number_option(app, "--scale-a", o.scale_a, kNotNegative,
+                      "acceleration arrow length per unit of acceleration (default 1/12)");
 }
 
 int run_plot(const PlotCommandOptions& o) {

@@ -14,7 +14,10 @@ SampleTimes SampleTimes::every(double t0, double t1, double dt) {
     s.t1_ = t1;
     s.step_ = dt;
     const double n = std::round((t1 - t0) / dt);
-    if (std::abs(t0 + n * dt - t1) <= 1e-9 * dt) {
+    if (dt > t1 - t0 && t1 > t0) {  // a step longer than the range still gives both ends
+        s.count_ = 2;
+        s.exact_end_ = true;
+    } else if (std::abs(t0 + n * dt - t1) <= 1e-9 * dt) {
         s.count_ = static_cast<std::size_t>(n) + 1;
         s.exact_end_ = true;
     } else {

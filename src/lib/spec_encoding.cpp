@@ -77,6 +77,15 @@ std::string checked_spec_text(const std::string& text, const std::string& file) 
     out.reserve(text.size() - start);
     int line = 1, column = 1;
     for (std::size_t at = start; at < text.size();) {
+        // A run of printable ASCII (most of a spec) is copied whole.
+        std::size_t run = at;
+        while (run < text.size() && ((text[run] >= 0x20 && text[run] < 0x7F) || text[run] == '\t')) ++run;
+        if (run > at) {
+            out.append(text, at, run - at);
+            column += static_cast<int>(run - at);
+            at = run;
+            continue;
+        }
         const Utf8Char c = decode_utf8(text, at);
         if (c.problem != Utf8Char::Problem::none) {
             fail(line, column, "the spec is not valid UTF-8: " + utf8_problem(text, at, c) + " (save the file as UTF-8)");

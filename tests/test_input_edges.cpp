@@ -257,7 +257,7 @@ TEST_CASE("input edges: a 10 MB bad --times line gives a short, escaped message 
     CHECK_FALSE(fs::exists(dir.path / "out.csv"));
 }
 
-TEST_CASE("input edges: --at items and --columns names are numbered, quoted and escaped") {
+TEST_CASE("input edges: --at items, --columns names and named choices are numbered, quoted and escaped") {
     const std::string spec = quoted(kExample);
     CHECK(refused(run_cli("eval " + spec + " --at '0,1,\t2x\xff'")) ==
           "scriptmotion: error: --at item 3: '\\t2x\\xff' is not a number\n");
@@ -271,6 +271,12 @@ TEST_CASE("input edges: --at items and --columns names are numbered, quoted and 
     CHECK(long_column.size() < 400);
     CHECK(long_column.find("...' (100000 bytes) (columns: t, px,") != std::string::npos);
     CHECK(refused(run_cli("eval " + spec + " --dt 1 --format 'x\ty'")).rfind("scriptmotion: error: --format: unknown format 'x\\ty' (", 0) == 0);
+    CHECK(refused(run_cli("plot " + spec + " --view 'x\ty\x1b'")) ==
+          "scriptmotion: error: --view: 'x\\ty\\x1b' is not one of auto, xy, xz, yz, iso\n");
+    CHECK(refused(run_cli("eval " + spec + " --dt 1 --format gltf --up '" + std::string(1000, 'u') + "'")) ==
+          "scriptmotion: error: --up: '" + std::string(80, 'u') + "...' (1000 bytes) is not one of y, z\n");
+    CHECK(refused(run_cli("eval " + spec + " --dt 1 --format gltf --interpolation '\xff'")) ==
+          "scriptmotion: error: --interpolation: '\\xff' is not one of cubic, linear\n");
 }
 
 TEST_CASE("input edges: diff locates a bad cell at FILE:LINE:COL and quotes at most 80 characters of it") {

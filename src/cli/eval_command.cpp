@@ -187,13 +187,13 @@ void setup_eval(CLI::App& app, EvalOptions& o) {
     app.add_option("-o,--output", o.output, "write to FILE (atomically) instead of standard output");
     add_number_option(app, "--max-samples", o.max_samples, kSampleLimit, "refuse to write more samples than this (default 1e8)");
     app.add_option("--interpolation", o.interpolation, "glTF: cubic (CUBICSPLINE with exact tangents, default) or linear")
-        ->check(CLI::IsMember({"cubic", "linear"}));
+        ->check(one_of({"cubic", "linear"}));
     add_number_option(app, "--mesh-size", o.mesh_size, kPositiveLength,
                       "glTF: the body box's longest edge (default 5% of the path's size)");
     app.add_flag("--no-mesh", o.no_mesh, "glTF: no box on the animated node");
     app.add_flag("--path-line", o.path_line, "glTF: add the path as a line");
     app.add_option("--up", o.up, "glTF: the spec's up axis: y (default) or z (adds a parent node turning Z-up into Y-up)")
-        ->check(CLI::IsMember({"y", "z"}));
+        ->check(one_of({"y", "z"}));
     app.add_flag("--verbose", o.verbose, "glTF: print the key count and the largest error found");
 }
 

@@ -16,6 +16,21 @@ double checked_number(const std::string& option, const std::string& text, const 
     return *value;
 }
 
+CLI::Validator one_of(std::vector<std::string> choices) {
+    std::string list, braces;
+    for (const std::string& c : choices) {
+        list += (list.empty() ? "" : ", ") + c;
+        braces += (braces.empty() ? "{" : ",") + c;
+    }
+    return CLI::Validator(
+        [choices, list](std::string& value) {
+            for (const std::string& c : choices)
+                if (value == c) return std::string();
+            return quote_text(value) + " is not one of " + list;
+        },
+        braces + "}");
+}
+
 CLI::Option* add_number_option(CLI::App& app, const std::string& name, const NumberRule& rule,
                                std::function<void(double)> store, const std::string& description) {
     CLI::Option* option = app.add_option_function<std::string>(

@@ -12,6 +12,7 @@
 #include <limits>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace scriptmotion::cli {
 
@@ -38,6 +39,10 @@ inline constexpr NumberRule kRate{"a positive number of samples per second (at l
 inline constexpr NumberRule kSampleCount{"an integer from 2 to 1e15", 2, false, kMaxCount, true};
 inline constexpr NumberRule kSampleLimit{"an integer from 1 to 1e15", 1, false, kMaxCount, true};
 inline constexpr NumberRule kPrecision{"an integer from 1 to 17", 1, false, 17, true};
+
+/// A CLI11 check that a value is one of `choices`; the message quotes the value (quote_text):
+/// --view: 'x\ty' is not one of auto, xy, xz, yz, iso.
+CLI::Validator one_of(std::vector<std::string> choices);
 
 /// text as a value of `option` (surrounding spaces and a leading '+' allowed). Throws
 /// CLI::ValidationError "OPTION 'TEXT': expected ..." unless it is a number the rule allows.

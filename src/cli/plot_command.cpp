@@ -18,7 +18,7 @@ void setup_plot(CLI::App& app, PlotCommandOptions& o) {
     add_number_option(app, "--from", o.from, kAnyTime, "start of the window to draw");
     add_number_option(app, "--to", o.to, kAnyTime, "end of the window to draw");
     app.add_option("--view", o.view, "projection: xy, xz, yz or iso (default: the plane where the path is largest)")
-        ->check(CLI::IsMember({"auto", "xy", "xz", "yz", "iso"}));
+        ->check(one_of({"auto", "xy", "xz", "yz", "iso"}));
     add_number_option(app, "--scale-v", o.scale_v, kNotNegative, "velocity arrow length per unit of speed (default 1/12)");
     add_number_option(app, "--scale-a", o.scale_a, kNotNegative,
                       "acceleration arrow length per unit of acceleration (default 1/12)");

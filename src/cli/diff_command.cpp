@@ -7,7 +7,6 @@
 #include <scriptmotion/output_table.hpp>
 
 #include <array>
-#include <cmath>
 #include <iostream>
 #include <vector>
 

@@ -9,6 +9,16 @@ target_compile_definitions(scriptmotion_tests PRIVATE
   SCRIPTMOTION_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   SCRIPTMOTION_CLI="$<TARGET_FILE:scriptmotion_cli>")
 add_dependencies(scriptmotion_tests scriptmotion_cli)
+
+# Preloaded by test_output_files.cpp to play a file system without O_TMPFILE. Built without the
+# sanitizers, so that it brings no sanitizer runtime of its own into the tool's process.
+add_library(scriptmotion_no_o_tmpfile MODULE no_o_tmpfile.cpp)
+target_compile_options(scriptmotion_no_o_tmpfile PRIVATE -fno-sanitize=all)
+target_link_options(scriptmotion_no_o_tmpfile PRIVATE -fno-sanitize=all)
+target_link_libraries(scriptmotion_no_o_tmpfile PRIVATE ${CMAKE_DL_LIBS})
+target_compile_definitions(scriptmotion_tests PRIVATE
+  SCRIPTMOTION_NO_O_TMPFILE="$<TARGET_FILE:scriptmotion_no_o_tmpfile>")
+add_dependencies(scriptmotion_tests scriptmotion_no_o_tmpfile)
 add_test(NAME unit COMMAND scriptmotion_tests)
 
 # The golden numbers, recomputed independently with scipy (scripts/test passes the Python of

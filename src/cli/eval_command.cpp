@@ -10,10 +10,14 @@
 
 #include <algorithm>
 #include <stdexcept>
+#include <cerrno>
 #include <charconv>
 #include <cmath>
+#include <cstring>
 #include <fstream>
 #include <iostream>
+#include <sys/stat.h>
+#include <unistd.h>
 
 namespace scriptmotion::cli {
 namespace {
@@ -136,10 +140,17 @@ void report_gltf(const EvalOptions& o, const GltfReport& r) {
     }
 }
 
+// The --times input, checked before anything is written: a folder opens, but cannot be read.
+void check_times_input(const std::string& path, const std::string& name) {
+    struct stat info {};
+    const int status = path == "-" ? ::fstat(STDIN_FILENO, &info) : ::stat(path.c_str(), &info);
+    if (status == 0 && S_ISDIR(info.st_mode)) throw IoFailure(name + ": cannot read: is a directory");
+}
+
 // Co-process mode: answer each line as it arrives and flush, so a driver can wait for it.
 // The header (CSV/TSV) or document opening (JSON) is flushed before the first line is read.
 void answer_times(std::istream& in, const std::string& name, const Motion& motion, Writer& writer,
-                  std::ostream& out) {
+                  OutputFile& out) {
     Sampler sampler(motion);
     std::string line;
     writer.flush();
@@ -151,7 +162,7 @@ void answer_times(std::istream& in, const std::string& name, const Motion& motio
         check_in_range(*t, motion, name + ":" + std::to_string(number) + ": t");
         writer.write(sampler.next(*t));
         writer.flush();
-        if (!out) throw IoFailure("cannot write the answer to " + name + ":" + std::to_string(number));
+        out.check();
     }
     if (in.bad()) throw IoFailure(name + ": cannot read");
 }
@@ -227,12 +238,14 @@ int run_eval(const EvalOptions& o) {
             std::ifstream file;
             if (o.times != "-") {
                 file.open(o.times);
-                if (!file) throw IoFailure(o.times + ": cannot read");
+                if (!file) throw IoFailure(o.times + ": cannot open: " + std::strerror(errno));
             }
+            const std::string name = o.times == "-" ? "<stdin>" : o.times;
+            check_times_input(o.times, name);
             std::istream& in = o.times == "-" ? std::cin : file;
-            OutputFile output(o.output);
+            OutputFile output(o.output, {{o.spec, "spec"}, {o.times, "--times file"}});
             auto writer = open_writer(output.stream());
-            answer_times(in, o.times == "-" ? "<stdin>" : o.times, motion, *writer, output.stream());
+            answer_times(in, name, motion, *writer, output);
             writer->finish();
             output.commit();
             if (gltf_writer) report_gltf(o, gltf_writer->report());
@@ -243,7 +256,7 @@ int run_eval(const EvalOptions& o) {
                                                                    gltf_options(o, format).interpolation,
                                                                    static_cast<std::size_t>(std::clamp(o.max_samples, 2.0, 1e15))))
                         : sample_times(o, motion, info);
-        OutputFile output(o.output);
+        OutputFile output(o.output, {{o.spec, "spec"}});
         auto writer = open_writer(output.stream());
         Sampler(motion).run(times, *writer);
         writer->finish();

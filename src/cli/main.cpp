@@ -5,6 +5,7 @@
 #include "exit_codes.hpp"
 #include "plot_command.hpp"
 #include "info_command.hpp"
+#include "standard_output.hpp"
 #include "validate_command.hpp"
 
 #include <scriptmotion/error.hpp>
@@ -16,10 +17,9 @@
 using namespace scriptmotion;
 using namespace scriptmotion::cli;
 
-int main(int argc, char** argv) {
-    // Nothing here uses C stdio: unsynchronised, std::cout's large writes go straight to the
-    // file descriptor instead of being copied through stdout's buffer first.
-    std::ios::sync_with_stdio(false);
+namespace {
+
+int run_command(int argc, char** argv) {
     CLI::App app{"scriptmotion: the exact motion state Y(t) of a spline-driven scripted body"};
     app.set_version_flag("--version", std::string("scriptmotion ") + kVersion);
     app.require_subcommand(1);
@@ -69,4 +69,14 @@ int main(int argc, char** argv) {
         return kExitBadInput;
     }
     return kExitBadInput;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    // Nothing here uses C stdio; std::cout writes through StandardOutput's buffer, which
+    // checks every write (large ones go straight to the file descriptor).
+    std::ios::sync_with_stdio(false);
+    StandardOutput standard_output;
+    return standard_output.finish(run_command(argc, argv));
 }

@@ -37,7 +37,7 @@ int run_plot(const PlotCommandOptions& o) {
     options.scale_acceleration = o.scale_a;
     try {
         plot_ball_times(motion, options);  // check the options before any file is made
-        OutputFile output(o.output);
+        OutputFile output(o.output, {{o.spec, "spec"}});
         write_svg_plot(output.stream(), motion, options);
         output.commit();
     } catch (const std::invalid_argument& e) {

@@ -157,10 +157,10 @@ private:
     void (*previous_sigpipe_)(int) = SIG_DFL;
 };
 
-std::string spec_path(const std::string& test) {
-    const auto dir = temp_dir(test);
-    write_file(dir / "spec.yaml", kSpec);
-    return (dir / "spec.yaml").string();
+// spec.yaml in the test's scratch folder.
+std::string spec_path(const ScratchDir& scratch) {
+    write_file(scratch / "spec.yaml", kSpec);
+    return (scratch / "spec.yaml").string();
 }
 
 // The CSV lines (header left out) that `eval --at TIMES` writes, to compare the answers with.
@@ -178,7 +178,8 @@ std::vector<std::string> batch_lines(const std::string& spec, const std::string&
 }  // namespace
 
 TEST_CASE("coprocess: each time written to --times - is answered before the next is read") {
-    const std::string spec = spec_path("coprocess-csv");
+    const ScratchDir scratch("coprocess-csv");
+    const std::string spec = spec_path(scratch);
     CoProcess tool({"eval", spec, "--times", "-"});
     // The header comes before any time is written.
     const auto header = tool.read_line();
@@ -203,7 +204,8 @@ TEST_CASE("coprocess: each time written to --times - is answered before the next
 }
 
 TEST_CASE("coprocess: json lines and json answer line by line too") {
-    const std::string spec = spec_path("coprocess-json");
+    const ScratchDir scratch("coprocess-json");
+    const std::string spec = spec_path(scratch);
     {
         CoProcess tool({"eval", spec, "--times", "-", "--format", "jsonl", "--columns", "t,px,py,pz,speed"});
         for (const std::string t : {"0.5", "1"}) {
@@ -240,7 +242,8 @@ TEST_CASE("coprocess: json lines and json answer line by line too") {
 }
 
 TEST_CASE("coprocess: a bad line stops the tool with its line number and exit status 2") {
-    const std::string spec = spec_path("coprocess-bad");
+    const ScratchDir scratch("coprocess-bad");
+    const std::string spec = spec_path(scratch);
     struct Case {
         std::string bad, message;
     };
@@ -263,7 +266,8 @@ TEST_CASE("coprocess: a bad line stops the tool with its line number and exit st
 }
 
 TEST_CASE("coprocess: --times FILE names the file in its messages") {
-    const auto dir = temp_dir("coprocess-file");
+    const ScratchDir scratch("coprocess-file");
+    const auto& dir = scratch.path;
     write_file(dir / "spec.yaml", kSpec);
     write_file(dir / "times.txt", "0\n1\n\n2\n");
     const std::string spec = std::string("'").append((dir / "spec.yaml").string()).append("'");

@@ -27,11 +27,10 @@ timing:
 
 std::string quoted(const std::filesystem::path& path) { return std::string("'").append(path.string()).append("'"); }
 
-// A folder holding spec.yaml.
-std::filesystem::path folder(const std::string& test) {
-    const auto dir = temp_dir(test);
-    write_file(dir / "spec.yaml", kSpec);
-    return dir;
+// The test's scratch folder, with spec.yaml in it.
+std::filesystem::path folder(const ScratchDir& scratch) {
+    write_file(scratch / "spec.yaml", kSpec);
+    return scratch.path;
 }
 
 // eval spec.yaml OPTIONS -o FILE.
@@ -59,7 +58,8 @@ void edit(const std::filesystem::path& file, const std::string& from, const std:
 }  // namespace
 
 TEST_CASE("diff: outputs of the same sampling agree, in any pair of formats") {
-    const auto dir = folder("diff-agree");
+    const ScratchDir scratch("diff-agree");
+    const auto dir = folder(scratch);
     const auto csv = eval_to(dir, "a.csv", "--dt 0.1");
     const auto tsv = eval_to(dir, "a.tsv", "--dt 0.1");
     const auto json = eval_to(dir, "a.json", "--dt 0.1");
@@ -82,7 +82,8 @@ TEST_CASE("diff: outputs of the same sampling agree, in any pair of formats") {
 }
 
 TEST_CASE("diff: one value that differs is found, with its column, row and time") {
-    const auto dir = folder("diff-one");
+    const ScratchDir scratch("diff-one");
+    const auto dir = folder(scratch);
     const auto a = eval_to(dir, "a.csv", "--dt 0.5");
     const auto b = eval_to(dir, "b.csv", "--dt 0.5");
     // Row 2 is t = 0.5; its px is 0.8153544419949645 (see the CSV): change the last digit.
@@ -118,7 +119,8 @@ TEST_CASE("diff: one value that differs is found, with its column, row and time"
 }
 
 TEST_CASE("diff: files of different shape cannot be compared (exit 2, saying which)") {
-    const auto dir = folder("diff-shape");
+    const ScratchDir scratch("diff-shape");
+    const auto dir = folder(scratch);
     const auto a = eval_to(dir, "a.csv", "--dt 0.1");
     struct Case {
         std::string file, options, message;
@@ -154,7 +156,8 @@ TEST_CASE("diff: files of different shape cannot be compared (exit 2, saying whi
 }
 
 TEST_CASE("diff: inputs that are not outputs of eval, and files that cannot be read") {
-    const auto dir = folder("diff-bad");
+    const ScratchDir scratch("diff-bad");
+    const auto dir = folder(scratch);
     const auto a = eval_to(dir, "a.csv", "--samples 3");
     write_file(dir / "bad.csv", "t,px\n0,1\n0.5,x\n");
     const CommandResult bad = diff(a, dir / "bad.csv");

@@ -28,16 +28,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// temp_dir(), removed at the end of the test.
-struct ScratchDir {
-    explicit ScratchDir(const std::string& name) : path(temp_dir(name)) {}
-    ~ScratchDir() { std::error_code ignored; fs::remove_all(path, ignored); }
-    ScratchDir(const ScratchDir&) = delete;
-    ScratchDir& operator=(const ScratchDir&) = delete;
-    fs::path operator/(const std::string& name) const { return path / name; }
-    fs::path path;
-};
-
 fs::path example_path(const std::string& name) { return fs::path(SCRIPTMOTION_SOURCE_DIR) / "specs" / "examples" / name; }
 
 std::vector<fs::path> examples() {

@@ -38,7 +38,8 @@ std::vector<std::array<double, 2>> ball_centres(const std::string& svg) {
 }  // namespace
 
 TEST_CASE("plot: writes an SVG with one ball per sample") {
-    const fs::path dir = temp_dir("plot");
+    const ScratchDir scratch("plot");
+    const fs::path& dir = scratch.path;
     const struct {
         std::string options;
         std::size_t balls;
@@ -116,7 +117,8 @@ TEST_CASE("plot: automatic view drops the axis of smallest range") {
 }
 
 TEST_CASE("plot: bad options exit 2 and write nothing") {
-    const fs::path dir = temp_dir("plot-bad");
+    const ScratchDir scratch("plot-bad");
+    const fs::path& dir = scratch.path;
     const fs::path out = dir / "out.svg";
     for (const char* options : {"--dt 0", "--dt -1", "--dt 1e-9", "--view top", "--scale-v -1", "--scale-a nan",
                                 "--from 5", "--from 3 --to 1", "--to -1", "--frobnicate"}) {

@@ -106,6 +106,19 @@ inline std::filesystem::path temp_dir(const std::string& name) {
     return dir;
 }
 
+/// temp_dir(), removed at the end of the test, also when a REQUIRE ends it early.
+struct ScratchDir {
+    explicit ScratchDir(const std::string& name) : path(temp_dir(name)) {}
+    ~ScratchDir() {
+        std::error_code ignored;
+        std::filesystem::remove_all(path, ignored);
+    }
+    ScratchDir(const ScratchDir&) = delete;
+    ScratchDir& operator=(const ScratchDir&) = delete;
+    std::filesystem::path operator/(const std::string& name) const { return path / name; }
+    std::filesystem::path path;
+};
+
 inline std::string read_file(const std::filesystem::path& path) {
     std::ifstream in(path, std::ios::binary);
     std::ostringstream s;

@@ -36,10 +36,10 @@ rotation:
   fixed: [1, 2, 3, 4]
 )";
 
-std::filesystem::path spec_file(const std::string& test) {
-    const auto dir = temp_dir(test);
-    write_file(dir / "spec.yaml", kSpec);
-    return dir / "spec.yaml";
+// spec.yaml in the test's scratch folder.
+std::filesystem::path spec_file(const ScratchDir& scratch) {
+    write_file(scratch / "spec.yaml", kSpec);
+    return scratch / "spec.yaml";
 }
 
 std::string quoted(const std::filesystem::path& path) { return std::string("'").append(path.string()).append("'"); }
@@ -92,7 +92,8 @@ void check_sample(const ordered_json& sample, const OutputTable& csv, std::size_
 }  // namespace
 
 TEST_CASE("writers: json, jsonl and tsv read back to exactly the numbers of the csv") {
-    const auto spec = spec_file("writers-formats");
+    const ScratchDir scratch("writers-formats");
+    const auto spec = spec_file(scratch);
     for (const std::string sampling : {"--samples 9", "--dt 0.1", "--at 0.25,1,2.25"}) {
         CAPTURE(sampling);
         const OutputTable csv = csv_table(spec, sampling);
@@ -144,7 +145,8 @@ TEST_CASE("writers: json, jsonl and tsv read back to exactly the numbers of the 
 }
 
 TEST_CASE("writers: the text of every number is the same in csv and json") {
-    const auto spec = spec_file("writers-text");
+    const ScratchDir scratch("writers-text");
+    const auto spec = spec_file(scratch);
     const CommandResult csv = run_cli("eval " + quoted(spec) + " --samples 5 --columns t,px,py,pz,speed");
     const CommandResult jsonl = run_cli("eval " + quoted(spec) + " --samples 5 --columns t,px,py,pz,speed --format jsonl");
     REQUIRE(csv.status == 0);
@@ -164,7 +166,8 @@ TEST_CASE("writers: the text of every number is the same in csv and json") {
 }
 
 TEST_CASE("writers: --columns in json keeps whole groups as arrays and parts as column names") {
-    const auto spec = spec_file("writers-columns");
+    const ScratchDir scratch("writers-columns");
+    const auto spec = spec_file(scratch);
     struct Case {
         std::string columns;
         std::vector<std::string> keys;
@@ -207,7 +210,8 @@ TEST_CASE("writers: --columns in json keeps whole groups as arrays and parts as 
 }
 
 TEST_CASE("writers: --precision applies to every number, in every format") {
-    const auto spec = spec_file("writers-precision");
+    const ScratchDir scratch("writers-precision");
+    const auto spec = spec_file(scratch);
     const OutputTable csv = csv_table(spec, "--samples 6 --precision 4");
     const CommandResult json = run_cli("eval " + quoted(spec) + " --samples 6 --precision 4 --format json");
     REQUIRE(json.status == 0);
@@ -291,7 +295,8 @@ TEST_CASE("writers: output larger than the block buffer streams through intact")
 }
 
 TEST_CASE("writers: the format comes from -o's extension unless --format is given") {
-    const auto spec = spec_file("writers-extension");
+    const ScratchDir scratch("writers-extension");
+    const auto spec = spec_file(scratch);
     const auto dir = spec.parent_path();
     struct Case { std::string file, options; TableFormat format; };
     for (const Case& c : std::vector<Case>{{"out.json", "", TableFormat::json},
@@ -311,7 +316,8 @@ TEST_CASE("writers: the format comes from -o's extension unless --format is give
 }
 
 TEST_CASE("writers: the same input gives byte-identical output twice") {
-    const auto spec = spec_file("writers-determinism");
+    const ScratchDir scratch("writers-determinism");
+    const auto spec = spec_file(scratch);
     for (const std::string options : {"--dt 0.01", "--dt 0.01 --format tsv", "--dt 0.01 --format json",
                                       "--dt 0.01 --format jsonl", "--samples 101 --precision 6 --body-frame",
                                       "--rate 30 --columns t,s,u,speed,qw,qx,qy,qz"}) {

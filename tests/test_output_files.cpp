@@ -355,6 +355,37 @@ TEST_CASE("output files: a symbolic link stays, the file at the end of its chain
     CHECK(link_text(dir / "absolute") == target.string());
 }
 
+TEST_CASE("output files: -o naming standard output itself writes to standard output") {
+    const SpecFolder folder("output-stdout-itself");
+    const fs::path out = folder.dir / "out.csv";
+    const Args eval = Args{"eval", folder.spec()} + kSamples;
+    const std::string expected = folder.output_of(eval);
+    // /proc/self/fd/1 (what /dev/stdout links to), and FILE > FILE; appending stays appending.
+    for (const std::string& target : {std::string("/proc/self/fd/1"), out.string()}) {
+        CAPTURE(target);
+        write_file(out, "before\n");
+        Launch launch;
+        launch.output_fd = ::open(out.c_str(), O_WRONLY | O_APPEND | O_CLOEXEC);
+        REQUIRE(launch.output_fd >= 0);
+        Tool tool(eval + Args{"-o", target}, launch);
+        CHECK(tool.wait() == 0);
+        ::close(launch.output_fd);
+        CHECK(tool.err().empty());
+        CHECK(read_file(out) == "before\n" + expected);
+        CHECK(names_in(folder.dir.path) == std::set<std::string>{"spec.yaml", "out.csv"});
+    }
+    // Standard output a closed pipe: the same quiet end as without -o.
+    int ends[2];
+    REQUIRE(::pipe2(ends, O_CLOEXEC) == 0);
+    ::close(ends[0]);
+    Launch launch;
+    launch.output_fd = ends[1];
+    Tool tool(eval + Args{"-o", "/proc/self/fd/1"}, launch);
+    CHECK(tool.wait() == 128 + SIGPIPE);
+    ::close(ends[1]);
+    CHECK(tool.err().empty());
+}
+
 TEST_CASE("output files: a dangling link's target is created, as a shell's > does") {
     const SpecFolder folder("output-dangling");
     const fs::path& dir = folder.dir.path;

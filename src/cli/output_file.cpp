@@ -57,12 +57,14 @@ Target resolve_links(const std::string& path) {
     }
 }
 
+bool same_file(const struct stat& a, const struct stat& b) { return a.st_dev == b.st_dev && a.st_ino == b.st_ino; }
+
 // Replacing a file the command reads would lose it: the spec, or the --times file.
 void refuse_inputs(const std::string& path, const struct stat& target, const std::vector<OutputFile::Input>& inputs) {
     for (const auto& input : inputs) {
         struct stat info {};
         const int status = input.path == "-" ? ::fstat(STDIN_FILENO, &info) : ::stat(input.path.c_str(), &info);
-        if (status == 0 && info.st_dev == target.st_dev && info.st_ino == target.st_ino) {
+        if (status == 0 && same_file(info, target)) {
             throw UsageError("-o " + path + " is the " + input.role + " being read (" +
                              (input.path == "-" ? std::string("standard input") : input.path) + ")");
         }
@@ -100,14 +102,24 @@ std::string random_suffix() {
 OutputFile::OutputFile(const std::string& path, const std::vector<Input>& inputs)
     : path_(path == "-" ? std::string() : path) {
     if (path_.empty()) return;
-    Target target = resolve_links(path_);
-    target_ = target.path;
-    folder_ = folder_of(target_);
-    if (target.exists && S_ISDIR(target.info.st_mode)) fail(EISDIR);
-    if (target.exists && !S_ISREG(target.info.st_mode)) {
+    // What the name leads to, all links followed as open() follows them, /proc's too
+    // (/dev/stdout, whose link text names no file when it is a pipe).
+    struct stat followed {};
+    if (::stat(path_.c_str(), &followed) != 0) {
+        if (errno != ENOENT) fail(errno);
+        const Target target = resolve_links(path_);  // path_ itself, or where a dangling link leads
+        if (target.exists) fail(ENOENT);             // a link that leads nowhere open() can reach
+        target_ = target.path;
+        folder_ = folder_of(target_);
+        open_temporary(nullptr);
+    } else if (struct stat out {}; ::fstat(STDOUT_FILENO, &out) == 0 && same_file(followed, out)) {
+        return;  // standard output itself (/dev/stdout, or FILE > FILE): written as without -o
+    } else if (S_ISDIR(followed.st_mode)) {
+        fail(EISDIR);
+    } else if (!S_ISREG(followed.st_mode)) {
         // A device, a FIFO: written in place as a shell's > would, never replaced. Without
         // O_CREAT a name removed meanwhile is an error rather than a new, non-atomic file.
-        fd_ = ::open(target_.c_str(), O_WRONLY | O_NOCTTY | O_CLOEXEC);
+        fd_ = ::open(path_.c_str(), O_WRONLY | O_NOCTTY | O_CLOEXEC);
         if (fd_ < 0) fail(errno);
         struct stat opened {};
         if (::fstat(fd_, &opened) != 0 || S_ISREG(opened.st_mode)) {  // replaced by a file meanwhile
@@ -117,13 +129,15 @@ OutputFile::OutputFile(const std::string& path, const std::vector<Input>& inputs
         }
         kind_ = Kind::in_place;
     } else {
-        if (target.exists) {
-            refuse_inputs(path_, target.info, inputs);
-            // As a shell's > would: a file that may not be written is not replaced either.
-            if (::faccessat(AT_FDCWD, target_.c_str(), W_OK, AT_EACCESS) != 0) fail(errno);
-        }
-        replacing_ = target.exists;
-        open_temporary(target.exists ? &target.info : nullptr);
+        const Target target = resolve_links(path_);
+        if (!target.exists || !same_file(target.info, followed)) fail(ENOENT);  // changed meanwhile
+        target_ = target.path;
+        folder_ = folder_of(target_);
+        refuse_inputs(path_, followed, inputs);
+        // As a shell's > would: a file that may not be written is not replaced either.
+        if (::faccessat(AT_FDCWD, target_.c_str(), W_OK, AT_EACCESS) != 0) fail(errno);
+        replacing_ = true;
+        open_temporary(&followed);
     }
     buffer_ = std::make_unique<FdStreamBuffer>(fd_);
     file_.rdbuf(buffer_.get());

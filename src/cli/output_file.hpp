@@ -8,6 +8,7 @@
 // - anything else (a device, a FIFO): opened and written in place, never replaced;
 // - a symbolic link stays: the file at the end of its chain gets the output, as above (a
 //   dangling link's target is created);
+// - standard output itself (/dev/stdout, or FILE > FILE): written as standard output;
 // - a file the command reads (the spec, the --times file) is refused, by device and inode.
 
 #include "fd_stream_buffer.hpp"

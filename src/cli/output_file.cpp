@@ -53,7 +53,7 @@ Target resolve_links(const std::string& path) {
         if (size < 0) throw write_failure(path, errno);
         if (static_cast<std::size_t>(size) >= link.size()) throw write_failure(path, ENAMETOOLONG);
         link.resize(static_cast<std::size_t>(size));
-        target.path = link.front() == '/' ? link : folder_of(target.path) + link;
+        target.path = !link.empty() && link.front() == '/' ? link : folder_of(target.path) + link;
     }
 }
 

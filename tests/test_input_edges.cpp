@@ -22,15 +22,6 @@ const fs::path kExample = fs::path(SCRIPTMOTION_SOURCE_DIR) / "specs" / "example
 
 std::string quoted(const fs::path& path) { return "'" + path.string() + "'"; }
 
-/// A temporary folder removed at the end of the test.
-struct Scratch {
-    fs::path path;
-    explicit Scratch(const std::string& name) : path(temp_dir(name)) {}
-    ~Scratch() { fs::remove_all(path); }
-    Scratch(const Scratch&) = delete;
-    Scratch& operator=(const Scratch&) = delete;
-};
-
 // A small spec over the time range [0, 4].
 constexpr const char* kSpec =
     "scriptmotion: 1\n"
@@ -62,7 +53,7 @@ std::string replace_all(std::string text, const std::string& from, const std::st
 // ---- Group 4: numeric options ----------------------------------------------------------------
 
 TEST_CASE("input edges: every numeric option refuses NaN, infinities and values outside its meaning") {
-    const Scratch dir("edges-options");
+    const ScratchDir dir("edges-options");
     write_file(dir.path / "a.csv", run_cli("eval " + quoted(kExample) + " --samples 3").out);
     const std::string spec = quoted(kExample);
     const std::string a = quoted(dir.path / "a.csv");
@@ -228,7 +219,7 @@ TEST_CASE("text quote: long text is cut at 80 characters, with its full length")
 }
 
 TEST_CASE("input edges: a 10 MB bad --times line gives a short, escaped message at FILE:LINE:COL") {
-    const Scratch dir("edges-times");
+    const ScratchDir dir("edges-times");
     const fs::path times = dir.path / "times.txt";
     std::string bad = std::string("ab") + '\0' + "c\rd";
     bad += std::string((10u << 20) - bad.size(), 'x');
@@ -280,7 +271,7 @@ TEST_CASE("input edges: --at items, --columns names and named choices are number
 }
 
 TEST_CASE("input edges: diff locates a bad cell at FILE:LINE:COL and quotes at most 80 characters of it") {
-    const Scratch dir("edges-diff");
+    const ScratchDir dir("edges-diff");
     const fs::path good = dir.path / "good.csv";
     write_file(good, run_cli("eval " + quoted(kExample) + " --samples 3 --columns t,px").out);
     const fs::path bad = dir.path / "bad.csv";
@@ -516,4 +507,16 @@ TEST_CASE("spec tags: a tag that does not fit its node, or is not YAML's own, na
     // Under a key that is not in the format, the path names the user's key, escaped.
     CHECK(refused(run_cli("validate -", std::string(kSpec) + "\"odd\\tkey\": {x: !!int y}\n")) ==
           "<stdin>:8:17: error: odd\\tkey.x: the tag !!int does not fit 'y': !!int is for an integer (such as 4, -7, 0x1f or 0o17)\n");
+}
+
+TEST_CASE("input edges: CLI11's own parse errors quote the arguments escaped and cut short") {
+    // An unknown argument is repeated by CLI11; a terminal escape and a 100 kB argument must not reach stderr raw.
+    const CommandResult escape = run_cli("eval x --bogus \"$(printf '\\033[31mred')\"");
+    CHECK(escape.status == 2);
+    CHECK(escape.out.empty());
+    CHECK(escape.err.find('\x1b') == std::string::npos);
+    CHECK(escape.err.find("\\x1b[31mred") != std::string::npos);
+    const CommandResult huge = run_cli("eval x --bogus " + std::string(100000, 'a'));
+    CHECK(huge.status == 2);
+    CHECK(huge.err.size() < 500);
 }

@@ -9,6 +9,7 @@
 #include "validate_command.hpp"
 
 #include <scriptmotion/error.hpp>
+#include <scriptmotion/text_quote.hpp>
 #include <scriptmotion/version.hpp>
 
 #include <CLI/CLI.hpp>
@@ -43,7 +44,8 @@ int run_command(int argc, char** argv) {
     } catch (const CLI::CallForVersion& e) {
         return app.exit(e);
     } catch (const CLI::ParseError& e) {
-        std::cerr << "scriptmotion: error: " << e.what() << "\n";
+        // CLI11 repeats the arguments as typed: escaped and cut short, as all user text is.
+        std::cerr << "scriptmotion: error: " << escape_text(e.what(), 4 * kQuoteLimit, 0) << "\n";
         return kExitBadInput;
     }
     try {

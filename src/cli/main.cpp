@@ -43,6 +43,10 @@ int run_command(int argc, char** argv) {
         return app.exit(e);
     } catch (const CLI::CallForVersion& e) {
         return app.exit(e);
+    } catch (const CLI::ValidationError& e) {
+        // Only option_checks validates values, and its messages quote them already.
+        std::cerr << "scriptmotion: error: " << e.what() << "\n";
+        return kExitBadInput;
     } catch (const CLI::ParseError& e) {
         // CLI11 repeats the arguments as typed: escaped and cut short, as all user text is.
         std::cerr << "scriptmotion: error: " << escape_text(e.what(), 4 * kQuoteLimit, 0) << "\n";

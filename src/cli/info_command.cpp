@@ -1,9 +1,9 @@
 #include "info_command.hpp"
 
 #include "exit_codes.hpp"
-#include "spec_input.hpp"
 
 #include <scriptmotion/number_format.hpp>
+#include <scriptmotion/spec.hpp>
 #include <scriptmotion/summary.hpp>
 
 #include <iostream>
@@ -47,8 +47,15 @@ void setup_info(CLI::App& app, InfoOptions& o) {
 }
 
 int run_info(const InfoOptions& o, std::ostream& out) {
-    const Motion motion = load_motion(o.spec);
-    const MotionSummary s = summarize(motion);
+    const Spec spec = load_spec(o.spec);
+    const Motion motion = build_motion(spec);
+    const MotionSummary s = [&] {
+        try {
+            return summarize(motion);
+        } catch (const SummaryTooLarge& e) {
+            spec.source.fail(e.key_path(), e.what());
+        }
+    }();
     const struct {
         const char* name;
         const char* option;

@@ -10,6 +10,12 @@ Vec3 vec(const std::array<double, 3>& a) { return {a[0], a[1], a[2]}; }
 
 }  // namespace
 
+Motion Motion::first_cycle() const {
+    Motion one = *this;
+    one.timing_ = Timing(timing_.curve(), 1);
+    return one;
+}
+
 State Motion::at(double t) const {
     SampleHint hint;
     return at(t, hint);

@@ -66,6 +66,12 @@ public:
     const std::vector<Diagnostic>& warnings() const { return warnings_; }
     const ArcLength& arc_length() const { return arc_length_; }
     const Timing& timing() const { return timing_; }
+    /// True when the path is a closed loop (s is taken modulo the length).
+    bool closed_path() const { return closed_path_; }
+    /// The motion of the timing's first cycle alone: the same path and rotation, the timing
+    /// curve run once. Its time range is the first cycle's, and at its end at() gives the limit
+    /// from the left, which the repeated motion shows only at its own end.
+    Motion first_cycle() const;
     /// The rotation.through curve (its knots are where the rotation's pieces join), or nullptr
     /// when the rotation is fixed or follows the path.
     const QuaternionSpline* rotation_spline() const {

@@ -51,6 +51,10 @@ public:
     /// The velocity curve of one cycle.
     const PiecewisePolynomial<2>& curve() const { return curve_; }
     int repeat() const { return repeat_; }
+    /// Duration D of one cycle [T].
+    double cycle_duration() const { return cycle_duration_; }
+    /// s_end - s_start of one cycle, what each cycle adds to s [L].
+    double cycle_advance() const { return cycle_advance_; }
 
 private:
     std::size_t find_piece(double t, const TimingHint& hint, bool left) const;

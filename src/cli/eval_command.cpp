@@ -241,8 +241,9 @@ int run_eval(const EvalOptions& o) {
         const SampleTimes times =
             o.tolerance ? SampleTimes::listed(gltf_tolerance_times(motion, info.t0, info.t1, *o.tolerance,
                                                                    gltf_options(o, format).interpolation,
-                                                                   static_cast<std::size_t>(std::clamp(o.max_samples, 2.0, 1e15))))
+                                                                   static_cast<std::size_t>(std::clamp(o.max_samples, 2.0, double(kMaxGltfKeys)))))
                         : sample_times(o, motion, info);
+        if (gltf) check_gltf_key_count(times.size());
         OutputFile output(o.output);
         auto writer = open_writer(output.stream());
         Sampler(motion).run(times, *writer);

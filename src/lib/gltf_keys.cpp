@@ -147,14 +147,16 @@ Key KeyChain::candidate(double time, const State& state, IntervalError& error) {
 }
 
 std::vector<double> breakpoints(const Motion& motion, double t0, double t1, std::size_t max_count) {
+    const auto too_many = [&] {
+        return std::invalid_argument("the motion has more than " + std::to_string(max_count) +
+                                     " breakpoints in the window, each a key (raise --max-samples, up to glTF's limit of " +
+                                     std::to_string(kMaxGltfKeys) + " keys, or shorten the window with --from/--to)");
+    };
     std::vector<double> out;
     const auto add = [&](double t) {
         if (!(t > t0 && t < t1)) return;
         out.push_back(t);
-        if (out.size() > max_count) {
-            throw std::invalid_argument("the motion has more than " + std::to_string(max_count) +
-                                        " breakpoints in the window (raise --max-samples)");
-        }
+        if (out.size() > max_count) throw too_many();
     };
     const Timing& timing = motion.timing();
     const auto& pieces = timing.curve().pieces;
@@ -172,7 +174,8 @@ std::vector<double> breakpoints(const Motion& motion, double t0, double t1, std:
         first_cycle = cycle(t0);
         last_cycle = cycle(t1);
     }
-    for (int k = first_cycle; k <= last_cycle; ++k) {
+    // The timing's and the path's breakpoints of cycle k.
+    const auto cycle_breakpoints = [&](int k) {
         const double shift_t = k * duration, shift_s = k * advance;
         for (std::size_t j = 0; j < pieces.size(); ++j) {
             const auto& piece = pieces[j];
@@ -207,12 +210,25 @@ std::vector<double> breakpoints(const Motion& motion, double t0, double t1, std:
                 }
             }
         }
+    };
+    // A cycle strictly inside the window has all its breakpoints in it: their count times the
+    // number of such cycles is refused at once when too large, rather than after minutes.
+    const auto sort_unique = [&] {
+        std::sort(out.begin(), out.end());
+        out.erase(std::unique(out.begin(), out.end()), out.end());
+    };
+    if (last_cycle - first_cycle > 1) {
+        cycle_breakpoints(first_cycle + 1);
+        sort_unique();
+        const double inner_cycles = static_cast<double>(last_cycle) - first_cycle - 1;
+        if (static_cast<double>(out.size()) * inner_cycles > static_cast<double>(max_count)) throw too_many();
+        out.clear();
     }
+    for (int k = first_cycle; k <= last_cycle; ++k) cycle_breakpoints(k);
     if (const QuaternionSpline* rotation = motion.rotation_spline()) {
         for (double knot : rotation->knots()) add(knot);
     }
-    std::sort(out.begin(), out.end());
-    out.erase(std::unique(out.begin(), out.end()), out.end());
+    sort_unique();
     return out;
 }
 
@@ -238,7 +254,8 @@ std::vector<double> gltf_tolerance_times(const Motion& motion, double t0, double
     }
     const auto too_many = [&] {
         return std::invalid_argument("--tolerance " + number_text(tolerance) + " needs more than " +
-                                     std::to_string(max_keys) + " keys (raise --max-samples or the tolerance)");
+                                     std::to_string(max_keys) + " keys (raise the tolerance, or --max-samples up to glTF's limit of " +
+                                     std::to_string(kMaxGltfKeys) + " keys)");
     };
     // Float32 rounding of the stored values alone gives errors of about 2^-24 |r| and 2^-23 rad,
     // which more keys cannot reduce: an interval is not split for errors within 4 times that.

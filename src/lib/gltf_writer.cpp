@@ -167,6 +167,7 @@ public:
                                         " is not after the sample before it (" +
                                         number_text(report_.time_offset + times_.back()) + "): sample less densely");
         }
+        check_gltf_key_count(times_.size() + 1);
         times_.push_back(t);
     }
     void flush() override { out_.flush(); }
@@ -320,6 +321,14 @@ void GltfWriterImpl::finish() {
 }
 
 }  // namespace
+
+void check_gltf_key_count(std::size_t keys) {
+    if (keys > kMaxGltfKeys) {
+        throw std::invalid_argument("glTF output keeps every key in memory, so it takes at most " +
+                                    std::to_string(kMaxGltfKeys) + " keys, and " + std::to_string(keys) +
+                                    " were asked for: sample less densely, or write csv or json");
+    }
+}
 
 std::unique_ptr<GltfWriter> make_gltf_writer(std::ostream& out, const Motion& motion, const GltfOptions& options,
                                              const DocumentInfo& info) {

@@ -153,10 +153,18 @@ std::vector<double> breakpoints(const Motion& motion, double t0, double t1, std:
                                      std::to_string(kMaxGltfKeys) + " keys, or shorten the window with --from/--to)");
     };
     std::vector<double> out;
+    const auto sort_unique = [&] {
+        std::sort(out.begin(), out.end());
+        out.erase(std::unique(out.begin(), out.end()), out.end());
+    };
+    // (a piece's start can also be a path join: duplicates are counted once)
     const auto add = [&](double t) {
         if (!(t > t0 && t < t1)) return;
         out.push_back(t);
-        if (out.size() > max_count) throw too_many();
+        if (out.size() > 2 * max_count) {
+            sort_unique();
+            if (out.size() > max_count) throw too_many();
+        }
     };
     const Timing& timing = motion.timing();
     const auto& pieces = timing.curve().pieces;
@@ -213,10 +221,6 @@ std::vector<double> breakpoints(const Motion& motion, double t0, double t1, std:
     };
     // A cycle strictly inside the window has all its breakpoints in it: their count times the
     // number of such cycles is refused at once when too large, rather than after minutes.
-    const auto sort_unique = [&] {
-        std::sort(out.begin(), out.end());
-        out.erase(std::unique(out.begin(), out.end()), out.end());
-    };
     if (last_cycle - first_cycle > 1) {
         cycle_breakpoints(first_cycle + 1);
         sort_unique();
@@ -229,6 +233,7 @@ std::vector<double> breakpoints(const Motion& motion, double t0, double t1, std:
         for (double knot : rotation->knots()) add(knot);
     }
     sort_unique();
+    if (out.size() > max_count) throw too_many();
     return out;
 }
 

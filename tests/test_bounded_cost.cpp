@@ -7,6 +7,7 @@
 
 #include "gltf_keys.hpp"
 
+#include <scriptmotion/rotation.hpp>
 #include <scriptmotion/summary.hpp>
 #include <scriptmotion/writers.hpp>
 
@@ -15,6 +16,7 @@
 #include <algorithm>
 #include <cmath>
 #include <iterator>
+#include <numbers>
 #include <string>
 #include <vector>
 
@@ -249,4 +251,26 @@ TEST_CASE("glTF output takes at most kMaxGltfKeys keys, refused before sampling"
         CHECK(!std::filesystem::exists(dir / "out"));
     }
     std::filesystem::remove_all(dir);
+}
+
+TEST_CASE("rotation.through: the key solver stops at its work limit, and says so") {
+    // 50 keys 20 degrees apart about a turning axis: plain Newton solves them in a few iterations.
+    std::vector<double> times;
+    std::vector<Quat> keys;
+    for (int k = 0; k < 50; ++k) {
+        times.push_back(0.5 * k + 0.2 * std::sin(k));
+        const Vec3 turning{std::sin(0.3 * k), std::cos(0.2 * k), 1};
+        const Vec3 axis = turning / norm(turning);
+        const double half = 20.0 * k * std::numbers::pi / 360;
+        keys.push_back(Quat{std::cos(half), axis.x * std::sin(half), axis.y * std::sin(half), axis.z * std::sin(half)});
+    }
+    const RotationFit fit = fit_rotation_keys(times, keys, {}, {});
+    CHECK(fit.converged);
+    CHECK(!fit.work_limit);
+    CHECK(fit.iterations >= 2);
+    // The same with room for one iteration on its 49 equations only: stopped, not converged.
+    const RotationFit stopped = fit_rotation_keys(times, keys, {}, {}, 49);
+    CHECK(!stopped.converged);
+    CHECK(stopped.work_limit);
+    CHECK(stopped.iterations == 1);
 }

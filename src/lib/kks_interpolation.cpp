@@ -98,8 +98,14 @@ struct Newton {
 
 constexpr double kTolerance = 1e-13;  // max |F_k| [rad] (math.md 3.3)
 
+// What is left of the work limit, in key iterations (one Newton iteration on m keys costs m).
+struct WorkLeft {
+    double key_iterations = 0;
+    bool exhausted = false;
+};
+
 // Newton with backtracking on max |F| (math.md 3.3), then up to two polishing steps.
-Newton newton(const KeyEquations& equations, std::vector<Vec3> x, int max_iterations, double tolerance) {
+Newton newton(const KeyEquations& equations, std::vector<Vec3> x, int max_iterations, double tolerance, WorkLeft& work) {
     const std::size_t m = equations.size();
     std::vector<Vec3> f(m), trial_f(m), step(m), trial(m), rhs(m);
     std::vector<std::array<Mat3, 3>> blocks(m);
@@ -109,6 +115,11 @@ Newton newton(const KeyEquations& equations, std::vector<Vec3> x, int max_iterat
     int polish = 0;
     for (int iteration = 0; iteration < max_iterations && std::isfinite(r); ++iteration) {
         if (r < tolerance && (r == 0 || ++polish > 2)) break;
+        if (work.key_iterations < static_cast<double>(m)) {
+            work.exhausted = true;
+            break;
+        }
+        work.key_iterations -= static_cast<double>(m);
         equations.jacobian(x, blocks);
         for (std::size_t k = 0; k < m; ++k) rhs[k] = -f[k];
         if (!solve_block_tridiagonal(blocks, rhs, step)) break;
@@ -146,14 +157,15 @@ std::vector<Quat> scaled_keys(const std::vector<Quat>& keys, double lambda) {
 // Natural-parameter continuation: solve stage(lambda) for lambda from 0 to 1, warm-starting each
 // Newton solve from the last solution; a stage that fails is retried with half the increment.
 // Intermediate stages are solved to 1e-9 rad, the last one fully.
-Newton continuation(const std::function<KeyEquations(double)>& stage, std::vector<Vec3> x, int& iterations) {
+Newton continuation(const std::function<KeyEquations(double)>& stage, std::vector<Vec3> x, int& iterations,
+                    WorkLeft& work) {
     double lambda = 0, increment = 1.0 / 20;
     Newton last;
-    while (lambda < 1 && increment >= 1.0 / 4096) {
+    while (lambda < 1 && increment >= 1.0 / 4096 && !work.exhausted) {
         const double next = std::min(1.0, lambda + increment);
         const bool final_stage = next == 1.0;
         const double tolerance = final_stage ? kTolerance : 1e-9;
-        Newton attempt = newton(stage(next), x, 40, tolerance);
+        Newton attempt = newton(stage(next), x, 40, tolerance, work);
         iterations += attempt.iterations;
         if (attempt.residual < tolerance) {
             x = attempt.x;
@@ -328,7 +340,8 @@ bool solve_block_tridiagonal(const std::vector<std::array<Mat3, 3>>& blocks, con
 }
 
 RotationFit fit_rotation_keys(const std::vector<double>& times, const std::vector<Quat>& keys,
-                              const Vec3& start_angular_velocity, const Vec3& end_angular_velocity) {
+                              const Vec3& start_angular_velocity, const Vec3& end_angular_velocity,
+                              double max_key_iterations) {
     // Unit keys, each on the hemisphere of the one before: every key step the short way round (math.md 3.4).
     std::vector<Quat> aligned;
     for (const Quat& key : keys) {
@@ -339,7 +352,8 @@ RotationFit fit_rotation_keys(const std::vector<double>& times, const std::vecto
     const KeyEquations equations(times, aligned, start_angular_velocity, end_angular_velocity);
     RotationFit fit;
     // Plain Newton first (math.md 3.3 recommends ~30 iterations), then continuation.
-    Newton result = newton(equations, equations.initial_guess(), 30, kTolerance);
+    WorkLeft work{max_key_iterations};
+    Newton result = newton(equations, equations.initial_guess(), 30, kTolerance, work);
     fit.iterations = result.iterations;
     auto solved = [&] { return result.residual < kTolerance; };
     if (!solved()) {
@@ -351,9 +365,9 @@ RotationFit fit_rotation_keys(const std::vector<double>& times, const std::vecto
                 return KeyEquations(at, scaled_keys(aligned, lambda), start_angular_velocity, end_angular_velocity);
             };
         };
-        Newton scaled = continuation(rotations(times), std::vector<Vec3>(equations.size()), fit.iterations);
+        Newton scaled = continuation(rotations(times), std::vector<Vec3>(equations.size()), fit.iterations, work);
         if (scaled.residual < result.residual) result = std::move(scaled);
-        if (!solved()) {
+        if (!solved() && !work.exhausted) {
             // The solution branch may fold back before lambda = 1, mostly with uneven spacing.
             // Then the same with evenly spaced key times, and the times moved to their own after.
             std::vector<double> even;
@@ -362,7 +376,7 @@ RotationFit fit_rotation_keys(const std::vector<double>& times, const std::vecto
                                                    static_cast<double>(times.size() - 1));
             }
             even.back() = times.back();
-            Newton uniform = continuation(rotations(even), std::vector<Vec3>(equations.size()), fit.iterations);
+            Newton uniform = continuation(rotations(even), std::vector<Vec3>(equations.size()), fit.iterations, work);
             if (uniform.residual < kTolerance) {
                 auto spacing = [&](double mu) {
                     std::vector<double> at = times;
@@ -370,7 +384,7 @@ RotationFit fit_rotation_keys(const std::vector<double>& times, const std::vecto
                     for (std::size_t k = 1; k + 1 < at.size(); ++k) at[k] = even[k] + (times[k] - even[k]) * mu;
                     return KeyEquations(at, aligned, start_angular_velocity, end_angular_velocity);
                 };
-                Newton moved = continuation(spacing, uniform.x, fit.iterations);
+                Newton moved = continuation(spacing, uniform.x, fit.iterations, work);
                 if (moved.residual < result.residual) result = std::move(moved);
             }
         }
@@ -385,6 +399,7 @@ RotationFit fit_rotation_keys(const std::vector<double>& times, const std::vecto
         if (std::isnan(error)) break;
     }
     fit.converged = fit.residual < kTolerance && fit.key_error < 1e-10;
+    fit.work_limit = work.exhausted && !fit.converged;
     return fit;
 }
 

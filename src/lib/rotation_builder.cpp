@@ -80,9 +80,12 @@ QuaternionSpline through(const std::vector<Key>& keys, const std::string& list_k
     const RotationFit fit = fit_rotation_keys(times, orientations, start_velocity, end_velocity);
     if (!fit.converged) {
         char residual[kMaxNumberChars];  // two digits: the exact figure depends on the platform's libm
+        const std::string limit =
+            fit.work_limit ? " before its work limit of " + number_text(kMaxKeyIterations) + " key iterations" : "";
         source.fail(list_key, "found no C2 rotation through these keys (the solver came no closer than " +
-                                  std::string(residual, write_number(residual, fit.residual, 2)) +
-                                  " rad to them): space the keys more evenly in time, or add keys where "
+                                  std::string(residual, write_number(residual, fit.residual, 2)) + " rad to them" +
+                                  limit +
+                                  "): space the keys more evenly in time, or add keys where "
                                   "consecutive keys are far apart");
     }
     return fit.spline;

@@ -71,7 +71,12 @@ struct RotationFit {
     int iterations = 0;          ///< Newton iterations in all
     double residual = 0;         ///< max |F_k| of the local key equations at the end [rad]
     double key_error = 0;        ///< max angle between q(T_k) and key k, evaluated independently [rad]
+    bool work_limit = false;     ///< the solver stopped at kMaxKeyIterations before converging
 };
+
+/// The most work fit_rotation_keys() does: Newton iterations times keys, summed over all its
+/// solves (one costs about 2.5 us a key, so about 8 s in all); a fit that needs more fails.
+inline constexpr double kMaxKeyIterations = 3e6;
 
 /// The C2 KKS curve through keys[k] at times[k] (math.md 3.3): clamped knots
 /// [T_0 x4, T_1 .. T_{m-1}, T_m x4], q_0 = key 0, omega_1 and omega_n from the world-frame end
@@ -79,9 +84,10 @@ struct RotationFit {
 /// (block-tridiagonal analytic Jacobian, backtracking), falling back to continuation over the
 /// key-to-key rotations. Keys are taken the short way round (math.md 3.4). Preconditions: at
 /// least 2 keys, times strictly increasing, no zero key. Never throws for lack of convergence:
-/// check RotationFit::converged.
+/// check RotationFit::converged (and work_limit). max_key_iterations bounds the work.
 RotationFit fit_rotation_keys(const std::vector<double>& times, const std::vector<Quat>& keys,
-                              const Vec3& start_angular_velocity, const Vec3& end_angular_velocity);
+                              const Vec3& start_angular_velocity, const Vec3& end_angular_velocity,
+                              double max_key_iterations = kMaxKeyIterations);
 
 /// The follow-path frame of spec-format.md: the orientation that maps the body's `forward`
 /// axis to the path's unit tangent T and its up axis b = normalise(up - (up.f) f) to

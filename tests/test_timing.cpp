@@ -113,3 +113,70 @@ timing: {ease_in_out: {start: 2, duration: 4}}
     CHECK(motion.timing().at(6, hint).speed == 0);
     CHECK(motion.timing().at(6, hint).distance == length);
 }
+
+TEST_CASE("timing: with start >> duration the speed is the derivative of the distance the tool gives") {
+    // start 3600, duration 0.01: start + duration rounds to 3600.0100000000002, so the cycle
+    // really lasts 0.010000000000218 (2.2e-11 more). Before, the speed used 0.01 and the
+    // distance the rounded end. The derivative of the tool's own s(t) is taken by the
+    // 5-point central difference, exact for polynomials of degree 4 (s is linear or cubic in
+    // t here, so only the rounding of s is left: about 1e-15 of the speed with h = D / 10).
+    // The times are dyadic, so that t +- h and t +- 2h are exact doubles.
+    for (const char* form : {"constant_speed", "ease_in_out"}) {
+        const Motion motion = motion_from_yaml(std::string(R"(scriptmotion: 1
+path: {bspline: {points: [[0, 0, 0], [1, 2, 0], [3, 3, 1], [4, 1, 2]]}}
+timing: {)") + form + ": {start: 3600, duration: 0.01}}\n");
+        const double length = motion.path_length(), effective = motion.end_time() - motion.start_time();
+        REQUIRE(effective != 0.01);  // the case in point
+        const double h = 0x1p-10;    // about D / 10
+        double worst = 0;
+        TimingHint hint;
+        for (int i = 3; i <= 7; ++i) {
+            const double t = 3600 + i * 0x1p-10;  // 3600.0029 .. 3600.0068: inside the cycle
+            auto s = [&](double at) { return motion.timing().at(at, hint).distance; };
+            const double derivative = (s(t - 2 * h) - 8 * s(t - h) + 8 * s(t + h) - s(t + 2 * h)) / (12 * h);
+            const double speed = motion.timing().at(t, hint).speed;
+            worst = std::max(worst, std::abs(speed - derivative) / (length / effective));
+            // The motion's velocity is T times the same speed.
+            CHECK(std::abs(motion.at(t).speed() - std::abs(speed)) <= 1e-15 * length / effective);
+        }
+        MESSAGE(std::string(form) << ", start 3600, duration 0.01: |S' - ds/dt| <= " << worst << " of L / D");
+        CHECK(worst <= 1e-13);
+    }
+}
+
+TEST_CASE("timing: after many laps t = k D is exactly the seam, and the lap index follows the exact remainder") {
+    // A closed loop at constant speed, 2 time units a lap, 10^5 laps. Before, the lap time
+    // t - k D and the distance k L were each rounded at ulp(t) and ulp(k L): at t = 1e5 the
+    // body was 2e-12 L off the seam point.
+    const Motion motion = motion_from_yaml(R"(scriptmotion: 1
+path:
+  through: [[0.940, 0, 0.342], [0.559, 0, -0.073], [-0.381, 0, -0.415], [-0.940, 0, -0.342], [-0.559, 0, 0.073], [0.381, 0, 0.415]]
+  closed: true
+timing: {constant_speed: {start: 0, duration: 2}, repeat: 100000}
+)");
+    const State seam = motion.at(0);
+    REQUIRE(seam.position == Vec3{0.94, 0, 0.342});
+    for (const double k : {1.0, 3.0, 1000.0, 12345.0, 50000.0, 99999.0, 100000.0}) {
+        const State s = motion.at(2 * k);
+        INFO("lap " << k);
+        CHECK(s.position == seam.position);  // bit for bit
+        // (at the motion's end, t = 1e5, the end of the loop: the same point)
+        CHECK((s.path_parameter == 0 || s.path_parameter == motion.arc_length().path().end()));
+        CHECK(s.velocity.x == doctest::Approx(seam.velocity.x).epsilon(1e-15));
+        CHECK(s.distance == 2 * k / 2 * motion.path_length());  // s itself is k L, rounded once
+    }
+    // Elsewhere the error is that of t itself: half an ulp of t, at the speed L / 2.
+    const double length = motion.path_length();
+    for (const double t : {1e5 - 0.5, 12345.25, 99999.75}) {
+        const State far = motion.at(t), near = motion.at(std::fmod(t, 2.0));
+        const double ulp = std::nextafter(t, INFINITY) - t;
+        INFO("t = " << t);
+        CHECK(norm(far.position - near.position) <= ulp * length / 2);
+    }
+    // The lap index is corrected by the remainder when the rounded quotient gives the next
+    // lap: just below a seam the body is at the end of the lap, not at its start.
+    const double below = std::nextafter(2 * 50000.0, 0.0);
+    const State before_seam = motion.at(below);
+    CHECK(before_seam.path_parameter > 0);
+    CHECK(norm(before_seam.position - seam.position) <= 4 * (2 * 50000.0 - below) * length / 2);
+}

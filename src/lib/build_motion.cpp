@@ -88,6 +88,7 @@ Motion build_motion(const Spec& spec) {
         motion.arc_length_ = ArcLength(path);
         motion.timing_ = build_timing(*spec.timing, motion.arc_length_.length(), spec.path->closed, source,
                                       motion.warnings_);
+        motion.cycle_advance_modulo_ = std::fmod(motion.timing_.cycle_advance(), motion.arc_length_.length());
     }
     BuiltRotation rotation = build_rotation(spec, motion.arc_length_, motion.timing_, motion.closed_path_, motion.warnings_);
     motion.rotation_form_ = rotation.form;

@@ -24,6 +24,13 @@ State Motion::at(double t, SampleHint& hint) const {
     if (closed_path_) {
         // Round a closed path: s modulo the length, the seam seen from the side the body comes from.
         const double length = arc_length_.length();
+        if (timing.cycle > 0) {
+            // After k cycles the rounding of s = s_cycle + k A is that of k A, which grows with
+            // k: reduce k (A mod L) instead, exactly (its product by a two-product, fmod is
+            // exact), so that the error stays at that of s_cycle (a whole lap: exactly 0).
+            const double k = timing.cycle, product = k * cycle_advance_modulo_;
+            s = std::fmod(product, length) + std::fma(k, cycle_advance_modulo_, -product) + timing.cycle_distance;
+        }
         s = std::fmod(s, length);
         if (s < 0) s += length;
         if (left && s == 0) s = length;

@@ -45,10 +45,25 @@ TimingJet Timing::at(double t, TimingHint& hint, bool left) const {
     // Which cycle: the one starting at t, unless `left` or at the very end.
     double cycle = 0;
     if (repeat_ > 1) {
-        const double position = (t - begin_) / cycle_duration_;
-        cycle = left ? std::ceil(position) - 1 : std::floor(position);
-        cycle = std::clamp(cycle, 0.0, static_cast<double>(repeat_ - 1));
-        t -= cycle * cycle_duration_;
+        const double last = static_cast<double>(repeat_ - 1);
+        if (t >= end_) {
+            cycle = last;  // the end of the last cycle is the end of the curve, exactly
+            t = cycle_end_;
+        } else {
+            const double position = (t - begin_) / cycle_duration_;
+            cycle = std::clamp(left ? std::ceil(position) - 1 : std::floor(position), 0.0, last);
+            // The time within the cycle, t - k D, rounded once (fma: the product k D is not
+            // rounded), so that it is as exact as t itself; the rounded quotient above may
+            // give the neighbouring cycle, which the exact remainder corrects.
+            double local = std::fma(-cycle, cycle_duration_, t);
+            const bool before = left ? local <= begin_ : local < begin_;
+            const bool after = left ? local > cycle_end_ : local >= cycle_end_;
+            if ((before && cycle > 0) || (after && cycle < last)) {
+                cycle += before ? -1 : 1;
+                local = std::fma(-cycle, cycle_duration_, t);
+            }
+            t = local;
+        }
     }
     const bool at_end = t >= cycle_end_;
     // Strictly inside the hint's piece (the common case in order) left and right agree.
@@ -94,6 +109,8 @@ TimingJet Timing::at(double t, TimingHint& hint, bool left) const {
     const double r = 1 / t1d, r2 = r * r, r3 = r2 * r, r4 = r2 * r2;
     TimingJet out;
     out.distance = j.value[1] + cycle * cycle_advance_;
+    out.cycle = cycle;
+    out.cycle_distance = j.value[1];
     out.speed = s1d * r;
     out.acceleration = cross * r3;
     out.jerk = (s3d * t1d - s1d * t3d) * r4 - 3 * t2d * cross * (r4 * r);

@@ -16,18 +16,21 @@ Polynomial coordinate(const PolynomialPiece<2>& piece, int i) {
     return p;
 }
 
-// A single polynomial piece over time [start, start + duration] with s given in x.
-// s_end: the exact value at the end (the power-basis sum may round away from it).
+// A single polynomial piece over time [start, end] with s given in x, end = start + duration
+// rounded. s_end: the exact value at the end (the power-basis sum may round away from it).
+// t'(x) is end - start, the duration the piece really spans, not `duration`: Timing::at finds
+// x from the piece's ends, so the speed s'/t' is then the derivative of the position it gives.
 PiecewisePolynomial<2> single_piece(double start, double duration, std::array<double, 4> s, double s_end) {
+    const double end = start + duration;
     PolynomialPiece<2> piece;
     piece.degree = 3;
     piece.begin = 0;
     piece.end = 1;
     piece.coefficients[0] = {start, s[0]};
-    piece.coefficients[1] = {duration, s[1]};
+    piece.coefficients[1] = {end - start, s[1]};
     piece.coefficients[2] = {0, s[2]};
     piece.coefficients[3] = {0, s[3]};
-    piece.end_value = {start + duration, s_end};
+    piece.end_value = {end, s_end};
     piece.has_end_value = true;
     PiecewisePolynomial<2> curve;
     curve.degree = 3;

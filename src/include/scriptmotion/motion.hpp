@@ -83,6 +83,7 @@ private:
     QuaternionSpline rotation_spline_;                              // rotation.through
     FollowPathFrame follow_path_;                                   // rotation.follow_path
     bool closed_path_ = false;  // s is taken modulo the path length
+    double cycle_advance_modulo_ = 0;  // closed path: the timing's cycle advance modulo the length, exact
     std::vector<Diagnostic> warnings_;
 };
 

@@ -23,6 +23,8 @@ struct TimingJet {
     double speed = 0;         ///< ds/dt [L/T]
     double acceleration = 0;  ///< d2s/dt2 [L/T^2]
     double jerk = 0;          ///< d3s/dt3 [L/T^3]
+    double cycle = 0;         ///< which cycle of a repeated timing, 0 to repeat - 1
+    double cycle_distance = 0;  ///< s within the cycle: distance = cycle_distance + cycle x cycle_advance() [L]
 };
 
 /// The state of the last time inversion, for warm starts when sampling in order.
@@ -51,6 +53,8 @@ public:
     /// The velocity curve of one cycle.
     const PiecewisePolynomial<2>& curve() const { return curve_; }
     int repeat() const { return repeat_; }
+    /// How far one cycle moves the body along the path: s_end - s_start of the curve [L].
+    double cycle_advance() const { return cycle_advance_; }
 
 private:
     std::size_t find_piece(double t, const TimingHint& hint, bool left) const;

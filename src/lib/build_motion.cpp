@@ -90,6 +90,19 @@ Motion build_motion(const Spec& spec) {
                                       motion.warnings_);
         motion.cycle_advance_modulo_ = std::fmod(motion.timing_.cycle_advance(), motion.arc_length_.length());
     }
+    // The rates the motion can reach, before anything samples it (NUMERIC RANGE).
+    std::string path_key = "keys", timing_key = "keys";
+    if (!keyed) {
+        path_key = spec.path->form == PathSpec::Form::through ? "path.through" : "path.bspline.points";
+        switch (spec.timing->form) {
+            case TimingSpec::Form::bspline: timing_key = "timing.bspline"; break;
+            case TimingSpec::Form::through: timing_key = "timing.through"; break;
+            case TimingSpec::Form::constant_speed: timing_key = "timing.constant_speed.duration"; break;
+            case TimingSpec::Form::ease_in_out: timing_key = "timing.ease_in_out.duration"; break;
+        }
+    }
+    check_motion_rates(motion.arc_length_.path(), motion.timing_, spec.rotation.form == RotationSpec::Form::follow_path,
+                       path_key, timing_key, source);
     BuiltRotation rotation = build_rotation(spec, motion.arc_length_, motion.timing_, motion.closed_path_, motion.warnings_);
     motion.rotation_form_ = rotation.form;
     motion.fixed_orientation_ = rotation.fixed;

@@ -5,7 +5,7 @@
 namespace scriptmotion {
 namespace {
 
-Vec3 unit(const Vec3& v) { return v / norm(v); }
+Vec3 unit(const Vec3& v) { return direction(v); }
 
 // The unit quaternion of the rotation matrix with columns a, b, c (Shepperd's method: the
 // largest of w, x, y, z is found first, so that no division is by a small number).

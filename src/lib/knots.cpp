@@ -65,6 +65,20 @@ std::vector<double> checked_knots(int degree, std::size_t point_count, const std
         }
         i = j;
     }
+    // Turning the spline into polynomial pieces takes derivatives that go as 1/span^degree of
+    // the knot spans around each piece (NUMERIC RANGE): with spans within [1e-30, 1e30] and
+    // points within 1e150 they stay within a double.
+    for (std::size_t i = 1; i < knots.size(); ++i) {
+        const double span = knots[i] - knots[i - 1];
+        if (span == 0) continue;
+        if (!(span >= kShortestKnotSpan && span <= kLongestKnotSpan)) {
+            source.fail(where + "[" + std::to_string(i) + "]",
+                        "knots " + std::to_string(i - 1) + " and " + std::to_string(i) + " are " + magnitude_text(span) +
+                            " apart, outside the [1e-30, 1e30] that a double holds for a knot span (turning the "
+                            "spline into polynomial pieces takes 1/span^degree); scale all the knots " +
+                            (span < kShortestKnotSpan ? "up" : "down") + ", or space them more evenly");
+        }
+    }
     return knots;
 }
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace scriptmotion {
 namespace {
@@ -47,7 +48,10 @@ State Motion::at(double t, SampleHint& hint) const {
     const Vec3 d1 = vec(jet.d1), d2 = vec(jet.d2);
     const double speed_squared = dot(d1, d1);
     Vec3 tangent, curvature, curvature_derivative;  // T, K = dT/ds and dK/ds
-    if (speed_squared > 0) {
+    // Below these |C'|^2 the body is at a stop of the parameterisation as far as a double can
+    // tell: 1/|C'|^2 (and with follow_path 1/|C'|^3) would overflow, so the limits below are
+    // taken instead (build_motion keeps every piece's |C'| above them except near a stop).
+    if (speed_squared >= (follow_path ? 1e-200 : std::numeric_limits<double>::min())) {
         // K = (C'' - T (C''.T)) / |C'|^2 = (C'' - C' g) / |C'|^2, g = C'.C''/|C'|^2: written
         // so that the square root and the one division run side by side instead of in turn.
         const double n = std::sqrt(speed_squared), r2 = 1 / speed_squared, g = dot(d1, d2) * r2;

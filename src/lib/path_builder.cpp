@@ -63,10 +63,21 @@ PiecewisePolynomial<3> build_through_path(const std::vector<Vec3>& points, Param
         source.fail(key, std::string(closed ? "a closed path" : "a path") + " through points needs at least " +
                              std::to_string(needed) + " points, found " + std::to_string(points.size()));
     }
+    for (std::size_t i = 0; i < points.size(); ++i) check_point_range(points[i], point_key(i), source);
     for (std::size_t i = 1; i < points.size(); ++i) {
         if (points[i] == points[i - 1]) {
             source.fail(point_key(i), "point " + std::to_string(i) + " equals point " + std::to_string(i - 1) + " " +
                                           vec_text(points[i]) + ": consecutive points must differ");
+        }
+        // The breakpoints come from |p_i - p_(i-1)|, a square root of a sum of squares.
+        const Vec3 d = points[i] - points[i - 1];
+        const double apart = std::max({std::abs(d.x), std::abs(d.y), std::abs(d.z)});
+        if (apart < kSmallestPathSpeed) {
+            source.fail(point_key(i), "point " + std::to_string(i) + " is only " + magnitude_text(apart) +
+                                          " length units from point " + std::to_string(i - 1) +
+                                          ", below the 1e-150 that the path's computations hold in a double (they "
+                                          "square the distances between points and the path's derivatives); choose "
+                                          "smaller units or move the points apart");
         }
     }
     if (closed && points.back() == points.front()) {
@@ -75,6 +86,17 @@ PiecewisePolynomial<3> build_through_path(const std::vector<Vec3>& points, Param
                         ": a closed path returns to its first point by itself, so do not repeat it at the end");
     }
     const std::vector<double> u = through_parameters(points, parameterization, closed);
+    for (std::size_t i = 1; i < u.size(); ++i) {
+        if (!(u[i] > u[i - 1])) {  // a step lost against the sum before it: the cubic would divide by 0
+            const std::size_t k = i % points.size();
+            source.fail(point_key(k), "point " + std::to_string(k) + " is too close to point " + std::to_string(i - 1) +
+                                          " for the path's breakpoints: u_" + std::to_string(i) + " = u_" +
+                                          std::to_string(i - 1) + " + |p_" + std::to_string(k) + " - p_" +
+                                          std::to_string(i - 1) + "|^alpha rounds to u_" + std::to_string(i - 1) + " = " +
+                                          number_text(u[i - 1]) +
+                                          " in double precision; move the points apart or use parameterization: uniform");
+        }
+    }
     std::vector<std::array<double, 3>> values;
     for (const Vec3& p : points) values.push_back({p.x, p.y, p.z});
     if (closed) values.push_back(values.front());
@@ -121,6 +143,10 @@ PiecewisePolynomial<3> build_path(const PathSpec& spec, const SourceMap& source,
     } else {
         spline.knots = checked_knots(spec.degree, spec.points.size(), spec.knots, key, source, warnings);
         check_control_points(spec.points, key, source, warnings);
+    }
+    for (std::size_t i = 0; i < spec.points.size(); ++i) check_point_range(spec.points[i], point_key(key, i), source);
+    if (std::all_of(spec.points.begin(), spec.points.end(), [&](const Vec3& p) { return p == spec.points.front(); })) {
+        source.fail(key + ".points", "the path has zero length: all control points coincide");
     }
     auto path = to_piecewise(spline);
     if (spec.closed) path.pieces.back().end_value = path.pieces.front().coefficients[0];  // the loop closes exactly

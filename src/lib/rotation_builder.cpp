@@ -1,14 +1,23 @@
 #include "rotation_builder.hpp"
 
+#include "builders.hpp"
+
 #include <scriptmotion/number_format.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <utility>
 
 namespace scriptmotion {
 namespace {
 
 constexpr double kDegree = std::numbers::pi / 180;
+
+// A direction given by the user: finite and not zero, whatever its size.
+bool has_direction(const Vec3& v) {
+    return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z) && !(v == Vec3{});
+}
 
 std::string vector_text(const Vec3& v) {
     std::string out = "[";  // appended piecewise: GCC 12 warns falsely (-Wrestrict) on "[" + std::string
@@ -27,10 +36,9 @@ Quat key_orientation(const OrientationSpec& o, const std::string& key, const Sou
         return *o.q * (1 / n);
     }
     const Vec3 axis = o.axis.value_or(Vec3{});
-    const double n = norm(axis);
-    if (!(n > 0) || !std::isfinite(n)) source.fail(key + ".axis", "the axis " + vector_text(axis) + " has no direction");
+    if (!has_direction(axis)) source.fail(key + ".axis", "the axis " + vector_text(axis) + " has no direction");
     const double half = o.angle_deg.value_or(0) * kDegree / 2;
-    const Vec3 v = axis / n * std::sin(half);
+    const Vec3 v = direction(axis) * std::sin(half);
     return normalized({std::cos(half), v.x, v.y, v.z});
 }
 
@@ -62,6 +70,31 @@ QuaternionSpline through(const std::vector<Key>& keys, const std::string& list_k
                                                  ", before the motion ends at t = " + number_text(timing.end()) +
                                                  ": the keys must cover the motion's time range");
     }
+    for (std::size_t i = 1; i < keys.size(); ++i) {
+        // The spline's basis derivatives go as 1/h^3 of the key spacing h (NUMERIC RANGE).
+        const double h = keys[i].t - keys[i - 1].t;
+        const std::string apart = "this key is " + magnitude_text(h) + " time units after the one before";
+        if (!(h <= kLongestTime)) {
+            source.fail(keys[i].path + ".t", apart + ", above the 1e60 that the rotation's computations hold in a "
+                                                     "double (they take 1/h^3 of the spacing h); choose larger time units");
+        }
+        if (h < kShortestTime) {
+            source.fail(keys[i].path + ".t", "this key is only " + magnitude_text(h) +
+                                                 " time units after the one before, below the 1e-60 that the rotation's "
+                                                 "computations hold in a double (they take 1/h^3 of the spacing h); "
+                                                 "choose smaller time units");
+        }
+    }
+    for (const auto& [velocity, name] : {std::pair{start_velocity, "start_angular_velocity"}, {end_velocity, "end_angular_velocity"}}) {
+        for (const double w : {velocity.x, velocity.y, velocity.z}) {
+            if (!(std::abs(w) <= kLargestAngularVelocity)) {
+                source.fail("rotation." + std::string(name),
+                            "the angular velocity " + vector_text(velocity) +
+                                " is above the 1e100 rad per time unit that the rotation's computations hold in a "
+                                "double (its square enters the angular acceleration); choose smaller time units");
+            }
+        }
+    }
     std::vector<double> times;
     std::vector<Quat> orientations;
     for (std::size_t i = 0; i < keys.size(); ++i) {
@@ -80,20 +113,23 @@ QuaternionSpline through(const std::vector<Key>& keys, const std::string& list_k
     const RotationFit fit = fit_rotation_keys(times, orientations, start_velocity, end_velocity);
     if (!fit.converged) {
         char residual[kMaxNumberChars];  // two digits: the exact figure depends on the platform's libm
-        source.fail(list_key, "found no C2 rotation through these keys (the solver came no closer than " +
-                                  std::string(residual, write_number(residual, fit.residual, 2)) +
-                                  " rad to them): space the keys more evenly in time, or add keys where "
+        const std::string closest = std::isfinite(fit.residual)
+                                        ? "the solver came no closer than " +
+                                              std::string(residual, write_number(residual, fit.residual, 2)) + " rad to them"
+                                        : "the solver diverged";
+        source.fail(list_key, "found no C2 rotation through these keys (" + closest +
+                                  "): space the keys more evenly in time, or add keys where "
                                   "consecutive keys are far apart");
     }
+    check_rotation_rates(fit.spline, list_key, source);
     return fit.spline;
 }
 
 FollowPathFrame follow_path(const RotationSpec& rotation, const SourceMap& source) {
     const std::string key = "rotation.follow_path";
-    const double nf = norm(rotation.forward), nu = norm(rotation.up);
-    if (!(nf > 0) || !std::isfinite(nf)) source.fail(key + ".forward", "the forward axis " + vector_text(rotation.forward) + " has no direction");
-    if (!(nu > 0) || !std::isfinite(nu)) source.fail(key + ".up", "the up direction " + vector_text(rotation.up) + " has no direction");
-    const double sine = norm(cross(rotation.forward / nf, rotation.up / nu));
+    if (!has_direction(rotation.forward)) source.fail(key + ".forward", "the forward axis " + vector_text(rotation.forward) + " has no direction");
+    if (!has_direction(rotation.up)) source.fail(key + ".up", "the up direction " + vector_text(rotation.up) + " has no direction");
+    const double sine = norm(cross(direction(rotation.forward), direction(rotation.up)));
     if (!(sine > std::sin(1e-6))) {
         source.fail(key + ".forward", "the forward axis " + vector_text(rotation.forward) + " is parallel to up " +
                                           vector_text(rotation.up) + ": the body's own up axis is then undefined");

@@ -62,11 +62,65 @@ struct PieceNames {
     }
 };
 
+// The time scale of every piece (NUMERIC RANGE): dt/dx, x the piece's own variable in [0, 1],
+// within [kShortestTime, kLongestTime] wherever it is positive (a zero or negative dt/dx is
+// the monotonicity rule's, below), found exactly at the roots of t'' and the ends. Checked
+// first: an overflowed piece (NaN coefficients) must not reach the messages below.
+void check_time_scale(const PiecewisePolynomial<2>& curve, const PieceNames& names, const SourceMap& source) {
+    for (std::size_t j = 0; j < curve.pieces.size(); ++j) {
+        const auto& piece = curve.pieces[j];
+        const Polynomial dt = coordinate(piece, 0).derivative();
+        std::vector<double> where = real_roots(dt.derivative(), 0, 1);
+        where.push_back(0);
+        where.push_back(1);
+        double lo = INFINITY, hi = -INFINITY;
+        bool overflowed = false;  // a NaN coefficient
+        for (double x : where) {
+            const double v = dt(x);
+            overflowed = overflowed || std::isnan(v);
+            lo = std::min(lo, v);
+            hi = std::max(hi, v);
+        }
+        if (overflowed) hi = NAN;
+        // The ends as given (a jet would sum an overflowed coefficient into them).
+        const double t0 = piece.coefficients[0][0], t1 = piece.has_end_value ? piece.end_value[0] : piece.jet(1).value[0];
+        bool linear = true;  // t(x) linear: dt/dx is the piece's duration
+        for (int k = 2; k <= piece.degree; ++k) linear = linear && piece.coefficients[k][0] == 0;
+        std::string which, key = names.key;  // "keys 2 and 3 (t from 1 to 1.5)", or the spline's piece
+        if (names.keys.empty()) {
+            which = "the velocity spline's piece on v in [" + number_text(piece.begin) + ", " + number_text(piece.end) + "]";
+        } else {
+            which = "keys " + std::to_string(j) + " and " + std::to_string(j + 1) + " (t from " + number_text(t0) +
+                    " to " + number_text(t1) + ")";
+            key = names.keys + "[" + std::to_string(j + 1) + "]";
+        }
+        const std::string why = " that the timing's computations hold in a double (they take 1/(dt/dx)^5 for the jerk, "
+                                "x the piece's own variable in [0, 1]";
+        if (!(hi < INFINITY)) {
+            source.fail(key, which + (linear ? " are farther apart in time than a double holds"
+                                             : " overflows a double: its control points' t values or its knots span "
+                                               "too wide a range of sizes") +
+                                 "; choose larger time units");
+        }
+        if (hi > kLongestTime) {
+            source.fail(key, which + (linear ? " are " + magnitude_text(hi) + " time units apart"
+                                             : " runs at dt/dx up to " + magnitude_text(hi) + " time units") +
+                                 ", above the 1e60" + why + ", which would underflow); choose larger time units");
+        }
+        if (lo > 0 && lo < kShortestTime) {
+            source.fail(key, which + (linear ? " are only " + magnitude_text(lo) + " time units apart"
+                                             : " runs at dt/dx down to " + magnitude_text(lo) + " time units") +
+                                 ", below the 1e-60" + why + ", which would overflow); choose smaller time units");
+        }
+    }
+}
+
 // The article's "physically meaningful" rule, exactly per piece: min t'(v) > 0 (math.md 2.2),
 // and s(v) within [0, length] (1e-9 x length of slack) unless the path is closed; the extremes
 // of s and of ds/dv are found exactly as the roots of their derivatives.
 void check_velocity_curve(const PiecewisePolynomial<2>& curve, double length, bool closed_path,
                           const PieceNames& names, const SourceMap& source, Diagnostics& warnings) {
+    check_time_scale(curve, names, source);
     const double mean_slope = (curve.pieces.back().jet(1).value[0] - curve.pieces.front().jet(0).value[0]) /
                               static_cast<double>(curve.pieces.size());
     const double slack = 1e-9 * length;
@@ -117,6 +171,28 @@ void check_velocity_curve(const PiecewisePolynomial<2>& curve, double length, bo
         warnings.push_back(source.diagnose(Severity::warning, names.piece_key(*reverses),
                                            "s(t) decreases from t = " + number_text(reverse_time) +
                                                names.within(*reverses) + ": the body reverses along the path"));
+    }
+}
+
+// constant_speed and ease_in_out: the duration the piece really spans, fl(start + duration)
+// - start, must be one a double can hold (NUMERIC RANGE).
+void check_duration(double start, double duration, const std::string& key, const SourceMap& source) {
+    const double spanned = (start + duration) - start;
+    if (!(spanned > 0)) {
+        source.fail(key, "the duration " + number_text(duration) + " is lost against the start time " + number_text(start) +
+                             ": start + duration rounds to start in double precision, which resolves only " +
+                             number_text(std::nextafter(start, INFINITY) - start) +
+                             " there; make the duration longer or the start nearer 0");
+    }
+    if (spanned < kShortestTime) {
+        source.fail(key, "the duration " + number_text(duration) +
+                             " is below the 1e-60 time units that the timing's computations hold in a double (they "
+                             "take 1/duration^5 for the jerk, which would overflow); choose smaller time units");
+    }
+    if (!(spanned <= kLongestTime)) {
+        source.fail(key, "the duration " + number_text(duration) +
+                             " is above the 1e60 time units that the timing's computations hold in a double (they "
+                             "take 1/duration^5 for the jerk, which would underflow); choose larger time units");
     }
 }
 
@@ -230,11 +306,13 @@ Timing build_timing(const TimingSpec& spec, double length, bool closed_path, con
         case TimingSpec::Form::constant_speed:
             names.key = "timing.constant_speed";
             if (!(spec.duration > 0)) source.fail(names.key + ".duration", "duration must be > 0, found " + number_text(spec.duration));
+            check_duration(spec.start, spec.duration, names.key + ".duration", source);
             curve = single_piece(spec.start, spec.duration, {0, length, 0, 0}, length);
             break;
         case TimingSpec::Form::ease_in_out:
             names.key = "timing.ease_in_out";
             if (!(spec.duration > 0)) source.fail(names.key + ".duration", "duration must be > 0, found " + number_text(spec.duration));
+            check_duration(spec.start, spec.duration, names.key + ".duration", source);
             curve = single_piece(spec.start, spec.duration, {0, 0, 3 * length, -2 * length}, length);  // L (3x^2 - 2x^3)
             break;
     }

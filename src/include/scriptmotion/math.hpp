@@ -28,6 +28,15 @@ constexpr Vec3 cross(const Vec3& a, const Vec3& b) {
 }
 inline double norm(const Vec3& v) { return std::sqrt(dot(v, v)); }
 
+/// v / |v| for any finite v: v is first scaled by a power of two (exactly) to its largest
+/// component, so that |v|^2 neither overflows nor underflows; where it would not, the bits
+/// are those of v / |v|. The zero vector gives NaN.
+inline Vec3 direction(const Vec3& v) {
+    const int e = std::ilogb(std::fmax(std::fabs(v.x), std::fmax(std::fabs(v.y), std::fabs(v.z))));
+    const Vec3 scaled{std::scalbn(v.x, -e), std::scalbn(v.y, -e), std::scalbn(v.z, -e)};
+    return scaled / norm(scaled);
+}
+
 /// A quaternion w + x i + y j + z k; orientations are unit quaternions.
 struct Quat {
     double w = 1, x = 0, y = 0, z = 0;

@@ -47,6 +47,13 @@ class BufferBuilder {
 public:
     /// An accessor of count elements of `type` ("SCALAR", "VEC3", ...) over float32 data.
     int add_floats(const std::vector<float>& data, const char* type, int components, int target, bool bounds) {
+        for (float f : data) {
+            if (!std::isfinite(f)) {
+                throw std::invalid_argument("glTF stores its numbers as float32, which holds at most 3.4e38: the "
+                                            "motion's positions, velocities or angular rates exceed it; choose "
+                                            "larger length units or smaller time units, or write another format");
+            }
+        }
         const std::size_t offset = bytes_.size();
         for (float f : data) put_u32(bytes_, std::bit_cast<std::uint32_t>(f));
         ordered_json accessor = view_and_accessor(offset, target, kFloat, data.size() / components, type);
@@ -162,6 +169,10 @@ public:
     void write(const State& state) override {
         if (times_.empty()) report_.time_offset = state.time < 0 ? state.time : 0;
         const double t = gltf::float_time(state.time - report_.time_offset);
+        if (!std::isfinite(t)) {
+            throw std::invalid_argument("glTF stores times as float32, which holds at most 3.4e38: t = " +
+                                        number_text(state.time) + " exceeds it; choose larger time units");
+        }
         if (!times_.empty() && !(t > times_.back())) {
             throw std::invalid_argument("glTF stores times as float32, in which t = " + number_text(state.time) +
                                         " is not after the sample before it (" +

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <limits>
 #include <vector>
 
 namespace scriptmotion {
@@ -11,7 +12,15 @@ namespace {
 // Curvature |v x a| / |v|^3 of the trajectory, which is the path's curvature where v != 0.
 double curvature(const State& s) {
     const double v = norm(s.velocity);
-    return v > 0 ? norm(cross(s.velocity, s.acceleration)) / (v * v * v) : 0;
+    if (!(v > 0)) return 0;
+    const double cube = v * v * v;
+    // |v|^3 under- or overflows for speeds outside about 1e-102 .. 1e102 (and |v x a| can
+    // overflow): then the same ratio as |(v/|v|) x a| / |v| / |v|, which stays in range.
+    if (cube >= std::numeric_limits<double>::min() && cube <= std::numeric_limits<double>::max()) {
+        const double c = norm(cross(s.velocity, s.acceleration)) / cube;
+        if (c <= std::numeric_limits<double>::max()) return c;
+    }
+    return norm(cross(direction(s.velocity), s.acceleration)) / v / v;
 }
 
 // The extreme of f (sign +1: maximum, -1: minimum) over the samples, each sampled local
@@ -29,7 +38,11 @@ Extreme extreme(const Motion& motion, const std::vector<double>& times, const st
         }
         return score;
     };
-    const double tolerance = 1e-12 * (motion.end_time() - motion.start_time());
+    // 1e-12 of the time range, but no finer than the spacing of doubles there (start >>
+    // duration), where the bracket below could shrink no further.
+    const double t_end = motion.end_time(), spacing = std::nextafter(std::abs(t_end) + std::abs(motion.start_time()), INFINITY) -
+                                                      (std::abs(t_end) + std::abs(motion.start_time()));
+    const double tolerance = std::max(1e-12 * (t_end - motion.start_time()), 4 * spacing);
     for (std::size_t i = 0; i < times.size(); ++i) {
         const double here = sign * values[i];
         const bool left_ok = i == 0 || here >= sign * values[i - 1];

@@ -33,9 +33,11 @@ std::string fixed(double value, int decimals = 2) {
     const double scale = std::pow(10.0, decimals);
     double rounded = std::round(value * scale) / scale;
     if (rounded == 0 || !std::isfinite(rounded)) rounded = 0;
-    char buffer[64];
-    const auto result = std::to_chars(buffer, buffer + sizeof buffer, rounded, std::chars_format::fixed, decimals);
-    return std::string(buffer, result.ptr);
+    // Room for any double: up to 309 digits before the point.
+    std::string text(static_cast<std::size_t>(320 + std::max(decimals, 0)), '\0');
+    const auto result = std::to_chars(text.data(), text.data() + text.size(), rounded, std::chars_format::fixed, decimals);
+    text.resize(static_cast<std::size_t>(result.ptr - text.data()));
+    return text;
 }
 
 std::string xml_escape(const std::string& text) {
@@ -77,6 +79,22 @@ double tick_step(double range, int target) {
 }
 
 int tick_decimals(double step) { return std::max(0, static_cast<int>(-std::floor(std::log10(step) + 1e-9))); }
+
+// A tick's label: fixed-point with the step's decimals, or, where that would take more than 17
+// digits on either side of the point, the value with just the digits that tell it from the
+// next tick (1e-101 steps, 1e140 values).
+std::string tick_label(double value, double step) {
+    const int decimals = tick_decimals(step);
+    if (decimals <= 17 && std::abs(value) < 1e17) return fixed(value, decimals);
+    if (value == 0) return "0";
+    const double digits = std::floor(std::log10(std::abs(value))) - std::floor(std::log10(step) + 1e-9) + 1;
+    char buffer[kMaxNumberChars];
+    return std::string(buffer, write_number(buffer, value, static_cast<int>(std::clamp(digits, 1.0, 17.0))));
+}
+
+// At most this many ticks on an axis: k + 1 == k once k passes 2^53 (a far offset against a
+// small range), which would never end the loop.
+constexpr int kMaxTicks = 100;
 
 struct Point2 {
     double u = 0, v = 0;
@@ -124,17 +142,19 @@ void axis_ticks(std::ostream& out, const Frame& f, const char* u_label, const ch
     out << "<rect x=\"" << fixed(f.left) << "\" y=\"" << fixed(f.top) << "\" width=\"" << fixed(f.right - f.left)
         << "\" height=\"" << fixed(f.bottom - f.top) << "\"/>\n";
     out << "</g>\n<g class=\"ticks\" font-family=\"sans-serif\" font-size=\"11\" fill=\"#000000\">\n";
-    for (double k = std::ceil(f.u0 / su - 1e-9); k * su <= f.u1 + 1e-9 * su; ++k) {
+    int ticks = 0;
+    for (double k = std::ceil(f.u0 / su - 1e-9); k * su <= f.u1 + 1e-9 * su && ticks < kMaxTicks; ++k, ++ticks) {
         const double x = f.x(k * su);
         if (grid) out << "<line x1=\"" << fixed(x) << "\" y1=\"" << fixed(f.top) << "\" x2=\"" << fixed(x) << "\" y2=\"" << fixed(f.bottom) << "\" stroke=\"#e8e8e8\"/>\n";
         out << "<line x1=\"" << fixed(x) << "\" y1=\"" << fixed(f.bottom) << "\" x2=\"" << fixed(x) << "\" y2=\"" << fixed(f.bottom + 5) << "\" stroke=\"#000000\"/>\n";
-        out << "<text x=\"" << fixed(x) << "\" y=\"" << fixed(f.bottom + 18) << "\" text-anchor=\"middle\">" << fixed(k * su, tick_decimals(su)) << "</text>\n";
+        out << "<text x=\"" << fixed(x) << "\" y=\"" << fixed(f.bottom + 18) << "\" text-anchor=\"middle\">" << tick_label(k * su, su) << "</text>\n";
     }
-    for (double k = std::ceil(f.v0 / sv - 1e-9); k * sv <= f.v1 + 1e-9 * sv; ++k) {
+    ticks = 0;
+    for (double k = std::ceil(f.v0 / sv - 1e-9); k * sv <= f.v1 + 1e-9 * sv && ticks < kMaxTicks; ++k, ++ticks) {
         const double y = f.y(k * sv);
         if (grid) out << "<line x1=\"" << fixed(f.left) << "\" y1=\"" << fixed(y) << "\" x2=\"" << fixed(f.right) << "\" y2=\"" << fixed(y) << "\" stroke=\"#e8e8e8\"/>\n";
         out << "<line x1=\"" << fixed(f.left - 5) << "\" y1=\"" << fixed(y) << "\" x2=\"" << fixed(f.left) << "\" y2=\"" << fixed(y) << "\" stroke=\"#000000\"/>\n";
-        out << "<text x=\"" << fixed(f.left - 8) << "\" y=\"" << fixed(y + 4) << "\" text-anchor=\"end\">" << fixed(k * sv, tick_decimals(sv)) << "</text>\n";
+        out << "<text x=\"" << fixed(f.left - 8) << "\" y=\"" << fixed(y + 4) << "\" text-anchor=\"end\">" << tick_label(k * sv, sv) << "</text>\n";
     }
     out << "<text x=\"" << fixed((f.left + f.right) / 2) << "\" y=\"" << fixed(f.bottom + 34) << "\" text-anchor=\"middle\" font-size=\"13\">" << u_label << "</text>\n";
     out << "<text x=\"" << fixed(f.left - 52) << "\" y=\"" << fixed((f.top + f.bottom) / 2) << "\" text-anchor=\"middle\" font-size=\"13\" transform=\"rotate(-90 " << fixed(f.left - 52) << ' ' << fixed((f.top + f.bottom) / 2) << ")\">" << v_label << "</text>\n";
@@ -221,7 +241,10 @@ void write_svg_plot(std::ostream& out, const Motion& motion, const PlotOptions& 
         extend(s.position + s.acceleration * o.scale_acceleration);
     }
     double span = std::max(u1 - u0, v1 - v0);
-    if (!(span > 1e-12)) span = 1;
+    // A point-like trajectory gets a unit frame; "point-like" is relative to where it is, so
+    // that a path of 1e-20 length units still fills the frame.
+    const double magnitude = std::max({std::abs(u0), std::abs(u1), std::abs(v0), std::abs(v1)});
+    if (!(span > std::min(1e-12, 1e-12 * magnitude))) span = 1;
     span *= 1.08;  // a margin around the data
     Frame traj;
     traj.left = kLeft; traj.right = kRight; traj.top = kTrajectoryTop; traj.bottom = kTrajectoryBottom;

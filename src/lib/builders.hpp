@@ -36,8 +36,11 @@ inline constexpr double kShortestKnotSpan = 1e-30, kLongestKnotSpan = 1e30;
 /// dt/dx of a timing piece or the spacing of rotation keys [T]: Timing::at takes 1/(dt/dx)^5
 /// for the jerk (normal from 1.7e-62 to 3.4e61), the rotation spline 1/h^3.
 inline constexpr double kShortestTime = 1e-60, kLongestTime = 1e60;
-/// |angular velocity| given at the ends of rotation.through [rad/T]: its square enters alpha.
-inline constexpr double kLargestAngularVelocity = 1e100;
+/// |angular velocity| given at the ends of rotation.through [rad/T]: the curve's angular
+/// acceleration goes up to 64 |W|^2 (the bounds of its basis derivatives, times the end step
+/// h |W| / 6 squared, over h^2), which must stay within kLargestRate. Within this and the key
+/// spacing bound the rotation's rates stay there (steps the solver finds are angles).
+inline constexpr double kLargestAngularVelocity = 1e70;
 /// The largest speed, acceleration, jerk, angular velocity and angular acceleration the motion
 /// may reach: each is squared somewhere (|v| = sqrt(v.v) in the speed column and the summary,
 /// S'^2 in |K| S'^2), so below 1e154 with room to spare.
@@ -92,10 +95,6 @@ std::vector<PieceSpeeds> path_piece_speeds(const PiecewisePolynomial<3>& path);
 /// timing_key (the timing: "timing.through", "keys", ...) or path_key for what exceeds them.
 void check_motion_rates(const PiecewisePolynomial<3>& path, const Timing& timing, bool follow_path,
                         const std::string& path_key, const std::string& timing_key, const SourceMap& source);
-
-/// The angular velocity and acceleration the rotation.through curve can reach, bounded per knot
-/// span from its steps and the span's length: below kLargestRate, or an error at `key`.
-void check_rotation_rates(const QuaternionSpline& spline, const std::string& key, const SourceMap& source);
 
 /// The timing as a velocity curve (t, s) in path units, checked: t'(v) > 0 on every piece,
 /// s within [0, length] unless the path is closed, the rules of `through` and `repeat`;

@@ -90,8 +90,9 @@ QuaternionSpline through(const std::vector<Key>& keys, const std::string& list_k
             if (!(std::abs(w) <= kLargestAngularVelocity)) {
                 source.fail("rotation." + std::string(name),
                             "the angular velocity " + vector_text(velocity) +
-                                " is above the 1e100 rad per time unit that the rotation's computations hold in a "
-                                "double (its square enters the angular acceleration); choose smaller time units");
+                                " is above the 1e70 rad per time unit that the rotation's computations hold in a "
+                                "double (its square enters the angular acceleration, which must stay below 1e150); "
+                                "choose smaller time units");
             }
         }
     }
@@ -121,7 +122,6 @@ QuaternionSpline through(const std::vector<Key>& keys, const std::string& list_k
                                   "): space the keys more evenly in time, or add keys where "
                                   "consecutive keys are far apart");
     }
-    check_rotation_rates(fit.spline, list_key, source);
     return fit.spline;
 }
 

@@ -54,31 +54,51 @@ std::array<Real, 4> derivative_bounds(const std::array<Real, kMaxDegree + 1>& c,
     return out;
 }
 
+// The largest |p^(d)(x)| on [0, 1] for d = 0 .. 3: at an end or a root of p^(d+1), found
+// exactly (math.md 2.3's way), in long double. Infinite when a coefficient is not finite.
+std::array<Real, 4> largest_derivatives(Polynomial p) {
+    std::array<Real, 4> out{};
+    bool finite = true;
+    for (int k = 0; k <= p.degree; ++k) finite = finite && std::isfinite(p.c[static_cast<std::size_t>(k)]);
+    for (std::size_t d = 0; d < out.size(); ++d, p = p.derivative()) {
+        if (!finite) {
+            out[d] = INFINITY;
+            continue;
+        }
+        std::vector<double> where = real_roots(p.derivative(), 0, 1);
+        where.push_back(0);
+        where.push_back(1);
+        for (double x : where) out[d] = std::max(out[d], std::abs(static_cast<Real>(p(x))));
+    }
+    return out;
+}
+
+Polynomial coordinate(const PolynomialPiece<2>& piece, int i) {
+    Polynomial p;
+    p.degree = piece.degree;
+    for (int k = 0; k <= piece.degree; ++k) p.c[static_cast<std::size_t>(k)] = piece.coefficients[k][i];
+    return p;
+}
+
 // The timing's rates on one piece, from S' = s'/t', S'' = (s''t' - s't'')/t'^3 and
 // S''' = (s'''t' - s't''')/t'^4 - 3t''(s''t' - s't'')/t'^5 (timing.hpp): each bounded by the
-// largest |s^(d)| and |t^(d)| on the piece and its smallest t' (exact: at a root of t'' or an end).
+// largest |s^(d)| and |t^(d)| on the piece and its smallest t', all exact (so the bounds are
+// the rates themselves where t is linear, as for constant_speed, ease_in_out and through).
 struct TimingRates {
     Real distance = 0, speed = 0, acceleration = 0, jerk = 0;
 };
 
 TimingRates timing_rates(const PolynomialPiece<2>& piece) {
-    std::array<Real, kMaxDegree + 1> t{}, s{};
-    Polynomial dt;
-    dt.degree = piece.degree - 1;
-    for (int k = 0; k <= piece.degree; ++k) {
-        t[static_cast<std::size_t>(k)] = std::abs(static_cast<Real>(piece.coefficients[k][0]));
-        s[static_cast<std::size_t>(k)] = std::abs(static_cast<Real>(piece.coefficients[k][1]));
-        if (k >= 1) dt.c[static_cast<std::size_t>(k - 1)] = k * piece.coefficients[k][0];
-    }
+    const Polynomial t = coordinate(piece, 0), dt = t.derivative();
+    const auto bt = largest_derivatives(t), bs = largest_derivatives(coordinate(piece, 1));
     std::vector<double> where = real_roots(dt.derivative(), 0, 1);
     where.push_back(0);
     where.push_back(1);
     Real slowest = INFINITY;
     for (double x : where) slowest = std::min(slowest, static_cast<Real>(dt(x)));
-    const auto bt = derivative_bounds(t, piece.degree), bs = derivative_bounds(s, piece.degree);
     TimingRates out;
-    for (const Real c : s) out.distance += c;
     const Real fastest = bt[1], r = 1 / slowest, cross = bs[2] * fastest + bs[1] * bt[2];
+    out.distance = bs[0];
     out.speed = bs[1] * r;
     out.acceleration = cross * r * r * r;
     out.jerk = (bs[3] * fastest + bs[1] * bt[3]) * r * r * r * r + 3 * bt[2] * cross * r * r * r * r * r;
@@ -116,11 +136,6 @@ PathBends path_bends(const PiecewisePolynomial<3>& path, const std::vector<Piece
 // How near the tangent may come to the up direction where the follow_path frame is defined
 // (check_follow_path refuses 1e-6 rad): the roll terms of math.md 3.5 go as 1/sin of it.
 constexpr Real kSmallestSine = 1e-6L;
-
-std::string rate_text(Real angular_velocity, Real angular_acceleration) {
-    return angular_velocity <= kLargestRate ? "acceleration could reach " + magnitude_text(angular_acceleration)
-                                            : "velocity could reach " + magnitude_text(angular_velocity);
-}
 
 }  // namespace
 
@@ -179,35 +194,12 @@ void check_motion_rates(const PiecewisePolynomial<3>& path, const Timing& timing
     const Real angular_velocity = omega * most.speed;
     const Real angular_acceleration = omega_derivative * most.speed * most.speed + omega * most.acceleration;
     if (!(angular_velocity <= kLargestRate && angular_acceleration <= kLargestRate)) {
-        source.fail(timing_key, "the follow_path frame's angular " + rate_text(angular_velocity, angular_acceleration) +
+        const std::string rate = angular_velocity <= kLargestRate
+                                     ? "acceleration could reach " + magnitude_text(angular_acceleration) +
+                                           " rad per time unit squared"
+                                     : "velocity could reach " + magnitude_text(angular_velocity) + " rad per time unit";
+        source.fail(timing_key, "the follow_path frame's angular " + rate +
                                     squared + "; choose smaller time units or widen the path's bends");
-    }
-}
-
-void check_rotation_rates(const QuaternionSpline& spline, const std::string& key, const SourceMap& source) {
-    // math.md 3.2: omega = sum 2 Btilde_i' w_i and alpha = sum 2 Btilde_i'' w_i + sum (2 Btilde_j')
-    // (2 Btilde_i') w_j x w_i over the three steps active on a span, |w_i| = |omega_i|. On a span of
-    // length h, |N'| <= 2p/h and |N''| <= 4p(p-1)/h^2 for the cubic basis (every lower-degree
-    // function is at most 1, and its support includes the span); each Btilde sums at most 4 of them.
-    const auto& knots = spline.knots();
-    const auto& steps = spline.steps();
-    for (std::size_t r = 3; r + 1 < knots.size() && r <= steps.size(); ++r) {
-        const Real h = static_cast<Real>(knots[r + 1]) - static_cast<Real>(knots[r]);
-        if (!(h > 0)) continue;
-        Real sum = 0;  // the steps omega_(r-2) .. omega_r, elements r-3 .. r-1
-        for (std::size_t i = r - 3; i < r && i < steps.size(); ++i) {
-            const Real x = steps[i].x, y = steps[i].y, z = steps[i].z;
-            sum += std::sqrt(x * x + y * y + z * z);
-        }
-        const Real first = 4 * 6 / h, second = 4 * 24 / (h * h);  // |Btilde'|, |Btilde''|
-        const Real angular_velocity = 2 * first * sum;
-        const Real angular_acceleration = 2 * second * sum + 4 * first * first * sum * sum;
-        if (!(angular_velocity <= kLargestRate && angular_acceleration <= kLargestRate)) {
-            source.fail(key, "the rotation's angular " + rate_text(angular_velocity, angular_acceleration) +
-                                 " between t = " + number_text(knots[r]) + " and " + number_text(knots[r + 1]) +
-                                 ", above the 1e150 whose square a double holds; choose smaller time units, or "
-                                 "space the keys more evenly");
-        }
     }
 }
 

@@ -94,8 +94,9 @@ void check_time_scale(const PiecewisePolynomial<2>& curve, const PieceNames& nam
                     " to " + number_text(t1) + ")";
             key = names.keys + "[" + std::to_string(j + 1) + "]";
         }
-        const std::string why = " that the timing's computations hold in a double (they take 1/(dt/dx)^5 for the jerk, "
-                                "x the piece's own variable in [0, 1]";
+        const std::string why = linear ? " a double holds for a timing piece (the jerk takes 1/duration^5, which would "
+                                       : " a double holds for a timing piece (the jerk takes 1/(dt/dx)^5, which would ";
+        const std::string rate = " time units (x the piece's own variable in [0, 1])";
         if (!(hi < INFINITY)) {
             source.fail(key, which + (linear ? " are farther apart in time than a double holds"
                                              : " overflows a double: its control points' t values or its knots span "
@@ -104,13 +105,13 @@ void check_time_scale(const PiecewisePolynomial<2>& curve, const PieceNames& nam
         }
         if (hi > kLongestTime) {
             source.fail(key, which + (linear ? " are " + magnitude_text(hi) + " time units apart"
-                                             : " runs at dt/dx up to " + magnitude_text(hi) + " time units") +
-                                 ", above the 1e60" + why + ", which would underflow); choose larger time units");
+                                             : " runs at dt/dx up to " + magnitude_text(hi) + rate) +
+                                 ", above the 1e60" + why + "underflow); choose larger time units");
         }
         if (lo > 0 && lo < kShortestTime) {
             source.fail(key, which + (linear ? " are only " + magnitude_text(lo) + " time units apart"
-                                             : " runs at dt/dx down to " + magnitude_text(lo) + " time units") +
-                                 ", below the 1e-60" + why + ", which would overflow); choose smaller time units");
+                                             : " runs at dt/dx down to " + magnitude_text(lo) + rate) +
+                                 ", below the 1e-60" + why + "overflow); choose smaller time units");
         }
     }
 }
@@ -186,13 +187,13 @@ void check_duration(double start, double duration, const std::string& key, const
     }
     if (spanned < kShortestTime) {
         source.fail(key, "the duration " + number_text(duration) +
-                             " is below the 1e-60 time units that the timing's computations hold in a double (they "
-                             "take 1/duration^5 for the jerk, which would overflow); choose smaller time units");
+                             " is below the 1e-60 time units a double holds for a timing piece (the jerk takes "
+                             "1/duration^5, which would overflow); choose smaller time units");
     }
     if (!(spanned <= kLongestTime)) {
         source.fail(key, "the duration " + number_text(duration) +
-                             " is above the 1e60 time units that the timing's computations hold in a double (they "
-                             "take 1/duration^5 for the jerk, which would underflow); choose larger time units");
+                             " is above the 1e60 time units a double holds for a timing piece (the jerk takes "
+                             "1/duration^5, which would underflow); choose larger time units");
     }
 }
 

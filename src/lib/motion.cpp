@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace scriptmotion {
 namespace {
@@ -30,6 +31,13 @@ State Motion::at(double t, SampleHint& hint) const {
     if (closed_path_) {
         // Round a closed path: s modulo the length, the seam seen from the side the body comes from.
         const double length = arc_length_.length();
+        if (timing.cycle > 0) {
+            // After k cycles the rounding of s = s_cycle + k A is that of k A, which grows with
+            // k: reduce k (A mod L) instead, exactly (its product by a two-product, fmod is
+            // exact), so that the error stays at that of s_cycle (a whole lap: exactly 0).
+            const double k = timing.cycle, product = k * cycle_advance_modulo_;
+            s = std::fmod(product, length) + std::fma(k, cycle_advance_modulo_, -product) + timing.cycle_distance;
+        }
         s = std::fmod(s, length);
         if (s < 0) s += length;
         if (left && s == 0) s = length;
@@ -46,7 +54,10 @@ State Motion::at(double t, SampleHint& hint) const {
     const Vec3 d1 = vec(jet.d1), d2 = vec(jet.d2);
     const double speed_squared = dot(d1, d1);
     Vec3 tangent, curvature, curvature_derivative;  // T, K = dT/ds and dK/ds
-    if (speed_squared > 0) {
+    // Below these |C'|^2 the body is at a stop of the parameterisation as far as a double can
+    // tell: 1/|C'|^2 (and with follow_path 1/|C'|^3) would overflow, so the limits below are
+    // taken instead (build_motion keeps every piece's |C'| above them except near a stop).
+    if (speed_squared >= (follow_path ? 1e-200 : std::numeric_limits<double>::min())) {
         // K = (C'' - T (C''.T)) / |C'|^2 = (C'' - C' g) / |C'|^2, g = C'.C''/|C'|^2: written
         // so that the square root and the one division run side by side instead of in turn.
         const double n = std::sqrt(speed_squared), r2 = 1 / speed_squared, g = dot(d1, d2) * r2;

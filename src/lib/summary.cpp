@@ -20,7 +20,15 @@ constexpr std::size_t kKept = 1024;
 // Curvature |v x a| / |v|^3 of the trajectory, which is the path's curvature where v != 0.
 double curvature(const State& s) {
     const double v = norm(s.velocity);
-    return v > 0 ? norm(cross(s.velocity, s.acceleration)) / (v * v * v) : 0;
+    if (!(v > 0)) return 0;
+    const double cube = v * v * v;
+    // |v|^3 under- or overflows for speeds outside about 1e-102 .. 1e102 (and |v x a| can
+    // overflow): then the same ratio as |(v/|v|) x a| / |v| / |v|, which stays in range.
+    if (cube >= std::numeric_limits<double>::min() && cube <= std::numeric_limits<double>::max()) {
+        const double c = norm(cross(s.velocity, s.acceleration)) / cube;
+        if (c <= std::numeric_limits<double>::max()) return c;
+    }
+    return norm(cross(direction(s.velocity), s.acceleration)) / v / v;
 }
 double speed(const State& s) { return norm(s.velocity); }
 double acceleration(const State& s) { return norm(s.acceleration); }

@@ -358,6 +358,47 @@ TEST_CASE("scale bounds: speed, acceleration and jerk at most 1e150, the distanc
     check_refused(closed(1.01 * kLargestDistance), "timing.through", "the distance s along the path would reach about 1e+300");
 }
 
+TEST_CASE("scale bounds: directions and quaternions of any size are normalised exactly; only zero is refused") {
+    // Scaled by a power of two before |v|^2 is taken: 1e-300 and 1e300 times a direction give
+    // the bits of the direction itself (|v|^2 underflowed or overflowed before: "has no
+    // direction", "the zero quaternion", "quaternion is too large").
+    const auto orientation = [](const std::string& rotation) {
+        return motion_from_yaml(spec(bspline_path(1), constant_speed(2), "rotation:\n" + rotation)).at(0.7);
+    };
+    const auto through = [](const std::string& a, const std::string& q) {
+        return "  through:\n    - {t: 0, q: [" + q + "]}\n    - {t: 2, axis: [" + a + "], angle_deg: 75}\n";
+    };
+    const State unit = orientation(through("0.25, 0, 0.5", "0.5, 0.25, 0, 0"));
+    const auto times = [](double k, double v) { return number_text(k * v); };
+    for (const double k : {0x1p-1000, 0x1p1000, 0x1p-1070}) {
+        INFO("scale " << k);
+        const State scaled = orientation(through(times(k, 0.25) + ", 0, " + times(k, 0.5),
+                                                 times(k, 0.5) + ", " + times(k, 0.25) + ", 0, 0"));
+        CHECK(scaled.orientation == unit.orientation);
+        CHECK(scaled.angular_velocity == unit.angular_velocity);
+        const State fixed = orientation("  fixed: [" + times(k, 0.5) + ", " + times(k, 0.25) + ", 0, 0]\n");
+        CHECK(fixed.orientation == orientation("  fixed: [0.5, 0.25, 0, 0]\n").orientation);
+        const State follow = orientation("  follow_path: {forward: [" + times(k, 1) + ", " + times(k, 0.5) + ", 0], up: [0, " +
+                                         times(k, 0.5) + ", " + times(k, 1) + "]}\n");
+        CHECK(follow.orientation == orientation("  follow_path: {forward: [1, 0.5, 0], up: [0, 0.5, 1]}\n").orientation);
+    }
+    check_refused(spec(bspline_path(1), constant_speed(2), "rotation:\n  fixed: [0, 0, 0, 0]\n"), "rotation.fixed",
+                  "the zero quaternion is not a rotation");
+    check_refused(spec(bspline_path(1), constant_speed(2), "rotation:\n" + through("0, 0, 0", "1, 0, 0, 0")),
+                  "rotation.through[1].axis", "the axis [0, 0, 0] has no direction");
+}
+
+TEST_CASE("scale bounds: info ends and is exact when the start is far larger than the duration") {
+    // Its golden-section search narrowed the bracket to 1e-12 of the duration, finer than the
+    // doubles near t = 3600 (4.5e-13 apart) for a duration of 0.01: it never ended.
+    const Motion motion = motion_from_yaml(spec(bspline_path(1), constant_speed(0.01, 3600)));
+    const MotionSummary summary = summarize(motion);
+    const double speed = motion.path_length() / (motion.end_time() - motion.start_time());
+    CHECK(summary.max_speed.value == doctest::Approx(speed).epsilon(1e-12));
+    CHECK(summary.min_speed.value == doctest::Approx(speed).epsilon(1e-12));
+    check_finite_everywhere(motion);
+}
+
 namespace {
 
 // A random spec of any scale: a B-spline, through or keys path of size 10^U(-150, 150),

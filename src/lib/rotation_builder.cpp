@@ -27,14 +27,20 @@ std::string vector_text(const Vec3& v) {
     return out;
 }
 
+// A quaternion given by the user, normalised: any but zero is a rotation, whatever its size.
+// It is first scaled by a power of two (exactly) to its largest component, so that |q|^2
+// neither overflows nor underflows; elsewhere the bits are those of q / |q|.
+Quat unit_quaternion(const Quat& q, const std::string& key, const SourceMap& source) {
+    const double largest = std::max({std::abs(q.w), std::abs(q.x), std::abs(q.y), std::abs(q.z)});
+    if (largest == 0) source.fail(key, "the zero quaternion is not a rotation");
+    const int e = std::ilogb(largest);
+    const Quat scaled{std::scalbn(q.w, -e), std::scalbn(q.x, -e), std::scalbn(q.y, -e), std::scalbn(q.z, -e)};
+    return scaled * (1 / norm(scaled));
+}
+
 // A key orientation as a unit quaternion: q normalised, or axis + angle (spec-format.md).
 Quat key_orientation(const OrientationSpec& o, const std::string& key, const SourceMap& source) {
-    if (o.q) {
-        const double n = norm(*o.q);
-        if (!(n > 1e-12)) source.fail(key + ".q", "the zero quaternion is not a rotation");
-        if (!std::isfinite(n)) source.fail(key + ".q", "quaternion is too large");
-        return *o.q * (1 / n);
-    }
+    if (o.q) return unit_quaternion(*o.q, key + ".q", source);
     const Vec3 axis = o.axis.value_or(Vec3{});
     if (!has_direction(axis)) source.fail(key + ".axis", "the axis " + vector_text(axis) + " has no direction");
     const double half = o.angle_deg.value_or(0) * kDegree / 2;
@@ -160,13 +166,9 @@ BuiltRotation build_rotation(const Spec& spec, const ArcLength& arc_length, cons
     switch (rotation.form) {
         case RotationSpec::Form::none:
             break;
-        case RotationSpec::Form::fixed: {
-            const double n = norm(rotation.fixed);
-            if (!(n > 1e-12)) source.fail("rotation.fixed", "the zero quaternion is not a rotation");
-            if (!std::isfinite(n)) source.fail("rotation.fixed", "quaternion is too large");
-            out.fixed = rotation.fixed * (1 / n);
+        case RotationSpec::Form::fixed:
+            out.fixed = unit_quaternion(rotation.fixed, "rotation.fixed", source);
             break;
-        }
         case RotationSpec::Form::through: {
             std::vector<Key> keys;
             for (std::size_t i = 0; i < rotation.keys.size(); ++i) {

@@ -461,7 +461,8 @@ std::string random_spec(std::mt19937_64& rng) {
             // s from 0 to 1 of the path, increasing (a closed path may run past 1).
             std::vector<double> s{0};
             for (std::size_t i = 1; i < times.size(); ++i) s.push_back(i + 1 == times.size() ? 1 : s.back() + (1 - s.back()) * unit(rng));
-            out += timing_form == 2 ? "  through: [" : "  bspline:\n    degree: " + std::to_string(std::min<std::size_t>(3, times.size() - 1)) + "\n    points: [";
+            const std::string degree = std::to_string(std::min<std::size_t>(3, times.size() - 1));
+            out += timing_form == 2 ? "  through: [" : "  bspline:\n    degree: " + degree + "\n    points: [";
             for (std::size_t i = 0; i < times.size(); ++i) out += (i ? ", " : "") + ("[" + text(times[i]) + ", " + text(s[i]) + "]");
             out += "]\n  distance: fraction\n";
         }

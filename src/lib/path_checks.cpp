@@ -178,8 +178,9 @@ void check_path_speed(PiecewisePolynomial<3>& path, const std::string& key, cons
                                      "control points more evenly");
             }
         } else if (m.speed < smallest) {
+            const long double lowest = std::scalbn(static_cast<long double>(m.speed), e);
             source.fail(key, "the path is too small for double precision at its piece on " + range +
-                                 ": its derivative |dC/dx| falls to " + magnitude_text(std::scalbn(static_cast<long double>(m.speed), e)) + " length units at " +
+                                 ": its derivative |dC/dx| falls to " + magnitude_text(lowest) + " length units at " +
                                  where + ", below the 1e-150 where its square would underflow; choose smaller units, "
                                  "or space the control points more evenly");
         } else if (speed < 0.05 * mean_speed) {

@@ -180,3 +180,24 @@ timing: {constant_speed: {start: 0, duration: 2}, repeat: 100000}
     CHECK(before_seam.path_parameter > 0);
     CHECK(norm(before_seam.position - seam.position) <= 4 * (2 * 50000.0 - below) * length / 2);
 }
+
+TEST_CASE("timing: on an open path the cycles of a repeat add nothing to s, however many there are") {
+    // The cycle misses its start by 5e-10 of the length, which the repeat rule (1e-9 L) accepts;
+    // before, each cycle added that miss, and after 1e9 cycles s was 3.7 on a path of length 5.8.
+    const Motion motion = motion_from_yaml(R"(scriptmotion: 1
+path: {bspline: {points: [[0, 0, 0], [1, 2, 0], [3, 3, 1], [4, 1, 2]]}}
+timing:
+  through: [[0, 0], [1, 1], [2, 5e-10]]
+  distance: fraction
+  repeat: 1000000000
+)");
+    CHECK(motion.timing().cycle_advance() == 0);
+    for (const double k : {1.0, 1000.0, 999999999.0}) {
+        INFO("cycle " << k);
+        const State first = motion.at(0.5), later = motion.at(2 * k + 0.5);
+        CHECK(later.distance == doctest::Approx(first.distance).epsilon(1e-6));
+        CHECK(norm(later.position - first.position) <= 1e-6 * motion.path_length());
+        const State turn = motion.at(2 * k + 1);
+        CHECK(norm(turn.position - Vec3{4, 1, 2}) <= 1e-12);
+    }
+}

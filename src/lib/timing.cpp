@@ -5,7 +5,7 @@
 
 namespace scriptmotion {
 
-Timing::Timing(PiecewisePolynomial<2> curve, int repeat) : curve_(std::move(curve)), repeat_(repeat) {
+Timing::Timing(PiecewisePolynomial<2> curve, int repeat, bool returns) : curve_(std::move(curve)), repeat_(repeat) {
     // Drop leading zero coefficients (a constant speed is a cubic with two): the same values
     // with fewer steps of Horner's rule.
     for (auto& piece : curve_.pieces) {
@@ -16,7 +16,7 @@ Timing::Timing(PiecewisePolynomial<2> curve, int repeat) : curve_(std::move(curv
     const auto last = curve_.pieces.back().jet(1).value;
     begin_ = first[0];
     cycle_duration_ = last[0] - first[0];
-    cycle_advance_ = last[1] - first[1];
+    cycle_advance_ = returns ? 0 : last[1] - first[1];
     end_ = repeat_ == 1 ? last[0] : begin_ + cycle_duration_ * repeat_;  // one cycle ends exactly at its last key
     cycle_end_ = last[0];
     for (std::size_t k = 0; k < curve_.pieces.size(); ++k) {

@@ -319,7 +319,7 @@ Timing build_timing(const TimingSpec& spec, double length, bool closed_path, con
     }
     check_velocity_curve(curve, length, closed_path, names, source, warnings);
     if (spec.repeat > 1) check_repeat(curve, length, closed_path, source, warnings);
-    return Timing(std::move(curve), spec.repeat);
+    return Timing(std::move(curve), spec.repeat, /*returns=*/!closed_path);
 }
 
 }  // namespace scriptmotion

@@ -40,8 +40,10 @@ class Timing {
 public:
     Timing() = default;
     /// curve: (t, s) pieces in time and path-length units, t strictly increasing on each piece.
-    /// repeat >= 1 cycles; each adds the curve's s_end - s_start.
-    explicit Timing(PiecewisePolynomial<2> curve, int repeat = 1);
+    /// repeat >= 1 cycles; each adds the curve's s_end - s_start, or nothing when `returns`
+    /// (an open path's repeat: the cycle comes back to its start, and the few ulps by which
+    /// the curve misses it must not add up over 1e9 cycles).
+    explicit Timing(PiecewisePolynomial<2> curve, int repeat = 1, bool returns = false);
 
     /// Time at the start of the motion [T].
     double begin() const { return begin_; }

@@ -30,14 +30,6 @@ namespace {
 
 constexpr int kTimeoutMs = 10000;
 
-const char* const kSpec = R"(scriptmotion: 1
-path:
-  bspline:
-    points: [[0,0,0], [1,2,0], [3,3,1], [4,1,2]]
-timing:
-  constant_speed: {start: 0, duration: 2}
-)";
-
 // `scriptmotion ARGS` with its standard input, output and error on pipes.
 class CoProcess {
 public:
@@ -159,7 +151,7 @@ private:
 
 // spec.yaml in the test's scratch folder.
 std::string spec_path(const ScratchDir& scratch) {
-    write_file(scratch / "spec.yaml", kSpec);
+    write_file(scratch / "spec.yaml", kConstantSpeedSpec);
     return (scratch / "spec.yaml").string();
 }
 
@@ -268,7 +260,7 @@ TEST_CASE("coprocess: a bad line stops the tool with its line number and exit st
 TEST_CASE("coprocess: --times FILE names the file in its messages") {
     const ScratchDir scratch("coprocess-file");
     const auto& dir = scratch.path;
-    write_file(dir / "spec.yaml", kSpec);
+    write_file(dir / "spec.yaml", kConstantSpeedSpec);
     write_file(dir / "times.txt", "0\n1\n\n2\n");
     const std::string spec = std::string("'").append((dir / "spec.yaml").string()).append("'");
     const CommandResult good = run_cli("eval " + spec + " --times '" + (dir / "times.txt").string() + "' --columns t");
@@ -280,6 +272,6 @@ TEST_CASE("coprocess: --times FILE names the file in its messages") {
     CHECK(bad.err == "scriptmotion: error: " + (dir / "bad.txt").string() + ":3:1: '1.5x' is not a number\n");
     const CommandResult missing = run_cli("eval " + spec + " --times '" + (dir / "none.txt").string() + "'");
     CHECK(missing.status == 3);
-    const CommandResult both = run_cli("eval - --times -", kSpec);
+    const CommandResult both = run_cli("eval - --times -", kConstantSpeedSpec);
     CHECK(both.status == 2);
 }

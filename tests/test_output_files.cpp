@@ -36,14 +36,6 @@ using Args = std::vector<std::string>;
 
 namespace {
 
-const char* const kSpec = R"(scriptmotion: 1
-path:
-  bspline:
-    points: [[0,0,0], [1,2,0], [3,3,1], [4,1,2]]
-timing:
-  constant_speed: {start: 0, duration: 2}
-)";
-
 const int kCleanupSignals[] = {SIGINT, SIGTERM, SIGHUP, SIGPIPE, SIGXFSZ};
 
 std::set<std::string> names_in(const fs::path& dir) {
@@ -201,7 +193,7 @@ bool wait_until_writing(Tool& tool, const fs::path& folder) {
 
 // A folder with spec.yaml, and what `eval spec.yaml ARGS` writes to standard output.
 struct SpecFolder {
-    explicit SpecFolder(const std::string& name) : dir(name) { write_file(dir / "spec.yaml", kSpec); }
+    explicit SpecFolder(const std::string& name) : dir(name) { write_file(dir / "spec.yaml", kConstantSpeedSpec); }
     std::string spec() const { return (dir / "spec.yaml").string(); }
     std::string output_of(const Args& args) const {
         Tool tool(args);
@@ -442,7 +434,7 @@ TEST_CASE("output files: -o naming the spec or the --times file is refused, exit
         ::close(spec_fd);
         CHECK(tool.err() == "scriptmotion: error: " + c.message);
         CHECK(tool.out().empty());
-        CHECK(read_file(dir / "spec.yaml") == kSpec);
+        CHECK(read_file(dir / "spec.yaml") == kConstantSpeedSpec);
         CHECK(read_file(dir / "times.txt") == "0\n1\n");
         CHECK(names_in(dir) == names);
     }

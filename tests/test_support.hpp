@@ -86,6 +86,15 @@ private:
     std::vector<long double> start_;
 };
 
+/// A one-span path at constant speed over t in [0, 2], for tests of the tool around the motion.
+inline constexpr const char* kConstantSpeedSpec = R"(scriptmotion: 1
+path:
+  bspline:
+    points: [[0,0,0], [1,2,0], [3,3,1], [4,1,2]]
+timing:
+  constant_speed: {start: 0, duration: 2}
+)";
+
 /// build_motion(parse_spec(yaml)).
 inline Motion motion_from_yaml(const std::string& yaml, const std::string& name = "test.yaml") {
     return build_motion(parse_spec(yaml, name));

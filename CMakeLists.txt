@@ -35,7 +35,7 @@ set(SCRIPTMOTION_FP_FLAGS -ffp-contract=off)
 configure_file(src/include/scriptmotion/version.hpp.in
                ${CMAKE_CURRENT_BINARY_DIR}/include/scriptmotion/version.hpp @ONLY)
 
-file(GLOB SCRIPTMOTION_LIB_SOURCES CONFIGURE_DEPENDS src/lib/*.cpp)
+file(GLOB_RECURSE SCRIPTMOTION_LIB_SOURCES CONFIGURE_DEPENDS src/lib/*.cpp)
 add_library(scriptmotion STATIC ${SCRIPTMOTION_LIB_SOURCES})
 add_library(scriptmotion::scriptmotion ALIAS scriptmotion)
 target_include_directories(scriptmotion

@@ -1,11 +1,11 @@
 // Arc length S(u) and its inverse U(s) against closed forms and an independent long-double
 // Gauss-Legendre quadrature (test_support.hpp).
 
-#include "double_double.hpp"
+#include "curve/double_double.hpp"
 #include "test_support.hpp"
 
-#include <scriptmotion/arclength.hpp>
-#include <scriptmotion/bspline.hpp>
+#include <scriptmotion/curve/arclength.hpp>
+#include <scriptmotion/curve/bspline.hpp>
 
 #include <doctest/doctest.h>
 

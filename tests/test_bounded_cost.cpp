@@ -5,11 +5,11 @@
 
 #include "test_support.hpp"
 
-#include "gltf_keys.hpp"
+#include "output/gltf/gltf_keys.hpp"
 
-#include <scriptmotion/rotation.hpp>
-#include <scriptmotion/summary.hpp>
-#include <scriptmotion/writers.hpp>
+#include <scriptmotion/output/writers.hpp>
+#include <scriptmotion/rotation/rotation.hpp>
+#include <scriptmotion/sampling/summary.hpp>
 
 #include <doctest/doctest.h>
 

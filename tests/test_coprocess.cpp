@@ -4,7 +4,7 @@
 
 #include "test_support.hpp"
 
-#include <scriptmotion/output_table.hpp>
+#include <scriptmotion/compare/output_table.hpp>
 
 #include <doctest/doctest.h>
 #include <nlohmann/json.hpp>

@@ -3,8 +3,8 @@
 
 #include "test_support.hpp"
 
-#include <scriptmotion/number_format.hpp>
-#include <scriptmotion/output_table.hpp>
+#include <scriptmotion/base/number_format.hpp>
+#include <scriptmotion/compare/output_table.hpp>
 
 #include <doctest/doctest.h>
 

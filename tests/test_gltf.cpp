@@ -6,10 +6,10 @@
 
 #include "test_support.hpp"
 
-#include "gltf_keys.hpp"
+#include "output/gltf/gltf_keys.hpp"
 
-#include <scriptmotion/rotation.hpp>
-#include <scriptmotion/sampling.hpp>
+#include <scriptmotion/rotation/rotation.hpp>
+#include <scriptmotion/sampling/sampling.hpp>
 
 #include <doctest/doctest.h>
 #include <nlohmann/json.hpp>

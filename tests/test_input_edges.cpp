@@ -5,8 +5,8 @@
 
 #include "test_support.hpp"
 
-#include <scriptmotion/sampling.hpp>
-#include <scriptmotion/text_quote.hpp>
+#include <scriptmotion/base/text_quote.hpp>
+#include <scriptmotion/sampling/sampling.hpp>
 
 #include <doctest/doctest.h>
 

@@ -6,12 +6,12 @@
 
 #include "test_support.hpp"
 
-#include "builders.hpp"
-#include "cubic_interpolation.hpp"
+#include "motion/builders.hpp"
+#include "curve/cubic_interpolation.hpp"
 
-#include <scriptmotion/motion.hpp>
-#include <scriptmotion/sampling.hpp>
-#include <scriptmotion/spec.hpp>
+#include <scriptmotion/motion/motion.hpp>
+#include <scriptmotion/sampling/sampling.hpp>
+#include <scriptmotion/spec/spec.hpp>
 
 #include <doctest/doctest.h>
 

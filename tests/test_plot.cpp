@@ -3,7 +3,7 @@
 
 #include "test_support.hpp"
 
-#include <scriptmotion/plot.hpp>
+#include <scriptmotion/output/svg_plot.hpp>
 
 #include <doctest/doctest.h>
 

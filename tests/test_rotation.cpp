@@ -8,13 +8,13 @@
 
 #include <doctest/doctest.h>
 
-#include "kks_interpolation.hpp"
-#include "rotation_builder.hpp"
+#include "rotation/kks_interpolation.hpp"
+#include "rotation/rotation_builder.hpp"
 #include "test_support.hpp"
 
-#include <scriptmotion/motion.hpp>
-#include <scriptmotion/rotation.hpp>
-#include <scriptmotion/sampling.hpp>
+#include <scriptmotion/motion/motion.hpp>
+#include <scriptmotion/rotation/rotation.hpp>
+#include <scriptmotion/sampling/sampling.hpp>
 
 #include <algorithm>
 #include <cmath>

@@ -5,10 +5,10 @@
 
 #include "test_support.hpp"
 
-#include "builders.hpp"  // the bounds themselves, and path_piece_speeds
+#include "motion/builders.hpp"  // the bounds themselves, and path_piece_speeds
 
-#include <scriptmotion/plot.hpp>
-#include <scriptmotion/summary.hpp>
+#include <scriptmotion/output/svg_plot.hpp>
+#include <scriptmotion/sampling/summary.hpp>
 
 #include <doctest/doctest.h>
 

@@ -2,8 +2,8 @@
 // Helpers shared by the tests: an independent reference quadrature, building a Motion from
 // inline YAML, and running the command-line tool.
 
-#include <scriptmotion/motion.hpp>
-#include <scriptmotion/spec.hpp>
+#include <scriptmotion/motion/motion.hpp>
+#include <scriptmotion/spec/spec.hpp>
 
 #include <cmath>
 #include <cstdlib>

@@ -2,7 +2,7 @@
 
 #include "test_support.hpp"
 
-#include <scriptmotion/timing.hpp>
+#include <scriptmotion/timing/timing.hpp>
 
 #include <doctest/doctest.h>
 

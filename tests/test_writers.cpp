@@ -5,10 +5,10 @@
 
 #include "test_support.hpp"
 
-#include <scriptmotion/number_format.hpp>
-#include <scriptmotion/output_table.hpp>
-#include <scriptmotion/sampling.hpp>
-#include <scriptmotion/writers.hpp>
+#include <scriptmotion/base/number_format.hpp>
+#include <scriptmotion/compare/output_table.hpp>
+#include <scriptmotion/output/writers.hpp>
+#include <scriptmotion/sampling/sampling.hpp>
 
 #include <doctest/doctest.h>
 #include <nlohmann/json.hpp>

@@ -3,8 +3,8 @@
 #include "exit_codes.hpp"
 #include "option_checks.hpp"
 
-#include <scriptmotion/number_format.hpp>
-#include <scriptmotion/output_table.hpp>
+#include <scriptmotion/base/number_format.hpp>
+#include <scriptmotion/compare/output_table.hpp>
 
 #include <array>
 #include <iostream>

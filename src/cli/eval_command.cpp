@@ -5,10 +5,10 @@
 #include "output_file.hpp"
 #include "spec_input.hpp"
 
-#include <scriptmotion/motion.hpp>
-#include <scriptmotion/sampling.hpp>
-#include <scriptmotion/text_quote.hpp>
-#include <scriptmotion/writers.hpp>
+#include <scriptmotion/base/text_quote.hpp>
+#include <scriptmotion/motion/motion.hpp>
+#include <scriptmotion/output/writers.hpp>
+#include <scriptmotion/sampling/sampling.hpp>
 
 #include <algorithm>
 #include <stdexcept>

@@ -3,9 +3,9 @@
 #include "exit_codes.hpp"
 #include "option_checks.hpp"
 
-#include <scriptmotion/number_format.hpp>
-#include <scriptmotion/spec.hpp>
-#include <scriptmotion/summary.hpp>
+#include <scriptmotion/base/number_format.hpp>
+#include <scriptmotion/sampling/summary.hpp>
+#include <scriptmotion/spec/spec.hpp>
 
 #include <iostream>
 #include <vector>

@@ -8,8 +8,8 @@
 #include "standard_output.hpp"
 #include "validate_command.hpp"
 
-#include <scriptmotion/error.hpp>
-#include <scriptmotion/text_quote.hpp>
+#include <scriptmotion/base/error.hpp>
+#include <scriptmotion/base/text_quote.hpp>
 #include <scriptmotion/version.hpp>
 
 #include <CLI/CLI.hpp>

@@ -2,7 +2,7 @@
 
 #include "spec_input.hpp"
 
-#include <scriptmotion/text_quote.hpp>
+#include <scriptmotion/base/text_quote.hpp>
 
 #include <cmath>
 

@@ -5,7 +5,7 @@
 #include "output_file.hpp"
 #include "spec_input.hpp"
 
-#include <scriptmotion/plot.hpp>
+#include <scriptmotion/output/svg_plot.hpp>
 
 #include <stdexcept>
 

@@ -1,5 +1,5 @@
 #pragma once
-// `scriptmotion plot SPEC -o FILE.svg`: draw the motion as an SVG figure (plot.hpp).
+// `scriptmotion plot SPEC -o FILE.svg`: draw the motion as an SVG figure (output/svg_plot.hpp).
 
 #include <CLI/CLI.hpp>
 

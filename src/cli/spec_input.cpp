@@ -1,6 +1,6 @@
 #include "spec_input.hpp"
 
-#include <scriptmotion/spec.hpp>
+#include <scriptmotion/spec/spec.hpp>
 
 #include <charconv>
 #include <cmath>

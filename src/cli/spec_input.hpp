@@ -1,8 +1,8 @@
 #pragma once
 // Loading a spec for a command, and strict parsing of numbers typed on the command line.
 
-#include <scriptmotion/motion.hpp>
-#include <scriptmotion/number_format.hpp>
+#include <scriptmotion/base/number_format.hpp>
+#include <scriptmotion/motion/motion.hpp>
 
 #include <optional>
 #include <string>

@@ -3,9 +3,9 @@
 // a 40-digit reference (reference_path.txt), and `eval` to CSV against a to_chars floor.
 // Rounds are interleaved and medians reported; only ratios within one run mean anything.
 
-#include <scriptmotion/bspline.hpp>
-#include <scriptmotion/motion.hpp>
-#include <scriptmotion/spec.hpp>
+#include <scriptmotion/curve/bspline.hpp>
+#include <scriptmotion/motion/motion.hpp>
+#include <scriptmotion/spec/spec.hpp>
 
 #include <algorithm>
 #include <charconv>

@@ -5,11 +5,11 @@
 //   scriptmotion::SampleHint hint;                  // warm start for in-order sampling
 //   const scriptmotion::State y = motion.at(t, hint);  // position, velocity, ..., never throws
 
-#include <scriptmotion/error.hpp>
-#include <scriptmotion/motion.hpp>
-#include <scriptmotion/plot.hpp>
-#include <scriptmotion/sampling.hpp>
-#include <scriptmotion/spec.hpp>
-#include <scriptmotion/summary.hpp>
+#include <scriptmotion/base/error.hpp>
+#include <scriptmotion/motion/motion.hpp>
+#include <scriptmotion/output/svg_plot.hpp>
+#include <scriptmotion/output/writers.hpp>
+#include <scriptmotion/sampling/sampling.hpp>
+#include <scriptmotion/sampling/summary.hpp>
+#include <scriptmotion/spec/spec.hpp>
 #include <scriptmotion/version.hpp>
-#include <scriptmotion/writers.hpp>

@@ -1,0 +1,102 @@
+#pragma once
+// The scripted motion function Y(t) = {r, v, a, q, omega, alpha} of one body.
+//
+// build_motion() checks every rule of the spec (spec-format.md) and precomputes all that
+// sampling needs; the result is immutable. Motion::at() neither allocates nor fails: a time
+// outside [start_time(), end_time()] is clamped. Where a quantity jumps (the acceleration at a
+// knot of a degree-2 path, say) at() returns the limit from the right, except at end_time()
+// where it returns the limit from the left.
+//
+// Linear motion: r = C(U(S(t))) (article eq. 1.4.10), v = T S', a = T S'' + K S'^2 (the
+// Frenet form of eq. 1.4.12, math.md 1.1), T the unit tangent, K = dT/ds the curvature vector.
+//
+// Rotation (rotation.hpp; w, x, y, z, world frame, q' = omega q / 2): fixed; through, the C2
+// KKS curve through key orientations; or follow_path, the frame of math.md 3.5, whose
+// omega = Omega(s) S' and alpha = Omega'(s) S'^2 + Omega(s) S'' need dK/ds, so C''' of the
+// path: with a cubic path alpha is continuous between the path's knots and may jump at them.
+// at() returns q with either sign; Sampler (sampling.hpp) makes the sign continuous.
+
+#include <scriptmotion/base/error.hpp>
+#include <scriptmotion/base/math.hpp>
+#include <scriptmotion/curve/arclength.hpp>
+#include <scriptmotion/rotation/rotation.hpp>
+#include <scriptmotion/spec/spec.hpp>
+#include <scriptmotion/timing/timing.hpp>
+
+#include <string>
+#include <vector>
+
+namespace scriptmotion {
+
+/// The state of the body at one time. Vectors are in the world frame of the spec.
+struct State {
+    double time = 0;              ///< t [T]
+    Vec3 position;                ///< r(t) [L]
+    Vec3 velocity;                ///< v(t) = dr/dt [L/T]
+    Vec3 acceleration;            ///< a(t) = dv/dt [L/T^2]
+    Quat orientation;             ///< q(t), body to world, w x y z, unit
+    Vec3 angular_velocity;        ///< omega(t), world frame, q' = omega q / 2 [rad/T]
+    Vec3 angular_acceleration;    ///< alpha(t) = d omega/dt, world frame [rad/T^2]
+    double distance = 0;          ///< s = S(t), distance along the path [L]
+    double path_parameter = 0;    ///< u = U(s), the path spline's own parameter
+
+    /// |v(t)| [L/T].
+    double speed() const { return norm(velocity); }
+};
+
+/// What a sequential sampler carries from one sample to the next (warm starts).
+struct SampleHint {
+    TimingHint timing;
+    ArcLengthHint arc_length;
+};
+
+/// An immutable, ready-to-sample motion.
+class Motion {
+public:
+    /// Y(t); t is clamped into [start_time(), end_time()].
+    State at(double t) const;
+    /// Y(t), warm-started from the previous call with the same hint (much faster in order).
+    State at(double t, SampleHint& hint) const;
+
+    double start_time() const { return timing_.begin(); }   ///< [T]
+    double end_time() const { return timing_.end(); }       ///< [T]
+    double path_length() const { return arc_length_.length(); }  ///< [L]
+    const std::string& name() const { return name_; }
+    /// Warnings found while building (near cusps, reversing timing, ...).
+    const std::vector<Diagnostic>& warnings() const { return warnings_; }
+    const ArcLength& arc_length() const { return arc_length_; }
+    const Timing& timing() const { return timing_; }
+    /// True when the path is a closed loop (s is taken modulo the length).
+    bool closed_path() const { return closed_path_; }
+    /// The motion of the timing's first cycle alone: the same path and rotation, the timing
+    /// curve run once. Its time range is the first cycle's, and at its end at() gives the limit
+    /// from the left, which the repeated motion shows only at its own end.
+    Motion first_cycle() const;
+    /// The rotation.through curve (its knots are where the rotation's pieces join), or nullptr
+    /// when the rotation is fixed or follows the path.
+    const QuaternionSpline* rotation_spline() const {
+        return rotation_form_ == RotationSpec::Form::through ? &rotation_spline_ : nullptr;
+    }
+
+private:
+    friend Motion build_motion(const Spec& spec);
+
+    std::string name_;
+    ArcLength arc_length_;
+    Timing timing_;
+    Quat fixed_orientation_;
+    RotationSpec::Form rotation_form_ = RotationSpec::Form::none;  // none and fixed use fixed_orientation_
+    QuaternionSpline rotation_spline_;                              // rotation.through
+    FollowPathFrame follow_path_;                                   // rotation.follow_path
+    bool closed_path_ = false;  // s is taken modulo the path length
+    double cycle_advance_modulo_ = 0;  // closed path: the timing's cycle advance modulo the length, exact
+    std::vector<Diagnostic> warnings_;
+};
+
+/// Checks every rule of the spec and builds its motion. Throws SpecError (with the file,
+/// line, column and key path of the offending node) for the first rule broken. The rules:
+/// path and timing degrees and counts, knot vectors, cusps of the path, t'(v) > 0 on every
+/// piece, s within [0, path length], and the rules of each form in spec-format.md.
+Motion build_motion(const Spec& spec);
+
+}  // namespace scriptmotion

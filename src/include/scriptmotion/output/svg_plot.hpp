@@ -1,0 +1,51 @@
+#pragma once
+// A picture of a motion as one self-contained SVG document, like the article's Figure 1.4.3:
+// the path projected on a plane, balls at equal time steps, the velocity (bright) and
+// acceleration (dark) arrows scaled to a fraction of their true length, axes in length units,
+// a legend, and a second panel with |v|, |a| (and |omega| when the body turns) over time.
+//
+// Output is deterministic: every coordinate is written with 2 decimals in SVG user units.
+// write_svg_plot() throws std::invalid_argument for a window outside the motion's time range,
+// a window whose start is after its end, a spacing that is not positive, a negative or
+// non-finite arrow scale, or more than kMaxPlotBalls balls.
+
+#include <scriptmotion/motion/motion.hpp>
+
+#include <cstddef>
+#include <iosfwd>
+#include <optional>
+#include <vector>
+
+namespace scriptmotion {
+
+/// The plane the path is projected on.
+enum class PlotView {
+    automatic,  ///< the coordinate plane where the path's extent is largest (drops the axis of smallest range)
+    xy, xz, yz,
+    iso,        ///< isometric view of x, y, z (z up)
+};
+
+/// The most balls a plot draws.
+inline constexpr std::size_t kMaxPlotBalls = 10000;
+
+/// What to draw.
+struct PlotOptions {
+    std::optional<double> from;        ///< start of the window [T]; default the motion's start
+    std::optional<double> to;          ///< end of the window [T]; default the motion's end
+    std::optional<double> dt;          ///< time between balls [T]; default (to - from) / 24
+    PlotView view = PlotView::automatic;
+    double scale_velocity = 1.0 / 12;      ///< arrow length per unit of |v| [T] (the article's 1/12)
+    double scale_acceleration = 1.0 / 12;  ///< arrow length per unit of |a| [T^2] (the article's 1/12)
+};
+
+/// The times of the balls: from, from + dt, ... up to `to` (included when it falls on a step).
+/// Throws std::invalid_argument as write_svg_plot() does.
+std::vector<double> plot_ball_times(const Motion& motion, const PlotOptions& options);
+
+/// The projection actually used: options.view, or the plane chosen for PlotView::automatic.
+PlotView resolved_plot_view(const Motion& motion, const PlotOptions& options);
+
+/// Writes the SVG document of the motion to out.
+void write_svg_plot(std::ostream& out, const Motion& motion, const PlotOptions& options);
+
+}  // namespace scriptmotion

@@ -1,0 +1,73 @@
+#pragma once
+// Which times to sample (cli.md "Sample times") and the loop that samples a motion in order,
+// warm-starting every sample from the one before and keeping the quaternion's sign continuous.
+
+#include <scriptmotion/motion/motion.hpp>
+
+#include <cstddef>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace scriptmotion {
+
+/// A list of sample times, computed on demand (never accumulated) so memory does not grow.
+class SampleTimes {
+public:
+    /// t_k = t0 + k dt while t_k <= t1; the last time is exactly t1 when |t0 + n dt - t1| <= 1e-9 dt.
+    /// A dt longer than t1 - t0 > 0 gives t0 and t1.
+    static SampleTimes every(double t0, double t1, double dt);
+    /// n >= 2 times evenly spaced over [t0, t1], the first exactly t0, the last exactly t1.
+    static SampleTimes evenly(double t0, double t1, std::size_t n);
+    /// Exactly these times, in this order.
+    static SampleTimes listed(std::vector<double> times);
+
+    std::size_t size() const { return count_; }
+    double operator[](std::size_t k) const;
+
+private:
+    enum class Kind { step, even, list } kind_ = Kind::list;
+    double t0_ = 0, t1_ = 0, step_ = 0;
+    std::size_t count_ = 0;
+    bool exact_end_ = false;
+    std::vector<double> list_;
+};
+
+/// Receives samples in order (writers implement it).
+class SampleSink {
+public:
+    virtual ~SampleSink() = default;
+    virtual void write(const State& state) = 0;
+};
+
+/// Samples the motion at each time in order and hands each state to `sink`. The first
+/// quaternion has w >= 0; each later one is the sign closest to the one before.
+class Sampler {
+public:
+    explicit Sampler(const Motion& motion) : motion_(&motion) {}
+    /// The state at t, sign-continuous with the previous sample.
+    State next(double t);
+    /// All of `times`, to sink.
+    void run(const SampleTimes& times, SampleSink& sink);
+
+private:
+    const Motion* motion_;
+    SampleHint hint_;
+    Quat previous_;
+    bool first_ = true;
+};
+
+/// A window [t0, t1] of a motion's time range.
+struct TimeWindow {
+    double t0 = 0, t1 = 0;  ///< [T]
+};
+
+/// Throws std::invalid_argument "WHAT = t is outside the motion's time range [t0, t1]" unless
+/// t is within the motion's time range.
+void check_in_time_range(const Motion& motion, double t, const std::string& what);
+
+/// The window of cli.md: from/to (named --from/--to in messages), by default the motion's whole
+/// time range. Throws std::invalid_argument when one is outside the range or from is after to.
+TimeWindow checked_window(const Motion& motion, std::optional<double> from, std::optional<double> to);
+
+}  // namespace scriptmotion

@@ -1,0 +1,69 @@
+#pragma once
+// What a user needs to know about a motion before sampling it (`scriptmotion info`): its time
+// range, path length, spans, and the extremes of speed, acceleration, angular speed and
+// angular acceleration, each with the time where it occurs.
+//
+// The extremes are found by sampling (at least 64 samples per timing piece and 4096 in all)
+// and then refining every sampled local extreme by golden-section search on its bracket, to
+// 1e-12 of the duration in time: for a smooth quantity that is far below 1e-9 relative in
+// value. Where a quantity jumps (at a knot) the extreme is its one-sided limit there.
+//
+// The cost is bounded: at most kMaxSummarySamples samples, and past 65536 samples only the
+// 1024 best sampled local extremes of each quantity are refined. A repeated timing is sampled
+// cycle by cycle while that takes at most 65536 samples; beyond, when its cycles are alike
+// (each returns to the start of an open path, or goes a whole number of laps round a closed
+// one), the first cycle alone is sampled (its start and end are the joints' two sides), so the
+// times given are in the first cycle; rotation.through, which does not repeat, is sampled
+// over the whole time range, 64 samples between its knots. Cycles that are not alike are all
+// sampled, up to kMaxSummarySamples; more is refused (SummaryTooLarge).
+
+#include <scriptmotion/motion/motion.hpp>
+
+#include <cstddef>
+#include <stdexcept>
+#include <string>
+#include <utility>
+
+namespace scriptmotion {
+
+/// An extreme value of a quantity and where it occurs.
+struct Extreme {
+    double value = 0;  ///< the extreme value
+    double time = 0;   ///< [T] where it occurs
+    Vec3 position;     ///< [L] the body's position then
+};
+
+/// The summary of a motion.
+struct MotionSummary {
+    double start_time = 0, end_time = 0;  ///< [T]
+    double path_length = 0;               ///< [L]
+    std::size_t path_spans = 0;           ///< polynomial pieces of the path
+    std::size_t timing_spans = 0;         ///< polynomial pieces of one timing cycle
+    int repeat = 1;                       ///< timing cycles
+    Extreme min_speed, max_speed;         ///< |v| [L/T]
+    Extreme max_acceleration;             ///< |a| [L/T^2]
+    Extreme max_angular_speed;            ///< |omega| [rad/T]
+    Extreme max_angular_acceleration;     ///< |alpha| [rad/T^2]
+    Extreme max_curvature;                ///< curvature of the path at the body's position [1/L]
+};
+
+/// The most samples summarize() takes (2^24, a few seconds).
+inline constexpr double kMaxSummarySamples = 16777216;
+
+/// A motion that summarize() cannot summarise within kMaxSummarySamples; key_path() names the
+/// spec key that makes it so, for a located message.
+class SummaryTooLarge : public std::invalid_argument {
+public:
+    SummaryTooLarge(std::string key_path, const std::string& message)
+        : std::invalid_argument(message), key_path_(std::move(key_path)) {}
+    const std::string& key_path() const { return key_path_; }
+
+private:
+    std::string key_path_;
+};
+
+/// Summarises a motion (see the header comment for how the extremes are found). Throws
+/// SummaryTooLarge for a motion whose many cycles are not alike.
+MotionSummary summarize(const Motion& motion);
+
+}  // namespace scriptmotion

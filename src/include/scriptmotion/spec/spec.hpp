@@ -1,0 +1,119 @@
+#pragma once
+// The raw spec: a plain mirror of the YAML document (../shared/design/spec-format.md), with
+// no rule checked beyond types and shape. load_spec() fills it from YAML and records where
+// each key path stands in the file; build_motion() (motion.hpp) checks every other rule.
+// A Spec may also be filled in by code; key paths without a recorded location are then
+// reported without line and column.
+
+#include <scriptmotion/base/error.hpp>
+#include <scriptmotion/base/math.hpp>
+
+#include <array>
+#include <iosfwd>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace scriptmotion {
+
+/// How `through` forms place the curve parameter at the points: u_{i+1} = u_i + |dp|^alpha.
+enum class Parameterization {
+    uniform,      ///< alpha = 0
+    chord,        ///< alpha = 1
+    centripetal,  ///< alpha = 0.5 (default)
+};
+
+/// `path`: the space spline C(u).
+struct PathSpec {
+    enum class Form { bspline, through };
+    Form form = Form::bspline;
+    int degree = 3;                       ///< bspline: polynomial degree
+    std::vector<Vec3> points;             ///< bspline: control points; through: points passed through
+    std::vector<double> knots;            ///< bspline: empty means clamped with uniform interior knots
+    bool closed = false;                  ///< periodic loop
+    Parameterization parameterization = Parameterization::centripetal;  ///< through only
+};
+
+/// `timing`: the velocity spline V(v) -> (t, s).
+struct TimingSpec {
+    enum class Form { bspline, through, constant_speed, ease_in_out };
+    Form form = Form::bspline;
+    int degree = 3;                               ///< bspline: polynomial degree
+    std::vector<std::array<double, 2>> points;    ///< bspline: (t, s) control points; through: (t, s) keys
+    std::vector<double> knots;                    ///< bspline: empty means clamped uniform
+    bool distance_fraction = false;               ///< `distance: fraction`: s in fractions of the path length
+    std::optional<double> start_speed;            ///< through: ds/dt at the first key
+    std::optional<double> end_speed;              ///< through: ds/dt at the last key
+    double start = 0;                             ///< constant_speed / ease_in_out: start time [T]
+    double duration = 0;                          ///< constant_speed / ease_in_out: duration [T]
+    int repeat = 1;                               ///< number of back-to-back cycles
+};
+
+/// A key orientation, given either as a quaternion or as axis + angle.
+struct OrientationSpec {
+    std::optional<Quat> q;           ///< w, x, y, z (not necessarily normalised)
+    std::optional<Vec3> axis;        ///< rotation axis (not necessarily normalised)
+    std::optional<double> angle_deg; ///< rotation angle about axis [degrees]
+};
+
+/// One entry of `rotation.through`.
+struct RotationKeySpec {
+    double t = 0;                 ///< key time [T]
+    OrientationSpec orientation;
+};
+
+/// `rotation`: the orientation q(t).
+struct RotationSpec {
+    enum class Form { none, fixed, through, follow_path };
+    Form form = Form::none;
+    Quat fixed;                                  ///< fixed: w, x, y, z (not necessarily normalised)
+    std::vector<RotationKeySpec> keys;           ///< through
+    Vec3 start_angular_velocity;                 ///< through: world frame [rad/T]
+    Vec3 end_angular_velocity;                   ///< through: world frame [rad/T]
+    Vec3 forward{1, 0, 0};                       ///< follow_path: body axis along the tangent
+    Vec3 up{0, 0, 1};                            ///< follow_path: world up
+};
+
+/// One entry of `keys`.
+struct KeySpec {
+    double t = 0;                              ///< key time [T]
+    Vec3 p;                                    ///< key position [L]
+    std::optional<OrientationSpec> orientation;
+};
+
+/// Where each key path of a spec stands in its file, for error messages.
+struct SourceMap {
+    std::string file = "<spec>";                       ///< file name as given, "<stdin>" for standard input
+    std::map<std::string, SourceLocation> locations;   ///< key path -> position of its node
+
+    /// The location of key_path, or of its nearest recorded parent ("a.b[2].c" -> "a.b[2]" -> "a.b" -> "a").
+    SourceLocation find(const std::string& key_path) const;
+    /// A Diagnostic about key_path, located by find().
+    Diagnostic diagnose(Severity severity, const std::string& key_path, std::string message) const;
+    /// Throws SpecError about key_path.
+    [[noreturn]] void fail(const std::string& key_path, std::string message) const;
+};
+
+/// A whole spec, version 1.
+struct Spec {
+    std::string name = "scripted_body";
+    std::optional<PathSpec> path;              ///< path + timing form
+    std::optional<TimingSpec> timing;
+    std::vector<KeySpec> keys;                 ///< keys form (empty when path + timing is used)
+    std::optional<Parameterization> keys_parameterization;  ///< keys form: `parameterization`
+    std::optional<double> keys_start_speed;    ///< keys form: `start_speed` [L/T]
+    std::optional<double> keys_end_speed;      ///< keys form: `end_speed` [L/T]
+    RotationSpec rotation;
+    SourceMap source;
+};
+
+/// Parses a spec from YAML text. file_name is used in messages. Throws SpecError for every
+/// syntax, type and shape problem (unknown or duplicate keys, wrong types, NaN, ...).
+Spec parse_spec(const std::string& yaml_text, const std::string& file_name);
+
+/// Reads and parses a spec file; "-" reads standard input (named "<stdin>").
+/// Throws InputError if the file cannot be read, SpecError if it is not a valid spec.
+Spec load_spec(const std::string& path);
+
+}  // namespace scriptmotion

@@ -1,0 +1,206 @@
+// The numeric range of a spec (scriptmotion-spec(5), NUMERIC RANGE): the helpers the builders
+// share, and the bounds on the rates the finished motion can reach (check_motion_rates).
+
+#include "motion/builders.hpp"
+#include "curve/polynomial.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+
+namespace scriptmotion {
+
+std::string magnitude_text(long double value) {
+    if (!std::isfinite(value)) return "beyond the range of a double";
+    if (value == 0) return "0";
+    // Two significant digits, m x 10^e with m in [1, 10).
+    long exponent = std::lround(std::floor(std::log10(std::abs(value))));
+    long tenths = std::lround(std::abs(value) / std::pow(10.0L, exponent) * 10);
+    if (tenths >= 100) {
+        tenths = std::lround(static_cast<long double>(tenths) / 10);
+        ++exponent;
+    }
+    const std::string mantissa = std::to_string(tenths / 10) + (tenths % 10 ? "." + std::to_string(tenths % 10) : "");
+    return "about " + std::string(value < 0 ? "-" : "") + mantissa + "e" + (exponent < 0 ? "-" : "+") +
+           std::to_string(std::abs(exponent));
+}
+
+void check_point_range(const Vec3& p, const std::string& key, const SourceMap& source) {
+    for (const double c : {p.x, p.y, p.z}) {
+        if (!(std::abs(c) <= kLargestCoordinate)) {
+            source.fail(key, "the point [" + number_text(p.x) + ", " + number_text(p.y) + ", " + number_text(p.z) +
+                                 "] lies more than 1e150 length units from the origin, beyond what the path's "
+                                 "computations hold in a double (they square its derivatives); choose larger units");
+        }
+    }
+}
+
+namespace {
+
+using Real = long double;  // the bounds below may lie far outside the range of a double
+
+// Bounds of |p^(d)(x)| on [0, 1] for d = 1, 2, 3 from the magnitudes of the power-basis
+// coefficients of one coordinate (or the Euclidean norms of vector coefficients):
+// sum over k of k!/(k-d)! |c_k|.
+std::array<Real, 4> derivative_bounds(const std::array<Real, kMaxDegree + 1>& c, int degree) {
+    std::array<Real, 4> out{};
+    for (int k = 1; k <= degree; ++k) {
+        Real factor = 1;
+        for (int d = 1; d <= 3 && d <= k; ++d) {
+            factor *= k - d + 1;
+            out[static_cast<std::size_t>(d)] += factor * c[static_cast<std::size_t>(k)];
+        }
+    }
+    return out;
+}
+
+// The largest |p^(d)(x)| on [0, 1] for d = 0 .. 3: at an end or a root of p^(d+1), found
+// exactly (math.md 2.3's way), in long double. Infinite when a coefficient is not finite.
+std::array<Real, 4> largest_derivatives(Polynomial p) {
+    std::array<Real, 4> out{};
+    bool finite = true;
+    for (int k = 0; k <= p.degree; ++k) finite = finite && std::isfinite(p.c[static_cast<std::size_t>(k)]);
+    for (std::size_t d = 0; d < out.size(); ++d, p = p.derivative()) {
+        if (!finite) {
+            out[d] = INFINITY;
+            continue;
+        }
+        std::vector<double> where = real_roots(p.derivative(), 0, 1);
+        where.push_back(0);
+        where.push_back(1);
+        for (double x : where) out[d] = std::max(out[d], std::abs(static_cast<Real>(p(x))));
+    }
+    return out;
+}
+
+Polynomial coordinate(const PolynomialPiece<2>& piece, int i) {
+    Polynomial p;
+    p.degree = piece.degree;
+    for (int k = 0; k <= piece.degree; ++k) p.c[static_cast<std::size_t>(k)] = piece.coefficients[k][i];
+    return p;
+}
+
+// The timing's rates on one piece, from S' = s'/t', S'' = (s''t' - s't'')/t'^3 and
+// S''' = (s'''t' - s't''')/t'^4 - 3t''(s''t' - s't'')/t'^5 (timing.hpp): each bounded by the
+// largest |s^(d)| and |t^(d)| on the piece and its smallest t', all exact (so the bounds are
+// the rates themselves where t is linear, as for constant_speed, ease_in_out and through).
+struct TimingRates {
+    Real distance = 0, speed = 0, acceleration = 0, jerk = 0;
+};
+
+TimingRates timing_rates(const PolynomialPiece<2>& piece) {
+    const Polynomial t = coordinate(piece, 0), dt = t.derivative();
+    const auto bt = largest_derivatives(t), bs = largest_derivatives(coordinate(piece, 1));
+    std::vector<double> where = real_roots(dt.derivative(), 0, 1);
+    where.push_back(0);
+    where.push_back(1);
+    Real slowest = INFINITY;
+    for (double x : where) slowest = std::min(slowest, static_cast<Real>(dt(x)));
+    TimingRates out;
+    const Real fastest = bt[1], r = 1 / slowest, cross = bs[2] * fastest + bs[1] * bt[2];
+    out.distance = bs[0];
+    out.speed = bs[1] * r;
+    out.acceleration = cross * r * r * r;
+    out.jerk = (bs[3] * fastest + bs[1] * bt[3]) * r * r * r * r + 3 * bt[2] * cross * r * r * r * r * r;
+    return out;
+}
+
+// What the path's bends contribute: the largest curvature |K| = |C'' - T (C''.T)| / |C'|^2 and
+// the largest |dK/ds| = |C''' - 3g C'' + T (4g^2 |C'|^2 - |C''|^2 - C'.C''') / |C'|| / |C'|^3
+// with |g| = |C'.C''| / |C'|^2 <= |C''| / |C'| (motion.cpp), per piece with
+// |C'| >= max(min |C'|, 1e-12 max |C'|): nearer a stop of the parameterisation than that the
+// piece is straight (math.md 2.1), where K is 0.
+struct PathBends {
+    Real curvature = 0, curvature_derivative = 0;
+};
+
+PathBends path_bends(const PiecewisePolynomial<3>& path, const std::vector<PieceSpeeds>& speeds) {
+    PathBends out;
+    for (std::size_t i = 0; i < path.pieces.size(); ++i) {
+        const auto& piece = path.pieces[i];
+        std::array<Real, kMaxDegree + 1> c{};
+        for (int k = 0; k <= piece.degree; ++k) {
+            const Real x = piece.coefficients[k][0], y = piece.coefficients[k][1], z = piece.coefficients[k][2];
+            c[static_cast<std::size_t>(k)] = std::sqrt(x * x + y * y + z * z);
+        }
+        const auto d = derivative_bounds(c, piece.degree);
+        const Real largest = speeds[i].largest, n = std::max(speeds[i].smallest, 1e-12L * largest);
+        if (!(n > 0)) continue;  // a piece of zero length, which the path skips
+        out.curvature = std::max(out.curvature, d[2] / (n * n));
+        out.curvature_derivative =
+            std::max(out.curvature_derivative, (d[3] + (8 * d[2] * d[2] + largest * d[3]) / n) / (n * n * n));
+    }
+    return out;
+}
+
+// How near the tangent may come to the up direction where the follow_path frame is defined
+// (check_follow_path refuses 1e-6 rad): the roll terms of math.md 3.5 go as 1/sin of it.
+constexpr Real kSmallestSine = 1e-6L;
+
+}  // namespace
+
+void check_motion_rates(const PiecewisePolynomial<3>& path, const Timing& timing, bool follow_path,
+                        const std::string& path_key, const std::string& timing_key, const SourceMap& source) {
+    TimingRates most;
+    for (const auto& piece : timing.curve().pieces) {
+        const TimingRates r = timing_rates(piece);
+        most.distance = std::max(most.distance, r.distance);
+        most.speed = std::max(most.speed, r.speed);
+        most.acceleration = std::max(most.acceleration, r.acceleration);
+        most.jerk = std::max(most.jerk, r.jerk);
+    }
+    const Real distance =
+        most.distance + static_cast<Real>(timing.repeat() - 1) * std::abs(static_cast<Real>(timing.cycle_advance()));
+    if (!(distance <= kLargestDistance)) {
+        source.fail(timing_key, "the distance s along the path would reach " + magnitude_text(distance) +
+                                    " length units, above the 1e300 that a double holds with room to spare; "
+                                    "choose larger length units" + (timing.repeat() > 1 ? " or fewer cycles" : ""));
+    }
+    const std::string units = "; choose larger length units or smaller time units";
+    const std::string squared = ", above the 1e150 whose square a double holds";
+    if (!(most.speed <= kLargestRate)) {
+        source.fail(timing_key, "the speed could reach " + magnitude_text(most.speed) + " length units per time unit" +
+                                    squared + units);
+    }
+    const std::vector<PieceSpeeds> speeds = path_piece_speeds(path);
+    const PathBends bends = path_bends(path, speeds);
+    const Real centripetal = bends.curvature * most.speed * most.speed;
+    if (!(most.acceleration + centripetal <= kLargestRate)) {
+        source.fail(timing_key, "the acceleration could reach " + magnitude_text(most.acceleration + centripetal) +
+                                    " length units per time unit squared (S'' up to " + magnitude_text(most.acceleration) +
+                                    ", |K| S'^2 on the path's bends up to " + magnitude_text(centripetal) +
+                                    ")" + squared + units);
+    }
+    if (!(most.jerk <= kLargestRate)) {
+        source.fail(timing_key, "the jerk S''' could reach " + magnitude_text(most.jerk) +
+                                    " length units per time unit cubed" + squared + units);
+    }
+    if (!follow_path) return;
+    for (const PieceSpeeds& piece : speeds) {
+        // dK/ds takes 1/|C'|^3 (motion.cpp), which stays a normal double within these bounds.
+        const bool large = !(piece.largest <= kLargestFollowPathSpeed);
+        if (large || (piece.smallest > 0 && piece.smallest < kSmallestFollowPathSpeed)) {
+            source.fail(path_key, "with rotation.follow_path the path's derivative |dC/dx| (x a piece's own variable "
+                                  "in [0, 1]) must stay within [1e-100, 1e100] length units, since dK/ds takes "
+                                  "1/|C'|^3, but it reaches " +
+                                      magnitude_text(large ? piece.largest : piece.smallest) + "; choose " +
+                                      (large ? "larger" : "smaller") + " length units");
+        }
+    }
+    // math.md 3.5 with |u.T| <= 1, |u.(T x K)| <= |K| sigma and sigma >= kSmallestSine:
+    // |Omega| <= k (1 + 1/sigma), |Omega'| <= K' + (2k^2 + K')/sigma + 2k^2/sigma^2.
+    const Real k = bends.curvature, dk = bends.curvature_derivative, sigma = kSmallestSine;
+    const Real omega = k * (1 + 1 / sigma), omega_derivative = dk + (2 * k * k + dk) / sigma + 2 * k * k / (sigma * sigma);
+    const Real angular_velocity = omega * most.speed;
+    const Real angular_acceleration = omega_derivative * most.speed * most.speed + omega * most.acceleration;
+    if (!(angular_velocity <= kLargestRate && angular_acceleration <= kLargestRate)) {
+        const std::string rate = angular_velocity <= kLargestRate
+                                     ? "acceleration could reach " + magnitude_text(angular_acceleration) +
+                                           " rad per time unit squared"
+                                     : "velocity could reach " + magnitude_text(angular_velocity) + " rad per time unit";
+        source.fail(timing_key, "the follow_path frame's angular " + rate +
+                                    squared + "; choose smaller time units or widen the path's bends");
+    }
+}
+
+}  // namespace scriptmotion

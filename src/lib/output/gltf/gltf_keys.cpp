@@ -1,0 +1,302 @@
+#include "output/gltf/gltf_keys.hpp"
+
+#include <scriptmotion/base/number_format.hpp>
+#include <scriptmotion/rotation/rotation.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace scriptmotion::gltf {
+namespace {
+
+std::array<float, 3> to_float(const Vec3& v) {
+    return {static_cast<float>(v.x), static_cast<float>(v.y), static_cast<float>(v.z)};
+}
+// w x y z -> glTF's x y z w.
+std::array<float, 4> to_float_xyzw(const Quat& q) {
+    return {static_cast<float>(q.x), static_cast<float>(q.y), static_cast<float>(q.z), static_cast<float>(q.w)};
+}
+Vec3 to_vec(const std::array<float, 3>& a) { return {a[0], a[1], a[2]}; }
+
+// Hermite basis of Appendix C: v_t = h00 v_k + t_d h10 b_k + h01 v_k+1 + t_d h11 a_k+1.
+struct Hermite {
+    double h00, h10, h01, h11;
+    Hermite(double a, double b, double t) {
+        const double d = b - a, u = (t - a) / d, u2 = u * u, u3 = u2 * u;
+        h00 = 2 * u3 - 3 * u2 + 1;
+        h10 = d * (u3 - 2 * u2 + u);
+        h01 = -2 * u3 + 3 * u2;
+        h11 = d * (u3 - u2);
+    }
+    double operator()(double v0, double b0, double v1, double a1) const {
+        return h00 * v0 + h10 * b0 + h01 * v1 + h11 * a1;
+    }
+};
+
+// Appendix C "Spherical Linear Interpolation": the short way, whatever the stored signs.
+Quat slerp_xyzw(const std::array<float, 4>& p, const std::array<float, 4>& q, double u) {
+    double d = 0;
+    for (int i = 0; i < 4; ++i) d += double(p[i]) * double(q[i]);
+    const double s = d < 0 ? -1 : 1;
+    const double angle = std::acos(std::min(1.0, std::abs(d)));
+    double w0 = 1 - u, w1 = u;
+    if (angle > 1e-8) {
+        w0 = std::sin(angle * (1 - u)) / std::sin(angle);
+        w1 = std::sin(angle * u) / std::sin(angle);
+    }
+    double r[4];
+    for (int i = 0; i < 4; ++i) r[i] = w0 * p[i] + s * w1 * q[i];
+    return normalized(Quat{r[3], r[0], r[1], r[2]});
+}
+
+// The x in [lo, hi] where the increasing (sign = 1) or decreasing (sign = -1) f crosses target.
+template <typename F>
+double bisect(F f, double lo, double hi, double target, double sign) {
+    for (int iteration = 0; iteration < 200; ++iteration) {
+        const double mid = lo + (hi - lo) / 2;
+        if (mid <= lo || mid >= hi) break;
+        if (sign * (f(mid) - target) < 0) lo = mid; else hi = mid;
+    }
+    return lo + (hi - lo) / 2;
+}
+
+}  // namespace
+
+void IntervalError::merge(const IntervalError& other) {
+    if (other.position > position) {
+        position = other.position;
+        position_time = other.position_time;
+    }
+    if (other.rotation > rotation) {
+        rotation = other.rotation;
+        rotation_time = other.rotation_time;
+    }
+}
+
+double float_time(double time) { return static_cast<double>(static_cast<float>(time)); }
+
+Key make_key(const State& state, bool flip) {
+    const Quat q = flip ? -state.orientation : state.orientation;
+    const Vec3& w = state.angular_velocity;
+    const Quat rate = Quat{0, w.x, w.y, w.z} * q * 0.5;  // q' = omega q / 2, world frame
+    Key key;
+    key.time = state.time;
+    key.translation = to_float(state.position);
+    key.translation_rate = to_float(state.velocity);
+    key.rotation = to_float_xyzw(q);
+    key.rotation_rate = to_float_xyzw(rate);
+    return key;
+}
+
+Vec3 viewer_translation(const Key& a, const Key& b, double t, GltfInterpolation interpolation) {
+    if (interpolation == GltfInterpolation::linear) {
+        const double u = (t - a.time) / (b.time - a.time);
+        return to_vec(a.translation) * (1 - u) + to_vec(b.translation) * u;
+    }
+    const Hermite h(a.time, b.time, t);
+    double r[3];
+    for (int i = 0; i < 3; ++i) r[i] = h(a.translation[i], a.translation_rate[i], b.translation[i], b.translation_rate[i]);
+    return {r[0], r[1], r[2]};
+}
+
+Quat viewer_rotation(const Key& a, const Key& b, double t, GltfInterpolation interpolation) {
+    if (interpolation == GltfInterpolation::linear) return slerp_xyzw(a.rotation, b.rotation, (t - a.time) / (b.time - a.time));
+    const Hermite h(a.time, b.time, t);
+    double r[4];
+    for (int i = 0; i < 4; ++i) r[i] = h(a.rotation[i], a.rotation_rate[i], b.rotation[i], b.rotation_rate[i]);
+    const Quat q{r[3], r[0], r[1], r[2]};
+    return norm(q) > 0 ? normalized(q) : Quat{};
+}
+
+KeyChain::KeyChain(const Motion& motion, GltfInterpolation interpolation, double time_offset)
+    : motion_(&motion), interpolation_(interpolation), time_offset_(time_offset) {}
+
+Key KeyChain::candidate(double time, const State& state, IntervalError& error) {
+    error = {};
+    if (keys_.empty()) {
+        Key key = make_key(state, state.orientation.w < 0);
+        key.time = time;
+        return key;
+    }
+    const Key& a = keys_.back();
+    Key plus = make_key(state, false), minus = make_key(state, true);
+    plus.time = minus.time = time;
+    State checks[3];
+    for (int i = 0; i < 3; ++i) checks[i] = motion_->at(time_offset_ + a.time + (time - a.time) * (i + 1) / 4, check_hint_);
+    bool flip;
+    if (interpolation_ == GltfInterpolation::cubic) {
+        const double mid = a.time + (time - a.time) / 2;
+        flip = rotation_angle(checks[1].orientation, viewer_rotation(a, minus, mid, interpolation_)) <
+               rotation_angle(checks[1].orientation, viewer_rotation(a, plus, mid, interpolation_));
+    } else {
+        double d = 0;
+        for (int i = 0; i < 4; ++i) d += double(a.rotation[i]) * double(plus.rotation[i]);
+        flip = d < 0;
+    }
+    const Key& key = flip ? minus : plus;
+    for (int i = 0; i < 3; ++i) {
+        const double t = a.time + (time - a.time) * (i + 1) / 4;
+        IntervalError e;
+        e.position = norm(checks[i].position - viewer_translation(a, key, t, interpolation_));
+        e.rotation = rotation_angle(checks[i].orientation, viewer_rotation(a, key, t, interpolation_));
+        e.position_time = e.rotation_time = time_offset_ + t;
+        error.merge(e);
+    }
+    return key;
+}
+
+std::vector<double> breakpoints(const Motion& motion, double t0, double t1, std::size_t max_count) {
+    const auto too_many = [&] {
+        return std::invalid_argument("the motion has more than " + std::to_string(max_count) +
+                                     " breakpoints in the window, each a key (raise --max-samples, up to glTF's limit of " +
+                                     std::to_string(kMaxGltfKeys) + " keys, or shorten the window with --from/--to)");
+    };
+    std::vector<double> out;
+    const auto sort_unique = [&] {
+        std::sort(out.begin(), out.end());
+        out.erase(std::unique(out.begin(), out.end()), out.end());
+    };
+    // (a piece's start can also be a path join: duplicates are counted once)
+    const auto add = [&](double t) {
+        if (!(t > t0 && t < t1)) return;
+        out.push_back(t);
+        if (out.size() > 2 * max_count) {
+            sort_unique();
+            if (out.size() > max_count) throw too_many();
+        }
+    };
+    const Timing& timing = motion.timing();
+    const auto& pieces = timing.curve().pieces;
+    const double begin = pieces.front().jet(0).value[0];
+    const double duration = pieces.back().jet(1).value[0] - begin;
+    const double advance = pieces.back().jet(1).value[1] - pieces.front().jet(0).value[1];
+    const double length = motion.path_length();
+    const auto& starts = motion.arc_length().piece_starts();  // the path's piece joins in s
+
+    int first_cycle = 0, last_cycle = timing.repeat() - 1;
+    if (timing.repeat() > 1) {
+        const auto cycle = [&](double t) {
+            return static_cast<int>(std::clamp(std::floor((t - begin) / duration), 0.0, double(timing.repeat() - 1)));
+        };
+        first_cycle = cycle(t0);
+        last_cycle = cycle(t1);
+    }
+    // The timing's and the path's breakpoints of cycle k.
+    const auto cycle_breakpoints = [&](int k) {
+        const double shift_t = k * duration, shift_s = k * advance;
+        for (std::size_t j = 0; j < pieces.size(); ++j) {
+            const auto& piece = pieces[j];
+            const auto t_of = [&](double x) { return piece.jet(x).value[0] + shift_t; };
+            const auto s_of = [&](double x) { return piece.jet(x).value[1] + shift_s; };
+            add(t_of(0));
+            // The part of the piece inside the window (t increases with x).
+            if (t_of(1) <= t0 || t_of(0) >= t1) continue;
+            const double x0 = t_of(0) < t0 ? bisect(t_of, 0, 1, t0, 1) : 0;
+            const double x1 = t_of(1) > t1 ? bisect(t_of, 0, 1, t1, 1) : 1;
+            // Split it where s(x) turns (zeros of s', located from a fine scan), then find each
+            // path join s = c + m L crossed on each monotone part (m: laps of a closed path).
+            std::vector<double> splits{x0};
+            constexpr int kScan = 64;
+            const auto ds = [&](double x) { return piece.jet(x).d1[1]; };
+            for (int i = 0; i < kScan; ++i) {
+                const double xa = x0 + (x1 - x0) * i / kScan, xb = x0 + (x1 - x0) * (i + 1) / kScan;
+                const double da = ds(xa), db = ds(xb);
+                if (da == 0 && i > 0) splits.push_back(xa);
+                if ((da < 0 && db > 0) || (da > 0 && db < 0)) splits.push_back(bisect(ds, xa, xb, 0, da < 0 ? 1 : -1));
+            }
+            splits.push_back(x1);
+            for (std::size_t p = 0; p + 1 < splits.size(); ++p) {
+                const double sa = s_of(splits[p]), sb = s_of(splits[p + 1]);
+                const double lo = std::min(sa, sb), hi = std::max(sa, sb);
+                for (std::size_t c = 0; c + 1 < starts.size(); ++c) {
+                    const double m0 = std::ceil((lo - starts[c]) / length), m1 = std::floor((hi - starts[c]) / length);
+                    for (double m = m0; m <= m1; ++m) {
+                        const double x = bisect(s_of, splits[p], splits[p + 1], starts[c] + m * length, sb >= sa ? 1 : -1);
+                        add(t_of(x));
+                    }
+                }
+            }
+        }
+    };
+    // A cycle strictly inside the window has all its breakpoints in it: their count times the
+    // number of such cycles is refused at once when too large, rather than after minutes.
+    if (last_cycle - first_cycle > 1) {
+        cycle_breakpoints(first_cycle + 1);
+        sort_unique();
+        const double inner_cycles = static_cast<double>(last_cycle) - first_cycle - 1;
+        if (static_cast<double>(out.size()) * inner_cycles > static_cast<double>(max_count)) throw too_many();
+        out.clear();
+    }
+    for (int k = first_cycle; k <= last_cycle; ++k) cycle_breakpoints(k);
+    if (const QuaternionSpline* rotation = motion.rotation_spline()) {
+        for (double knot : rotation->knots()) add(knot);
+    }
+    sort_unique();
+    if (out.size() > max_count) throw too_many();
+    return out;
+}
+
+}  // namespace scriptmotion::gltf
+
+namespace scriptmotion {
+
+std::vector<double> gltf_tolerance_times(const Motion& motion, double t0, double t1, double tolerance,
+                                         GltfInterpolation interpolation, std::size_t max_keys) {
+    using namespace gltf;
+    if (!(tolerance > 0) || !std::isfinite(tolerance)) throw std::invalid_argument("the tolerance must be a positive number");
+    // glTF times are not negative: a window starting before 0 is shifted to start at 0, as the
+    // writer does (GltfReport::time_offset).
+    const double offset = t0 < 0 ? t0 : 0;
+    std::vector<double> fixed{t0};
+    for (double t : breakpoints(motion, t0, t1, max_keys)) fixed.push_back(t);
+    fixed.push_back(t1);
+    for (double& t : fixed) t = float_time(t - offset);
+    fixed.erase(std::unique(fixed.begin(), fixed.end()), fixed.end());
+    if (fixed.size() < 2) {
+        throw std::invalid_argument("the window [" + number_text(t0) + ", " + number_text(t1) +
+                                    "] is a single time in float32: glTF needs at least two keys");
+    }
+    const auto too_many = [&] {
+        return std::invalid_argument("--tolerance " + number_text(tolerance) + " needs more than " +
+                                     std::to_string(max_keys) + " keys (raise the tolerance, or --max-samples up to glTF's limit of " +
+                                     std::to_string(kMaxGltfKeys) + " keys)");
+    };
+    // Float32 rounding of the stored values alone gives errors of about 2^-24 |r| and 2^-23 rad,
+    // which more keys cannot reduce: an interval is not split for errors within 4 times that.
+    const double position_floor = std::ldexp(1.0, -22), rotation_floor = std::ldexp(1.0, -21);
+    KeyChain chain(motion, interpolation, offset);
+    SampleHint hint;
+    IntervalError error;
+    chain.accept(chain.candidate(fixed[0], motion.at(offset + fixed[0], hint), error));
+    struct Pending {
+        double time;
+        State state;
+    };
+    std::vector<Pending> pending;
+    for (std::size_t i = 1; i < fixed.size(); ++i) {
+        pending.push_back({fixed[i], motion.at(offset + fixed[i], hint)});
+        while (!pending.empty()) {
+            const Pending& right = pending.back();
+            const Key key = chain.candidate(right.time, right.state, error);
+            const Key& left = chain.keys().back();
+            const double mid = float_time(left.time + (right.time - left.time) / 2);
+            const double scale = std::max(norm(right.state.position), norm(Vec3{left.translation[0], left.translation[1], left.translation[2]}));
+            const bool within = error.position <= std::max(tolerance, position_floor * scale) &&
+                                error.rotation <= std::max(tolerance, rotation_floor);
+            if (within || !(mid > left.time && mid < right.time)) {
+                chain.accept(key);
+                pending.pop_back();
+            } else {
+                pending.push_back({mid, motion.at(offset + mid, hint)});
+            }
+            if (chain.keys().size() + pending.size() > max_keys) throw too_many();
+        }
+    }
+    std::vector<double> times;
+    times.reserve(chain.keys().size());
+    for (const Key& key : chain.keys()) times.push_back(offset + key.time);
+    return times;
+}
+
+}  // namespace scriptmotion

@@ -1,0 +1,143 @@
+#include <scriptmotion/output/writers.hpp>
+
+#include "output/row_formatter.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <ostream>
+#include <string>
+#include <vector>
+
+namespace scriptmotion {
+namespace {
+
+// The JSON key of each vector group and its components in array order.
+struct Group {
+    const char* key;
+    std::array<Column, 4> components;
+    std::size_t size;
+};
+
+constexpr std::array<Group, 6> kGroups = {{
+    {"p", {Column::px, Column::py, Column::pz, Column::t}, 3},
+    {"v", {Column::vx, Column::vy, Column::vz, Column::t}, 3},
+    {"a", {Column::ax, Column::ay, Column::az, Column::t}, 3},
+    {"q", {Column::qw, Column::qx, Column::qy, Column::qz}, 4},
+    {"w", {Column::wx, Column::wy, Column::wz, Column::t}, 3},
+    {"alpha", {Column::alphax, Column::alphay, Column::alphaz, Column::t}, 3},
+}};
+
+const Group* group_of(Column column) {
+    for (const Group& group : kGroups)
+        for (std::size_t i = 0; i < group.size; ++i)
+            if (group.components[i] == column) return &group;
+    return nullptr;
+}
+
+// One key of a sample object: its text up to the first number, and which row values follow.
+struct Item {
+    std::string prefix;                 // ,"p":[   or   "t":
+    std::vector<std::size_t> values;    // indices into RowFormatter::values()
+    bool array = false;
+};
+
+std::vector<Item> sample_layout(const std::vector<Column>& columns) {
+    auto position = [&](Column c) -> std::ptrdiff_t {
+        for (std::size_t i = 0; i < columns.size(); ++i)
+            if (columns[i] == c) return static_cast<std::ptrdiff_t>(i);
+        return -1;
+    };
+    std::vector<Item> items;
+    std::vector<const Group*> written;
+    for (std::size_t i = 0; i < columns.size(); ++i) {
+        Item item;
+        const std::string comma = items.empty() ? "" : ",";
+        const Group* group = group_of(columns[i]);
+        bool whole = group != nullptr;
+        if (group != nullptr)
+            for (std::size_t k = 0; k < group->size; ++k) whole = whole && position(group->components[k]) >= 0;
+        if (whole) {
+            if (std::find(written.begin(), written.end(), group) != written.end()) continue;
+            written.push_back(group);
+            item.prefix = comma + "\"" + group->key + "\":[";
+            item.array = true;
+            for (std::size_t k = 0; k < group->size; ++k)
+                item.values.push_back(static_cast<std::size_t>(position(group->components[k])));
+        } else {
+            item.prefix = comma + "\"" + column_name(columns[i]) + "\":";
+            item.values.push_back(i);
+        }
+        items.push_back(std::move(item));
+    }
+    return items;
+}
+
+class JsonWriter final : public Writer {
+public:
+    // info == nullptr: JSON Lines.
+    JsonWriter(std::ostream& out, const WriterOptions& options, const DocumentInfo* info)
+        : out_(out), buffer_(out), row_(options), items_(sample_layout(options.columns)), document_(info != nullptr) {
+        if (!document_) return;
+        // nlohmann only escapes the name; numbers go through write_number, as in CSV.
+        const std::string name =
+            nlohmann::json(info->name).dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
+        buffer_.append("{\"scriptmotion\":1,\"name\":");
+        buffer_.append(name.c_str());
+        buffer_.append(",\"t0\":");
+        number(info->t0);
+        buffer_.append(",\"t1\":");
+        number(info->t1);
+        buffer_.append(",\"samples\":[\n");
+    }
+    void write(const State& state) override {
+        const auto& values = row_.values(state);
+        if (document_ && count_ > 0) buffer_.put(',');
+        buffer_.put('{');
+        for (const Item& item : items_) {
+            buffer_.append(item.prefix.c_str());
+            for (std::size_t k = 0; k < item.values.size(); ++k) {
+                if (k > 0) buffer_.put(',');
+                number(values[item.values[k]]);
+            }
+            if (item.array) buffer_.put(']');
+        }
+        buffer_.append("}\n");
+        ++count_;
+    }
+    void finish() override {
+        if (document_) buffer_.append("]}\n");
+        flush();
+    }
+    void flush() override { buffer_.drain(); out_.flush(); }
+
+private:
+    void number(double value) {
+        if (std::isfinite(value)) {
+            buffer_.number(value, row_.precision());
+        } else {
+            buffer_.append("null");  // JSON has no NaN or infinity
+        }
+    }
+
+    std::ostream& out_;
+    OutputBuffer buffer_;
+    RowFormatter row_;
+    std::vector<Item> items_;
+    bool document_;
+    std::size_t count_ = 0;
+};
+
+}  // namespace
+
+std::unique_ptr<Writer> make_json_lines_writer(std::ostream& out, const WriterOptions& options) {
+    return std::make_unique<JsonWriter>(out, options, nullptr);
+}
+
+std::unique_ptr<Writer> make_json_writer(std::ostream& out, const WriterOptions& options, const DocumentInfo& info) {
+    return std::make_unique<JsonWriter>(out, options, &info);
+}
+
+}  // namespace scriptmotion

@@ -1,0 +1,39 @@
+#pragma once
+// The rotation step of build_motion(): the `rotation` section (or the orientations of `keys`)
+// checked against spec-format.md and turned into the curve that Motion::at() evaluates.
+
+#include <scriptmotion/base/error.hpp>
+#include <scriptmotion/curve/arclength.hpp>
+#include <scriptmotion/rotation/rotation.hpp>
+#include <scriptmotion/spec/spec.hpp>
+#include <scriptmotion/timing/timing.hpp>
+
+#include <vector>
+
+namespace scriptmotion {
+
+/// The rotation of a motion, ready to evaluate.
+struct BuiltRotation {
+    RotationSpec::Form form = RotationSpec::Form::none;  ///< none: identity
+    Quat fixed;                                          ///< none, fixed: the orientation, unit
+    QuaternionSpline spline;                             ///< through
+    FollowPathFrame follow_path;                         ///< follow_path
+};
+
+/// Checks the rotation rules of spec-format.md and builds the rotation. The linear motion is
+/// needed for the time range (through) and for the tangent along the travelled path
+/// (follow_path). Orientations on every key of `keys` define rotation.through at the key times
+/// (the keys part of build_motion has already rejected partial or doubled orientations).
+/// Throws SpecError; appends warnings.
+BuiltRotation build_rotation(const Spec& spec, const ArcLength& arc_length, const Timing& timing, bool closed_path,
+                             std::vector<Diagnostic>& warnings);
+
+/// follow_path's exact check (math.md 3.5): over the part of the path travelled in the time
+/// range, the first time the tangent comes within 1e-6 rad of +-up is an error and within 5
+/// degrees a warning. The set where it does is found per piece from the roots of the
+/// polynomial |up x C'|^2 - sin^2(theta) |C'|^2, and the first time the body reaches it from
+/// the roots of s(v) - s_boundary on the timing's pieces: no sampling.
+void check_follow_path(const FollowPathFrame& frame, const ArcLength& arc_length, const Timing& timing,
+                       bool closed_path, const SourceMap& source, std::vector<Diagnostic>& warnings);
+
+}  // namespace scriptmotion

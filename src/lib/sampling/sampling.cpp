@@ -1,0 +1,92 @@
+#include <scriptmotion/sampling/sampling.hpp>
+
+#include <scriptmotion/base/number_format.hpp>
+
+#include <cmath>
+#include <stdexcept>
+
+namespace scriptmotion {
+
+SampleTimes SampleTimes::every(double t0, double t1, double dt) {
+    SampleTimes s;
+    s.kind_ = Kind::step;
+    s.t0_ = t0;
+    s.t1_ = t1;
+    s.step_ = dt;
+    const double n = std::round((t1 - t0) / dt);
+    if (dt > t1 - t0 && t1 > t0) {  // a step longer than the range still gives both ends
+        s.count_ = 2;
+        s.exact_end_ = true;
+    } else if (std::abs(t0 + n * dt - t1) <= 1e-9 * dt) {
+        s.count_ = static_cast<std::size_t>(n) + 1;
+        s.exact_end_ = true;
+    } else {
+        double k = std::floor((t1 - t0) / dt);
+        while (k > 0 && t0 + k * dt > t1) k -= 1;
+        while (t0 + (k + 1) * dt <= t1) k += 1;
+        s.count_ = static_cast<std::size_t>(k) + 1;
+    }
+    return s;
+}
+
+SampleTimes SampleTimes::evenly(double t0, double t1, std::size_t n) {
+    SampleTimes s;
+    s.kind_ = Kind::even;
+    s.t0_ = t0;
+    s.t1_ = t1;
+    s.count_ = n;
+    return s;
+}
+
+SampleTimes SampleTimes::listed(std::vector<double> times) {
+    SampleTimes s;
+    s.kind_ = Kind::list;
+    s.count_ = times.size();
+    s.list_ = std::move(times);
+    return s;
+}
+
+double SampleTimes::operator[](std::size_t k) const {
+    switch (kind_) {
+        case Kind::step:
+            if (exact_end_ && k + 1 == count_) return t1_;
+            return t0_ + static_cast<double>(k) * step_;
+        case Kind::even:
+            if (k + 1 == count_) return t1_;
+            return t0_ + (t1_ - t0_) * (static_cast<double>(k) / static_cast<double>(count_ - 1));
+        case Kind::list:
+            break;
+    }
+    return list_[k];
+}
+
+State Sampler::next(double t) {
+    State state = motion_->at(t, hint_);
+    if (first_ ? state.orientation.w < 0 : dot(state.orientation, previous_) < 0) {
+        state.orientation = -state.orientation;
+    }
+    previous_ = state.orientation;
+    first_ = false;
+    return state;
+}
+
+void Sampler::run(const SampleTimes& times, SampleSink& sink) {
+    for (std::size_t k = 0; k < times.size(); ++k) sink.write(next(times[k]));
+}
+
+void check_in_time_range(const Motion& motion, double t, const std::string& what) {
+    if (!(t >= motion.start_time() && t <= motion.end_time())) {
+        throw std::invalid_argument(what + " = " + number_text(t) + " is outside the motion's time range [" +
+                                    number_text(motion.start_time()) + ", " + number_text(motion.end_time()) + "]");
+    }
+}
+
+TimeWindow checked_window(const Motion& motion, std::optional<double> from, std::optional<double> to) {
+    const TimeWindow w{from.value_or(motion.start_time()), to.value_or(motion.end_time())};
+    if (from) check_in_time_range(motion, w.t0, "--from");
+    if (to) check_in_time_range(motion, w.t1, "--to");
+    if (w.t0 > w.t1) throw std::invalid_argument("--from " + number_text(w.t0) + " is after --to " + number_text(w.t1));
+    return w;
+}
+
+}  // namespace scriptmotion

@@ -1,0 +1,260 @@
+#include <scriptmotion/sampling/summary.hpp>
+
+#include <scriptmotion/base/number_format.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <vector>
+
+namespace scriptmotion {
+namespace {
+
+constexpr double kSamplesPerPiece = 64;
+constexpr double kMinSamples = 4096;
+// Up to this many samples every sampled local extreme is refined (as info always did); a
+// longer scan refines only the kKept best of each quantity, so that its cost stays linear.
+constexpr std::size_t kRefineAll = 65536;
+constexpr std::size_t kKept = 1024;
+
+// Curvature |v x a| / |v|^3 of the trajectory, which is the path's curvature where v != 0.
+double curvature(const State& s) {
+    const double v = norm(s.velocity);
+    if (!(v > 0)) return 0;
+    const double cube = v * v * v;
+    // |v|^3 under- or overflows for speeds outside about 1e-102 .. 1e102 (and |v x a| can
+    // overflow): then the same ratio as |(v/|v|) x a| / |v| / |v|, which stays in range.
+    if (cube >= std::numeric_limits<double>::min() && cube <= std::numeric_limits<double>::max()) {
+        const double c = norm(cross(s.velocity, s.acceleration)) / cube;
+        if (c <= std::numeric_limits<double>::max()) return c;
+    }
+    return norm(cross(direction(s.velocity), s.acceleration)) / v / v;
+}
+double speed(const State& s) { return norm(s.velocity); }
+double acceleration(const State& s) { return norm(s.acceleration); }
+double angular_speed(const State& s) { return norm(s.angular_velocity); }
+double angular_acceleration(const State& s) { return norm(s.angular_acceleration); }
+
+// One quantity to find the extreme of (sign +1: maximum, -1: minimum).
+struct Quantity {
+    double (*f)(const State&);
+    double sign;
+    Extreme* result;
+};
+
+// The sample times of a scan: time(i) for i in [0, count).
+class Grid {
+public:
+    virtual ~Grid() = default;
+    virtual std::size_t count() const = 0;
+    virtual double time(std::size_t i) const = 0;
+};
+
+// count times evenly over [t0, t1], the first t0 and the last t1.
+class EvenGrid : public Grid {
+public:
+    EvenGrid(double t0, double t1, std::size_t count) : t0_(t0), t1_(t1), count_(count) {}
+    std::size_t count() const override { return count_; }
+    double time(std::size_t i) const override {
+        return t0_ + (t1_ - t0_) * static_cast<double>(i) / static_cast<double>(count_ - 1);
+    }
+
+private:
+    double t0_, t1_;
+    std::size_t count_;
+};
+
+// per times evenly over each of the intervals between consecutive breaks, and the last break.
+class PiecewiseGrid : public Grid {
+public:
+    PiecewiseGrid(std::vector<double> breaks, std::size_t per) : breaks_(std::move(breaks)), per_(per) {}
+    std::size_t count() const override { return per_ * (breaks_.size() - 1) + 1; }
+    double time(std::size_t i) const override {
+        const std::size_t piece = i / per_, r = i % per_;
+        if (piece + 1 >= breaks_.size()) return breaks_.back();
+        const double a = breaks_[piece], b = breaks_[piece + 1];
+        return a + (b - a) * static_cast<double>(r) / static_cast<double>(per_);
+    }
+
+private:
+    std::vector<double> breaks_;
+    std::size_t per_;
+};
+
+// The sampled local extremes of one quantity that are refined: all of them, or (with keep > 0)
+// the `keep` best, ties to the earliest.
+class Candidates {
+public:
+    explicit Candidates(std::size_t keep) : keep_(keep) {}
+    void add(double score, std::size_t index) {
+        list_.push_back({score, index});
+        if (keep_ > 0 && list_.size() >= 2 * keep_) prune();
+    }
+    // The kept sample indices in time order.
+    std::vector<std::size_t> indices() {
+        if (keep_ > 0) prune();
+        std::vector<std::size_t> out;
+        out.reserve(list_.size());
+        for (const auto& c : list_) out.push_back(c.index);
+        std::sort(out.begin(), out.end());
+        return out;
+    }
+
+private:
+    struct Entry {
+        double score;
+        std::size_t index;
+    };
+    void prune() {
+        if (list_.size() <= keep_) return;
+        const auto better = [](const Entry& a, const Entry& b) {
+            return a.score > b.score || (a.score == b.score && a.index < b.index);
+        };
+        std::nth_element(list_.begin(), list_.begin() + static_cast<std::ptrdiff_t>(keep_), list_.end(), better);
+        list_.resize(keep_);
+    }
+    std::size_t keep_;
+    std::vector<Entry> list_;
+};
+
+// The extreme of each quantity over the grid: the samples, streamed in order (nothing per
+// sample is kept), then each sampled local extreme refined by golden-section search on the
+// bracket of its two neighbours, to `tolerance` in time or until the bracket cannot shrink.
+void scan(const Motion& motion, const Grid& grid, double tolerance, const std::vector<Quantity>& quantities) {
+    const std::size_t count = grid.count(), n = quantities.size();
+    std::vector<Candidates> candidates(n, Candidates(count <= kRefineAll ? 0 : kKept));
+    // Scores (sign * value) of samples i - 1, i and i + 1 of each quantity.
+    std::vector<double> before(n), here(n), after(n);
+    SampleHint hint;
+    const auto score = [&](std::vector<double>& out, std::size_t i) {
+        const State s = motion.at(grid.time(i), hint);
+        for (std::size_t q = 0; q < n; ++q) out[q] = quantities[q].sign * quantities[q].f(s);
+    };
+    score(here, 0);
+    for (std::size_t i = 0; i < count; ++i) {
+        if (i + 1 < count) score(after, i + 1);
+        for (std::size_t q = 0; q < n; ++q) {
+            const bool left_ok = i == 0 || here[q] >= before[q];
+            const bool right_ok = i + 1 == count || here[q] >= after[q];
+            if (left_ok && right_ok) candidates[q].add(here[q], i);
+        }
+        std::swap(before, here);
+        std::swap(here, after);
+    }
+
+    const double golden = (std::sqrt(5.0) - 1) / 2;
+    for (std::size_t q = 0; q < n; ++q) {
+        const Quantity& quantity = quantities[q];
+        Extreme best;
+        double best_score = -INFINITY;
+        auto consider = [&](double t) {
+            const State s = motion.at(t);
+            const double value = quantity.f(s), signed_value = quantity.sign * value;
+            if (signed_value > best_score) {
+                best_score = signed_value;
+                best = {value, t, s.position};
+            }
+            return signed_value;
+        };
+        for (const std::size_t i : candidates[q].indices()) {
+            consider(grid.time(i));
+            double a = grid.time(i == 0 ? 0 : i - 1), b = grid.time(i + 1 == count ? i : i + 1);
+            double c = b - golden * (b - a), d = a + golden * (b - a);
+            double fc = consider(c), fd = consider(d);
+            // (at a time far larger than the bracket, rounding stops it shrinking before tolerance)
+            while (b - a > tolerance && a < c && c < d && d < b) {
+                if (fc > fd) {
+                    b = d;
+                    d = c;
+                    fd = fc;
+                    c = b - golden * (b - a);
+                    fc = consider(c);
+                } else {
+                    a = c;
+                    c = d;
+                    fc = fd;
+                    d = a + golden * (b - a);
+                    fd = consider(d);
+                }
+            }
+        }
+        *quantity.result = best;
+    }
+}
+
+// True when every cycle of a repeated timing is the first one shifted in time: it brings the
+// body back where it started on an open path, or on by a whole number of laps on a closed one
+// (to rounding).
+bool cycles_alike(const Motion& motion) {
+    const double advance = motion.timing().cycle_advance(), length = motion.path_length();
+    const double laps = motion.closed_path() ? std::round(advance / length) : 0;
+    return std::abs(advance - laps * length) <= 8 * std::numeric_limits<double>::epsilon() * std::max(std::abs(advance), length);
+}
+
+// The grid of the rotation.through curve over the motion's time range: kSamplesPerPiece
+// samples between consecutive knots (more where there are few pieces), at most kMaxSamples.
+PiecewiseGrid rotation_grid(const Motion& motion, const QuaternionSpline& rotation) {
+    std::vector<double> breaks{motion.start_time()};
+    for (const double knot : rotation.knots()) {
+        if (knot > breaks.back() && knot < motion.end_time()) breaks.push_back(knot);
+    }
+    breaks.push_back(motion.end_time());
+    const double pieces = static_cast<double>(breaks.size() - 1);
+    const double per = std::max({1.0, std::ceil(kMinSamples / pieces),
+                                 std::min(kSamplesPerPiece, std::floor(kMaxSummarySamples / pieces))});
+    return PiecewiseGrid(std::move(breaks), static_cast<std::size_t>(per));
+}
+
+}  // namespace
+
+MotionSummary summarize(const Motion& motion) {
+    MotionSummary summary;
+    summary.start_time = motion.start_time();
+    summary.end_time = motion.end_time();
+    summary.path_length = motion.path_length();
+    summary.path_spans = motion.arc_length().path().pieces.size();
+    summary.timing_spans = motion.timing().curve().pieces.size();
+    summary.repeat = motion.timing().repeat();
+
+    const std::vector<Quantity> linear{{speed, -1, &summary.min_speed},
+                                       {speed, +1, &summary.max_speed},
+                                       {acceleration, +1, &summary.max_acceleration},
+                                       {curvature, +1, &summary.max_curvature}};
+    const std::vector<Quantity> angular{{angular_speed, +1, &summary.max_angular_speed},
+                                        {angular_acceleration, +1, &summary.max_angular_acceleration}};
+    std::vector<Quantity> all = linear;
+    all.insert(all.begin() + 3, angular.begin(), angular.end());
+
+    const double spans = static_cast<double>(summary.timing_spans);
+    const double every_cycle = std::max(kMinSamples, kSamplesPerPiece * spans * summary.repeat + 1);
+    const double range = summary.end_time - summary.start_time;
+    if (summary.repeat == 1 || every_cycle <= static_cast<double>(kRefineAll)) {
+        // Every cycle sampled (one long timing is sampled less densely than 64 per piece).
+        const auto count = static_cast<std::size_t>(std::min(every_cycle, kMaxSummarySamples));
+        scan(motion, EvenGrid(summary.start_time, summary.end_time, count), 1e-12 * range, all);
+    } else if (cycles_alike(motion)) {
+        // One cycle shows every extreme, joints included (its start is the right limit at a joint,
+        // its end the left limit): times are in the first cycle. rotation.through is not periodic.
+        const Motion one = motion.first_cycle();
+        const QuaternionSpline* rotation = motion.rotation_spline();
+        const auto count = static_cast<std::size_t>(std::min(std::max(kMinSamples, kSamplesPerPiece * spans + 1), kMaxSummarySamples));
+        scan(one, EvenGrid(one.start_time(), one.end_time(), count), 1e-12 * (one.end_time() - one.start_time()),
+             rotation ? linear : all);
+        if (rotation) scan(motion, rotation_grid(motion, *rotation), 1e-12 * range, angular);
+    } else if (every_cycle <= kMaxSummarySamples) {
+        scan(motion, EvenGrid(summary.start_time, summary.end_time, static_cast<std::size_t>(every_cycle)),
+             1e-12 * range, all);
+    } else {
+        throw SummaryTooLarge("timing.repeat",
+                              "info would have to sample each of the " + std::to_string(summary.repeat) +
+                                  " cycles, since each moves the body on by " + number_text(motion.timing().cycle_advance()) +
+                                  " along a path of length " + number_text(summary.path_length) +
+                                  (motion.closed_path() ? " (not a whole number of laps)" : " (not back to its start)") +
+                                  ", and that is more than " + number_text(kMaxSummarySamples) +
+                                  " samples: make each cycle end where it started, or a whole number of laps on, "
+                                  "or use fewer cycles");
+    }
+    return summary;
+}
+
+}  // namespace scriptmotion

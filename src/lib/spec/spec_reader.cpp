@@ -1,0 +1,515 @@
+// YamlTree -> Spec: the shape and types of spec-format.md, every key path's position recorded
+// in the SourceMap. Rules about values (counts, monotonicity, ranges) belong to build_motion.
+
+#include <scriptmotion/base/number_format.hpp>
+#include <scriptmotion/base/text_quote.hpp>
+#include <scriptmotion/spec/spec.hpp>
+
+#include "spec/edit_distance.hpp"
+#include "spec/yaml_core_schema.hpp"
+#include "spec/yaml_tree.hpp"
+
+#include <algorithm>
+#include <cerrno>
+#include <charconv>
+#include <cmath>
+#include <cstring>
+#include <fstream>
+#include <initializer_list>
+#include <iostream>
+#include <iterator>
+#include <optional>
+#include <sstream>
+#include <sys/stat.h>
+
+namespace scriptmotion {
+namespace {
+
+using Kind = YamlNode::Kind;
+
+std::string child_path(const std::string& parent, const std::string& key) {
+    return parent.empty() ? key : parent + "." + key;
+}
+
+std::string item_path(const std::string& parent, std::size_t index) {
+    return parent + "[" + std::to_string(index) + "]";
+}
+
+bool is_plain(const YamlNode& node) { return node.kind == Kind::scalar && !node.quoted; }
+
+// What a node is, for "expected X, found Y" messages.
+std::string describe(const YamlNode& node) {
+    switch (node.kind) {
+        case Kind::null: return "nothing (null)";
+        case Kind::sequence: return "a list";
+        case Kind::mapping: return "a mapping";
+        case Kind::alias: return "an alias";
+        case Kind::scalar: break;
+    }
+    const std::string tagged = node.tag.empty() || node.tag == "!" ? "" : " (tagged " + node.tag + ")";
+    if (node.quoted) return "the string " + quote_text(node.value, '"') + tagged;
+    return quote_text(node.value) + tagged;
+}
+
+// A number's text in a message, cut short when it is long (1 followed by a million zeros).
+std::string number_shown(const std::string& text) { return quote_text(text, 0); }
+
+class SpecReader {
+public:
+    SpecReader(const YamlTree& tree, SourceMap& source) : tree_(tree), source_(source) {}
+
+    Spec read();
+
+private:
+    // A mapping's entries, checked against the keys allowed there.
+    struct Entry {
+        std::string key;
+        std::uint32_t value;
+    };
+    struct Mapping {
+        std::string path;
+        std::uint32_t node;
+        std::vector<Entry> entries;
+        std::optional<std::uint32_t> get(const std::string& key) const {
+            for (const Entry& e : entries) {
+                if (e.key == key) return e.value;
+            }
+            return std::nullopt;
+        }
+        bool has(const std::string& key) const { return get(key).has_value(); }
+    };
+
+    const YamlNode& node(std::uint32_t index) const { return tree_.resolve(index); }
+
+    [[noreturn]] void fail(const std::string& path, const std::string& message) const {
+        source_.fail(path, message);
+    }
+
+    // Records where path stands and returns the node there.
+    const YamlNode& at(std::uint32_t index, const std::string& path) {
+        source_.locations[path] = tree_.nodes[index].where;
+        return node(index);
+    }
+
+    [[noreturn]] void wrong_type(std::uint32_t index, const std::string& path, const std::string& expected) {
+        fail(path, "expected " + expected + ", found " + describe(node(index)));
+    }
+
+    Mapping mapping(std::uint32_t index, const std::string& path, std::initializer_list<const char*> allowed);
+    double number(std::uint32_t index, const std::string& path);
+    int integer(std::uint32_t index, const std::string& path, int min, int max);
+    bool boolean(std::uint32_t index, const std::string& path);
+    std::string text(std::uint32_t index, const std::string& path);
+    std::vector<std::uint32_t> list(std::uint32_t index, const std::string& path, const std::string& of);
+    template <std::size_t N>
+    std::array<double, N> numbers(std::uint32_t index, const std::string& path, const char* what);
+    Vec3 vec3(std::uint32_t index, const std::string& path) {
+        const auto v = numbers<3>(index, path, "a point [x, y, z]");
+        return {v[0], v[1], v[2]};
+    }
+    Quat quat(std::uint32_t index, const std::string& path) {
+        const auto v = numbers<4>(index, path, "a quaternion [w, x, y, z]");
+        return {v[0], v[1], v[2], v[3]};
+    }
+    std::vector<double> number_list(std::uint32_t index, const std::string& path);
+    Parameterization parameterization(std::uint32_t index, const std::string& path);
+    std::optional<std::uint32_t> exactly_one(const Mapping& m, std::initializer_list<const char*> forms, bool required);
+
+    PathSpec path(std::uint32_t index);
+    TimingSpec timing(std::uint32_t index);
+    void bspline_common(const Mapping& m, int& degree, std::vector<double>& knots);
+    OrientationSpec orientation(const Mapping& m);
+    std::vector<KeySpec> keys(std::uint32_t index);
+    RotationSpec rotation(std::uint32_t index);
+
+    const YamlTree& tree_;
+    SourceMap& source_;
+};
+
+SpecReader::Mapping SpecReader::mapping(std::uint32_t index, const std::string& path,
+                                        std::initializer_list<const char*> allowed) {
+    const YamlNode& n = at(index, path);
+    if (n.kind != Kind::mapping) wrong_type(index, path, "a mapping");
+    Mapping m{path, index, {}};
+    for (std::size_t i = 0; i + 1 < n.items.size(); i += 2) {
+        const std::uint32_t key_index = n.items[i];
+        const YamlNode& key = node(key_index);
+        const SourceLocation key_where = tree_.nodes[key_index].where;
+        auto fail_at_key = [&](const std::string& message) {
+            throw SpecError(Diagnostic{Severity::error, source_.file, key_where, path, message});
+        };
+        if (key.kind != Kind::scalar) fail_at_key("expected a key name, found " + describe(key));
+        const std::string& name = key.value;
+        if (std::find(allowed.begin(), allowed.end(), name) == allowed.end()) {
+            std::vector<std::string> candidates(allowed.begin(), allowed.end());
+            std::string message = "unknown key " + quote_text(name);
+            if (auto suggestion = closest_name(name, candidates)) message += ", did you mean '" + *suggestion + "'?";
+            std::string list;
+            for (const auto& c : candidates) list += (list.empty() ? "" : ", ") + c;
+            fail_at_key(message + " (expected one of: " + list + ")");
+        }
+        if (m.has(name)) {
+            fail_at_key("duplicate key '" + name + "' (first given at line " +
+                        std::to_string(source_.find(child_path(path, name)).line) + ")");
+        }
+        const std::string value_path = child_path(path, name);
+        source_.locations[value_path] = tree_.nodes[n.items[i + 1]].where;
+        m.entries.push_back({name, n.items[i + 1]});
+    }
+    return m;
+}
+
+double SpecReader::number(std::uint32_t index, const std::string& path) {
+    const YamlNode& n = at(index, path);
+    if (!is_plain(n)) wrong_type(index, path, "a number");
+    const NumberKind kind = classify_number(n.value);
+    if (kind == NumberKind::none) wrong_type(index, path, "a number");
+    if (kind == NumberKind::not_finite) fail(path, "expected a finite number, found " + describe(n));
+    double value = 0;
+    const std::string& s = n.value;
+    if (s.size() > 2 && s[0] == '0' && (s[1] == 'x' || s[1] == 'o')) {
+        unsigned long long v = 0;
+        const auto r = std::from_chars(s.data() + 2, s.data() + s.size(), v, s[1] == 'x' ? 16 : 8);
+        if (r.ec != std::errc()) fail(path, "the number " + number_shown(s) + " is out of range");
+        value = static_cast<double>(v);
+    } else {
+        const char* begin = s.data() + (s[0] == '+' ? 1 : 0);
+        const auto r = std::from_chars(begin, s.data() + s.size(), value);
+        if (r.ec == std::errc::result_out_of_range) {
+            // from_chars reports underflow to zero as out of range too; only overflow is an error.
+            if (std::strtod(s.c_str(), nullptr) == 0.0 && errno == ERANGE) {
+                value = 0;
+            } else {
+                fail(path, "the number " + number_shown(s) + " does not fit in a double");
+            }
+        } else if (r.ec != std::errc()) {
+            wrong_type(index, path, "a number");
+        }
+    }
+    if (!std::isfinite(value)) fail(path, "the number " + number_shown(s) + " does not fit in a double");
+    return value;
+}
+
+int SpecReader::integer(std::uint32_t index, const std::string& path, int min, int max) {
+    const YamlNode& n = at(index, path);
+    // !!float 3 is the real 3.0, not an integer.
+    if (!is_plain(n) || classify_number(n.value) != NumberKind::integer || n.tag == "!!float") {
+        wrong_type(index, path, "an integer");
+    }
+    const double value = number(index, path);
+    if (value < min || value > max) {
+        fail(path, "expected an integer from " + std::to_string(min) + " to " + std::to_string(max) +
+                       ", found " + number_shown(n.value));
+    }
+    return static_cast<int>(value);
+}
+
+bool SpecReader::boolean(std::uint32_t index, const std::string& path) {
+    const YamlNode& n = at(index, path);
+    if (is_plain(n)) {
+        if (const auto value = boolean_value(n.value)) return *value;
+    }
+    wrong_type(index, path, "true or false");
+}
+
+std::string SpecReader::text(std::uint32_t index, const std::string& path) {
+    const YamlNode& n = at(index, path);
+    if (n.kind != Kind::scalar) wrong_type(index, path, "a string");
+    return n.value;
+}
+
+std::vector<std::uint32_t> SpecReader::list(std::uint32_t index, const std::string& path, const std::string& of) {
+    const YamlNode& n = at(index, path);
+    if (n.kind != Kind::sequence) wrong_type(index, path, "a list of " + of);
+    return n.items;
+}
+
+template <std::size_t N>
+std::array<double, N> SpecReader::numbers(std::uint32_t index, const std::string& path, const char* what) {
+    const YamlNode& n = at(index, path);
+    if (n.kind != Kind::sequence) wrong_type(index, path, what);
+    if (n.items.size() != N) {
+        fail(path, std::string("expected ") + what + " (" + std::to_string(N) + " numbers), found a list of " +
+                       std::to_string(n.items.size()));
+    }
+    std::array<double, N> out{};
+    for (std::size_t i = 0; i < N; ++i) out[i] = number(n.items[i], item_path(path, i));
+    return out;
+}
+
+std::vector<double> SpecReader::number_list(std::uint32_t index, const std::string& path) {
+    std::vector<double> out;
+    const auto items = list(index, path, "numbers");
+    out.reserve(items.size());
+    for (std::size_t i = 0; i < items.size(); ++i) out.push_back(number(items[i], item_path(path, i)));
+    return out;
+}
+
+Parameterization SpecReader::parameterization(std::uint32_t index, const std::string& path) {
+    const YamlNode& n = at(index, path);
+    if (n.kind == Kind::scalar) {
+        if (n.value == "uniform") return Parameterization::uniform;
+        if (n.value == "chord") return Parameterization::chord;
+        if (n.value == "centripetal") return Parameterization::centripetal;
+    }
+    wrong_type(index, path, "one of uniform, chord, centripetal");
+}
+
+std::optional<std::uint32_t> SpecReader::exactly_one(const Mapping& m, std::initializer_list<const char*> forms,
+                                                     bool required) {
+    std::optional<std::uint32_t> found;
+    std::string found_name;
+    std::string names;
+    for (const char* form : forms) {
+        names += (names.empty() ? "'" : ", '") + std::string(form) + "'";
+        if (auto v = m.get(form)) {
+            if (found) {
+                fail(child_path(m.path, form),
+                     "'" + found_name + "' and '" + form + "' are alternatives: give only one");
+            }
+            found = v;
+            found_name = form;
+        }
+    }
+    if (!found && required) fail(m.path, "expected one of " + names);
+    return found;
+}
+
+void SpecReader::bspline_common(const Mapping& m, int& degree, std::vector<double>& knots) {
+    if (auto v = m.get("degree")) degree = integer(*v, child_path(m.path, "degree"), -1000, 1000);
+    if (auto v = m.get("knots")) knots = number_list(*v, child_path(m.path, "knots"));
+}
+
+PathSpec SpecReader::path(std::uint32_t index) {
+    const Mapping m = mapping(index, "path", {"bspline", "through", "parameterization", "closed"});
+    PathSpec spec;
+    exactly_one(m, {"bspline", "through"}, true);
+    if (auto b = m.get("bspline")) {
+        spec.form = PathSpec::Form::bspline;
+        for (const char* key : {"parameterization", "closed"}) {
+            if (m.has(key)) {
+                fail(child_path("path", key), std::string("'") + key + "' belongs to 'path.through'" +
+                                                  (std::string(key) == "closed" ? "; for a closed B-spline write it under 'path.bspline'" : ""));
+            }
+        }
+        const Mapping bm = mapping(*b, "path.bspline", {"degree", "points", "knots", "closed"});
+        bspline_common(bm, spec.degree, spec.knots);
+        if (auto c = bm.get("closed")) spec.closed = boolean(*c, "path.bspline.closed");
+        const auto points = bm.get("points");
+        if (!points) fail("path.bspline", "missing key 'points' (the control points)");
+        const auto items = list(*points, "path.bspline.points", "points [x, y, z]");
+        for (std::size_t i = 0; i < items.size(); ++i) spec.points.push_back(vec3(items[i], item_path("path.bspline.points", i)));
+    } else {
+        spec.form = PathSpec::Form::through;
+        const auto items = list(*m.get("through"), "path.through", "points [x, y, z]");
+        for (std::size_t i = 0; i < items.size(); ++i) spec.points.push_back(vec3(items[i], item_path("path.through", i)));
+        if (auto p = m.get("parameterization")) spec.parameterization = parameterization(*p, "path.parameterization");
+        if (auto c = m.get("closed")) spec.closed = boolean(*c, "path.closed");
+    }
+    return spec;
+}
+
+TimingSpec SpecReader::timing(std::uint32_t index) {
+    const Mapping m = mapping(index, "timing", {"bspline", "through", "constant_speed", "ease_in_out", "distance",
+                                                "start_speed", "end_speed", "repeat"});
+    TimingSpec spec;
+    exactly_one(m, {"bspline", "through", "constant_speed", "ease_in_out"}, true);
+    if (auto r = m.get("repeat")) spec.repeat = integer(*r, "timing.repeat", 1, 1000000000);
+    const bool whole_path = m.has("constant_speed") || m.has("ease_in_out");
+    if (auto d = m.get("distance")) {
+        if (whole_path) fail("timing.distance", "'distance' is not allowed with constant_speed or ease_in_out: they always cover the whole path");
+        const YamlNode& n = at(*d, "timing.distance");
+        if (n.kind == Kind::scalar && n.value == "fraction") {
+            spec.distance_fraction = true;
+        } else if (!(n.kind == Kind::scalar && n.value == "length")) {
+            wrong_type(*d, "timing.distance", "length or fraction");
+        }
+    }
+    for (const char* key : {"start_speed", "end_speed"}) {
+        if (auto v = m.get(key)) {
+            if (!m.has("through")) fail(child_path("timing", key), std::string("'") + key + "' is only allowed with 'timing.through'");
+            (std::string(key) == "start_speed" ? spec.start_speed : spec.end_speed) = number(*v, child_path("timing", key));
+        }
+    }
+    if (auto b = m.get("bspline")) {
+        spec.form = TimingSpec::Form::bspline;
+        const Mapping bm = mapping(*b, "timing.bspline", {"degree", "points", "knots"});
+        bspline_common(bm, spec.degree, spec.knots);
+        const auto points = bm.get("points");
+        if (!points) fail("timing.bspline", "missing key 'points' (the (t, s) control points)");
+        const auto items = list(*points, "timing.bspline.points", "(t, s) points");
+        for (std::size_t i = 0; i < items.size(); ++i) {
+            spec.points.push_back(numbers<2>(items[i], item_path("timing.bspline.points", i), "a (t, s) point [t, s]"));
+        }
+    } else if (auto t = m.get("through")) {
+        spec.form = TimingSpec::Form::through;
+        const auto items = list(*t, "timing.through", "(t, s) keys");
+        for (std::size_t i = 0; i < items.size(); ++i) {
+            spec.points.push_back(numbers<2>(items[i], item_path("timing.through", i), "a (t, s) key [t, s]"));
+        }
+    } else {
+        const bool constant = m.has("constant_speed");
+        const std::string key = constant ? "timing.constant_speed" : "timing.ease_in_out";
+        spec.form = constant ? TimingSpec::Form::constant_speed : TimingSpec::Form::ease_in_out;
+        const Mapping fm = mapping(*m.get(constant ? "constant_speed" : "ease_in_out"), key, {"start", "duration"});
+        if (auto s = fm.get("start")) spec.start = number(*s, key + ".start");
+        const auto duration = fm.get("duration");
+        if (!duration) fail(key, "missing key 'duration' (the time the motion takes, > 0)");
+        spec.duration = number(*duration, key + ".duration");
+    }
+    return spec;
+}
+
+OrientationSpec SpecReader::orientation(const Mapping& m) {
+    OrientationSpec o;
+    if (auto q = m.get("q")) {
+        if (m.has("axis") || m.has("angle_deg")) {
+            fail(child_path(m.path, m.has("axis") ? "axis" : "angle_deg"), "give either 'q' or 'axis' + 'angle_deg', not both");
+        }
+        o.q = quat(*q, child_path(m.path, "q"));
+    } else if (m.has("axis") || m.has("angle_deg")) {
+        const auto axis = m.get("axis");
+        const auto angle = m.get("angle_deg");
+        if (!axis) fail(m.path, "missing key 'axis' (angle_deg needs an axis)");
+        if (!angle) fail(m.path, "missing key 'angle_deg' (axis needs an angle in degrees)");
+        o.axis = vec3(*axis, child_path(m.path, "axis"));
+        o.angle_deg = number(*angle, child_path(m.path, "angle_deg"));
+    }
+    return o;
+}
+
+std::vector<KeySpec> SpecReader::keys(std::uint32_t index) {
+    std::vector<KeySpec> out;
+    const auto items = list(index, "keys", "keys {t: T, p: [x, y, z]}");
+    for (std::size_t i = 0; i < items.size(); ++i) {
+        const std::string path = item_path("keys", i);
+        const Mapping m = mapping(items[i], path, {"t", "p", "q", "axis", "angle_deg"});
+        KeySpec key;
+        const auto t = m.get("t");
+        if (!t) fail(path, "missing key 't' (the key time)");
+        const auto p = m.get("p");
+        if (!p) fail(path, "missing key 'p' (the key position)");
+        key.t = number(*t, path + ".t");
+        key.p = vec3(*p, path + ".p");
+        if (m.has("q") || m.has("axis") || m.has("angle_deg")) key.orientation = orientation(m);
+        out.push_back(std::move(key));
+    }
+    return out;
+}
+
+RotationSpec SpecReader::rotation(std::uint32_t index) {
+    const Mapping m = mapping(index, "rotation", {"fixed", "through", "follow_path", "start_angular_velocity",
+                                                  "end_angular_velocity"});
+    RotationSpec spec;
+    exactly_one(m, {"fixed", "through", "follow_path"}, true);
+    for (const char* key : {"start_angular_velocity", "end_angular_velocity"}) {
+        if (auto v = m.get(key)) {
+            if (!m.has("through")) fail(child_path("rotation", key), std::string("'") + key + "' is only allowed with 'rotation.through'");
+            (std::string(key) == "start_angular_velocity" ? spec.start_angular_velocity : spec.end_angular_velocity) =
+                vec3(*v, child_path("rotation", key));
+        }
+    }
+    if (auto f = m.get("fixed")) {
+        spec.form = RotationSpec::Form::fixed;
+        spec.fixed = quat(*f, "rotation.fixed");
+    } else if (auto t = m.get("through")) {
+        spec.form = RotationSpec::Form::through;
+        const auto items = list(*t, "rotation.through", "keys {t: T, q: [w, x, y, z]}");
+        for (std::size_t i = 0; i < items.size(); ++i) {
+            const std::string path = item_path("rotation.through", i);
+            const Mapping km = mapping(items[i], path, {"t", "q", "axis", "angle_deg"});
+            RotationKeySpec key;
+            const auto time = km.get("t");
+            if (!time) fail(path, "missing key 't' (the key time)");
+            key.t = number(*time, path + ".t");
+            key.orientation = orientation(km);
+            if (!key.orientation.q && !key.orientation.axis) fail(path, "missing key 'q' (or 'axis' + 'angle_deg')");
+            spec.keys.push_back(std::move(key));
+        }
+    } else {
+        spec.form = RotationSpec::Form::follow_path;
+        const std::uint32_t follow = *m.get("follow_path");
+        if (at(follow, "rotation.follow_path").kind != Kind::null) {
+            const Mapping fm = mapping(follow, "rotation.follow_path", {"forward", "up"});
+            if (auto v = fm.get("forward")) spec.forward = vec3(*v, "rotation.follow_path.forward");
+            if (auto v = fm.get("up")) spec.up = vec3(*v, "rotation.follow_path.up");
+        }
+    }
+    return spec;
+}
+
+Spec SpecReader::read() {
+    Spec spec;
+    const Mapping top = mapping(tree_.root, "", {"scriptmotion", "name", "path", "timing", "keys", "rotation",
+                                                 "parameterization", "start_speed", "end_speed"});
+    const auto version = top.get("scriptmotion");
+    if (!version) fail("", "missing key 'scriptmotion' (the format version: write 'scriptmotion: 1' first)");
+    {
+        const YamlNode& n = at(*version, "scriptmotion");
+        if (!(is_plain(n) && classify_number(n.value) == NumberKind::integer && n.tag != "!!float" &&
+              number(*version, "scriptmotion") == 1)) {
+            fail("scriptmotion", "expected the format version, the integer 1, found " + describe(n));
+        }
+    }
+    if (auto n = top.get("name")) spec.name = text(*n, "name");
+    const bool has_keys = top.has("keys");
+    if (has_keys && (top.has("path") || top.has("timing"))) {
+        fail(top.has("path") ? "path" : "timing", "'keys' and 'path' + 'timing' are alternative forms: give only one");
+    }
+    if (has_keys) {
+        spec.keys = keys(*top.get("keys"));
+        if (auto p = top.get("parameterization")) spec.keys_parameterization = parameterization(*p, "parameterization");
+        if (auto v = top.get("start_speed")) spec.keys_start_speed = number(*v, "start_speed");
+        if (auto v = top.get("end_speed")) spec.keys_end_speed = number(*v, "end_speed");
+    } else {
+        for (const char* key : {"parameterization", "start_speed", "end_speed"}) {
+            if (top.has(key)) fail(key, std::string("'") + key + "' is an option of the 'keys' form (for 'path' + 'timing', put it under path or timing)");
+        }
+        if (!top.has("path") && !top.has("timing")) fail("", "expected the motion: 'path' + 'timing', or 'keys'");
+        if (!top.has("timing")) fail("", "missing key 'timing' (the path needs a timing: how far along it the body is at each time)");
+        if (!top.has("path")) fail("", "missing key 'path' (the timing needs a path to move along)");
+        spec.path = path(*top.get("path"));
+        spec.timing = timing(*top.get("timing"));
+    }
+    if (auto r = top.get("rotation")) spec.rotation = rotation(*r);
+    return spec;
+}
+
+}  // namespace
+
+Spec parse_spec(const std::string& yaml_text, const std::string& file_name) {
+    const YamlTree tree = parse_yaml(yaml_text, file_name);
+    SourceMap source;
+    source.file = file_name;
+    Spec spec = SpecReader(tree, source).read();
+    spec.source = std::move(source);
+    return spec;
+}
+
+Spec load_spec(const std::string& path) {
+    const bool from_stdin = path == "-";
+    const std::string name = from_stdin ? "<stdin>" : path;
+    std::string text;
+    auto read_all = [&](std::istream& in) {
+        // In blocks, stopping one byte past the limit: an oversized file is refused without
+        // reading it all, and memory grows with the file, not with the limit.
+        char block[1 << 16];
+        while (text.size() <= kMaxSpecBytes && in.read(block, sizeof block).gcount() > 0) {
+            text.append(block, static_cast<std::size_t>(in.gcount()));
+        }
+        if (in.bad()) throw InputError(name + ": cannot read: " + std::strerror(errno));
+    };
+    if (from_stdin) {
+        read_all(std::cin);
+    } else {
+        struct stat info {};
+        if (::stat(path.c_str(), &info) != 0) throw InputError(path + ": cannot open: " + std::strerror(errno));
+        if (S_ISDIR(info.st_mode)) throw InputError(path + ": cannot read: is a directory");
+        std::ifstream in(path, std::ios::binary);
+        if (!in) throw InputError(path + ": cannot open: " + std::strerror(errno));
+        read_all(in);
+    }
+    return parse_spec(text, name);
+}
+
+}  // namespace scriptmotion

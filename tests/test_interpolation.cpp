@@ -6,9 +6,11 @@
 
 #include "test_support.hpp"
 
-#include "motion/builders.hpp"
 #include "curve/cubic_interpolation.hpp"
+#include "curve/path_builder.hpp"
+#include "timing/timing_builder.hpp"
 
+#include <scriptmotion/base/number_format.hpp>
 #include <scriptmotion/motion/motion.hpp>
 #include <scriptmotion/sampling/sampling.hpp>
 #include <scriptmotion/spec/spec.hpp>

@@ -12,6 +12,7 @@
 #include "rotation/rotation_builder.hpp"
 #include "test_support.hpp"
 
+#include <scriptmotion/motion/build_motion.hpp>
 #include <scriptmotion/motion/motion.hpp>
 #include <scriptmotion/rotation/rotation.hpp>
 #include <scriptmotion/sampling/sampling.hpp>

@@ -5,8 +5,10 @@
 
 #include "test_support.hpp"
 
-#include "motion/builders.hpp"  // the bounds themselves, and path_piece_speeds
+#include "curve/path_builder.hpp"  // path_piece_speeds
+#include "spec/numeric_range.hpp"  // the bounds themselves
 
+#include <scriptmotion/base/number_format.hpp>
 #include <scriptmotion/output/svg_plot.hpp>
 #include <scriptmotion/sampling/summary.hpp>
 

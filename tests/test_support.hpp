@@ -2,6 +2,7 @@
 // Helpers shared by the tests: an independent reference quadrature, building a Motion from
 // inline YAML, and running the command-line tool.
 
+#include <scriptmotion/motion/build_motion.hpp>
 #include <scriptmotion/motion/motion.hpp>
 #include <scriptmotion/spec/spec.hpp>
 

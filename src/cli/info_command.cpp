@@ -4,6 +4,7 @@
 #include "option_checks.hpp"
 
 #include <scriptmotion/base/number_format.hpp>
+#include <scriptmotion/motion/build_motion.hpp>
 #include <scriptmotion/sampling/summary.hpp>
 #include <scriptmotion/spec/spec.hpp>
 

@@ -1,5 +1,6 @@
 #include "spec_input.hpp"
 
+#include <scriptmotion/motion/build_motion.hpp>
 #include <scriptmotion/spec/spec.hpp>
 
 #include <charconv>

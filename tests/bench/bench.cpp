@@ -4,6 +4,7 @@
 // Rounds are interleaved and medians reported; only ratios within one run mean anything.
 
 #include <scriptmotion/curve/bspline.hpp>
+#include <scriptmotion/motion/build_motion.hpp>
 #include <scriptmotion/motion/motion.hpp>
 #include <scriptmotion/spec/spec.hpp>
 

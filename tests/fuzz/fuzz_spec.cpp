@@ -1,5 +1,6 @@
 // libFuzzer target: any bytes as a spec. Loading and building must either succeed or throw
 // SpecError; a built motion must give finite states at a few times (scripts/fuzz).
+#include <scriptmotion/motion/build_motion.hpp>
 #include <scriptmotion/motion/motion.hpp>
 #include <scriptmotion/spec/spec.hpp>
 

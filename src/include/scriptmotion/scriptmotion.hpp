@@ -6,10 +6,13 @@
 //   const scriptmotion::State y = motion.at(t, hint);  // position, velocity, ..., never throws
 
 #include <scriptmotion/base/error.hpp>
+#include <scriptmotion/compare/output_table.hpp>
+#include <scriptmotion/motion/build_motion.hpp>
 #include <scriptmotion/motion/motion.hpp>
 #include <scriptmotion/output/svg_plot.hpp>
 #include <scriptmotion/output/writers.hpp>
 #include <scriptmotion/sampling/sampling.hpp>
 #include <scriptmotion/sampling/summary.hpp>
+#include <scriptmotion/spec/source_map.hpp>
 #include <scriptmotion/spec/spec.hpp>
 #include <scriptmotion/version.hpp>

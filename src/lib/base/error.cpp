@@ -1,5 +1,4 @@
 #include <scriptmotion/base/error.hpp>
-#include <scriptmotion/spec/spec.hpp>
 
 namespace scriptmotion {
 
@@ -16,24 +15,5 @@ std::string Diagnostic::format() const {
 
 SpecError::SpecError(Diagnostic diagnostic)
     : std::runtime_error(diagnostic.format()), diagnostic_(std::move(diagnostic)) {}
-
-SourceLocation SourceMap::find(const std::string& key_path) const {
-    std::string path = key_path;
-    while (true) {
-        if (auto it = locations.find(path); it != locations.end()) return it->second;
-        if (path.empty()) return {};
-        // Drop the last component: "a.b[2]" -> "a.b", "a.b" -> "a", "a" -> "".
-        const auto cut = path.find_last_of(".[");
-        path = cut == std::string::npos ? std::string() : path.substr(0, cut);
-    }
-}
-
-Diagnostic SourceMap::diagnose(Severity severity, const std::string& key_path, std::string message) const {
-    return Diagnostic{severity, file, find(key_path), key_path, std::move(message)};
-}
-
-void SourceMap::fail(const std::string& key_path, std::string message) const {
-    throw SpecError(diagnose(Severity::error, key_path, std::move(message)));
-}
 
 }  // namespace scriptmotion

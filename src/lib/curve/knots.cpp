@@ -1,4 +1,8 @@
-#include "motion/builders.hpp"
+#include "curve/knots.hpp"
+#include "spec/numeric_range.hpp"
+
+#include <scriptmotion/base/number_format.hpp>
+#include <scriptmotion/curve/bspline.hpp>
 
 namespace scriptmotion {
 namespace {

@@ -1,5 +1,10 @@
-#include "motion/builders.hpp"
+#include "curve/path_builder.hpp"
 #include "curve/cubic_interpolation.hpp"
+#include "curve/knots.hpp"
+#include "spec/numeric_range.hpp"
+
+#include <scriptmotion/base/number_format.hpp>
+#include <scriptmotion/curve/bspline.hpp>
 
 #include <algorithm>
 #include <cmath>

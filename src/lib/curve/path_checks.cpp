@@ -1,5 +1,8 @@
-#include "motion/builders.hpp"
+#include "curve/path_builder.hpp"
 #include "curve/polynomial.hpp"
+#include "spec/numeric_range.hpp"
+
+#include <scriptmotion/base/number_format.hpp>
 
 #include <algorithm>
 #include <cmath>

@@ -1,6 +1,11 @@
+#include <scriptmotion/motion/build_motion.hpp>
 #include <scriptmotion/motion/motion.hpp>
 
-#include "motion/builders.hpp"
+#include "curve/path_builder.hpp"
+#include "motion/scale_bounds.hpp"
+#include "timing/timing_builder.hpp"
+
+#include <scriptmotion/base/number_format.hpp>
 #include "rotation/rotation_builder.hpp"
 
 #include <cmath>

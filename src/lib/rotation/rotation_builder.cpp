@@ -1,6 +1,6 @@
 #include "rotation/rotation_builder.hpp"
 
-#include "motion/builders.hpp"
+#include "spec/numeric_range.hpp"
 
 #include <scriptmotion/base/number_format.hpp>
 

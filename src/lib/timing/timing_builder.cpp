@@ -1,6 +1,11 @@
-#include "motion/builders.hpp"
+#include "timing/timing_builder.hpp"
+#include "curve/knots.hpp"
+#include "spec/numeric_range.hpp"
 #include "curve/cubic_interpolation.hpp"
 #include "curve/polynomial.hpp"
+
+#include <scriptmotion/base/number_format.hpp>
+#include <scriptmotion/curve/bspline.hpp>
 
 #include <algorithm>
 #include <cmath>

@@ -4,6 +4,7 @@
 
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace scriptmotion {
 
@@ -27,6 +28,9 @@ struct Diagnostic {
     /// "FILE:LINE:COL: error: KEY.PATH: message" (":LINE:COL" and "KEY.PATH: " left out when unknown).
     std::string format() const;
 };
+
+/// The warnings of a build, in the order found.
+using Diagnostics = std::vector<Diagnostic>;
 
 /// A spec that cannot be loaded or built. what() is Diagnostic::format().
 class SpecError : public std::runtime_error {

@@ -1,7 +1,7 @@
 #pragma once
 // The scripted motion function Y(t) = {r, v, a, q, omega, alpha} of one body.
 //
-// build_motion() checks every rule of the spec (spec-format.md) and precomputes all that
+// build_motion() (build_motion.hpp) checks every rule of the spec (spec-format.md) and precomputes all that
 // sampling needs; the result is immutable. Motion::at() neither allocates nor fails: a time
 // outside [start_time(), end_time()] is clamped. Where a quantity jumps (the acceleration at a
 // knot of a degree-2 path, say) at() returns the limit from the right, except at end_time()
@@ -92,11 +92,5 @@ private:
     double cycle_advance_modulo_ = 0;  // closed path: the timing's cycle advance modulo the length, exact
     std::vector<Diagnostic> warnings_;
 };
-
-/// Checks every rule of the spec and builds its motion. Throws SpecError (with the file,
-/// line, column and key path of the offending node) for the first rule broken. The rules:
-/// path and timing degrees and counts, knot vectors, cusps of the path, t'(v) > 0 on every
-/// piece, s within [0, path length], and the rules of each form in spec-format.md.
-Motion build_motion(const Spec& spec);
 
 }  // namespace scriptmotion

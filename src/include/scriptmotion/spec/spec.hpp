@@ -7,10 +7,10 @@
 
 #include <scriptmotion/base/error.hpp>
 #include <scriptmotion/base/math.hpp>
+#include <scriptmotion/spec/source_map.hpp>
 
 #include <array>
 #include <iosfwd>
-#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -80,19 +80,6 @@ struct KeySpec {
     double t = 0;                              ///< key time [T]
     Vec3 p;                                    ///< key position [L]
     std::optional<OrientationSpec> orientation;
-};
-
-/// Where each key path of a spec stands in its file, for error messages.
-struct SourceMap {
-    std::string file = "<spec>";                       ///< file name as given, "<stdin>" for standard input
-    std::map<std::string, SourceLocation> locations;   ///< key path -> position of its node
-
-    /// The location of key_path, or of its nearest recorded parent ("a.b[2].c" -> "a.b[2]" -> "a.b" -> "a").
-    SourceLocation find(const std::string& key_path) const;
-    /// A Diagnostic about key_path, located by find().
-    Diagnostic diagnose(Severity severity, const std::string& key_path, std::string message) const;
-    /// Throws SpecError about key_path.
-    [[noreturn]] void fail(const std::string& key_path, std::string message) const;
 };
 
 /// A whole spec, version 1.

@@ -1,0 +1,25 @@
+#pragma once
+// Where each key path of a spec stands in its file: what turns a rule broken at a key path
+// into "FILE:LINE:COL: error: KEY.PATH: message".
+
+#include <scriptmotion/base/error.hpp>
+
+#include <map>
+#include <string>
+
+namespace scriptmotion {
+
+/// Where each key path of a spec stands in its file, for error messages.
+struct SourceMap {
+    std::string file = "<spec>";                       ///< file name as given, "<stdin>" for standard input
+    std::map<std::string, SourceLocation> locations;   ///< key path -> position of its node
+
+    /// The location of key_path, or of its nearest recorded parent ("a.b[2].c" -> "a.b[2]" -> "a.b" -> "a").
+    SourceLocation find(const std::string& key_path) const;
+    /// A Diagnostic about key_path, located by find().
+    Diagnostic diagnose(Severity severity, const std::string& key_path, std::string message) const;
+    /// Throws SpecError about key_path.
+    [[noreturn]] void fail(const std::string& key_path, std::string message) const;
+};
+
+}  // namespace scriptmotion

@@ -1,0 +1,21 @@
+#pragma once
+// The numeric range of the finished motion (scriptmotion-spec(5), NUMERIC RANGE): the rates
+// it can reach, bounded before anything samples it.
+
+#include <scriptmotion/curve/piecewise.hpp>
+#include <scriptmotion/spec/spec.hpp>
+#include <scriptmotion/timing/timing.hpp>
+
+#include <string>
+
+namespace scriptmotion {
+
+/// The rates the finished motion can reach (NUMERIC RANGE), bounded from its polynomial pieces:
+/// the distance over all cycles, the speed, the acceleration (with the centripetal |K| S'^2
+/// of the path's sharpest bend), the jerk and, with follow_path, the angular velocity and
+/// acceleration; and with follow_path the path's |dC/dx| within [1e-100, 1e100]. An error at
+/// timing_key (the timing: "timing.through", "keys", ...) or path_key for what exceeds them.
+void check_motion_rates(const PiecewisePolynomial<3>& path, const Timing& timing, bool follow_path,
+                        const std::string& path_key, const std::string& timing_key, const SourceMap& source);
+
+}  // namespace scriptmotion

@@ -392,8 +392,8 @@ TEST_CASE("rotation: through hits every key at its time to 1e-12 rad, keys more 
     // Default end conditions: at rest at both ends.
     CHECK(norm(motion.at(0).angular_velocity) == 0);
     CHECK(norm(motion.at(4).angular_velocity) < 1e-14);
-    REQUIRE(motion.rotation_spline() != nullptr);
-    CHECK(motion.rotation_spline()->knots().size() == 5 + 6);  // [T_0 x4, T_1 .. T_3, T_4 x4]
+    REQUIRE(motion.rotation().get<QuaternionSpline>() != nullptr);
+    CHECK(motion.rotation().get<QuaternionSpline>()->knots().size() == 5 + 6);  // [T_0 x4, T_1 .. T_3, T_4 x4]
 }
 
 TEST_CASE("rotation: through honours start_angular_velocity and end_angular_velocity") {
@@ -431,7 +431,7 @@ TEST_CASE("rotation: through curves are unit, C2 at the keys and match finite di
     }
     MESSAGE("through: | |q| - 1 | <= " << worst_norm);
     CHECK(worst_norm <= 1e-15);
-    const QuaternionSpline& spline = *motion.rotation_spline();
+    const QuaternionSpline& spline = *motion.rotation().get<QuaternionSpline>();
     double worst_jump = 0;
     for (std::size_t k = 1; k + 1 < keys.times.size(); ++k) {
         const RotationState l = spline.at(keys.times[k], true), r = spline.at(keys.times[k], false);
@@ -794,15 +794,15 @@ TEST_CASE("rotation: orientations on every key of the keys form define rotation.
     const Quat keys[] = {normalized({1, 0.2, 0, 0}), quat_exp({0, 0, 1}), quat_exp({0.9, 0.2, 0.4}), quat_exp({0, 1.4, 0})};
     for (std::size_t k = 0; k < 4; ++k) spec.keys[k].orientation = OrientationSpec{keys[k], std::nullopt, std::nullopt};
     std::vector<Diagnostic> warnings;
-    const BuiltRotation rotation = build_rotation(spec, motion.arc_length(), motion.timing(), false, warnings);
-    CHECK(rotation.form == RotationSpec::Form::through);
+    const Rotation rotation = build_rotation(spec, motion.arc_length(), motion.timing(), false, warnings);
+    REQUIRE(rotation.get<QuaternionSpline>() != nullptr);
     CHECK(warnings.empty());
     double worst = 0;
     for (std::size_t k = 0; k < 4; ++k) {
-        worst = std::max(worst, rotation_angle(keys[k], rotation.spline.at(spec.keys[k].t, k == 3).orientation));
+        worst = std::max(worst, rotation_angle(keys[k], rotation.get<QuaternionSpline>()->at(spec.keys[k].t, k == 3).orientation));
     }
     CHECK(worst < 1e-12);
-    CHECK(norm(rotation.spline.at(0).angular_velocity) == 0);  // keys give no end velocities: at rest
+    CHECK(norm(rotation.get<QuaternionSpline>()->at(0).angular_velocity) == 0);  // keys give no end velocities: at rest
     // A zero quaternion on a key is reported at that key.
     spec.keys[2].orientation->q = Quat{0, 0, 0, 0};
     CHECK(error_of([&] { build_rotation(spec, motion.arc_length(), motion.timing(), false, warnings); })

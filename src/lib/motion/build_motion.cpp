@@ -108,11 +108,7 @@ Motion build_motion(const Spec& spec) {
     }
     check_motion_rates(motion.arc_length_.path(), motion.timing_, spec.rotation.form == RotationSpec::Form::follow_path,
                        path_key, timing_key, source);
-    BuiltRotation rotation = build_rotation(spec, motion.arc_length_, motion.timing_, motion.closed_path_, motion.warnings_);
-    motion.rotation_form_ = rotation.form;
-    motion.fixed_orientation_ = rotation.fixed;
-    motion.rotation_spline_ = std::move(rotation.spline);
-    motion.follow_path_ = rotation.follow_path;
+    motion.rotation_ = build_rotation(spec, motion.arc_length_, motion.timing_, motion.closed_path_, motion.warnings_);
     return motion;
 }
 

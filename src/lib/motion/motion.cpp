@@ -45,7 +45,7 @@ State Motion::at(double t, SampleHint& hint) const {
     const PathLocation where = arc_length_.locate(s, hint.arc_length, left);
     const auto& piece = arc_length_.path().pieces[where.piece];
     // C''' only where it is used: dK/ds of follow_path, and the tangent at a stop of the path.
-    const bool follow_path = rotation_form_ == RotationSpec::Form::follow_path;
+    const bool follow_path = rotation_.needs_curvature_derivative();
     // (a cubic, the common case, inline: its jet then stays in registers)
     const auto jet = follow_path          ? piece.jet<3>(where.x)
                      : piece.degree == 3 ? piece.jet_of_degree<3, 2>(where.x)
@@ -78,14 +78,9 @@ State Motion::at(double t, SampleHint& hint) const {
         const double n = norm(limit);
         tangent = n > 0 ? limit / n : Vec3{1, 0, 0};
     }
-    RotationState rotation{fixed_orientation_, {}, {}};
-    if (rotation_form_ == RotationSpec::Form::through) {
-        // The curve is C2, so the side taken at its knots does not matter.
-        rotation = rotation_spline_.at(std::clamp(t, start_time(), end_time()), at_end);
-    } else if (follow_path) {
-        // At a stop of the parameterisation (C' = 0) K and dK/ds are taken as 0, as for a straight piece.
-        rotation = follow_path_.at(tangent, curvature, curvature_derivative, timing.speed, timing.acceleration);
-    }
+    // At a stop of the parameterisation (C' = 0) K and dK/ds are taken as 0, as for a straight piece.
+    const RotationState rotation = rotation_.at(
+        {t, start_time(), end_time(), at_end, tangent, curvature, curvature_derivative, timing.speed, timing.acceleration});
     // The state is written once, after every call: then its stores are not made twice.
     State state;
     state.time = t;

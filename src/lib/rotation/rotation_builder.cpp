@@ -141,12 +141,10 @@ FollowPathFrame follow_path(const RotationSpec& rotation, const SourceMap& sourc
 
 }  // namespace
 
-BuiltRotation build_rotation(const Spec& spec, const ArcLength& arc_length, const Timing& timing, bool closed_path,
-                             std::vector<Diagnostic>& warnings) {
+Rotation build_rotation(const Spec& spec, const ArcLength& arc_length, const Timing& timing, bool closed_path,
+                        std::vector<Diagnostic>& warnings) {
     const SourceMap& source = spec.source;
     const RotationSpec& rotation = spec.rotation;
-    BuiltRotation out;
-    out.form = rotation.form;
     // Orientations on the keys of the `keys` form are rotation.through at the key times.
     if (!spec.keys.empty() && spec.keys.front().orientation && rotation.form == RotationSpec::Form::none) {
         std::vector<Key> keys;
@@ -155,19 +153,16 @@ BuiltRotation build_rotation(const Spec& spec, const ArcLength& arc_length, cons
             if (!spec.keys[i].orientation) source.fail(path, "missing key 'q' (or 'axis' + 'angle_deg'): keys[0] has one");
             keys.push_back({spec.keys[i].t, key_orientation(*spec.keys[i].orientation, path, source), path});
         }
-        out.form = RotationSpec::Form::through;
-        out.spline = through(keys, "keys", {}, {}, timing, source, warnings);
-        return out;
+        return Rotation(through(keys, "keys", {}, {}, timing, source, warnings));
     }
     switch (rotation.form) {
         case RotationSpec::Form::none:
-            break;
+            return Rotation();
         case RotationSpec::Form::fixed: {
             const double n = norm(rotation.fixed);
             if (!(n > 1e-12)) source.fail("rotation.fixed", "the zero quaternion is not a rotation");
             if (!std::isfinite(n)) source.fail("rotation.fixed", "quaternion is too large");
-            out.fixed = rotation.fixed * (1 / n);
-            break;
+            return Rotation(FixedRotation{rotation.fixed * (1 / n)});
         }
         case RotationSpec::Form::through: {
             std::vector<Key> keys;
@@ -175,16 +170,16 @@ BuiltRotation build_rotation(const Spec& spec, const ArcLength& arc_length, cons
                 const std::string path = "rotation.through[" + std::to_string(i) + "]";
                 keys.push_back({rotation.keys[i].t, key_orientation(rotation.keys[i].orientation, path, source), path});
             }
-            out.spline = through(keys, "rotation.through", rotation.start_angular_velocity, rotation.end_angular_velocity,
-                                 timing, source, warnings);
-            break;
+            return Rotation(through(keys, "rotation.through", rotation.start_angular_velocity,
+                                    rotation.end_angular_velocity, timing, source, warnings));
         }
-        case RotationSpec::Form::follow_path:
-            out.follow_path = follow_path(rotation, source);
-            check_follow_path(out.follow_path, arc_length, timing, closed_path, source, warnings);
-            break;
+        case RotationSpec::Form::follow_path: {
+            const FollowPathFrame frame = follow_path(rotation, source);
+            check_follow_path(frame, arc_length, timing, closed_path, source, warnings);
+            return Rotation(frame);
+        }
     }
-    return out;
+    return Rotation();
 }
 
 }  // namespace scriptmotion

@@ -12,21 +12,13 @@
 
 namespace scriptmotion {
 
-/// The rotation of a motion, ready to evaluate.
-struct BuiltRotation {
-    RotationSpec::Form form = RotationSpec::Form::none;  ///< none: identity
-    Quat fixed;                                          ///< none, fixed: the orientation, unit
-    QuaternionSpline spline;                             ///< through
-    FollowPathFrame follow_path;                         ///< follow_path
-};
-
-/// Checks the rotation rules of spec-format.md and builds the rotation. The linear motion is
+/// Checks the rotation rules of spec-format.md and builds the rotation, one case per form. The linear motion is
 /// needed for the time range (through) and for the tangent along the travelled path
 /// (follow_path). Orientations on every key of `keys` define rotation.through at the key times
 /// (the keys part of build_motion has already rejected partial or doubled orientations).
 /// Throws SpecError; appends warnings.
-BuiltRotation build_rotation(const Spec& spec, const ArcLength& arc_length, const Timing& timing, bool closed_path,
-                             std::vector<Diagnostic>& warnings);
+Rotation build_rotation(const Spec& spec, const ArcLength& arc_length, const Timing& timing, bool closed_path,
+                        std::vector<Diagnostic>& warnings);
 
 /// follow_path's exact check (math.md 3.5): over the part of the path travelled in the time
 /// range, the first time the tangent comes within 1e-6 rad of +-up is an error and within 5

@@ -236,7 +236,7 @@ MotionSummary summarize(const Motion& motion) {
         // One cycle shows every extreme, joints included (its start is the right limit at a joint,
         // its end the left limit): times are in the first cycle. rotation.through is not periodic.
         const Motion one = motion.first_cycle();
-        const QuaternionSpline* rotation = motion.rotation_spline();
+        const QuaternionSpline* rotation = motion.rotation().get<QuaternionSpline>();
         const auto count = static_cast<std::size_t>(std::min(std::max(kMinSamples, kSamplesPerPiece * spans + 1), kMaxSummarySamples));
         scan(one, EvenGrid(one.start_time(), one.end_time(), count), 1e-12 * (one.end_time() - one.start_time()),
              rotation ? linear : all);

@@ -20,13 +20,14 @@
 #include <scriptmotion/base/math.hpp>
 #include <scriptmotion/curve/arclength.hpp>
 #include <scriptmotion/rotation/rotation.hpp>
-#include <scriptmotion/spec/spec.hpp>
 #include <scriptmotion/timing/timing.hpp>
 
 #include <string>
 #include <vector>
 
 namespace scriptmotion {
+
+struct Spec;
 
 /// The state of the body at one time. Vectors are in the world frame of the spec.
 struct State {
@@ -72,11 +73,9 @@ public:
     /// curve run once. Its time range is the first cycle's, and at its end at() gives the limit
     /// from the left, which the repeated motion shows only at its own end.
     Motion first_cycle() const;
-    /// The rotation.through curve (its knots are where the rotation's pieces join), or nullptr
-    /// when the rotation is fixed or follows the path.
-    const QuaternionSpline* rotation_spline() const {
-        return rotation_form_ == RotationSpec::Form::through ? &rotation_spline_ : nullptr;
-    }
+    /// The rotation (rotation.hpp); rotation().get<QuaternionSpline>() is the rotation.through
+    /// curve, whose knots are where the rotation's pieces join.
+    const Rotation& rotation() const { return rotation_; }
 
 private:
     friend Motion build_motion(const Spec& spec);
@@ -84,10 +83,7 @@ private:
     std::string name_;
     ArcLength arc_length_;
     Timing timing_;
-    Quat fixed_orientation_;
-    RotationSpec::Form rotation_form_ = RotationSpec::Form::none;  // none and fixed use fixed_orientation_
-    QuaternionSpline rotation_spline_;                              // rotation.through
-    FollowPathFrame follow_path_;                                   // rotation.follow_path
+    Rotation rotation_;
     bool closed_path_ = false;  // s is taken modulo the path length
     double cycle_advance_modulo_ = 0;  // closed path: the timing's cycle advance modulo the length, exact
     std::vector<Diagnostic> warnings_;

@@ -229,7 +229,7 @@ std::vector<double> breakpoints(const Motion& motion, double t0, double t1, std:
         out.clear();
     }
     for (int k = first_cycle; k <= last_cycle; ++k) cycle_breakpoints(k);
-    if (const QuaternionSpline* rotation = motion.rotation_spline()) {
+    if (const QuaternionSpline* rotation = motion.rotation().get<QuaternionSpline>()) {
         for (double knot : rotation->knots()) add(knot);
     }
     sort_unique();

@@ -133,3 +133,52 @@ timing:
         CHECK(warm.acceleration == cold.acceleration);
     }
 }
+
+TEST_CASE("motion: breakpoints are the timing's knots of each cycle, the path joins and the rotation's knots") {
+    const std::string dir = std::string(SCRIPTMOTION_SOURCE_DIR) + "/specs/examples/";
+    for (const char* name : {"05_keyed_animation", "06_feeder_tray_loop", "08_closed_bspline_laps",
+                             "09_out_and_back_repeat", "11_rotation_through_keys", "12_velocity_spline"}) {
+        const std::string example = name;
+        CAPTURE(example);
+        const Motion motion = build_motion(load_spec(dir + name + ".yaml"));
+        const double t0 = motion.start_time(), t1 = motion.end_time();
+        const std::vector<double> all = motion.breakpoints(t0, t1);
+        REQUIRE(!all.empty());
+        CHECK(std::is_sorted(all.begin(), all.end()));
+        CHECK(std::adjacent_find(all.begin(), all.end()) == all.end());  // each once
+        CHECK(all.front() > t0);
+        CHECK(all.back() < t1);
+        const auto has = [&](double t) { return std::binary_search(all.begin(), all.end(), t); };
+        // The timing's piece starts, each cycle.
+        const Timing& timing = motion.timing();
+        for (int k = 0; k < timing.repeat(); ++k) {
+            for (const auto& piece : timing.curve().pieces) {
+                const double t = piece.jet(0).value[0] + k * timing.cycle_duration();
+                if (t > t0 && t < t1) CHECK(has(t));
+            }
+        }
+        // The rotation spline's knots.
+        if (const QuaternionSpline* spline = motion.rotation().get<QuaternionSpline>()) {
+            for (double knot : spline->knots()) {
+                if (knot > t0 && knot < t1) CHECK(has(knot));
+            }
+        }
+        // The bounded form gives the same list, or nothing past its bound (its up-front estimate
+        // from one inner cycle may refuse a little early when cycles share a time).
+        const auto bounded = motion.breakpoints(t0, t1, 2 * all.size());
+        REQUIRE(bounded.has_value());
+        CHECK(*bounded == all);
+        CHECK_FALSE(motion.breakpoints(t0, t1, all.size() - 1).has_value());
+        // A window inside gives the part of the list inside it (a crossing is bisected on the part
+        // of its piece inside the window, so it may move: in its last bits, or to about sqrt(eps)
+        // where s turns at a join, as 09's does).
+        const double a = t0 + (t1 - t0) / 3, b = t0 + 2 * (t1 - t0) / 3;
+        std::vector<double> inside;
+        for (double t : all) {
+            if (t > a && t < b) inside.push_back(t);
+        }
+        const std::vector<double> window = motion.breakpoints(a, b);
+        REQUIRE(window.size() == inside.size());
+        for (std::size_t i = 0; i < window.size(); ++i) CHECK(std::abs(window[i] - inside[i]) <= 1e-7 * (t1 - t0));
+    }
+}

@@ -22,6 +22,8 @@
 #include <scriptmotion/rotation/rotation.hpp>
 #include <scriptmotion/timing/timing.hpp>
 
+#include <cstddef>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -76,6 +78,13 @@ public:
     /// The rotation (rotation.hpp); rotation().get<QuaternionSpline>() is the rotation.through
     /// curve, whose knots are where the rotation's pieces join.
     const Rotation& rotation() const { return rotation_; }
+    /// The times in (t0, t1) where the state is not smooth: the timing's knots mapped to time
+    /// (each cycle), the times where the path's piece joins are crossed, and the rotation
+    /// spline's knots. Sorted, each once, not rounded.
+    std::vector<double> breakpoints(double t0, double t1) const;
+    /// The same, or nullopt as soon as there are more than max_count (a repeat of 1e9 cycles is
+    /// refused at once, from the count of one cycle).
+    std::optional<std::vector<double>> breakpoints(double t0, double t1, std::size_t max_count) const;
 
 private:
     friend Motion build_motion(const Spec& spec);

@@ -68,9 +68,8 @@ private:
     std::vector<Key> keys_;
 };
 
-/// The times in (t0, t1) where the motion is not smooth: the velocity curve's knots mapped to
-/// time (each cycle), the times where the path's piece joins are crossed, and the rotation
-/// spline's knots; sorted, not rounded. Throws std::invalid_argument past max_count.
+/// Motion::breakpoints(t0, t1, max_count), each one a key: throws std::invalid_argument past
+/// max_count (naming --max-samples).
 std::vector<double> breakpoints(const Motion& motion, double t0, double t1, std::size_t max_count);
 
 }  // namespace scriptmotion::gltf

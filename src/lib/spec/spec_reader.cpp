@@ -4,6 +4,7 @@
 #include <scriptmotion/base/number_format.hpp>
 #include <scriptmotion/base/text_quote.hpp>
 #include <scriptmotion/spec/spec.hpp>
+#include <scriptmotion/version.hpp>
 
 #include "spec/edit_distance.hpp"
 #include "spec/yaml_core_schema.hpp"
@@ -443,12 +444,13 @@ Spec SpecReader::read() {
     const Mapping top = mapping(tree_.root, "", {"scriptmotion", "name", "path", "timing", "keys", "rotation",
                                                  "parameterization", "start_speed", "end_speed"});
     const auto version = top.get("scriptmotion");
-    if (!version) fail("", "missing key 'scriptmotion' (the format version: write 'scriptmotion: 1' first)");
+    const std::string format_version = std::to_string(kSpecFormatVersion);
+    if (!version) fail("", "missing key 'scriptmotion' (the format version: write 'scriptmotion: " + format_version + "' first)");
     {
         const YamlNode& n = at(*version, "scriptmotion");
         if (!(is_plain(n) && classify_number(n.value) == NumberKind::integer && n.tag != "!!float" &&
-              number(*version, "scriptmotion") == 1)) {
-            fail("scriptmotion", "expected the format version, the integer 1, found " + describe(n));
+              number(*version, "scriptmotion") == kSpecFormatVersion)) {
+            fail("scriptmotion", "expected the format version, the integer " + format_version + ", found " + describe(n));
         }
     }
     if (auto n = top.get("name")) spec.name = text(*n, "name");

@@ -9,6 +9,7 @@
 #include "spec/yaml_core_schema.hpp"
 
 #include <scriptmotion/base/text_quote.hpp>
+#include <scriptmotion/version.hpp>
 
 #include <yaml-cpp/depthguard.h>
 #include <yaml-cpp/eventhandler.h>
@@ -226,7 +227,8 @@ YamlTree parse_yaml(const std::string& text, const std::string& file) {
         TreeBuilder builder(tree);
         if (!parser.HandleNextDocument(builder) || !builder.has_root()) {
             throw SpecError(Diagnostic{Severity::error, file, {1, 1}, "",
-                                       "the spec is empty: expected a mapping starting with 'scriptmotion: 1'"});
+                                       "the spec is empty: expected a mapping starting with 'scriptmotion: " +
+                                           std::to_string(kSpecFormatVersion) + "'"});
         }
         YamlTree rest;
         rest.file = file;

@@ -99,8 +99,6 @@ TimingJet Timing::at(double t, TimingHint& hint, bool left) const {
     const Jet<2> j = piece.degree == 1 ? piece.jet_of_degree<1>(x) : piece.degree == 3 ? piece.jet_of_degree<3>(x) : piece.jet(x);
     hint.piece = k;
     hint.x = x;
-    hint.t = t;
-    hint.dt_dx = j.d1[0];
 
     const double t1d = j.d1[0], t2d = j.d2[0], t3d = j.d3[0];
     const double s1d = j.d1[1], s2d = j.d2[1], s3d = j.d3[1];

@@ -30,9 +30,7 @@ struct TimingJet {
 /// The state of the last time inversion, for warm starts when sampling in order.
 struct TimingHint {
     std::size_t piece = static_cast<std::size_t>(-1);  ///< piece of the last answer, or -1
-    double x = 0;      ///< local variable of the last answer
-    double t = 0;      ///< cycle-local time of the last answer
-    double dt_dx = 0;  ///< t'(x) there
+    double x = 0;  ///< local variable of the last answer
 };
 
 /// S(t) for one motion.

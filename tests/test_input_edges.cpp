@@ -520,3 +520,15 @@ TEST_CASE("input edges: CLI11's own parse errors quote the arguments escaped and
     CHECK(huge.status == 2);
     CHECK(huge.err.size() < 500);
 }
+
+TEST_CASE("library: load_spec reads files only; read_spec reads a stream under the name given") {
+    // "-" is standard input for the command line alone (cli/spec_input.cpp): the library
+    // looks for a file of that name, which the test's working directory does not hold.
+    CHECK_THROWS_WITH_AS(load_spec("-"), doctest::Contains("-: cannot open"), InputError);
+    std::istringstream in("scriptmotion: 1\nname: streamed\n"
+                          "path: {bspline: {degree: 2, points: [[0, 0, 0], [1, 1, 0], [2, 0, 0]]}}\n"
+                          "timing: {constant_speed: {start: 0, duration: 2}}\n");
+    CHECK(read_spec(in, "<stdin>").name == "streamed");
+    std::istringstream bad("scriptmotion: 2\n");
+    CHECK_THROWS_WITH_AS(read_spec(bad, "<stdin>"), doctest::Contains("<stdin>:1:"), SpecError);
+}

@@ -2,6 +2,7 @@
 
 #include "exit_codes.hpp"
 #include "option_checks.hpp"
+#include "spec_input.hpp"
 
 #include <scriptmotion/base/number_format.hpp>
 #include <scriptmotion/motion/build_motion.hpp>
@@ -51,7 +52,7 @@ void setup_info(CLI::App& app, InfoOptions& o) {
 }
 
 int run_info(const InfoOptions& o, std::ostream& out) {
-    const Spec spec = load_spec(o.spec);
+    const Spec spec = load_spec_argument(o.spec);
     const Motion motion = build_motion(spec);
     const MotionSummary s = [&] {
         try {

@@ -5,10 +5,15 @@
 
 #include <charconv>
 #include <cmath>
+#include <iostream>
 
 namespace scriptmotion::cli {
 
-Motion load_motion(const std::string& path) { return build_motion(load_spec(path)); }
+Spec load_spec_argument(const std::string& path) {
+    return path == "-" ? read_spec(std::cin, "<stdin>") : load_spec(path);
+}
+
+Motion load_motion(const std::string& path) { return build_motion(load_spec_argument(path)); }
 
 std::optional<double> parse_time(const std::string& text) {
     const auto first = text.find_first_not_of(" \t");

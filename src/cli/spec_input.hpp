@@ -3,13 +3,18 @@
 
 #include <scriptmotion/base/number_format.hpp>
 #include <scriptmotion/motion/motion.hpp>
+#include <scriptmotion/spec/spec.hpp>
 
 #include <optional>
 #include <string>
 
 namespace scriptmotion::cli {
 
-/// load_spec + build_motion; lets SpecError and InputError through for main to map.
+/// The spec named on the command line: "-" is standard input (named "<stdin>"), anything else
+/// a file. Lets SpecError and InputError through for main to map.
+Spec load_spec_argument(const std::string& path);
+
+/// load_spec_argument + build_motion.
 Motion load_motion(const std::string& path);
 
 /// The whole of `text` as a finite number, or nothing.

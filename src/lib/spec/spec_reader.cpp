@@ -17,7 +17,7 @@
 #include <cstring>
 #include <fstream>
 #include <initializer_list>
-#include <iostream>
+#include <istream>
 #include <iterator>
 #include <optional>
 #include <sstream>
@@ -488,30 +488,31 @@ Spec parse_spec(const std::string& yaml_text, const std::string& file_name) {
     return spec;
 }
 
-Spec load_spec(const std::string& path) {
-    const bool from_stdin = path == "-";
-    const std::string name = from_stdin ? "<stdin>" : path;
+namespace {
+
+// The whole of `in`, in blocks, stopping one byte past the limit: an oversized file is refused
+// without reading it all, and memory grows with the file, not with the limit.
+std::string read_all(std::istream& in, const std::string& name) {
     std::string text;
-    auto read_all = [&](std::istream& in) {
-        // In blocks, stopping one byte past the limit: an oversized file is refused without
-        // reading it all, and memory grows with the file, not with the limit.
-        char block[1 << 16];
-        while (text.size() <= kMaxSpecBytes && in.read(block, sizeof block).gcount() > 0) {
-            text.append(block, static_cast<std::size_t>(in.gcount()));
-        }
-        if (in.bad()) throw InputError(name + ": cannot read: " + std::strerror(errno));
-    };
-    if (from_stdin) {
-        read_all(std::cin);
-    } else {
-        struct stat info {};
-        if (::stat(path.c_str(), &info) != 0) throw InputError(path + ": cannot open: " + std::strerror(errno));
-        if (S_ISDIR(info.st_mode)) throw InputError(path + ": cannot read: is a directory");
-        std::ifstream in(path, std::ios::binary);
-        if (!in) throw InputError(path + ": cannot open: " + std::strerror(errno));
-        read_all(in);
+    char block[1 << 16];
+    while (text.size() <= kMaxSpecBytes && in.read(block, sizeof block).gcount() > 0) {
+        text.append(block, static_cast<std::size_t>(in.gcount()));
     }
-    return parse_spec(text, name);
+    if (in.bad()) throw InputError(name + ": cannot read: " + std::strerror(errno));
+    return text;
+}
+
+}  // namespace
+
+Spec read_spec(std::istream& in, const std::string& name) { return parse_spec(read_all(in, name), name); }
+
+Spec load_spec(const std::string& path) {
+    struct stat info {};
+    if (::stat(path.c_str(), &info) != 0) throw InputError(path + ": cannot open: " + std::strerror(errno));
+    if (S_ISDIR(info.st_mode)) throw InputError(path + ": cannot read: is a directory");
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw InputError(path + ": cannot open: " + std::strerror(errno));
+    return read_spec(in, path);
 }
 
 }  // namespace scriptmotion

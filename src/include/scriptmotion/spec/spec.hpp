@@ -99,8 +99,13 @@ struct Spec {
 /// syntax, type and shape problem (unknown or duplicate keys, wrong types, NaN, ...).
 Spec parse_spec(const std::string& yaml_text, const std::string& file_name);
 
-/// Reads and parses a spec file; "-" reads standard input (named "<stdin>").
-/// Throws InputError if the file cannot be read, SpecError if it is not a valid spec.
+/// Reads and parses a spec file (a file only: "-" is a file named "-"; the CLI reads standard
+/// input through read_spec). Throws InputError if the file cannot be read, SpecError if it is
+/// not a valid spec.
 Spec load_spec(const std::string& path);
+
+/// Reads and parses a spec from a stream; name is used in messages (the CLI's "<stdin>").
+/// Throws InputError if the stream cannot be read, SpecError if it is not a valid spec.
+Spec read_spec(std::istream& in, const std::string& name);
 
 }  // namespace scriptmotion

@@ -6,12 +6,14 @@
 
 #include "test_support.hpp"
 
-#include "builders.hpp"
-#include "cubic_interpolation.hpp"
+#include "curve/cubic_interpolation.hpp"
+#include "curve/path_builder.hpp"
+#include "timing/timing_builder.hpp"
 
-#include <scriptmotion/motion.hpp>
-#include <scriptmotion/sampling.hpp>
-#include <scriptmotion/spec.hpp>
+#include <scriptmotion/base/number_format.hpp>
+#include <scriptmotion/motion/motion.hpp>
+#include <scriptmotion/sampling/sampling.hpp>
+#include <scriptmotion/spec/spec.hpp>
 
 #include <doctest/doctest.h>
 

@@ -5,10 +5,12 @@
 
 #include "test_support.hpp"
 
-#include "builders.hpp"  // the bounds themselves, and path_piece_speeds
+#include "curve/path_builder.hpp"  // path_piece_speeds
+#include "spec/numeric_range.hpp"  // the bounds themselves
 
-#include <scriptmotion/plot.hpp>
-#include <scriptmotion/summary.hpp>
+#include <scriptmotion/base/number_format.hpp>
+#include <scriptmotion/output/svg_plot.hpp>
+#include <scriptmotion/sampling/summary.hpp>
 
 #include <doctest/doctest.h>
 

@@ -1,0 +1,61 @@
+#pragma once
+// The rotation of a motion: one runtime type for every form of the spec's `rotation` section.
+//
+// A form is one alternative of Rotation::Form; Motion::at() calls Rotation::at() once per
+// sample. The dispatch is a switch on the variant's index, inline here: one predictable branch
+// per sample, no call through a table and no exception path. A new form adds its alternative,
+// its case in at(), and its case in build_rotation().
+
+#include <scriptmotion/base/math.hpp>
+#include <scriptmotion/rotation/follow_path.hpp>
+#include <scriptmotion/rotation/kks_spline.hpp>
+#include <scriptmotion/rotation/quaternion.hpp>
+#include <scriptmotion/rotation/rotation_state.hpp>
+
+#include <algorithm>
+#include <utility>
+#include <variant>
+
+namespace scriptmotion {
+
+/// rotation.fixed, and no rotation at all (the identity): one orientation, no rates.
+struct FixedRotation {
+    Quat orientation;  ///< unit, body to world
+};
+
+/// The orientation q(t) of a motion and its angular rates.
+class Rotation {
+public:
+    using Form = std::variant<FixedRotation, QuaternionSpline, FollowPathFrame>;
+
+    Rotation() = default;  ///< the identity
+    explicit Rotation(Form form) : form_(std::move(form)) {}
+
+    /// q, omega and alpha at one time.
+    RotationState at(const RotationInput& in) const {
+        switch (form_.index()) {
+            case 1:  // The curve is C2, so the side taken at its knots does not matter.
+                return std::get_if<1>(&form_)->at(std::clamp(in.time, in.begin, in.end), in.at_end);
+            case 2:
+                return std::get_if<2>(&form_)->at(in.tangent, in.curvature, in.curvature_derivative, in.speed,
+                                                  in.acceleration);
+            default:
+                return {std::get_if<0>(&form_)->orientation, {}, {}};
+        }
+    }
+
+    /// True when at() reads dK/ds, which takes C''' of the path (follow_path).
+    bool needs_curvature_derivative() const { return form_.index() == 2; }
+
+    /// The form F, or nullptr when the rotation has another form.
+    template <class F>
+    const F* get() const {
+        return std::get_if<F>(&form_);
+    }
+    const Form& form() const { return form_; }
+
+private:
+    Form form_;
+};
+
+}  // namespace scriptmotion

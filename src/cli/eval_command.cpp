@@ -7,6 +7,7 @@
 
 #include <scriptmotion/base/text_quote.hpp>
 #include <scriptmotion/motion/motion.hpp>
+#include <scriptmotion/output/gltf.hpp>
 #include <scriptmotion/output/writers.hpp>
 #include <scriptmotion/sampling/sampling.hpp>
 

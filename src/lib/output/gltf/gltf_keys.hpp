@@ -4,7 +4,7 @@
 // Interpolation"). Times and values are float32, as the file stores them; quaternions are
 // x, y, z, w here, as in glTF, and w, x, y, z everywhere else.
 
-#include <scriptmotion/output/writers.hpp>
+#include <scriptmotion/output/gltf.hpp>
 
 #include <array>
 #include <vector>

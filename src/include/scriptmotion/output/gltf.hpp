@@ -1,0 +1,71 @@
+#pragma once
+// glTF 2.0 and GLB output (cli.md "glTF"; math.md section 4): one animated node carrying a box,
+// its keys at given times or chosen for a tolerance.
+
+#include <scriptmotion/output/writers.hpp>
+
+#include <cstddef>
+#include <iosfwd>
+#include <memory>
+#include <vector>
+
+namespace scriptmotion {
+
+/// How a glTF animation sampler interpolates between keys.
+enum class GltfInterpolation { cubic, linear };
+
+/// How to write a glTF 2.0 asset (cli.md "glTF").
+struct GltfOptions {
+    bool binary = false;      ///< GLB container; else one .gltf with its buffer as a base64 data URI
+    GltfInterpolation interpolation = GltfInterpolation::cubic;
+    bool mesh = true;         ///< a box on the animated node
+    double mesh_size = 0;     ///< the box's edges along body x, y, z are size, size/2, size/4 [L]; 0: 5% of the path's bounding-box diagonal
+    bool path_line = false;   ///< the whole path as a LINE_STRIP mesh on a node of its own
+    bool z_up = false;        ///< a parent node turning the spec's Z-up world into glTF's Y-up
+};
+
+/// What a glTF writer measured: the largest differences between the exact motion and the
+/// viewer's curve, checked at 1/4, 1/2 and 3/4 of every key interval.
+struct GltfReport {
+    std::size_t keys = 0;
+    double position_error = 0;       ///< max |r - viewer| [L]
+    double position_error_time = 0;  ///< where [T]
+    double rotation_error = 0;       ///< max angle between q and the viewer's rotation [rad]
+    double rotation_error_time = 0;  ///< where [T]
+    double time_offset = 0;          ///< subtracted from every time (the first one when it is negative, else 0) [T]
+};
+
+/// A writer of one glTF asset; it keeps the keys until finish().
+class GltfWriter : public Writer {
+public:
+    /// What finish() measured.
+    virtual const GltfReport& report() const = 0;
+};
+
+/// The most keys a glTF file may have: the writer keeps every key in memory, about 520 bytes
+/// a key for .gltf and 290 for .glb, so 2^21 keys stay near 1 GB and a few seconds.
+inline constexpr std::size_t kMaxGltfKeys = 2097152;
+
+/// Throws std::invalid_argument, saying why, when a glTF file of `keys` keys is over kMaxGltfKeys.
+void check_gltf_key_count(std::size_t keys);
+
+/// glTF 2.0 (cli.md "glTF"): one scene, a node named after the spec carrying a box, one animation
+/// with a translation and a rotation channel. Keys are at the written states' times rounded to
+/// float32 (glTF stores float32 seconds), where the motion is evaluated again; CUBICSPLINE
+/// tangents are the exact v and dq/dt per second (the viewer multiplies them by the key
+/// interval). write() throws std::invalid_argument when a time is not after the one before in
+/// float32 or past kMaxGltfKeys times, finish() when there are fewer than two keys.
+std::unique_ptr<GltfWriter> make_gltf_writer(std::ostream& out, const Motion& motion, const GltfOptions& options,
+                                             const DocumentInfo& info);
+
+/// Key times in [t0, t1] for which the viewer's curve stays within `tolerance` of the motion
+/// (length units for position, radians for rotation): the ends and every breakpoint of the
+/// motion, rounded to float32, then each interval bisected until its errors at 1/4, 1/2 and 3/4
+/// are within tolerance (or within float32 resolution, or the interval cannot be split in
+/// float32). Throws std::invalid_argument if more than max_keys keys would be needed: at once
+/// when the breakpoints of the cycles in the window are more (their count in one cycle times
+/// the cycles).
+std::vector<double> gltf_tolerance_times(const Motion& motion, double t0, double t1, double tolerance,
+                                         GltfInterpolation interpolation, std::size_t max_keys);
+
+}  // namespace scriptmotion

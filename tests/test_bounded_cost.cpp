@@ -5,7 +5,7 @@
 
 #include "test_support.hpp"
 
-#include "output/gltf/gltf_keys.hpp"
+#include "output/gltf/key_planner.hpp"
 
 #include <scriptmotion/output/writers.hpp>
 #include <scriptmotion/rotation/rotation.hpp>

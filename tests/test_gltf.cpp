@@ -6,7 +6,7 @@
 
 #include "test_support.hpp"
 
-#include "output/gltf/gltf_keys.hpp"
+#include "output/gltf/key_planner.hpp"
 
 #include <scriptmotion/rotation/rotation.hpp>
 #include <scriptmotion/sampling/sampling.hpp>

@@ -1,7 +1,7 @@
 // glTF 2.0 and GLB output (cli.md "glTF"; math.md section 4). The asset is assembled once, in
 // finish(): accessors need their min and max, and CUBICSPLINE keys need the next key's time.
 
-#include "output/gltf/gltf_keys.hpp"
+#include "output/gltf/key_planner.hpp"
 
 #include <scriptmotion/base/number_format.hpp>
 #include <scriptmotion/version.hpp>
@@ -332,14 +332,6 @@ void GltfWriterImpl::finish() {
 }
 
 }  // namespace
-
-void check_gltf_key_count(std::size_t keys) {
-    if (keys > kMaxGltfKeys) {
-        throw std::invalid_argument("glTF output keeps every key in memory, so it takes at most " +
-                                    std::to_string(kMaxGltfKeys) + " keys, and " + std::to_string(keys) +
-                                    " were asked for: sample less densely, or write csv or json");
-    }
-}
 
 std::unique_ptr<GltfWriter> make_gltf_writer(std::ostream& out, const Motion& motion, const GltfOptions& options,
                                              const DocumentInfo& info) {

@@ -259,11 +259,17 @@ int run_eval(const EvalOptions& o) {
             if (gltf_writer) report_gltf(o, gltf_writer->report());
             return kExitOk;
         }
-        const SampleTimes times =
-            o.tolerance ? SampleTimes::listed(gltf_tolerance_times(motion, info.t0, info.t1, *o.tolerance,
-                                                                   gltf_options(o, format).interpolation,
-                                                                   static_cast<std::size_t>(std::clamp(o.max_samples, 2.0, double(kMaxGltfKeys)))))
-                        : sample_times(o, motion, info);
+        if (o.tolerance) {  // the keys are planned, with their values, before the file opens
+            const GltfOptions options = gltf_options(o, format);
+            const GltfKeys keys = gltf_keys_within(motion, info.t0, info.t1, *o.tolerance, options.interpolation,
+                                                   static_cast<std::size_t>(std::clamp(o.max_samples, 2.0, double(kMaxGltfKeys))));
+            OutputFile output(o.output, {{o.spec, "spec"}});
+            write_gltf(output.stream(), motion, keys, options, info);
+            output.commit();
+            report_gltf(o, keys.report);
+            return kExitOk;
+        }
+        const SampleTimes times = sample_times(o, motion, info);
         if (gltf) check_gltf_key_count(times.size());
         OutputFile output(o.output, {{o.spec, "spec"}});
         auto writer = open_writer(output.stream());

@@ -4,6 +4,7 @@
 
 #include <scriptmotion/output/writers.hpp>
 
+#include <array>
 #include <cstddef>
 #include <iosfwd>
 #include <memory>
@@ -35,6 +36,22 @@ struct GltfReport {
     double time_offset = 0;          ///< subtracted from every time (the first one when it is negative, else 0) [T]
 };
 
+/// One key as the file stores it: a float32 time, the value and its time derivative (the
+/// CUBICSPLINE tangent), in float32.
+struct GltfKey {
+    double time = 0;                          ///< the float32 time, widened: motion time less GltfReport::time_offset [T]
+    std::array<float, 3> translation{};       ///< r(t) [L]
+    std::array<float, 3> translation_rate{};  ///< v(t) [L/T]
+    std::array<float, 4> rotation{};          ///< q(t), x y z w as in glTF, its sign chosen to follow the motion
+    std::array<float, 4> rotation_rate{};     ///< dq/dt = (omega, 0) q / 2, x y z w [1/T]
+};
+
+/// The keys of one animation, in time order, and what was measured between them.
+struct GltfKeys {
+    std::vector<GltfKey> keys;
+    GltfReport report;
+};
+
 /// A writer of one glTF asset; it keeps the keys until finish().
 class GltfWriter : public Writer {
 public:
@@ -58,14 +75,20 @@ void check_gltf_key_count(std::size_t keys);
 std::unique_ptr<GltfWriter> make_gltf_writer(std::ostream& out, const Motion& motion, const GltfOptions& options,
                                              const DocumentInfo& info);
 
-/// Key times in [t0, t1] for which the viewer's curve stays within `tolerance` of the motion
+/// The keys in [t0, t1] for which the viewer's curve stays within `tolerance` of the motion
 /// (length units for position, radians for rotation): the ends and every breakpoint of the
 /// motion, rounded to float32, then each interval bisected until its errors at 1/4, 1/2 and 3/4
 /// are within tolerance (or within float32 resolution, or the interval cannot be split in
-/// float32). Throws std::invalid_argument if more than max_keys keys would be needed: at once
-/// when the breakpoints of the cycles in the window are more (their count in one cycle times
-/// the cycles).
-std::vector<double> gltf_tolerance_times(const Motion& motion, double t0, double t1, double tolerance,
-                                         GltfInterpolation interpolation, std::size_t max_keys);
+/// float32). The keys come with their values, ready for write_gltf. Throws std::invalid_argument
+/// if more than max_keys keys would be needed: at once when the breakpoints of the cycles in the
+/// window are more (their count in one cycle times the cycles).
+GltfKeys gltf_keys_within(const Motion& motion, double t0, double t1, double tolerance,
+                          GltfInterpolation interpolation, std::size_t max_keys);
+
+/// Writes the glTF asset of `keys` (make_gltf_writer's, for keys chosen elsewhere), assembled
+/// before its first byte is written. Throws std::invalid_argument when there are fewer than two
+/// keys, a value exceeds float32, or a GLB file would exceed 4 GiB.
+void write_gltf(std::ostream& out, const Motion& motion, const GltfKeys& keys, const GltfOptions& options,
+                const DocumentInfo& info);
 
 }  // namespace scriptmotion

@@ -1,5 +1,7 @@
 #include "output/gltf/key_planner.hpp"
 
+#include "output/gltf/viewer_curve.hpp"
+
 #include <scriptmotion/base/number_format.hpp>
 #include <scriptmotion/rotation/rotation.hpp>
 
@@ -10,19 +12,62 @@
 #include <string>
 
 namespace scriptmotion::gltf {
+namespace {
 
-KeyChain::KeyChain(const Motion& motion, GltfInterpolation interpolation, double time_offset)
-    : motion_(&motion), interpolation_(interpolation), time_offset_(time_offset) {}
+// Builds the keys in time order, keeping the quaternion's sign continuous, and the report of
+// the errors found between them. For CUBICSPLINE the sign of each key is the one whose Hermite
+// curve from the previous key passes closer to the exact q at the interval's midpoint: that
+// follows the motion even through a turn of more than 180 degrees between keys, where the
+// nearest sign would send the viewer the wrong way round. For LINEAR it is the nearest sign
+// (the viewer's slerp takes the short way anyway).
+class KeyChain {
+public:
+    /// Key times are motion times less time_offset.
+    KeyChain(const Motion& motion, GltfInterpolation interpolation, double time_offset)
+        : motion_(&motion), interpolation_(interpolation), time_offset_(time_offset) {
+        result_.report.time_offset = time_offset;
+    }
 
-Key KeyChain::candidate(double time, const State& state, IntervalError& error) {
+    /// The key at (float32) key time `time` following the last key, and the errors of its
+    /// interval at 1/4, 1/2 and 3/4 (none for the first key). `state` is the motion at
+    /// time_offset + time.
+    GltfKey candidate(double time, const State& state, IntervalError& error);
+    /// Appends a key returned by candidate(), with the errors candidate() found for it.
+    void accept(const GltfKey& key, const IntervalError& error) {
+        result_.keys.push_back(key);
+        worst_.merge(error);
+    }
+
+    const std::vector<GltfKey>& keys() const { return result_.keys; }
+    /// The keys and their report; the chain is spent.
+    GltfKeys take() {
+        GltfReport& r = result_.report;
+        r.keys = result_.keys.size();
+        r.position_error = worst_.position;
+        r.position_error_time = worst_.position_time;
+        r.rotation_error = worst_.rotation;
+        r.rotation_error_time = worst_.rotation_time;
+        return std::move(result_);
+    }
+
+private:
+    const Motion* motion_;
+    GltfInterpolation interpolation_;
+    double time_offset_;
+    SampleHint check_hint_;
+    GltfKeys result_;
+    IntervalError worst_;
+};
+
+GltfKey KeyChain::candidate(double time, const State& state, IntervalError& error) {
     error = {};
-    if (keys_.empty()) {
-        Key key = make_key(state, state.orientation.w < 0);
+    if (result_.keys.empty()) {
+        GltfKey key = make_key(state, state.orientation.w < 0);
         key.time = time;
         return key;
     }
-    const Key& a = keys_.back();
-    Key plus = make_key(state, false), minus = make_key(state, true);
+    const GltfKey& a = result_.keys.back();
+    GltfKey plus = make_key(state, false), minus = make_key(state, true);
     plus.time = minus.time = time;
     State checks[3];
     for (int i = 0; i < 3; ++i) checks[i] = motion_->at(time_offset_ + a.time + (time - a.time) * (i + 1) / 4, check_hint_);
@@ -36,7 +81,7 @@ Key KeyChain::candidate(double time, const State& state, IntervalError& error) {
         for (int i = 0; i < 4; ++i) d += double(a.rotation[i]) * double(plus.rotation[i]);
         flip = d < 0;
     }
-    const Key& key = flip ? minus : plus;
+    const GltfKey& key = flip ? minus : plus;
     for (int i = 0; i < 3; ++i) {
         const double t = a.time + (time - a.time) * (i + 1) / 4;
         IntervalError e;
@@ -46,6 +91,20 @@ Key KeyChain::candidate(double time, const State& state, IntervalError& error) {
         error.merge(e);
     }
     return key;
+}
+
+}  // namespace
+
+GltfKeys keys_at(const Motion& motion, const std::vector<double>& key_times, double time_offset,
+                 GltfInterpolation interpolation) {
+    KeyChain chain(motion, interpolation, time_offset);
+    SampleHint hint;
+    for (double t : key_times) {
+        IntervalError error;
+        const GltfKey key = chain.candidate(t, motion.at(time_offset + t, hint), error);
+        chain.accept(key, error);
+    }
+    return chain.take();
 }
 
 std::vector<double> breakpoints(const Motion& motion, double t0, double t1, std::size_t max_count) {
@@ -70,8 +129,8 @@ void check_gltf_key_count(std::size_t keys) {
     }
 }
 
-std::vector<double> gltf_tolerance_times(const Motion& motion, double t0, double t1, double tolerance,
-                                         GltfInterpolation interpolation, std::size_t max_keys) {
+GltfKeys gltf_keys_within(const Motion& motion, double t0, double t1, double tolerance,
+                          GltfInterpolation interpolation, std::size_t max_keys) {
     using namespace gltf;
     if (!(tolerance > 0) || !std::isfinite(tolerance)) throw std::invalid_argument("the tolerance must be a positive number");
     // glTF times are not negative: a window starting before 0 is shifted to start at 0, as the
@@ -97,7 +156,8 @@ std::vector<double> gltf_tolerance_times(const Motion& motion, double t0, double
     KeyChain chain(motion, interpolation, offset);
     SampleHint hint;
     IntervalError error;
-    chain.accept(chain.candidate(fixed[0], motion.at(offset + fixed[0], hint), error));
+    const GltfKey first = chain.candidate(fixed[0], motion.at(offset + fixed[0], hint), error);
+    chain.accept(first, error);
     struct Pending {
         double time;
         State state;
@@ -107,14 +167,14 @@ std::vector<double> gltf_tolerance_times(const Motion& motion, double t0, double
         pending.push_back({fixed[i], motion.at(offset + fixed[i], hint)});
         while (!pending.empty()) {
             const Pending& right = pending.back();
-            const Key key = chain.candidate(right.time, right.state, error);
-            const Key& left = chain.keys().back();
+            const GltfKey key = chain.candidate(right.time, right.state, error);
+            const GltfKey& left = chain.keys().back();
             const double mid = float_time(left.time + (right.time - left.time) / 2);
             const double scale = std::max(norm(right.state.position), norm(Vec3{left.translation[0], left.translation[1], left.translation[2]}));
             const bool within = error.position <= std::max(tolerance, position_floor * scale) &&
                                 error.rotation <= std::max(tolerance, rotation_floor);
             if (within || !(mid > left.time && mid < right.time)) {
-                chain.accept(key);
+                chain.accept(key, error);
                 pending.pop_back();
             } else {
                 pending.push_back({mid, motion.at(offset + mid, hint)});
@@ -122,10 +182,7 @@ std::vector<double> gltf_tolerance_times(const Motion& motion, double t0, double
             if (chain.keys().size() + pending.size() > max_keys) throw too_many();
         }
     }
-    std::vector<double> times;
-    times.reserve(chain.keys().size());
-    for (const Key& key : chain.keys()) times.push_back(offset + key.time);
-    return times;
+    return chain.take();
 }
 
 }  // namespace scriptmotion

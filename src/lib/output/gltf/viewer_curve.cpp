@@ -63,11 +63,11 @@ void IntervalError::merge(const IntervalError& other) {
 
 double float_time(double time) { return static_cast<double>(static_cast<float>(time)); }
 
-Key make_key(const State& state, bool flip) {
+GltfKey make_key(const State& state, bool flip) {
     const Quat q = flip ? -state.orientation : state.orientation;
     const Vec3& w = state.angular_velocity;
     const Quat rate = Quat{0, w.x, w.y, w.z} * q * 0.5;  // q' = omega q / 2, world frame
-    Key key;
+    GltfKey key;
     key.time = state.time;
     key.translation = to_float(state.position);
     key.translation_rate = to_float(state.velocity);
@@ -76,7 +76,7 @@ Key make_key(const State& state, bool flip) {
     return key;
 }
 
-Vec3 viewer_translation(const Key& a, const Key& b, double t, GltfInterpolation interpolation) {
+Vec3 viewer_translation(const GltfKey& a, const GltfKey& b, double t, GltfInterpolation interpolation) {
     if (interpolation == GltfInterpolation::linear) {
         const double u = (t - a.time) / (b.time - a.time);
         return to_vec(a.translation) * (1 - u) + to_vec(b.translation) * u;
@@ -87,7 +87,7 @@ Vec3 viewer_translation(const Key& a, const Key& b, double t, GltfInterpolation 
     return {r[0], r[1], r[2]};
 }
 
-Quat viewer_rotation(const Key& a, const Key& b, double t, GltfInterpolation interpolation) {
+Quat viewer_rotation(const GltfKey& a, const GltfKey& b, double t, GltfInterpolation interpolation) {
     if (interpolation == GltfInterpolation::linear) return slerp_xyzw(a.rotation, b.rotation, (t - a.time) / (b.time - a.time));
     const Hermite h(a.time, b.time, t);
     double r[4];

@@ -2,7 +2,7 @@
 // glTF animation keys and the curve a viewer makes of them (math.md section 4; glTF 2.0
 // Specification.adoc, "Animation sampler interpolation" and Appendix C "Cubic Spline
 // Interpolation"). Times and values are float32, as the file stores them; quaternions are
-// x, y, z, w here, as in glTF, and w, x, y, z everywhere else.
+// x, y, z, w in keys, as in glTF, and w, x, y, z everywhere else.
 
 #include <scriptmotion/motion/motion.hpp>
 #include <scriptmotion/output/gltf.hpp>
@@ -10,15 +10,6 @@
 #include <array>
 
 namespace scriptmotion::gltf {
-
-/// One key as stored: float32 time, value and time derivative (the CUBICSPLINE tangent).
-struct Key {
-    double time = 0;                          ///< the float32 time, widened [T]
-    std::array<float, 3> translation{};       ///< r(t) [L]
-    std::array<float, 3> translation_rate{};  ///< v(t) [L/T]
-    std::array<float, 4> rotation{};          ///< q(t), x y z w
-    std::array<float, 4> rotation_rate{};     ///< dq/dt = (omega, 0) q / 2, x y z w [1/T]
-};
 
 /// The largest errors of the viewer's curve on one key interval, or over many.
 struct IntervalError {
@@ -34,11 +25,11 @@ struct IntervalError {
 double float_time(double time);
 
 /// The key of state at its (float32) time; flip stores -q and -dq/dt.
-Key make_key(const State& state, bool flip);
+GltfKey make_key(const State& state, bool flip);
 
 /// The viewer's translation at t in [a.time, b.time] (Appendix C, or lerp).
-Vec3 viewer_translation(const Key& a, const Key& b, double t, GltfInterpolation interpolation);
+Vec3 viewer_translation(const GltfKey& a, const GltfKey& b, double t, GltfInterpolation interpolation);
 /// The viewer's rotation at t, normalised, w x y z (Appendix C then normalised, or slerp the short way).
-Quat viewer_rotation(const Key& a, const Key& b, double t, GltfInterpolation interpolation);
+Quat viewer_rotation(const GltfKey& a, const GltfKey& b, double t, GltfInterpolation interpolation);
 
 }  // namespace scriptmotion::gltf

@@ -8,6 +8,7 @@
 
 #include "output/gltf/key_planner.hpp"
 
+#include <scriptmotion/output/gltf.hpp>
 #include <scriptmotion/rotation/rotation.hpp>
 #include <scriptmotion/sampling/sampling.hpp>
 
@@ -20,6 +21,7 @@
 #include <cstdint>
 #include <cstring>
 #include <filesystem>
+#include <sstream>
 
 using namespace scriptmotion;
 using namespace scriptmotion::test;
@@ -510,6 +512,81 @@ TEST_CASE("gltf: --tolerance keys keep the viewer within TOL, breakpoints includ
         CHECK(keys[1] > keys[0]);
         CHECK(keys[2] > keys[0]);
     }
+}
+
+TEST_CASE("gltf: keys planned for a tolerance are the keys the sample sink builds at their times") {
+    // The CLI's --tolerance path writes the planner's keys (write_gltf); the given-times path
+    // (make_gltf_writer, a sample sink) builds its keys again from the times. Both must give
+    // the same file, and the planner's keys must hold the motion's values at their times.
+    const char* const early = R"(scriptmotion: 1
+name: early
+path:
+  bspline:
+    points: [[0, 0, 0], [1, 2, 0], [3, 3, 1], [4, 1, 2]]
+timing:
+  ease_in_out: {start: -1.3, duration: 2}
+rotation:
+  through:
+    - {t: -1.3, q: [1, 0, 0, 0]}
+    - {t: 0.7, axis: [1, 2, 3], angle_deg: 250}
+)";
+    std::vector<std::pair<std::string, Motion>> motions;
+    for (const fs::path& spec : examples()) motions.emplace_back(spec.filename().string(), motion_of(spec));
+    motions.emplace_back("early (time_offset -1.3)", motion_from_yaml(early, "early.yaml"));
+    std::size_t files = 0;
+    for (const auto& [name, motion] : motions) {
+        DocumentInfo info;
+        info.name = motion.name();
+        info.t0 = motion.start_time();
+        info.t1 = motion.end_time();
+        for (const GltfInterpolation interpolation : {GltfInterpolation::cubic, GltfInterpolation::linear}) {
+            const GltfKeys planned = gltf_keys_within(motion, info.t0, info.t1, 1e-4, interpolation, kMaxGltfKeys);
+            INFO(name << (interpolation == GltfInterpolation::linear ? " linear" : " cubic") << ", "
+                      << planned.keys.size() << " keys");
+            REQUIRE(planned.keys.size() >= 2);
+            CHECK(planned.report.keys == planned.keys.size());
+            CHECK(planned.report.time_offset == (info.t0 < 0 ? info.t0 : 0));
+            std::vector<double> times;
+            for (const GltfKey& key : planned.keys) {
+                const double t = planned.report.time_offset + key.time;
+                const State s = motion.at(t);
+                CHECK(key.translation[0] == static_cast<float>(s.position.x));
+                CHECK(key.translation_rate[2] == static_cast<float>(s.velocity.z));
+                CHECK(std::abs(key.rotation[3]) == std::abs(static_cast<float>(s.orientation.w)));
+                times.push_back(t);
+            }
+            for (const bool binary : {false, true}) {
+                GltfOptions options;
+                options.interpolation = interpolation;
+                options.binary = binary;
+                std::ostringstream direct, sunk;
+                write_gltf(direct, motion, planned, options, info);
+                const auto writer = make_gltf_writer(sunk, motion, options, info);
+                Sampler(motion).run(SampleTimes::listed(times), *writer);
+                writer->finish();
+                CHECK(direct.str() == sunk.str());
+                const GltfReport& r = writer->report();
+                CHECK(r.keys == planned.report.keys);
+                CHECK(r.position_error == planned.report.position_error);
+                CHECK(r.position_error_time == planned.report.position_error_time);
+                CHECK(r.rotation_error == planned.report.rotation_error);
+                CHECK(r.rotation_error_time == planned.report.rotation_error_time);
+                CHECK(r.time_offset == planned.report.time_offset);
+                files += !direct.str().empty();
+            }
+        }
+    }
+    CHECK(files == 4 * motions.size());
+}
+
+TEST_CASE("gltf: write_gltf refuses fewer than two keys and writes nothing") {
+    const Motion motion = motion_from_yaml(kSmooth, "smooth.yaml");
+    GltfKeys keys = gltf_keys_within(motion, 0, 2, 1e-3, GltfInterpolation::cubic, kMaxGltfKeys);
+    keys.keys.resize(1);
+    std::ostringstream out;
+    CHECK_THROWS_WITH_AS(write_gltf(out, motion, keys, GltfOptions{}, DocumentInfo{}),
+                         "glTF animation needs at least two sample times", std::invalid_argument);
+    CHECK(out.str().empty());
 }
 
 TEST_CASE("gltf: node layout with --no-mesh, --path-line, --mesh-size and --up z") {

@@ -25,7 +25,7 @@ struct GltfOptions {
     bool z_up = false;        ///< a parent node turning the spec's Z-up world into glTF's Y-up
 };
 
-/// What a glTF writer measured: the largest differences between the exact motion and the
+/// What the key planner measured: the largest differences between the exact motion and the
 /// viewer's curve, checked at 1/4, 1/2 and 3/4 of every key interval.
 struct GltfReport {
     std::size_t keys = 0;

@@ -1,0 +1,35 @@
+#pragma once
+// glTF animation keys and the curve a viewer makes of them (math.md section 4; glTF 2.0
+// Specification.adoc, "Animation sampler interpolation" and Appendix C "Cubic Spline
+// Interpolation"). Times and values are float32, as the file stores them; quaternions are
+// x, y, z, w in keys, as in glTF, and w, x, y, z everywhere else.
+
+#include <scriptmotion/motion/motion.hpp>
+#include <scriptmotion/output/gltf.hpp>
+
+#include <array>
+
+namespace scriptmotion::gltf {
+
+/// The largest errors of the viewer's curve on one key interval, or over many.
+struct IntervalError {
+    double position = 0;       ///< max |r - viewer| [L]
+    double position_time = 0;  ///< where [T]
+    double rotation = 0;       ///< max angle between q and the viewer's normalised quaternion [rad]
+    double rotation_time = 0;  ///< where [T]
+
+    void merge(const IntervalError& other);
+};
+
+/// time rounded to the nearest float32, widened back.
+double float_time(double time);
+
+/// The key of state at its (float32) time; flip stores -q and -dq/dt.
+GltfKey make_key(const State& state, bool flip);
+
+/// The viewer's translation at t in [a.time, b.time] (Appendix C, or lerp).
+Vec3 viewer_translation(const GltfKey& a, const GltfKey& b, double t, GltfInterpolation interpolation);
+/// The viewer's rotation at t, normalised, w x y z (Appendix C then normalised, or slerp the short way).
+Quat viewer_rotation(const GltfKey& a, const GltfKey& b, double t, GltfInterpolation interpolation);
+
+}  // namespace scriptmotion::gltf

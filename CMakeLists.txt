@@ -11,6 +11,7 @@ endif()
 option(SCRIPTMOTION_BUILD_TESTS "Build the test suite" ON)
 option(SCRIPTMOTION_BUILD_BENCH "Build the benchmark program" ON)
 option(SCRIPTMOTION_FUZZ "Build the libFuzzer target (clang)" OFF)
+option(SCRIPTMOTION_BUILD_PYTHON "Build the Python module (needs nanobind; pyproject.toml sets it)" OFF)
 
 include(GNUInstallDirs)
 
@@ -81,6 +82,10 @@ install(FILES ${CMAKE_CURRENT_BINARY_DIR}/scriptmotion-config.cmake
 
 if(SCRIPTMOTION_BUILD_BENCH)
   add_subdirectory(tests/bench)
+endif()
+
+if(SCRIPTMOTION_BUILD_PYTHON)
+  add_subdirectory(src/python)
 endif()
 
 if(SCRIPTMOTION_FUZZ)

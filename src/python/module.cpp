@@ -1,0 +1,297 @@
+// scriptmotion._scriptmotion: the library's motion, sampled into NumPy arrays. The package's
+// __init__.py adds load()/loads() around _load/_loads, the exception classes and the warnings.
+//
+// Values are the library's own: sample() runs the CLI's Sampler (sign-continuous quaternions)
+// over the times, so the arrays equal what `scriptmotion eval` prints for the same times, bit
+// for bit. The GIL is released while sampling and writing.
+
+#include <scriptmotion/base/number_format.hpp>
+#include <scriptmotion/scriptmotion.hpp>
+
+#include <nanobind/nanobind.h>
+#include <nanobind/ndarray.h>
+#include <nanobind/stl/optional.h>
+#include <nanobind/stl/string.h>
+#include <nanobind/stl/vector.h>
+
+#include <cmath>
+#include <cstddef>
+#include <fstream>
+#include <memory>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace nb = nanobind;
+using namespace nb::literals;
+
+namespace scriptmotion::python {
+namespace {
+
+using Array = nb::ndarray<nb::numpy, double>;
+using Times = nb::ndarray<const double, nb::ndim<1>, nb::c_contig, nb::device::cpu>;
+
+// A float64 buffer that becomes a NumPy array's memory (the array frees it).
+class Buffer {
+public:
+    explicit Buffer(std::size_t size) : data_(new double[size == 0 ? 1 : size]) {}
+    double* data() { return data_.get(); }
+    Array release(std::initializer_list<std::size_t> shape) {
+        double* data = data_.release();
+        nb::capsule owner(data, [](void* p) noexcept { delete[] static_cast<double*>(p); });
+        return Array(data, shape, owner);
+    }
+
+private:
+    std::unique_ptr<double[]> data_;
+};
+
+void put(double* out, const Vec3& v) { out[0] = v.x, out[1] = v.y, out[2] = v.z; }
+void put(double* out, const Quat& q) { out[0] = q.w, out[1] = q.x, out[2] = q.y, out[3] = q.z; }
+Vec3 vec3(const double* in) { return {in[0], in[1], in[2]}; }
+
+Array small_array(const double* values, std::size_t size) {
+    Buffer buffer(size);
+    for (std::size_t i = 0; i < size; ++i) buffer.data()[i] = values[i];
+    return buffer.release({size});
+}
+Array array_of(const Vec3& v) {
+    const double values[] = {v.x, v.y, v.z};
+    return small_array(values, 3);
+}
+Array array_of(const Quat& q) {
+    const double values[] = {q.w, q.x, q.y, q.z};
+    return small_array(values, 4);
+}
+
+// The arrays of Samples: structure of arrays, one row per time.
+struct Samples {
+    Array t, position, velocity, acceleration, orientation, angular_velocity, angular_acceleration, distance,
+        path_parameter;
+    bool body_frame = false;
+    std::size_t size() const { return t.shape(0); }
+    State state(std::size_t k) const {
+        State s;
+        s.time = t.data()[k];
+        s.position = vec3(position.data() + 3 * k);
+        s.velocity = vec3(velocity.data() + 3 * k);
+        s.acceleration = vec3(acceleration.data() + 3 * k);
+        const double* q = orientation.data() + 4 * k;
+        s.orientation = {q[0], q[1], q[2], q[3]};
+        s.angular_velocity = vec3(angular_velocity.data() + 3 * k);
+        s.angular_acceleration = vec3(angular_acceleration.data() + 3 * k);
+        s.distance = distance.data()[k];
+        s.path_parameter = path_parameter.data()[k];
+        return s;
+    }
+};
+
+// Any 1-D array-like of numbers as contiguous float64 (NumPy converts; no copy when it already is).
+Times as_times(nb::handle times) {
+    const nb::object array =
+        nb::module_::import_("numpy").attr("ascontiguousarray")(times, "dtype"_a = "float64");
+    if (nb::cast<int>(array.attr("ndim")) != 1) throw std::invalid_argument("times must be a 1-D array of times");
+    return nb::cast<Times>(array);
+}
+
+// A loaded motion and what its load warned about.
+struct PyMotion {
+    Motion motion;
+    std::vector<std::string> warnings;
+};
+
+PyMotion make_motion(const Spec& spec) {
+    PyMotion m{build_motion(spec), {}};
+    for (const Diagnostic& d : m.motion.warnings()) m.warnings.push_back(d.format());
+    return m;
+}
+
+// The states at `times` (each checked to be in the motion's time range first), in the order
+// given, sign-continuous as the CLI's.
+Samples sample(const Motion& motion, const double* times, std::size_t n, bool body_frame) {
+    Buffer t(n), p(3 * n), v(3 * n), a(3 * n), q(4 * n), w(3 * n), alpha(3 * n), s(n), u(n);
+    {
+        nb::gil_scoped_release released;
+        for (std::size_t k = 0; k < n; ++k) check_in_time_range(motion, times[k], "times[" + std::to_string(k) + "]");
+        Sampler sampler(motion);
+        for (std::size_t k = 0; k < n; ++k) {
+            const State state = sampler.next(times[k]);
+            Vec3 omega = state.angular_velocity, dot_omega = state.angular_acceleration;
+            if (body_frame) {  // the CLI's --body-frame: omega_b = q* omega q
+                const Quat inverse = conjugate(state.orientation);
+                omega = rotate(inverse, omega);
+                dot_omega = rotate(inverse, dot_omega);
+            }
+            t.data()[k] = state.time;
+            put(p.data() + 3 * k, state.position);
+            put(v.data() + 3 * k, state.velocity);
+            put(a.data() + 3 * k, state.acceleration);
+            put(q.data() + 4 * k, state.orientation);
+            put(w.data() + 3 * k, omega);
+            put(alpha.data() + 3 * k, dot_omega);
+            s.data()[k] = state.distance;
+            u.data()[k] = state.path_parameter;
+        }
+    }
+    return {t.release({n}),        p.release({n, 3}),     v.release({n, 3}), a.release({n, 3}),
+            q.release({n, 4}),     w.release({n, 3}),     alpha.release({n, 3}), s.release({n}),
+            u.release({n}),        body_frame};
+}
+
+Samples sample_times(const Motion& motion, const SampleTimes& plan, bool body_frame) {
+    std::vector<double> times(plan.size());
+    for (std::size_t k = 0; k < times.size(); ++k) times[k] = plan[k];
+    return sample(motion, times.data(), times.size(), body_frame);
+}
+
+// The most samples one call makes: 2^32 rows are 800 GB of arrays already.
+constexpr double kMaxSamples = 4294967296.0;
+
+Samples sample_dt(const Motion& motion, double dt, std::optional<double> start, std::optional<double> end,
+                  bool body_frame) {
+    if (!(dt > 0) || !std::isfinite(dt)) throw std::invalid_argument("dt must be positive and finite");
+    const TimeWindow w = checked_window(motion, start, end);
+    const double count = std::max(std::floor((w.t1 - w.t0) / dt) + 1, w.t1 > w.t0 ? 2.0 : 1.0);
+    if (!(count <= kMaxSamples)) {
+        throw std::invalid_argument("dt = " + number_text(dt) + " asks for more than " + number_text(kMaxSamples) +
+                                    " samples");
+    }
+    return sample_times(motion, SampleTimes::every(w.t0, w.t1, dt), body_frame);
+}
+
+Samples sample_count(const Motion& motion, long long n, std::optional<double> start, std::optional<double> end,
+                     bool body_frame) {
+    if (n < 2 || static_cast<double>(n) > kMaxSamples) {
+        throw std::invalid_argument("n = " + std::to_string(n) + " must be between 2 and " + number_text(kMaxSamples));
+    }
+    const TimeWindow w = checked_window(motion, start, end);
+    return sample_times(motion, SampleTimes::evenly(w.t0, w.t1, static_cast<std::size_t>(n)), body_frame);
+}
+
+// The rows as `scriptmotion eval --format csv` writes them (the values already in the frame
+// the arrays hold, so no --body-frame again).
+void write_csv(const Samples& samples, const std::string& path, std::optional<std::string> columns, int precision) {
+    WriterOptions options;
+    if (columns) options.columns = parse_columns(*columns);
+    options.precision = precision;
+    nb::gil_scoped_release released;
+    std::ofstream out(path, std::ios::binary | std::ios::trunc);
+    if (!out) throw std::runtime_error(path + ": cannot open for writing");
+    const auto writer = make_delimited_writer(out, options, ',');
+    for (std::size_t k = 0; k < samples.size(); ++k) writer->write(samples.state(k));
+    writer->finish();
+    out.close();
+    if (!out) throw std::runtime_error(path + ": cannot write");
+}
+
+// SpecError and InputError as the package's exception classes (defined in __init__.py).
+void translate_exceptions(const std::exception_ptr& p, void*) {
+    try {
+        std::rethrow_exception(p);
+    } catch (const SpecError& e) {
+        const Diagnostic& d = e.diagnostic();
+        const nb::object type = nb::module_::import_("scriptmotion").attr("SpecError");
+        const nb::object error = type(e.what(), d.file, d.where.line > 0 ? nb::cast(d.where.line) : nb::none(),
+                                      d.where.line > 0 ? nb::cast(d.where.column) : nb::none(),
+                                      d.key_path.empty() ? nb::none() : nb::cast(d.key_path));
+        PyErr_SetObject(type.ptr(), error.ptr());
+    } catch (const InputError& e) {
+        PyErr_SetString(PyExc_OSError, e.what());
+    }
+}
+
+}  // namespace
+}  // namespace scriptmotion::python
+
+NB_MODULE(_scriptmotion, m) {
+    using namespace scriptmotion;
+    using namespace scriptmotion::python;
+    m.doc() = "The C++ core of scriptmotion (use the package scriptmotion, not this module).";
+    m.attr("__version__") = kVersion;
+    m.attr("SPEC_FORMAT_VERSION") = kSpecFormatVersion;
+    nb::register_exception_translator(translate_exceptions);
+
+    nb::class_<State>(m, "State", "The state of the body at one time; vectors in the world frame.")
+        .def_ro("time", &State::time, "t")
+        .def_prop_ro("position", [](const State& s) { return array_of(s.position); }, "r(t), shape (3,)")
+        .def_prop_ro("velocity", [](const State& s) { return array_of(s.velocity); }, "v(t), shape (3,)")
+        .def_prop_ro("acceleration", [](const State& s) { return array_of(s.acceleration); }, "a(t), shape (3,)")
+        .def_prop_ro("orientation", [](const State& s) { return array_of(s.orientation); },
+                     "q(t), body to world, (w, x, y, z), unit")
+        .def_prop_ro("angular_velocity", [](const State& s) { return array_of(s.angular_velocity); },
+                     "omega(t), world frame, shape (3,)")
+        .def_prop_ro("angular_acceleration", [](const State& s) { return array_of(s.angular_acceleration); },
+                     "alpha(t) = d omega/dt, world frame, shape (3,)")
+        .def_ro("distance", &State::distance, "s = S(t), the distance along the path")
+        .def_ro("path_parameter", &State::path_parameter, "u = U(s), the path spline's own parameter")
+        .def_prop_ro("speed", &State::speed, "|v(t)|")
+        .def("__repr__", [](const State& s) {
+            return "State(time=" + number_text(s.time) + ", position=[" + number_text(s.position.x) + ", " +
+                   number_text(s.position.y) + ", " + number_text(s.position.z) + "])";
+        });
+
+    nb::class_<Samples>(m, "Samples", "Sampled states: contiguous float64 arrays, one row per time.")
+        .def_prop_ro("t", [](const Samples& s) { return s.t; }, nb::rv_policy::automatic, "times, shape (n,)")
+        .def_prop_ro("position", [](const Samples& s) { return s.position; }, nb::rv_policy::automatic, "shape (n, 3)")
+        .def_prop_ro("velocity", [](const Samples& s) { return s.velocity; }, nb::rv_policy::automatic, "shape (n, 3)")
+        .def_prop_ro("acceleration", [](const Samples& s) { return s.acceleration; }, nb::rv_policy::automatic, "shape (n, 3)")
+        .def_prop_ro("orientation", [](const Samples& s) { return s.orientation; }, nb::rv_policy::automatic, "shape (n, 4), (w, x, y, z), sign-continuous")
+        .def_prop_ro("angular_velocity", [](const Samples& s) { return s.angular_velocity; }, nb::rv_policy::automatic, "shape (n, 3), world or body frame")
+        .def_prop_ro("angular_acceleration", [](const Samples& s) { return s.angular_acceleration; }, nb::rv_policy::automatic, "shape (n, 3), world or body frame")
+        .def_prop_ro("distance", [](const Samples& s) { return s.distance; }, nb::rv_policy::automatic, "shape (n,)")
+        .def_prop_ro("path_parameter", [](const Samples& s) { return s.path_parameter; }, nb::rv_policy::automatic, "shape (n,)")
+        .def_ro("body_frame", &Samples::body_frame, "angular quantities in the body frame")
+        .def("__len__", &Samples::size)
+        .def("to_csv", &write_csv, "path"_a, nb::kw_only(), "columns"_a = nb::none(), "precision"_a = 0,
+             "Writes the rows as `scriptmotion eval --format csv` does (same bytes for the same times).");
+
+    nb::class_<PyMotion>(m, "Motion", "An immutable, ready-to-sample motion.")
+        .def_prop_ro("name", [](const PyMotion& p) { return p.motion.name(); })
+        .def_prop_ro("start_time", [](const PyMotion& p) { return p.motion.start_time(); })
+        .def_prop_ro("end_time", [](const PyMotion& p) { return p.motion.end_time(); })
+        .def_prop_ro("path_length", [](const PyMotion& p) { return p.motion.path_length(); })
+        .def_ro("warnings", &PyMotion::warnings, "the load's warnings, as the CLI prints them")
+        .def(
+            "at",
+            [](const PyMotion& p, double t) {
+                check_in_time_range(p.motion, t, "t");
+                return p.motion.at(t);
+            },
+            "t"_a, "The state at t (q with w >= 0 is not guaranteed: sample() makes signs continuous).")
+        .def(
+            "breakpoints",
+            [](const PyMotion& p, std::optional<double> t0, std::optional<double> t1) {
+                const std::vector<double> b =
+                    p.motion.breakpoints(t0.value_or(p.motion.start_time()), t1.value_or(p.motion.end_time()));
+                return small_array(b.data(), b.size());
+            },
+            "t0"_a = nb::none(), "t1"_a = nb::none(),
+            "The times in (t0, t1) where the state is not smooth (knots, piece joins), sorted.")
+        .def(
+            "sample",
+            [](const PyMotion& p, nb::handle times, bool body_frame) {
+                const Times array = as_times(times);
+                return sample(p.motion, array.data(), array.shape(0), body_frame);
+            },
+            "times"_a, nb::kw_only(), "body_frame"_a = false)
+        .def(
+            "sample_dt",
+            [](const PyMotion& p, double dt, std::optional<double> start, std::optional<double> end,
+               bool body_frame) { return sample_dt(p.motion, dt, start, end, body_frame); },
+            "dt"_a, nb::kw_only(), "start"_a = nb::none(), "end"_a = nb::none(), "body_frame"_a = false)
+        .def(
+            "sample_count",
+            [](const PyMotion& p, long long n, std::optional<double> start, std::optional<double> end,
+               bool body_frame) { return sample_count(p.motion, n, start, end, body_frame); },
+            "n"_a, nb::kw_only(), "start"_a = nb::none(), "end"_a = nb::none(), "body_frame"_a = false);
+
+    m.def(
+        "_load", [](const std::string& path) { return make_motion(load_spec(path)); }, "path"_a);
+    m.def(
+        "_loads",
+        [](nb::bytes text, const std::string& name) {
+            return make_motion(parse_spec(std::string(text.c_str(), text.size()), name));
+        },
+        "text"_a, "name"_a);
+}

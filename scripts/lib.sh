@@ -4,7 +4,7 @@
 SCRIPTMOTION_ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 SCRIPTMOTION_BUILD="${SCRIPTMOTION_BUILD:-$SCRIPTMOTION_ROOT/build}"
 # Debian packages the build and the tests need.
-SCRIPTMOTION_DEBS="cmake ninja-build g++ libcli11-dev nlohmann-json3-dev libyaml-cpp-dev doctest-dev python3-venv groff-base time libxml2-utils librsvg2-bin"
+SCRIPTMOTION_DEBS="cmake ninja-build g++ libcli11-dev nlohmann-json3-dev libyaml-cpp-dev doctest-dev python3-venv python3-dev groff-base time libxml2-utils librsvg2-bin"
 
 as_root() {
     if [ "$(id -u)" = 0 ]; then "$@"; else sudo "$@"; fi
@@ -40,4 +40,17 @@ python_env() {
         cp "$SCRIPTMOTION_ROOT/scripts/requirements.txt" "$venv/requirements.txt"
     fi
     SCRIPTMOTION_PYTHON="$venv/bin/python"
+}
+
+# `pip install .` of the Python module into a virtual environment under the build folder (its
+# CMake build kept there too, so a second run is quick), then its tests against the CLI built in
+# $SCRIPTMOTION_BUILD.
+python_module_test() {
+    local venv="$SCRIPTMOTION_BUILD/python-venv"
+    [ -x "$venv/bin/python" ] || python3 -m venv "$venv"
+    "$venv/bin/pip" install -q --disable-pip-version-check -r "$SCRIPTMOTION_ROOT/scripts/requirements-python.txt"
+    CMAKE_BUILD_PARALLEL_LEVEL="$(nproc)" "$venv/bin/pip" install -q --disable-pip-version-check \
+        --config-settings=build-dir="$SCRIPTMOTION_BUILD/python-wheel" "$SCRIPTMOTION_ROOT"
+    (cd "$SCRIPTMOTION_ROOT/tests/python" &&
+        SCRIPTMOTION_CLI="$SCRIPTMOTION_BUILD/scriptmotion" "$venv/bin/python" -m pytest -q "$@")
 }

@@ -214,14 +214,14 @@ NB_MODULE(_scriptmotion, m) {
 
     nb::class_<State>(m, "State", "The state of the body at one time; vectors in the world frame.")
         .def_ro("time", &State::time, "t")
-        .def_prop_ro("position", [](const State& s) { return array_of(s.position); }, "r(t), shape (3,)")
-        .def_prop_ro("velocity", [](const State& s) { return array_of(s.velocity); }, "v(t), shape (3,)")
-        .def_prop_ro("acceleration", [](const State& s) { return array_of(s.acceleration); }, "a(t), shape (3,)")
-        .def_prop_ro("orientation", [](const State& s) { return array_of(s.orientation); },
+        .def_prop_ro("position", [](const State& s) { return array_of(s.position); }, nb::rv_policy::automatic, "r(t), shape (3,)")
+        .def_prop_ro("velocity", [](const State& s) { return array_of(s.velocity); }, nb::rv_policy::automatic, "v(t), shape (3,)")
+        .def_prop_ro("acceleration", [](const State& s) { return array_of(s.acceleration); }, nb::rv_policy::automatic, "a(t), shape (3,)")
+        .def_prop_ro("orientation", [](const State& s) { return array_of(s.orientation); }, nb::rv_policy::automatic,
                      "q(t), body to world, (w, x, y, z), unit")
-        .def_prop_ro("angular_velocity", [](const State& s) { return array_of(s.angular_velocity); },
+        .def_prop_ro("angular_velocity", [](const State& s) { return array_of(s.angular_velocity); }, nb::rv_policy::automatic,
                      "omega(t), world frame, shape (3,)")
-        .def_prop_ro("angular_acceleration", [](const State& s) { return array_of(s.angular_acceleration); },
+        .def_prop_ro("angular_acceleration", [](const State& s) { return array_of(s.angular_acceleration); }, nb::rv_policy::automatic,
                      "alpha(t) = d omega/dt, world frame, shape (3,)")
         .def_ro("distance", &State::distance, "s = S(t), the distance along the path")
         .def_ro("path_parameter", &State::path_parameter, "u = U(s), the path spline's own parameter")

@@ -1,0 +1,105 @@
+"""The module's numbers are the CLI's, bit for bit (==, never a tolerance)."""
+
+import numpy as np
+import pytest
+
+import scriptmotion
+from conftest import run_cli
+
+COLUMNS = ["t", "px", "py", "pz", "vx", "vy", "vz", "ax", "ay", "az", "qw", "qx", "qy", "qz",
+           "wx", "wy", "wz", "alphax", "alphay", "alphaz", "s", "u"]
+
+
+def cli_table(text):
+    """CSV from eval, parsed by Python's float() (exact for shortest round-trip digits)."""
+    lines = text.strip().split("\n")
+    header = lines[0].split(",")
+    rows = np.array([[float(x) for x in line.split(",")] for line in lines[1:]])
+    return {name: rows[:, k] for k, name in enumerate(header)}
+
+
+def as_table(samples):
+    cols = [samples.t, samples.position, samples.velocity, samples.acceleration, samples.orientation,
+            samples.angular_velocity, samples.angular_acceleration, samples.distance, samples.path_parameter]
+    flat = np.column_stack([c.reshape(len(samples), -1) for c in cols])
+    return {name: flat[:, k] for k, name in enumerate(COLUMNS)}
+
+
+def assert_same(samples, cli):
+    table = as_table(samples)
+    for name in COLUMNS:
+        mine, printed = table[name], cli[name]
+        assert np.array_equal(mine, printed), name  # == on every value (no NaN in these)
+        # Bit for bit too, but for the sign of zero: the CLI writes -0 as 0 (scriptmotion(1)).
+        differ = mine.view(np.uint64) != printed.view(np.uint64)
+        assert np.all(mine[differ] == 0) and np.all(np.signbit(printed[differ]) == False), name
+
+
+def test_sample_count_is_eval_samples(example):
+    motion = scriptmotion.load(example)
+    cli = cli_table(run_cli("eval", example, "--samples", 257, "--columns", ",".join(COLUMNS)))
+    assert_same(motion.sample_count(257), cli)
+
+
+def test_sample_dt_is_eval_dt(example):
+    motion = scriptmotion.load(example)
+    dt = (motion.end_time - motion.start_time) / 97.3
+    cli = cli_table(run_cli("eval", example, "--dt", repr(dt), "--columns", ",".join(COLUMNS)))
+    assert_same(motion.sample_dt(dt), cli)
+
+
+def test_window_and_body_frame(example):
+    motion = scriptmotion.load(example)
+    t0 = motion.start_time + 0.25 * (motion.end_time - motion.start_time)
+    t1 = motion.start_time + 0.75 * (motion.end_time - motion.start_time)
+    cli = cli_table(run_cli("eval", example, "--samples", 41, "--from", repr(t0), "--to", repr(t1),
+                            "--body-frame", "--columns", ",".join(COLUMNS)))
+    assert_same(motion.sample_count(41, start=t0, end=t1, body_frame=True), cli)
+
+
+def test_listed_times_are_the_coprocess(example):
+    motion = scriptmotion.load(example)
+    rng = np.random.default_rng(7)
+    times = np.sort(rng.uniform(motion.start_time, motion.end_time, 200))
+    times[::17] = motion.start_time  # repeated times and the ends
+    times[-1] = motion.end_time
+    stdin = "".join(repr(float(t)) + "\n" for t in times)
+    cli = cli_table(run_cli("eval", example, "--times", "-", "--columns", ",".join(COLUMNS), stdin=stdin))
+    assert_same(motion.sample(times), cli)
+    assert_same(motion.sample(list(times)), cli)  # any array-like
+
+
+def test_at_is_sample_up_to_the_sign_of_q(example):
+    motion = scriptmotion.load(example)
+    times = np.linspace(motion.start_time, motion.end_time, 33)
+    for t in times:
+        state, row = motion.at(float(t)), motion.sample([t])
+        q = state.orientation if state.orientation[0] >= 0 else -state.orientation
+        assert state.time == row.t[0]
+        assert np.array_equal(state.position, row.position[0])
+        assert np.array_equal(state.velocity, row.velocity[0])
+        assert np.array_equal(state.acceleration, row.acceleration[0])
+        assert np.array_equal(q, row.orientation[0])
+        assert np.array_equal(state.angular_velocity, row.angular_velocity[0])
+        assert np.array_equal(state.angular_acceleration, row.angular_acceleration[0])
+        assert state.distance == row.distance[0] and state.path_parameter == row.path_parameter[0]
+        assert state.speed == pytest.approx(np.linalg.norm(state.velocity), rel=1e-15)
+
+
+def test_to_csv_is_eval_bytes(example, tmp_path):
+    motion = scriptmotion.load(example)
+    out = tmp_path / "x.csv"
+    motion.sample_count(101).to_csv(str(out))
+    assert out.read_text() == run_cli("eval", example, "--samples", 101)
+    motion.sample_count(11).to_csv(str(out), columns="t,px,speed", precision=6)
+    assert out.read_text() == run_cli("eval", example, "--samples", 11, "--columns", "t,px,speed",
+                                      "--precision", 6)
+
+
+def test_properties_are_info(example):
+    import json
+    motion = scriptmotion.load(example)
+    info = json.loads(run_cli("info", "--json", example))
+    assert motion.name == info["name"]
+    assert motion.start_time == info["t0"] and motion.end_time == info["t1"]
+    assert motion.path_length == info["path_length"]

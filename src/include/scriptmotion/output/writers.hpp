@@ -45,6 +45,11 @@ public:
 /// CSV (separator ',') or TSV ('\t'), one header line.
 std::unique_ptr<Writer> make_delimited_writer(std::ostream& out, const WriterOptions& options, char separator);
 
+/// NumPy .npy (version 1.0): a structured array of `rows` rows, one little-endian float64 field
+/// per column, named as the columns; values as computed (no precision; -0 stays -0). finish()
+/// throws std::logic_error unless exactly `rows` states were written.
+std::unique_ptr<Writer> make_npy_writer(std::ostream& out, const WriterOptions& options, std::size_t rows);
+
 /// What a JSON document says about its samples besides the samples themselves.
 struct DocumentInfo {
     std::string name = "scripted_body";  ///< the spec's `name`

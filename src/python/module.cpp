@@ -14,7 +14,12 @@
 #include <nanobind/stl/string.h>
 #include <nanobind/stl/vector.h>
 
+#include <algorithm>
+#include <chrono>
 #include <cmath>
+#include <cstdlib>
+#include <utility>
+#include <sys/mman.h>
 #include <cstddef>
 #include <fstream>
 #include <memory>
@@ -32,19 +37,35 @@ namespace {
 using Array = nb::ndarray<nb::numpy, double>;
 using Times = nb::ndarray<const double, nb::ndim<1>, nb::c_contig, nb::device::cpu>;
 
-// A float64 buffer that becomes a NumPy array's memory (the array frees it).
+// A float64 buffer that becomes a NumPy array's memory (the array frees it). A large one is
+// aligned to 2 MiB and asks for transparent huge pages: the first writes to fresh memory then
+// take one page fault per 2 MiB instead of per 4 KiB, which is most of the cost of filling it.
 class Buffer {
 public:
-    explicit Buffer(std::size_t size) : data_(new double[size == 0 ? 1 : size]) {}
-    double* data() { return data_.get(); }
+    explicit Buffer(std::size_t size) {
+        const std::size_t bytes = std::max<std::size_t>(size, 1) * sizeof(double);
+        if (bytes >= kHugePage) {
+            const std::size_t rounded = (bytes + kHugePage - 1) / kHugePage * kHugePage;
+            data_ = static_cast<double*>(std::aligned_alloc(kHugePage, rounded));
+            if (data_) ::madvise(data_, rounded, MADV_HUGEPAGE);  // a hint: without it, 4 KiB pages
+        } else {
+            data_ = static_cast<double*>(std::malloc(bytes));
+        }
+        if (!data_) throw std::bad_alloc();
+    }
+    Buffer(const Buffer&) = delete;
+    Buffer& operator=(const Buffer&) = delete;
+    ~Buffer() { std::free(data_); }
+    double* data() { return data_; }
     Array release(std::initializer_list<std::size_t> shape) {
-        double* data = data_.release();
-        nb::capsule owner(data, [](void* p) noexcept { delete[] static_cast<double*>(p); });
+        double* data = std::exchange(data_, nullptr);
+        nb::capsule owner(data, [](void* p) noexcept { std::free(p); });
         return Array(data, shape, owner);
     }
 
 private:
-    std::unique_ptr<double[]> data_;
+    static constexpr std::size_t kHugePage = std::size_t{1} << 21;
+    double* data_ = nullptr;
 };
 
 void put(double* out, const Vec3& v) { out[0] = v.x, out[1] = v.y, out[2] = v.z; }
@@ -113,7 +134,11 @@ Samples sample(const Motion& motion, const double* times, std::size_t n, bool bo
     Buffer t(n), p(3 * n), v(3 * n), a(3 * n), q(4 * n), w(3 * n), alpha(3 * n), s(n), u(n);
     {
         nb::gil_scoped_release released;
-        for (std::size_t k = 0; k < n; ++k) check_in_time_range(motion, times[k], "times[" + std::to_string(k) + "]");
+        for (std::size_t k = 0; k < n; ++k) {
+            if (!(times[k] >= motion.start_time() && times[k] <= motion.end_time())) {
+                check_in_time_range(motion, times[k], "times[" + std::to_string(k) + "]");  // throws, saying why
+            }
+        }
         Sampler sampler(motion);
         for (std::size_t k = 0; k < n; ++k) {
             const State state = sampler.next(times[k]);
@@ -183,6 +208,17 @@ void write_csv(const Samples& samples, const std::string& path, std::optional<st
     writer->finish();
     out.close();
     if (!out) throw std::runtime_error(path + ": cannot write");
+}
+
+// scripts/bench-python's baseline: the seconds the library takes for these states in C++
+// alone (the same Sampler loop as sample(), into a reused State), with no arrays.
+double time_states(const Motion& motion, const double* times, std::size_t n) {
+    nb::gil_scoped_release released;
+    Sampler sampler(motion);
+    volatile double sink = 0;
+    const auto start = std::chrono::steady_clock::now();
+    for (std::size_t k = 0; k < n; ++k) sink = sink + sampler.next(times[k]).position.x;
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
 // SpecError and InputError as the package's exception classes (defined in __init__.py).
@@ -286,6 +322,13 @@ NB_MODULE(_scriptmotion, m) {
                bool body_frame) { return sample_count(p.motion, n, start, end, body_frame); },
             "n"_a, nb::kw_only(), "start"_a = nb::none(), "end"_a = nb::none(), "body_frame"_a = false);
 
+    m.def(
+        "_time_states",
+        [](const PyMotion& p, nb::handle times) {
+            const Times array = as_times(times);
+            return time_states(p.motion, array.data(), array.shape(0));
+        },
+        "motion"_a, "times"_a, "For scripts/bench-python: seconds for these states in C++ alone.");
     m.def(
         "_load", [](const std::string& path) { return make_motion(load_spec(path)); }, "path"_a);
     m.def(

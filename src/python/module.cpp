@@ -7,10 +7,12 @@
 
 #include <scriptmotion/base/number_format.hpp>
 #include <scriptmotion/scriptmotion.hpp>
+#include <scriptmotion/output/gltf.hpp>
 
 #include <nanobind/nanobind.h>
 #include <nanobind/ndarray.h>
 #include <nanobind/stl/optional.h>
+#include <nanobind/stl/map.h>
 #include <nanobind/stl/string.h>
 #include <nanobind/stl/vector.h>
 
@@ -22,6 +24,8 @@
 #include <sys/mman.h>
 #include <cstddef>
 #include <fstream>
+#include <map>
+#include <sstream>
 #include <memory>
 #include <optional>
 #include <stdexcept>
@@ -210,6 +214,66 @@ void write_csv(const Samples& samples, const std::string& path, std::optional<st
     if (!out) throw std::runtime_error(path + ": cannot write");
 }
 
+// A glTF 2.0 asset as `eval --format gltf|glb` writes it: keys at the times of --dt, or chosen
+// for a tolerance (--tolerance); returns what --verbose reports.
+std::map<std::string, double> write_gltf_file(const Motion& motion, const std::string& path, std::optional<double> dt,
+                                              std::optional<double> tolerance, std::optional<double> start,
+                                              std::optional<double> end, std::optional<bool> binary,
+                                              const std::string& interpolation, bool mesh,
+                                              std::optional<double> mesh_size, bool path_line, const std::string& up,
+                                              std::size_t max_keys) {
+    if (dt.has_value() == tolerance.has_value()) throw std::invalid_argument("give one of dt and tolerance");
+    if (tolerance && !(*tolerance > 0 && std::isfinite(*tolerance))) {
+        throw std::invalid_argument("tolerance must be positive and finite");
+    }
+    if (interpolation != "cubic" && interpolation != "linear") {
+        throw std::invalid_argument("interpolation must be 'cubic' or 'linear'");
+    }
+    if (up != "y" && up != "z") throw std::invalid_argument("up must be 'y' or 'z'");
+    if (mesh_size && !(*mesh_size > 0 && std::isfinite(*mesh_size))) {
+        throw std::invalid_argument("mesh_size must be positive and finite");
+    }
+    GltfOptions options;
+    options.binary = binary ? *binary : path.size() >= 4 && path.compare(path.size() - 4, 4, ".glb") == 0;
+    options.interpolation = interpolation == "linear" ? GltfInterpolation::linear : GltfInterpolation::cubic;
+    options.mesh = mesh;
+    if (mesh_size) options.mesh_size = *mesh_size;
+    options.path_line = path_line;
+    options.z_up = up == "z";
+    const TimeWindow w = checked_window(motion, start, end);
+    const DocumentInfo info{motion.name(), w.t0, w.t1};
+    GltfReport report;
+    {
+        nb::gil_scoped_release released;
+        std::ostringstream out;  // whole, so that a failure leaves no file behind
+        if (tolerance) {
+            const GltfKeys keys = gltf_keys_within(motion, w.t0, w.t1, *tolerance, options.interpolation,
+                                                   std::clamp<std::size_t>(max_keys, 2, kMaxGltfKeys));
+            write_gltf(out, motion, keys, options, info);
+            report = keys.report;
+        } else {
+            if (!(*dt > 0) || !std::isfinite(*dt)) throw std::invalid_argument("dt must be positive and finite");
+            const SampleTimes times = SampleTimes::every(w.t0, w.t1, *dt);
+            check_gltf_key_count(times.size());
+            const auto writer = make_gltf_writer(out, motion, options, info);
+            Sampler(motion).run(times, *writer);
+            writer->finish();
+            report = writer->report();
+        }
+        std::ofstream file(path, std::ios::binary | std::ios::trunc);
+        const std::string bytes = std::move(out).str();
+        file.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+        file.close();
+        if (!file) throw std::runtime_error(path + ": cannot write");
+    }
+    return {{"keys", static_cast<double>(report.keys)},
+            {"position_error", report.position_error},
+            {"position_error_time", report.position_error_time},
+            {"rotation_error", report.rotation_error},
+            {"rotation_error_time", report.rotation_error_time},
+            {"time_offset", report.time_offset}};
+}
+
 // scripts/bench-python's baseline: the seconds the library takes for these states in C++
 // alone (the same Sampler loop as sample(), into a reused State), with no arrays.
 double time_states(const Motion& motion, const double* times, std::size_t n) {
@@ -320,7 +384,21 @@ NB_MODULE(_scriptmotion, m) {
             "sample_count",
             [](const PyMotion& p, long long n, std::optional<double> start, std::optional<double> end,
                bool body_frame) { return sample_count(p.motion, n, start, end, body_frame); },
-            "n"_a, nb::kw_only(), "start"_a = nb::none(), "end"_a = nb::none(), "body_frame"_a = false);
+            "n"_a, nb::kw_only(), "start"_a = nb::none(), "end"_a = nb::none(), "body_frame"_a = false)
+        .def(
+            "write_gltf",
+            [](const PyMotion& p, const std::string& path, std::optional<double> dt, std::optional<double> tolerance,
+               std::optional<double> start, std::optional<double> end, std::optional<bool> binary,
+               const std::string& interpolation, bool mesh, std::optional<double> mesh_size, bool path_line,
+               const std::string& up, std::size_t max_keys) {
+                return write_gltf_file(p.motion, path, dt, tolerance, start, end, binary, interpolation, mesh,
+                                       mesh_size, path_line, up, max_keys);
+            },
+            "path"_a, "dt"_a = nb::none(), "tolerance"_a = nb::none(), nb::kw_only(), "start"_a = nb::none(),
+            "end"_a = nb::none(), "binary"_a = nb::none(), "interpolation"_a = "cubic", "mesh"_a = true,
+            "mesh_size"_a = nb::none(), "path_line"_a = false, "up"_a = "y", "max_keys"_a = kMaxGltfKeys,
+            "Writes a glTF 2.0 asset as `eval --format gltf` (or glb: binary, or a path ending in .glb) does, "
+            "keys every dt or chosen for a tolerance; returns what --verbose reports.");
 
     m.def(
         "_time_states",

@@ -4,7 +4,9 @@ import numpy as np
 import pytest
 
 import scriptmotion
-from conftest import run_cli
+import subprocess
+
+from conftest import CLI, run_cli
 
 COLUMNS = ["t", "px", "py", "pz", "vx", "vy", "vz", "ax", "ay", "az", "qw", "qx", "qy", "qz",
            "wx", "wy", "wz", "alphax", "alphay", "alphaz", "s", "u"]
@@ -103,3 +105,21 @@ def test_properties_are_info(example):
     assert motion.name == info["name"]
     assert motion.start_time == info["t0"] and motion.end_time == info["t1"]
     assert motion.path_length == info["path_length"]
+
+
+@pytest.mark.parametrize("ext", ["gltf", "glb"])
+def test_write_gltf_is_eval_bytes(example, tmp_path, ext):
+    motion = scriptmotion.load(example)
+    mine, theirs = tmp_path / f"mine.{ext}", tmp_path / f"cli.{ext}"
+    dt = (motion.end_time - motion.start_time) / 40
+    report = motion.write_gltf(str(mine), dt=dt)
+    run_cli("eval", example, "--dt", repr(dt), "-o", theirs)
+    assert mine.read_bytes() == theirs.read_bytes()
+    assert report["keys"] == 41 or report["keys"] == 42
+    report = motion.write_gltf(str(mine), tolerance=1e-4, interpolation="linear", up="z", path_line=True)
+    verbose = subprocess.run([CLI, "eval", str(example), "--tolerance", "1e-4", "--interpolation", "linear",
+                              "--up", "z", "--path-line", "--verbose", "-o", str(theirs)],
+                             capture_output=True, text=True)
+    assert verbose.returncode == 0, verbose.stderr
+    assert mine.read_bytes() == theirs.read_bytes()
+    assert f"glTF: {int(report['keys'])} keys" in verbose.stderr

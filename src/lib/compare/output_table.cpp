@@ -22,23 +22,10 @@
 namespace scriptmotion {
 namespace {
 
-constexpr std::size_t kColumnCount = static_cast<std::size_t>(Column::speed) + 1;
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 std::size_t index_of(Column c) { return static_cast<std::size_t>(c); }
 
-std::optional<Column> column_named(std::string_view name) {
-    for (std::size_t i = 0; i < kColumnCount; ++i)
-        if (name == column_name(static_cast<Column>(i))) return static_cast<Column>(i);
-    return std::nullopt;
-}
-
-std::string known_columns() {
-    std::string known;
-    for (std::size_t i = 0; i < kColumnCount; ++i)
-        known += std::string(i == 0 ? "" : ", ") + column_name(static_cast<Column>(i));
-    return known;
-}
 
 // Splits text into lines (without "\n" or "\r\n"), numbered from 1.
 class Lines {
@@ -81,9 +68,9 @@ void parse_delimited(std::string_view text, OutputTable& table) {
     for (std::size_t begin = 0;;) {
         const std::size_t end = std::min(line.find(separator, begin), line.size());
         const std::string_view name = line.substr(begin, end - begin);
-        const auto column = column_named(name);
+        const auto column = find_column(name);
         if (!column) {
-            throw fail(begin, "unknown column " + quote_text(name) + " in the header (columns: " + known_columns() + ")");
+            throw fail(begin, "unknown column " + quote_text(name) + " in the header (columns: " + column_names(", ") + ")");
         }
         if (seen[index_of(*column)]) throw fail(begin, "column '" + std::string(name) + "' is given twice in the header");
         seen[index_of(*column)] = true;
@@ -126,18 +113,22 @@ struct KeyMeaning {
 };
 
 std::optional<KeyMeaning> sample_key(std::string_view key) {
-    static constexpr std::array<std::pair<const char*, KeyMeaning>, 6> groups = {{
-        {"p", {Column::px, 3}},
-        {"v", {Column::vx, 3}},
-        {"a", {Column::ax, 3}},
-        {"q", {Column::qw, 4}},
-        {"w", {Column::wx, 3}},
-        {"alpha", {Column::alphax, 3}},
-    }};
-    for (const auto& [name, meaning] : groups)
-        if (key == name) return meaning;
-    if (const auto column = column_named(key)) return KeyMeaning{*column, 0};
+    for (const ColumnGroup& group : column_groups())
+        if (key == group.key) return KeyMeaning{group.first, group.size};
+    if (const auto column = find_column(key)) return KeyMeaning{*column, 0};
     return std::nullopt;
+}
+
+// The keys of a sample object, in column order: "t, p, v, a, q, w, alpha, s, u, speed".
+std::string sample_keys() {
+    std::string keys;
+    for (std::size_t i = 0; i < kColumnCount; ++i) {
+        const auto column = static_cast<Column>(i);
+        const ColumnGroup* group = group_of(column);
+        if (group != nullptr && group->first != column) continue;
+        keys += std::string(keys.empty() ? "" : ", ") + (group != nullptr ? group->key : column_name(column));
+    }
+    return keys;
 }
 
 // Builds the table from SAX events, with no DOM: memory stays at 8 bytes per number. In a
@@ -211,8 +202,8 @@ public:
         }
         if (skipping() || depth_ != sample_depth_) return true;
         const auto meaning = sample_key(name);
-        if (!meaning) return fail("unknown key " + quote_text(name) + " (keys: t, p, v, a, q, w, alpha, s, u, speed, " +
-                                  "or a column name: " + known_columns() + ")");
+        if (!meaning) return fail("unknown key " + quote_text(name) + " (keys: " + sample_keys() + ", or a column name: " +
+                                  column_names(", ") + ")");
         key_ = *meaning;
         key_name_ = name;
         return true;

@@ -1,4 +1,4 @@
-#include <scriptmotion/output/writers.hpp>
+#include <scriptmotion/output/columns.hpp>
 
 #include <scriptmotion/base/text_quote.hpp>
 
@@ -9,18 +9,50 @@
 namespace scriptmotion {
 namespace {
 
-constexpr std::array<const char*, 23> kNames = {
+constexpr std::array<const char*, kColumnCount> kNames = {
     "t",  "px", "py", "pz", "vx", "vy", "vz", "ax", "ay", "az", "qw", "qx",
     "qy", "qz", "wx", "wy", "wz", "alphax", "alphay", "alphaz", "s", "u", "speed",
 };
 
+constexpr std::array<ColumnGroup, 6> kGroups = {{
+    {"p", Column::px, 3},
+    {"v", Column::vx, 3},
+    {"a", Column::ax, 3},
+    {"q", Column::qw, 4},
+    {"w", Column::wx, 3},
+    {"alpha", Column::alphax, 3},
+}};
+
+std::size_t index_of(Column column) { return static_cast<std::size_t>(column); }
+
 }  // namespace
 
-const char* column_name(Column column) { return kNames[static_cast<std::size_t>(column)]; }
+std::span<const ColumnGroup> column_groups() { return kGroups; }
+
+const ColumnGroup* group_of(Column column) {
+    for (const ColumnGroup& group : kGroups)
+        if (index_of(column) >= index_of(group.first) && index_of(column) < index_of(group.first) + group.size)
+            return &group;
+    return nullptr;
+}
+
+const char* column_name(Column column) { return kNames[index_of(column)]; }
+
+std::optional<Column> find_column(std::string_view name) {
+    const auto it = std::find(kNames.begin(), kNames.end(), name);
+    if (it == kNames.end()) return std::nullopt;
+    return static_cast<Column>(it - kNames.begin());
+}
+
+std::string column_names(std::string_view separator) {
+    std::string names;
+    for (const char* name : kNames) names.append(names.empty() ? "" : separator).append(name);
+    return names;
+}
 
 std::vector<Column> default_columns() {
     std::vector<Column> columns;
-    for (int i = 0; i <= static_cast<int>(Column::alphaz); ++i) columns.push_back(static_cast<Column>(i));
+    for (std::size_t i = 0; i <= index_of(Column::alphaz); ++i) columns.push_back(static_cast<Column>(i));
     return columns;
 }
 
@@ -30,17 +62,14 @@ std::vector<Column> parse_columns(const std::string& list) {
     while (true) {
         const std::size_t end = std::min(list.find(',', begin), list.size());
         const std::string name = list.substr(begin, end - begin);
-        const auto it = std::find_if(kNames.begin(), kNames.end(), [&](const char* n) { return name == n; });
-        if (it == kNames.end()) {
-            std::string known;
-            for (const char* n : kNames) known += std::string(known.empty() ? "" : ", ") + n;
-            throw std::invalid_argument("unknown column " + quote_text(name) + " (columns: " + known + ")");
+        const auto column = find_column(name);
+        if (!column) {
+            throw std::invalid_argument("unknown column " + quote_text(name) + " (columns: " + column_names(", ") + ")");
         }
-        const auto column = static_cast<Column>(it - kNames.begin());
-        if (std::find(columns.begin(), columns.end(), column) != columns.end()) {
+        if (std::find(columns.begin(), columns.end(), *column) != columns.end()) {
             throw std::invalid_argument("column '" + name + "' is given twice");
         }
-        columns.push_back(column);
+        columns.push_back(*column);
         if (end == list.size()) break;
         begin = end + 1;
     }

@@ -5,7 +5,6 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
-#include <array>
 #include <cmath>
 #include <ostream>
 #include <string>
@@ -13,29 +12,6 @@
 
 namespace scriptmotion {
 namespace {
-
-// The JSON key of each vector group and its components in array order.
-struct Group {
-    const char* key;
-    std::array<Column, 4> components;
-    std::size_t size;
-};
-
-constexpr std::array<Group, 6> kGroups = {{
-    {"p", {Column::px, Column::py, Column::pz, Column::t}, 3},
-    {"v", {Column::vx, Column::vy, Column::vz, Column::t}, 3},
-    {"a", {Column::ax, Column::ay, Column::az, Column::t}, 3},
-    {"q", {Column::qw, Column::qx, Column::qy, Column::qz}, 4},
-    {"w", {Column::wx, Column::wy, Column::wz, Column::t}, 3},
-    {"alpha", {Column::alphax, Column::alphay, Column::alphaz, Column::t}, 3},
-}};
-
-const Group* group_of(Column column) {
-    for (const Group& group : kGroups)
-        for (std::size_t i = 0; i < group.size; ++i)
-            if (group.components[i] == column) return &group;
-    return nullptr;
-}
 
 // One key of a sample object: its text up to the first number, and which row values follow.
 struct Item {
@@ -51,21 +27,21 @@ std::vector<Item> sample_layout(const std::vector<Column>& columns) {
         return -1;
     };
     std::vector<Item> items;
-    std::vector<const Group*> written;
+    std::vector<const ColumnGroup*> written;
     for (std::size_t i = 0; i < columns.size(); ++i) {
         Item item;
         const std::string comma = items.empty() ? "" : ",";
-        const Group* group = group_of(columns[i]);
+        const ColumnGroup* group = group_of(columns[i]);
         bool whole = group != nullptr;
         if (group != nullptr)
-            for (std::size_t k = 0; k < group->size; ++k) whole = whole && position(group->components[k]) >= 0;
+            for (std::size_t k = 0; k < group->size; ++k) whole = whole && position(group->component(k)) >= 0;
         if (whole) {
             if (std::find(written.begin(), written.end(), group) != written.end()) continue;
             written.push_back(group);
             item.prefix = comma + "\"" + group->key + "\":[";
             item.array = true;
             for (std::size_t k = 0; k < group->size; ++k)
-                item.values.push_back(static_cast<std::size_t>(position(group->components[k])));
+                item.values.push_back(static_cast<std::size_t>(position(group->component(k))));
         } else {
             item.prefix = comma + "\"" + column_name(columns[i]) + "\":";
             item.values.push_back(i);

@@ -9,7 +9,7 @@
 // for their components. Numbers are read exactly (a JSON null or a CSV "nan" reads as NaN).
 // Lines may end with "\r\n"; blank lines are skipped. Memory is proportional to the input.
 
-#include <scriptmotion/output/writers.hpp>
+#include <scriptmotion/output/columns.hpp>
 
 #include <cstddef>
 #include <optional>

@@ -3,6 +3,7 @@
 // into a large block buffer, so that output is streamed with no allocation per sample;
 // numbers are shortest round trip (std::to_chars) unless a precision is asked for.
 
+#include <scriptmotion/output/columns.hpp>
 #include <scriptmotion/sampling/sampling.hpp>
 
 #include <cstddef>
@@ -12,19 +13,6 @@
 #include <vector>
 
 namespace scriptmotion {
-
-/// One output column.
-enum class Column {
-    t, px, py, pz, vx, vy, vz, ax, ay, az, qw, qx, qy, qz, wx, wy, wz, alphax, alphay, alphaz,
-    s, u, speed,
-};
-
-/// The column's name in headers, e.g. "alphax".
-const char* column_name(Column column);
-/// t through alphaz, in the order of cli.md.
-std::vector<Column> default_columns();
-/// "t,px,speed" -> columns. Throws std::invalid_argument naming an unknown or repeated column.
-std::vector<Column> parse_columns(const std::string& list);
 
 /// How to write samples.
 struct WriterOptions {

@@ -1,0 +1,51 @@
+#pragma once
+// The column schema (cli.md "Columns"): the columns eval writes, their names, and the vector
+// groups that JSON writes as one array ("p" for px, py, pz). Every writer and the reader of
+// eval's outputs (compare/output_table.hpp) take names and groups from here.
+
+#include <cstddef>
+#include <optional>
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace scriptmotion {
+
+/// One output column, in the order of cli.md.
+enum class Column {
+    t, px, py, pz, vx, vy, vz, ax, ay, az, qw, qx, qy, qz, wx, wy, wz, alphax, alphay, alphaz,
+    s, u, speed,
+};
+
+/// How many columns there are.
+inline constexpr std::size_t kColumnCount = static_cast<std::size_t>(Column::speed) + 1;
+
+/// Components written as one JSON array under `key`: the columns first, first + 1, ...,
+/// first + size - 1 (x, y, z; or w, x, y, z for "q").
+struct ColumnGroup {
+    const char* key;
+    Column first;
+    std::size_t size;
+
+    /// Component k, 0 <= k < size.
+    Column component(std::size_t k) const { return static_cast<Column>(static_cast<std::size_t>(first) + k); }
+};
+
+/// "p", "v", "a", "q", "w", "alpha", in column order.
+std::span<const ColumnGroup> column_groups();
+/// The group `column` is a component of, if any.
+const ColumnGroup* group_of(Column column);
+
+/// The column's name in headers, e.g. "alphax".
+const char* column_name(Column column);
+/// The column named `name`, if there is one.
+std::optional<Column> find_column(std::string_view name);
+/// Every column name in order, joined by `separator`: "t, px, ..., speed" for ", ".
+std::string column_names(std::string_view separator);
+/// t through alphaz, in the order of cli.md.
+std::vector<Column> default_columns();
+/// "t,px,speed" -> columns. Throws std::invalid_argument naming an unknown or repeated column.
+std::vector<Column> parse_columns(const std::string& list);
+
+}  // namespace scriptmotion

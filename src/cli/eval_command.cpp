@@ -7,6 +7,7 @@
 
 #include <scriptmotion/base/text_quote.hpp>
 #include <scriptmotion/motion/motion.hpp>
+#include <scriptmotion/output/formats.hpp>
 #include <scriptmotion/output/writers.hpp>
 #include <scriptmotion/sampling/sampling.hpp>
 
@@ -24,22 +25,10 @@
 namespace scriptmotion::cli {
 namespace {
 
-std::string format_from_extension(const std::string& path) {
-    const auto dot = path.find_last_of('.');
-    if (dot == std::string::npos || path.find('/', dot) != std::string::npos) return "csv";
-    const std::string ext = path.substr(dot + 1);
-    for (const char* f : {"csv", "tsv", "json", "jsonl", "gltf", "glb"})
-        if (ext == f) return ext;
-    return "csv";
-}
-
-std::unique_ptr<Writer> make_writer(const std::string& format, std::ostream& out, const WriterOptions& options,
-                                    const DocumentInfo& info) {
-    if (format == "csv") return make_delimited_writer(out, options, ',');
-    if (format == "tsv") return make_delimited_writer(out, options, '\t');
-    if (format == "jsonl") return make_json_lines_writer(out, options);
-    if (format == "json") return make_json_writer(out, options, info);
-    throw UsageError("--format: unknown format " + quote_text(format) + " (expected csv, tsv, json, jsonl, gltf or glb)");
+// The unknown-format error, raised where the writer is made (after the checks before it).
+[[noreturn]] void unknown_format(const std::string& name) {
+    throw UsageError("--format: unknown format " + quote_text(name) + " (expected " + output_format_names(", ", " or ") +
+                     ")");
 }
 
 // The library's range checks, as usage errors (exit 2).
@@ -148,8 +137,8 @@ void check_times_input(const std::string& path, const std::string& name) {
 
 // Co-process mode: answer each line as it arrives and flush, so a driver can wait for it.
 // The header (CSV/TSV) or document opening (JSON) is flushed before the first line is read.
-void answer_times(std::istream& in, const std::string& name, const Motion& motion, Writer& writer,
-                  OutputFile& out) {
+void answer_times(std::istream& in, const std::string& name, const Motion& motion, const OutputFormat& format,
+                  Writer& writer, OutputFile& out) {
     Sampler sampler(motion);
     std::string line;
     writer.flush();
@@ -167,7 +156,7 @@ void answer_times(std::istream& in, const std::string& name, const Motion& motio
         }
         check_in_range(*t, motion, where + ": t");
         writer.write(sampler.next(*t));
-        writer.flush();
+        if (format.streams) writer.flush();
         out.check();
     }
     if (in.bad()) throw IoFailure(name + ": cannot read");
@@ -191,7 +180,9 @@ void setup_eval(CLI::App& app, EvalOptions& o) {
             if (a != b) a->excludes(b);
     add_number_option(app, "--from", o.from, kAnyTime, "start of the window to sample");
     add_number_option(app, "--to", o.to, kAnyTime, "end of the window to sample");
-    app.add_option("--format", o.format, "csv, tsv, json, jsonl, gltf or glb (default from -o's extension, else csv)");
+    app.add_option("--format", o.format,
+                   output_format_names(", ", " or ") + " (default from -o's extension, else " +
+                       std::string(default_output_format().name) + ")");
     app.add_option("--columns", o.columns, "comma-separated columns to write, in order");
     add_number_option(app, "--precision", o.precision, kPrecision, "N significant digits instead of shortest round trip");
     app.add_flag("--body-frame", o.body_frame, "angular velocity and acceleration in the body frame");
@@ -225,18 +216,21 @@ int run_eval(const EvalOptions& o) {
     }
     writer_options.precision = o.precision;
     writer_options.body_frame = o.body_frame;
-    const std::string format = o.format.empty() ? format_from_extension(o.output) : o.format;
+    const OutputFormat* const output_format =
+        o.format.empty() ? &output_format_of_path(o.output) : find_output_format(o.format);
+    const std::string format = o.format.empty() ? std::string(output_format->name) : o.format;
     const DocumentInfo info = window(o, motion);
-    const bool gltf = format == "gltf" || format == "glb";
+    const bool gltf = output_format != nullptr && output_format->keyframes;  // an unknown format is not glTF
     if (!gltf && (o.tolerance || o.mesh_size || o.no_mesh || o.path_line || o.interpolation != "cubic" || o.up != "y")) {
         throw UsageError("--tolerance, --interpolation, --mesh-size, --no-mesh, --path-line and --up apply to "
                          "--format gltf and glb only");
     }
     GltfWriter* gltf_writer = nullptr;
     const auto open_writer = [&](std::ostream& out) -> std::unique_ptr<Writer> {
-        if (!gltf) return make_writer(format, out, writer_options, info);
-        auto writer = make_gltf_writer(out, motion, gltf_options(o, format), info);
-        gltf_writer = writer.get();
+        if (output_format == nullptr) unknown_format(o.format);
+        const GltfOptions keyframe_options = gltf ? gltf_options(o, format) : GltfOptions{};
+        auto writer = output_format->make(out, {motion, writer_options, keyframe_options, info});
+        gltf_writer = dynamic_cast<GltfWriter*>(writer.get());
         return writer;
     };
     // The glTF writer refuses times that float32 cannot tell apart, or fewer than two.
@@ -252,7 +246,7 @@ int run_eval(const EvalOptions& o) {
             std::istream& in = o.times == "-" ? std::cin : file;
             OutputFile output(o.output, {{o.spec, "spec"}, {o.times, "--times file"}});
             auto writer = open_writer(output.stream());
-            answer_times(in, name, motion, *writer, output);
+            answer_times(in, name, motion, *output_format, *writer, output);
             writer->finish();
             output.commit();
             if (gltf_writer) report_gltf(o, gltf_writer->report());

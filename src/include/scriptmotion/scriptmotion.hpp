@@ -9,6 +9,7 @@
 #include <scriptmotion/compare/output_table.hpp>
 #include <scriptmotion/motion/build_motion.hpp>
 #include <scriptmotion/motion/motion.hpp>
+#include <scriptmotion/output/columns.hpp>
 #include <scriptmotion/output/svg_plot.hpp>
 #include <scriptmotion/output/writers.hpp>
 #include <scriptmotion/sampling/sampling.hpp>

@@ -50,14 +50,7 @@ void setup_diff(CLI::App& app, DiffOptions& o) {
 
 int run_diff(const DiffOptions& o) {
     if (o.a == "-" && o.b == "-") throw UsageError("A and B cannot both be standard input");
-    std::vector<Column> only;
-    if (!o.columns.empty()) {
-        try {
-            only = parse_columns(o.columns);
-        } catch (const std::invalid_argument& e) {
-            throw UsageError(std::string("--columns: ") + e.what());
-        }
-    }
+    const std::vector<Column> only = o.columns.empty() ? std::vector<Column>{} : parse_columns(o.columns);
     const OutputTable a = read_table(o.a);
     const OutputTable b = read_table(o.b);
     const Tolerance tolerance{o.abs, o.rel};

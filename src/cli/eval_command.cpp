@@ -12,7 +12,6 @@
 #include <scriptmotion/sampling/sampling.hpp>
 
 #include <algorithm>
-#include <stdexcept>
 #include <cerrno>
 #include <charconv>
 #include <cmath>
@@ -31,15 +30,6 @@ namespace {
                      ")");
 }
 
-// The library's range checks, as usage errors (exit 2).
-void check_in_range(double t, const Motion& motion, const std::string& what) {
-    try {
-        check_in_time_range(motion, t, what);
-    } catch (const std::invalid_argument& e) {
-        throw UsageError(e.what());
-    }
-}
-
 std::vector<double> parse_time_list(const std::string& list, const Motion& motion) {
     std::vector<double> times;
     std::size_t begin = 0;
@@ -50,7 +40,7 @@ std::vector<double> parse_time_list(const std::string& list, const Motion& motio
         if (!t) {
             throw UsageError("--at item " + std::to_string(times.size() + 1) + ": " + quote_text(item) + " is not a number");
         }
-        check_in_range(*t, motion, "--at");
+        check_in_time_range(motion, *t, "at");
         times.push_back(*t);
         begin = end + 1;
     }
@@ -61,13 +51,9 @@ std::vector<double> parse_time_list(const std::string& list, const Motion& motio
 DocumentInfo window(const EvalOptions& o, const Motion& motion) {
     DocumentInfo info;
     info.name = motion.name();
-    try {
-        const TimeWindow w = checked_window(motion, o.from, o.to);
-        info.t0 = w.t0;
-        info.t1 = w.t1;
-    } catch (const std::invalid_argument& e) {
-        throw UsageError(e.what());
-    }
+    const TimeWindow w = checked_window(motion, o.from, o.to);
+    info.t0 = w.t0;
+    info.t1 = w.t1;
     return info;
 }
 
@@ -154,7 +140,7 @@ void answer_times(std::istream& in, const std::string& name, const Motion& motio
             throw UsageError(where + ": " + quote_text(std::string_view(line).substr(first, last + 1 - first)) +
                              " is not a number");
         }
-        check_in_range(*t, motion, where + ": t");
+        check_in_time_range(motion, *t, where + ": t");
         writer.write(sampler.next(*t));
         if (format.streams) writer.flush();
         out.check();
@@ -207,13 +193,7 @@ int run_eval(const EvalOptions& o) {
     const Motion motion = load_motion(o.spec);
 
     WriterOptions writer_options;
-    if (!o.columns.empty()) {
-        try {
-            writer_options.columns = parse_columns(o.columns);
-        } catch (const std::invalid_argument& e) {
-            throw UsageError(std::string("--columns: ") + e.what());
-        }
-    }
+    if (!o.columns.empty()) writer_options.columns = parse_columns(o.columns);
     writer_options.precision = o.precision;
     writer_options.body_frame = o.body_frame;
     const OutputFormat* const output_format =
@@ -233,41 +213,36 @@ int run_eval(const EvalOptions& o) {
         gltf_writer = dynamic_cast<GltfWriter*>(writer.get());
         return writer;
     };
-    // The glTF writer refuses times that float32 cannot tell apart, or fewer than two.
-    try {
-        if (!o.times.empty()) {
-            std::ifstream file;
-            if (o.times != "-") {
-                file.open(o.times);
-                if (!file) throw IoFailure(o.times + ": cannot open: " + std::strerror(errno));
-            }
-            const std::string name = o.times == "-" ? "<stdin>" : o.times;
-            check_times_input(o.times, name);
-            std::istream& in = o.times == "-" ? std::cin : file;
-            OutputFile output(o.output, {{o.spec, "spec"}, {o.times, "--times file"}});
-            auto writer = open_writer(output.stream());
-            answer_times(in, name, motion, *output_format, *writer, output);
-            writer->finish();
-            output.commit();
-            if (gltf_writer) report_gltf(o, gltf_writer->report());
-            return kExitOk;
+    if (!o.times.empty()) {
+        std::ifstream file;
+        if (o.times != "-") {
+            file.open(o.times);
+            if (!file) throw IoFailure(o.times + ": cannot open: " + std::strerror(errno));
         }
-        const SampleTimes times =
-            o.tolerance ? SampleTimes::listed(gltf_tolerance_times(motion, info.t0, info.t1, *o.tolerance,
-                                                                   gltf_options(o, format).interpolation,
-                                                                   static_cast<std::size_t>(std::clamp(o.max_samples, 2.0, double(kMaxGltfKeys)))))
-                        : sample_times(o, motion, info);
-        if (gltf) check_gltf_key_count(times.size());
-        OutputFile output(o.output, {{o.spec, "spec"}});
+        const std::string name = o.times == "-" ? "<stdin>" : o.times;
+        check_times_input(o.times, name);
+        std::istream& in = o.times == "-" ? std::cin : file;
+        OutputFile output(o.output, {{o.spec, "spec"}, {o.times, "--times file"}});
         auto writer = open_writer(output.stream());
-        Sampler(motion).run(times, *writer);
+        answer_times(in, name, motion, *output_format, *writer, output);
         writer->finish();
         output.commit();
         if (gltf_writer) report_gltf(o, gltf_writer->report());
         return kExitOk;
-    } catch (const std::invalid_argument& e) {
-        throw UsageError(e.what());
     }
+    const SampleTimes times =
+        o.tolerance ? SampleTimes::listed(gltf_tolerance_times(motion, info.t0, info.t1, *o.tolerance,
+                                                               gltf_options(o, format).interpolation,
+                                                               static_cast<std::size_t>(std::clamp(o.max_samples, 2.0, double(kMaxGltfKeys)))))
+                    : sample_times(o, motion, info);
+    if (gltf) check_gltf_key_count(times.size());
+    OutputFile output(o.output, {{o.spec, "spec"}});
+    auto writer = open_writer(output.stream());
+    Sampler(motion).run(times, *writer);
+    writer->finish();
+    output.commit();
+    if (gltf_writer) report_gltf(o, gltf_writer->report());
+    return kExitOk;
 }
 
 }  // namespace scriptmotion::cli

@@ -5,10 +5,10 @@
 #include "exit_codes.hpp"
 #include "plot_command.hpp"
 #include "info_command.hpp"
+#include "library_errors.hpp"
 #include "standard_output.hpp"
 #include "validate_command.hpp"
 
-#include <scriptmotion/base/error.hpp>
 #include <scriptmotion/base/text_quote.hpp>
 #include <scriptmotion/version.hpp>
 
@@ -58,21 +58,8 @@ int run_command(int argc, char** argv) {
         if (app.got_subcommand("diff")) return run_diff(diff);
         if (app.got_subcommand("info")) return run_info(info, std::cout);
         if (app.got_subcommand("plot")) return run_plot(plot);
-    } catch (const SpecError& e) {
-        std::cerr << e.what() << '\n';
-        return kExitBadInput;
-    } catch (const InputError& e) {
-        std::cerr << "scriptmotion: error: " << e.what() << '\n';
-        return kExitIo;
-    } catch (const IoFailure& e) {
-        std::cerr << "scriptmotion: error: " << e.what() << '\n';
-        return kExitIo;
-    } catch (const UsageError& e) {
-        std::cerr << "scriptmotion: error: " << e.what() << '\n';
-        return kExitBadInput;
-    } catch (const std::bad_alloc&) {
-        std::cerr << "scriptmotion: error: out of memory\n";
-        return kExitBadInput;
+    } catch (...) {
+        return report_failure(std::cerr);
     }
     return kExitBadInput;
 }

@@ -7,7 +7,6 @@
 
 #include <scriptmotion/output/svg_plot.hpp>
 
-#include <stdexcept>
 
 namespace scriptmotion::cli {
 
@@ -37,14 +36,10 @@ int run_plot(const PlotCommandOptions& o) {
                                     : PlotView::automatic;
     options.scale_velocity = o.scale_v;
     options.scale_acceleration = o.scale_a;
-    try {
-        plot_ball_times(motion, options);  // check the options before any file is made
-        OutputFile output(o.output, {{o.spec, "spec"}});
-        write_svg_plot(output.stream(), motion, options);
-        output.commit();
-    } catch (const std::invalid_argument& e) {
-        throw UsageError(e.what());
-    }
+    plot_ball_times(motion, options);  // check the options before any file is made
+    OutputFile output(o.output, {{o.spec, "spec"}});
+    write_svg_plot(output.stream(), motion, options);
+    output.commit();
     return kExitOk;
 }
 

@@ -1,10 +1,10 @@
 #include <scriptmotion/output/columns.hpp>
 
+#include <scriptmotion/base/error.hpp>
 #include <scriptmotion/base/text_quote.hpp>
 
 #include <algorithm>
 #include <array>
-#include <stdexcept>
 
 namespace scriptmotion {
 namespace {
@@ -64,10 +64,11 @@ std::vector<Column> parse_columns(const std::string& list) {
         const std::string name = list.substr(begin, end - begin);
         const auto column = find_column(name);
         if (!column) {
-            throw std::invalid_argument("unknown column " + quote_text(name) + " (columns: " + column_names(", ") + ")");
+            throw ArgumentError({parameter("columns"), ": unknown column " + quote_text(name) + " (columns: " +
+                                                           column_names(", ") + ")"});
         }
         if (std::find(columns.begin(), columns.end(), *column) != columns.end()) {
-            throw std::invalid_argument("column '" + name + "' is given twice");
+            throw ArgumentError({parameter("columns"), ": column '" + name + "' is given twice"});
         }
         columns.push_back(*column);
         if (end == list.size()) break;

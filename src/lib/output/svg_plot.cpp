@@ -1,3 +1,4 @@
+#include <scriptmotion/base/error.hpp>
 #include <scriptmotion/base/number_format.hpp>
 #include <scriptmotion/output/svg_plot.hpp>
 #include <scriptmotion/sampling/sampling.hpp>
@@ -7,7 +8,6 @@
 #include <charconv>
 #include <cmath>
 #include <ostream>
-#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -189,12 +189,15 @@ const char* view_name(PlotView view) {
 std::vector<double> plot_ball_times(const Motion& motion, const PlotOptions& o) {
     const Window w = window_of(motion, o);
     const double dt = o.dt.value_or((w.t1 - w.t0) / 24);
-    if (o.dt && (!(dt > 0) || !std::isfinite(dt))) throw std::invalid_argument("--dt must be a positive number");
+    if (o.dt && (!(dt > 0) || !std::isfinite(dt))) throw ArgumentError({parameter("dt"), " must be a positive number"});
     if (!(dt > 0)) return {w.t0};  // an empty window: one ball
+    // Counted here, on purpose, not by SampleTimes::every: its end rule (t1 itself when within
+    // 1e-9 dt of a step) would add a ball or move the last one for some windows, so figures
+    // would change. The plot keeps its rule: within 1e-12 relative, the last ball at min(t1, ...).
     const double count = std::floor((w.t1 - w.t0) / dt * (1 + 1e-12)) + 1;
     if (!(count <= static_cast<double>(kMaxPlotBalls))) {
-        throw std::invalid_argument("--dt " + number_text(dt) + " gives " + number_text(count) +
-                                    " balls, above the limit of " + std::to_string(kMaxPlotBalls));
+        throw ArgumentError({parameter("dt"), " " + number_text(dt) + " gives " + number_text(count) +
+                                                  " balls, above the limit of " + std::to_string(kMaxPlotBalls)});
     }
     std::vector<double> times;
     for (std::size_t k = 0; k < static_cast<std::size_t>(count); ++k) times.push_back(std::min(w.t1, w.t0 + static_cast<double>(k) * dt));
@@ -218,7 +221,10 @@ PlotView resolved_plot_view(const Motion& motion, const PlotOptions& o) {
 
 void write_svg_plot(std::ostream& out, const Motion& motion, const PlotOptions& o) {
     for (const double s : {o.scale_velocity, o.scale_acceleration})
-        if (!(s >= 0) || !std::isfinite(s)) throw std::invalid_argument("--scale-v and --scale-a must be finite and not negative");
+        if (!(s >= 0) || !std::isfinite(s)) {
+            throw ArgumentError({parameter("scale_velocity"), " and ", parameter("scale_acceleration"),
+                                 " must be finite and not negative"});
+        }
     const Window w = window_of(motion, o);
     const std::vector<double> balls = plot_ball_times(motion, o);
     const PlotView view = resolved_plot_view(motion, o);

@@ -1,9 +1,9 @@
 #include <scriptmotion/sampling/sampling.hpp>
 
+#include <scriptmotion/base/error.hpp>
 #include <scriptmotion/base/number_format.hpp>
 
 #include <cmath>
-#include <stdexcept>
 
 namespace scriptmotion {
 
@@ -74,18 +74,22 @@ void Sampler::run(const SampleTimes& times, SampleSink& sink) {
     for (std::size_t k = 0; k < times.size(); ++k) sink.write(next(times[k]));
 }
 
-void check_in_time_range(const Motion& motion, double t, const std::string& what) {
+void check_in_time_range(const Motion& motion, double t, const std::string& name) {
     if (!(t >= motion.start_time() && t <= motion.end_time())) {
-        throw std::invalid_argument(what + " = " + number_text(t) + " is outside the motion's time range [" +
-                                    number_text(motion.start_time()) + ", " + number_text(motion.end_time()) + "]");
+        throw ArgumentError({parameter(name), " = " + number_text(t) + " is outside the motion's time range [" +
+                                                  number_text(motion.start_time()) + ", " +
+                                                  number_text(motion.end_time()) + "]"});
     }
 }
 
 TimeWindow checked_window(const Motion& motion, std::optional<double> from, std::optional<double> to) {
     const TimeWindow w{from.value_or(motion.start_time()), to.value_or(motion.end_time())};
-    if (from) check_in_time_range(motion, w.t0, "--from");
-    if (to) check_in_time_range(motion, w.t1, "--to");
-    if (w.t0 > w.t1) throw std::invalid_argument("--from " + number_text(w.t0) + " is after --to " + number_text(w.t1));
+    if (from) check_in_time_range(motion, w.t0, "from");
+    if (to) check_in_time_range(motion, w.t1, "to");
+    if (w.t0 > w.t1) {
+        throw ArgumentError(
+            {parameter("from"), " " + number_text(w.t0) + " is after ", parameter("to"), " " + number_text(w.t1)});
+    }
     return w;
 }
 

@@ -1,9 +1,12 @@
 #pragma once
-// Errors and warnings about a spec. The library throws SpecError and never prints; the CLI
-// prints what() and maps it to exit status 2. Warnings are returned as Diagnostics.
+// Errors and warnings about a spec, and the error for a value a function cannot use. The
+// library throws them and never prints; the CLI prints them and maps them to exit statuses.
+// Warnings are returned as Diagnostics.
 
+#include <functional>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace scriptmotion {
@@ -47,5 +50,30 @@ class InputError : public std::runtime_error {
 public:
     using std::runtime_error::runtime_error;
 };
+
+/// A value a library function cannot use (a window outside the motion's time range, an unknown
+/// column). The message is made of parts, some of which name the function's parameters ("from",
+/// "dt"): what() names them so, message(name_of) as the caller does (the CLI: "--from"). Text
+/// quoted from the user is a part of its own, so it is never taken for a parameter's name.
+class ArgumentError : public std::invalid_argument {
+public:
+    /// Text, or the name of a parameter.
+    struct Part {
+        Part(std::string text_, bool parameter_ = false) : text(std::move(text_)), parameter(parameter_) {}
+        Part(const char* text_) : text(text_) {}
+        std::string text;
+        bool parameter = false;
+    };
+    explicit ArgumentError(std::vector<Part> parts);
+    const std::vector<Part>& parts() const { return parts_; }
+    /// The message with each parameter written as name_of(its name).
+    std::string message(const std::function<std::string(std::string_view)>& name_of) const;
+
+private:
+    std::vector<Part> parts_;
+};
+
+/// The part of an ArgumentError that names the parameter `name`.
+inline ArgumentError::Part parameter(std::string name) { return {std::move(name), true}; }
 
 }  // namespace scriptmotion

@@ -45,7 +45,8 @@ std::optional<Column> find_column(std::string_view name);
 std::string column_names(std::string_view separator);
 /// t through alphaz, in the order of cli.md.
 std::vector<Column> default_columns();
-/// "t,px,speed" -> columns. Throws std::invalid_argument naming an unknown or repeated column.
+/// "t,px,speed" -> columns. Throws ArgumentError (base/error.hpp) "columns: unknown column ..."
+/// or "columns: column 'px' is given twice".
 std::vector<Column> parse_columns(const std::string& list);
 
 }  // namespace scriptmotion

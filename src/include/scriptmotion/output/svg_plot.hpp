@@ -5,9 +5,10 @@
 // a legend, and a second panel with |v|, |a| (and |omega| when the body turns) over time.
 //
 // Output is deterministic: every coordinate is written with 2 decimals in SVG user units.
-// write_svg_plot() throws std::invalid_argument for a window outside the motion's time range,
-// a window whose start is after its end, a spacing that is not positive, a negative or
-// non-finite arrow scale, or more than kMaxPlotBalls balls.
+// write_svg_plot() throws ArgumentError (base/error.hpp), naming the PlotOptions member at
+// fault ("from", "to", "dt", "scale_velocity", "scale_acceleration"), for a window outside the
+// motion's time range, a window whose start is after its end, a spacing that is not positive,
+// a negative or non-finite arrow scale, or more than kMaxPlotBalls balls.
 
 #include <scriptmotion/motion/motion.hpp>
 
@@ -39,7 +40,7 @@ struct PlotOptions {
 };
 
 /// The times of the balls: from, from + dt, ... up to `to` (included when it falls on a step).
-/// Throws std::invalid_argument as write_svg_plot() does.
+/// Throws ArgumentError as write_svg_plot() does.
 std::vector<double> plot_ball_times(const Motion& motion, const PlotOptions& options);
 
 /// The projection actually used: options.view, or the plane chosen for PlotView::automatic.

@@ -62,12 +62,13 @@ struct TimeWindow {
     double t0 = 0, t1 = 0;  ///< [T]
 };
 
-/// Throws std::invalid_argument "WHAT = t is outside the motion's time range [t0, t1]" unless
-/// t is within the motion's time range.
-void check_in_time_range(const Motion& motion, double t, const std::string& what);
+/// Throws ArgumentError "NAME = t is outside the motion's time range [t0, t1]", NAME being the
+/// parameter `name`, unless t is within the motion's time range.
+void check_in_time_range(const Motion& motion, double t, const std::string& name);
 
-/// The window of cli.md: from/to (named --from/--to in messages), by default the motion's whole
-/// time range. Throws std::invalid_argument when one is outside the range or from is after to.
+/// The window of cli.md: from/to, by default the motion's whole time range. Throws
+/// ArgumentError (naming the parameters "from" and "to") when one is outside the range or from
+/// is after to.
 TimeWindow checked_window(const Motion& motion, std::optional<double> from, std::optional<double> to);
 
 }  // namespace scriptmotion

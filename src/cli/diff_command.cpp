@@ -13,12 +13,9 @@
 namespace scriptmotion::cli {
 namespace {
 
+// "-" is standard input.
 OutputTable read_table(const std::string& path) {
-    try {
-        return read_output_table(path);
-    } catch (const OutputTableError& e) {
-        throw UsageError(e.what());
-    }
+    return path == "-" ? read_output_table(std::cin, "<stdin>") : read_output_table(path);
 }
 
 // Writes rows of cells with each column padded to its widest cell.
@@ -54,12 +51,7 @@ int run_diff(const DiffOptions& o) {
     const OutputTable a = read_table(o.a);
     const OutputTable b = read_table(o.b);
     const Tolerance tolerance{o.abs, o.rel};
-    Comparison comparison;
-    try {
-        comparison = compare_tables(a, b, tolerance, only);
-    } catch (const NotComparableError& e) {
-        throw UsageError(a.source + " and " + b.source + " cannot be compared: " + e.what());
-    }
+    const Comparison comparison = compare_tables(a, b, tolerance, only);
 
     std::ostream& out = std::cout;
     out << "A: " << a.source << " (" << format_name(a.format) << ")\n"

@@ -14,7 +14,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
-#include <iostream>
+#include <istream>
 #include <iterator>
 #include <limits>
 #include <sstream>
@@ -391,13 +391,13 @@ OutputTable parse_output_table(std::string_view text, const std::string& source_
     return table;
 }
 
+OutputTable read_output_table(std::istream& in, const std::string& source_name) {
+    const std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+    if (in.bad()) throw InputError(source_name + ": cannot read");
+    return parse_output_table(text, source_name);
+}
+
 OutputTable read_output_table(const std::string& path) {
-    std::string text;
-    if (path == "-") {
-        text.assign(std::istreambuf_iterator<char>(std::cin), std::istreambuf_iterator<char>());
-        if (std::cin.bad()) throw InputError("<stdin>: cannot read");
-        return parse_output_table(text, "<stdin>");
-    }
     std::error_code error;
     if (std::filesystem::is_directory(path, error)) throw InputError(path + ": cannot read: is a directory");
     std::ifstream file(path, std::ios::binary);
@@ -405,8 +405,7 @@ OutputTable read_output_table(const std::string& path) {
     std::ostringstream contents;
     contents << file.rdbuf();
     if (file.bad() || contents.bad()) throw InputError(path + ": cannot read");
-    text = std::move(contents).str();
-    return parse_output_table(text, path);
+    return parse_output_table(std::move(contents).str(), path);
 }
 
 bool within_tolerance(double a, double b, const Tolerance& tolerance) {
@@ -426,6 +425,9 @@ Comparison compare_tables(const OutputTable& a, const OutputTable& b, const Tole
     if ((a.columns.empty() && b.rows() == 0) || (b.columns.empty() && a.rows() == 0)) return result;
     const std::string& na = a.source;
     const std::string& nb = b.source;
+    const auto not_comparable = [&](const std::string& why) {
+        return NotComparableError(na + " and " + nb + " cannot be compared: " + why);
+    };
     std::vector<Column> chosen = only.empty() ? a.columns : only;
     if (only.empty()) {
         const auto not_in_b = missing_from(b, a.columns);
@@ -434,18 +436,18 @@ Comparison compare_tables(const OutputTable& a, const OutputTable& b, const Tole
             std::string message = "different columns:";
             if (!not_in_b.empty()) message += " " + join(not_in_b) + " only in " + na;
             if (!not_in_a.empty()) message += std::string(not_in_b.empty() ? " " : "; ") + join(not_in_a) + " only in " + nb;
-            throw NotComparableError(message);
+            throw not_comparable(message);
         }
     } else {
         for (const OutputTable* table : {&a, &b}) {
             const auto missing = missing_from(*table, only);
             if (!missing.empty()) {
-                throw NotComparableError("different columns: " + table->source + " has no " + join(missing));
+                throw not_comparable("different columns: " + table->source + " has no " + join(missing));
             }
         }
     }
     if (a.rows() != b.rows()) {
-        throw NotComparableError("different row counts: " + na + " has " + std::to_string(a.rows()) + " rows, " + nb +
+        throw not_comparable("different row counts: " + na + " has " + std::to_string(a.rows()) + " rows, " + nb +
                                  " has " + std::to_string(b.rows()));
     }
     result.rows = a.rows();
@@ -455,7 +457,7 @@ Comparison compare_tables(const OutputTable& a, const OutputTable& b, const Tole
         for (std::size_t row = 0; row < result.rows; ++row) {
             const double x = a.at(row, *ta), y = b.at(row, *tb);
             if (!within_tolerance(x, y, tolerance)) {
-                throw NotComparableError("different times: row " + std::to_string(row + 1) + " has t = " +
+                throw not_comparable("different times: row " + std::to_string(row + 1) + " has t = " +
                                          number_text(x) + " in " + na + ", t = " + number_text(y) + " in " + nb);
             }
         }

@@ -12,6 +12,7 @@
 #include <scriptmotion/output/columns.hpp>
 
 #include <cstddef>
+#include <iosfwd>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -28,7 +29,8 @@ public:
     using std::runtime_error::runtime_error;
 };
 
-/// Two tables that cannot be compared (different columns, row counts or times). what() says which.
+/// Two tables that cannot be compared (different columns, row counts or times). what() reads
+/// "A and B cannot be compared: why", A and B being the tables' sources.
 class NotComparableError : public std::runtime_error {
 public:
     using std::runtime_error::runtime_error;
@@ -57,9 +59,13 @@ struct OutputTable {
 /// Throws OutputTableError for anything that is not one.
 OutputTable parse_output_table(std::string_view text, const std::string& source_name);
 
-/// Reads the file at path ("-" for standard input). Throws InputError (error.hpp) if it
-/// cannot be read, OutputTableError if it is not an eval output.
+/// Reads the file at path (a file named "-" too: standard input is the other overload). Throws
+/// InputError (error.hpp) if it cannot be read, OutputTableError if it is not an eval output.
 OutputTable read_output_table(const std::string& path);
+
+/// Reads an eval output from `in` to its end; source_name starts every message. Throws
+/// InputError "SOURCE: cannot read" if reading fails, OutputTableError as above.
+OutputTable read_output_table(std::istream& in, const std::string& source_name);
 
 /// When two values agree: |a - b| <= abs, or |a - b| <= rel * max(|a|, |b|). Both 0: exactly.
 struct Tolerance {

@@ -69,8 +69,7 @@ SampleTimes sample_times(const EvalOptions& o, const Motion& motion, const Docum
     }
     const double dt = o.dt ? *o.dt : 1 / *o.rate;  // positive and finite (option_checks.hpp)
     const char* name = o.dt ? "--dt" : "--rate";
-    // At least t0 and t1 (SampleTimes::every); a tiny dt can ask for more than a double counts.
-    const double count = std::max(std::floor((t1 - t0) / dt) + 1, t1 > t0 ? 2.0 : 1.0);
+    const double count = SampleTimes::count_every(t0, t1, dt);  // infinite for a dt too tiny to count
     if (!(count <= o.max_samples)) {
         throw UsageError(std::string(name) + " asks for " +
                          (std::isfinite(count) ? number_text(count) : "more than " + number_text(kMaxCount)) +

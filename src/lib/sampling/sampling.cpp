@@ -7,25 +7,40 @@
 
 namespace scriptmotion {
 
+namespace {
+
+// How many times every() gives, and whether the last one is t1 itself.
+struct StepCount {
+    double count;
+    bool exact_end;
+};
+
+StepCount step_count(double t0, double t1, double dt) {
+    if (dt > t1 - t0 && t1 > t0) return {2, true};  // a step longer than the range still gives both ends
+    const double steps = (t1 - t0) / dt;
+    // Past 2^52 steps t0 + k dt no longer tells k from k + 1: a count far above any sampling limit.
+    if (!(steps < 0x1p52)) return {std::floor(steps) + 1, false};
+    const double n = std::round(steps);
+    if (std::abs(t0 + n * dt - t1) <= 1e-9 * dt) return {n + 1, true};
+    double k = std::floor(steps);
+    while (k > 0 && t0 + k * dt > t1) k -= 1;
+    while (t0 + (k + 1) * dt <= t1) k += 1;
+    return {k + 1, false};
+}
+
+}  // namespace
+
+double SampleTimes::count_every(double t0, double t1, double dt) { return step_count(t0, t1, dt).count; }
+
 SampleTimes SampleTimes::every(double t0, double t1, double dt) {
     SampleTimes s;
     s.kind_ = Kind::step;
     s.t0_ = t0;
     s.t1_ = t1;
     s.step_ = dt;
-    const double n = std::round((t1 - t0) / dt);
-    if (dt > t1 - t0 && t1 > t0) {  // a step longer than the range still gives both ends
-        s.count_ = 2;
-        s.exact_end_ = true;
-    } else if (std::abs(t0 + n * dt - t1) <= 1e-9 * dt) {
-        s.count_ = static_cast<std::size_t>(n) + 1;
-        s.exact_end_ = true;
-    } else {
-        double k = std::floor((t1 - t0) / dt);
-        while (k > 0 && t0 + k * dt > t1) k -= 1;
-        while (t0 + (k + 1) * dt <= t1) k += 1;
-        s.count_ = static_cast<std::size_t>(k) + 1;
-    }
+    const StepCount c = step_count(t0, t1, dt);
+    s.count_ = static_cast<std::size_t>(c.count);
+    s.exact_end_ = c.exact_end;
     return s;
 }
 

@@ -17,6 +17,9 @@ public:
     /// t_k = t0 + k dt while t_k <= t1; the last time is exactly t1 when |t0 + n dt - t1| <= 1e-9 dt.
     /// A dt longer than t1 - t0 > 0 gives t0 and t1.
     static SampleTimes every(double t0, double t1, double dt);
+    /// How many times every(t0, t1, dt) gives, exactly, as a double (a tiny dt may ask for more
+    /// than a size_t counts); past 2^52 steps, floor((t1 - t0) / dt) + 1, or infinity.
+    static double count_every(double t0, double t1, double dt);
     /// n >= 2 times evenly spaced over [t0, t1], the first exactly t0, the last exactly t1.
     static SampleTimes evenly(double t0, double t1, std::size_t n);
     /// Exactly these times, in this order.

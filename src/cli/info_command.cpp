@@ -7,6 +7,7 @@
 #include <scriptmotion/base/number_format.hpp>
 #include <scriptmotion/motion/build_motion.hpp>
 #include <scriptmotion/sampling/summary.hpp>
+#include <scriptmotion/sampling/summary_json.hpp>
 #include <scriptmotion/spec/spec.hpp>
 
 #include <iostream>
@@ -17,25 +18,6 @@ namespace {
 
 std::string point(const Vec3& p) {
     return "[" + number_text(p.x) + ", " + number_text(p.y) + ", " + number_text(p.z) + "]";
-}
-
-std::string json_extreme(const Extreme& e) {
-    return "{\"value\":" + number_text(e.value) + ",\"t\":" + number_text(e.time) + ",\"position\":[" +
-           number_text(e.position.x) + "," + number_text(e.position.y) + "," + number_text(e.position.z) + "]}";
-}
-
-std::string json_string(const std::string& s) {
-    std::string out = "\"";
-    for (const char c : s) {
-        if (c == '"' || c == '\\') out += '\\';
-        if (static_cast<unsigned char>(c) < 0x20) {
-            const char* hex = "0123456789abcdef";
-            out += std::string("\\u00") + hex[(c >> 4) & 15] + hex[c & 15];
-            continue;
-        }
-        out += c;
-    }
-    return out + "\"";
 }
 
 }  // namespace
@@ -71,14 +53,7 @@ int run_info(const InfoOptions& o, std::ostream& out) {
                   {"angular speed", "--max-angular-speed", s.max_angular_speed, o.max_angular_speed},
                   {"angular acceleration", "--max-angular-accel", s.max_angular_acceleration, o.max_angular_accel}};
     if (o.json) {
-        out << "{\"name\":" << json_string(motion.name()) << ",\"t0\":" << number_text(s.start_time)
-            << ",\"t1\":" << number_text(s.end_time) << ",\"path_length\":" << number_text(s.path_length)
-            << ",\"path_spans\":" << s.path_spans << ",\"timing_spans\":" << s.timing_spans
-            << ",\"repeat\":" << s.repeat << ",\"min_speed\":" << json_extreme(s.min_speed)
-            << ",\"max_speed\":" << json_extreme(s.max_speed) << ",\"max_acceleration\":" << json_extreme(s.max_acceleration)
-            << ",\"max_angular_speed\":" << json_extreme(s.max_angular_speed)
-            << ",\"max_angular_acceleration\":" << json_extreme(s.max_angular_acceleration)
-            << ",\"max_curvature\":" << json_extreme(s.max_curvature) << "}\n";
+        out << summary_json(motion.name(), s) << '\n';
     } else {
         auto line = [&](const char* what, const Extreme& e) {
             out << what << number_text(e.value) << " at t = " << number_text(e.time) << ", position " << point(e.position)

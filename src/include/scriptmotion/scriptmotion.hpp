@@ -14,6 +14,7 @@
 #include <scriptmotion/output/writers.hpp>
 #include <scriptmotion/sampling/sampling.hpp>
 #include <scriptmotion/sampling/summary.hpp>
+#include <scriptmotion/sampling/summary_json.hpp>
 #include <scriptmotion/spec/source_map.hpp>
 #include <scriptmotion/spec/spec.hpp>
 #include <scriptmotion/version.hpp>

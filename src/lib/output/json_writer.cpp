@@ -1,8 +1,7 @@
 #include <scriptmotion/output/writers.hpp>
 
+#include "base/json_string.hpp"
 #include "output/row_formatter.hpp"
-
-#include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -58,8 +57,7 @@ public:
         : out_(out), buffer_(out), row_(options), items_(sample_layout(options.columns)), document_(info != nullptr) {
         if (!document_) return;
         // nlohmann only escapes the name; numbers go through write_number, as in CSV.
-        const std::string name =
-            nlohmann::json(info->name).dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
+        const std::string name = json_string(info->name);
         buffer_.append("{\"scriptmotion\":1,\"name\":");
         buffer_.append(name.c_str());
         buffer_.append(",\"t0\":");

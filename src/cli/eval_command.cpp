@@ -7,12 +7,12 @@
 
 #include <scriptmotion/base/text_quote.hpp>
 #include <scriptmotion/motion/motion.hpp>
+#include <scriptmotion/output/formats.hpp>
 #include <scriptmotion/output/gltf.hpp>
 #include <scriptmotion/output/writers.hpp>
 #include <scriptmotion/sampling/sampling.hpp>
 
 #include <algorithm>
-#include <stdexcept>
 #include <cerrno>
 #include <charconv>
 #include <cmath>
@@ -25,31 +25,10 @@
 namespace scriptmotion::cli {
 namespace {
 
-std::string format_from_extension(const std::string& path) {
-    const auto dot = path.find_last_of('.');
-    if (dot == std::string::npos || path.find('/', dot) != std::string::npos) return "csv";
-    const std::string ext = path.substr(dot + 1);
-    for (const char* f : {"csv", "tsv", "json", "jsonl", "gltf", "glb"})
-        if (ext == f) return ext;
-    return "csv";
-}
-
-std::unique_ptr<Writer> make_writer(const std::string& format, std::ostream& out, const WriterOptions& options,
-                                    const DocumentInfo& info) {
-    if (format == "csv") return make_delimited_writer(out, options, ',');
-    if (format == "tsv") return make_delimited_writer(out, options, '\t');
-    if (format == "jsonl") return make_json_lines_writer(out, options);
-    if (format == "json") return make_json_writer(out, options, info);
-    throw UsageError("--format: unknown format " + quote_text(format) + " (expected csv, tsv, json, jsonl, gltf or glb)");
-}
-
-// The library's range checks, as usage errors (exit 2).
-void check_in_range(double t, const Motion& motion, const std::string& what) {
-    try {
-        check_in_time_range(motion, t, what);
-    } catch (const std::invalid_argument& e) {
-        throw UsageError(e.what());
-    }
+// The unknown-format error, raised where the writer is made (after the checks before it).
+[[noreturn]] void unknown_format(const std::string& name) {
+    throw UsageError("--format: unknown format " + quote_text(name) + " (expected " + output_format_names(", ", " or ") +
+                     ")");
 }
 
 std::vector<double> parse_time_list(const std::string& list, const Motion& motion) {
@@ -62,7 +41,7 @@ std::vector<double> parse_time_list(const std::string& list, const Motion& motio
         if (!t) {
             throw UsageError("--at item " + std::to_string(times.size() + 1) + ": " + quote_text(item) + " is not a number");
         }
-        check_in_range(*t, motion, "--at");
+        check_in_time_range(motion, *t, "at");
         times.push_back(*t);
         begin = end + 1;
     }
@@ -73,13 +52,9 @@ std::vector<double> parse_time_list(const std::string& list, const Motion& motio
 DocumentInfo window(const EvalOptions& o, const Motion& motion) {
     DocumentInfo info;
     info.name = motion.name();
-    try {
-        const TimeWindow w = checked_window(motion, o.from, o.to);
-        info.t0 = w.t0;
-        info.t1 = w.t1;
-    } catch (const std::invalid_argument& e) {
-        throw UsageError(e.what());
-    }
+    const TimeWindow w = checked_window(motion, o.from, o.to);
+    info.t0 = w.t0;
+    info.t1 = w.t1;
     return info;
 }
 
@@ -95,8 +70,7 @@ SampleTimes sample_times(const EvalOptions& o, const Motion& motion, const Docum
     }
     const double dt = o.dt ? *o.dt : 1 / *o.rate;  // positive and finite (option_checks.hpp)
     const char* name = o.dt ? "--dt" : "--rate";
-    // At least t0 and t1 (SampleTimes::every); a tiny dt can ask for more than a double counts.
-    const double count = std::max(std::floor((t1 - t0) / dt) + 1, t1 > t0 ? 2.0 : 1.0);
+    const double count = SampleTimes::count_every(t0, t1, dt);  // infinite for a dt too tiny to count
     if (!(count <= o.max_samples)) {
         throw UsageError(std::string(name) + " asks for " +
                          (std::isfinite(count) ? number_text(count) : "more than " + number_text(kMaxCount)) +
@@ -149,8 +123,8 @@ void check_times_input(const std::string& path, const std::string& name) {
 
 // Co-process mode: answer each line as it arrives and flush, so a driver can wait for it.
 // The header (CSV/TSV) or document opening (JSON) is flushed before the first line is read.
-void answer_times(std::istream& in, const std::string& name, const Motion& motion, Writer& writer,
-                  OutputFile& out) {
+void answer_times(std::istream& in, const std::string& name, const Motion& motion, const OutputFormat& format,
+                  Writer& writer, OutputFile& out) {
     Sampler sampler(motion);
     std::string line;
     writer.flush();
@@ -166,9 +140,9 @@ void answer_times(std::istream& in, const std::string& name, const Motion& motio
             throw UsageError(where + ": " + quote_text(std::string_view(line).substr(first, last + 1 - first)) +
                              " is not a number");
         }
-        check_in_range(*t, motion, where + ": t");
+        check_in_time_range(motion, *t, where + ": t");
         writer.write(sampler.next(*t));
-        writer.flush();
+        if (format.streams) writer.flush();
         out.check();
     }
     if (in.bad()) throw IoFailure(name + ": cannot read");
@@ -192,7 +166,9 @@ void setup_eval(CLI::App& app, EvalOptions& o) {
             if (a != b) a->excludes(b);
     add_number_option(app, "--from", o.from, kAnyTime, "start of the window to sample");
     add_number_option(app, "--to", o.to, kAnyTime, "end of the window to sample");
-    app.add_option("--format", o.format, "csv, tsv, json, jsonl, gltf or glb (default from -o's extension, else csv)");
+    app.add_option("--format", o.format,
+                   output_format_names(", ", " or ") + " (default from -o's extension, else " +
+                       std::string(default_output_format().name) + ")");
     app.add_option("--columns", o.columns, "comma-separated columns to write, in order");
     add_number_option(app, "--precision", o.precision, kPrecision, "N significant digits instead of shortest round trip");
     app.add_flag("--body-frame", o.body_frame, "angular velocity and acceleration in the body frame");
@@ -217,70 +193,62 @@ int run_eval(const EvalOptions& o) {
     const Motion motion = load_motion(o.spec);
 
     WriterOptions writer_options;
-    if (!o.columns.empty()) {
-        try {
-            writer_options.columns = parse_columns(o.columns);
-        } catch (const std::invalid_argument& e) {
-            throw UsageError(std::string("--columns: ") + e.what());
-        }
-    }
+    if (!o.columns.empty()) writer_options.columns = parse_columns(o.columns);
     writer_options.precision = o.precision;
     writer_options.body_frame = o.body_frame;
-    const std::string format = o.format.empty() ? format_from_extension(o.output) : o.format;
+    const OutputFormat* const output_format =
+        o.format.empty() ? &output_format_of_path(o.output) : find_output_format(o.format);
+    const std::string format = o.format.empty() ? std::string(output_format->name) : o.format;
     const DocumentInfo info = window(o, motion);
-    const bool gltf = format == "gltf" || format == "glb";
+    const bool gltf = output_format != nullptr && output_format->keyframes;  // an unknown format is not glTF
     if (!gltf && (o.tolerance || o.mesh_size || o.no_mesh || o.path_line || o.interpolation != "cubic" || o.up != "y")) {
         throw UsageError("--tolerance, --interpolation, --mesh-size, --no-mesh, --path-line and --up apply to "
                          "--format gltf and glb only");
     }
     GltfWriter* gltf_writer = nullptr;
     const auto open_writer = [&](std::ostream& out) -> std::unique_ptr<Writer> {
-        if (!gltf) return make_writer(format, out, writer_options, info);
-        auto writer = make_gltf_writer(out, motion, gltf_options(o, format), info);
-        gltf_writer = writer.get();
+        if (output_format == nullptr) unknown_format(o.format);
+        const GltfOptions keyframe_options = gltf ? gltf_options(o, format) : GltfOptions{};
+        auto writer = output_format->make(out, {motion, writer_options, keyframe_options, info});
+        gltf_writer = dynamic_cast<GltfWriter*>(writer.get());
         return writer;
     };
-    // The glTF writer refuses times that float32 cannot tell apart, or fewer than two.
-    try {
-        if (!o.times.empty()) {
-            std::ifstream file;
-            if (o.times != "-") {
-                file.open(o.times);
-                if (!file) throw IoFailure(o.times + ": cannot open: " + std::strerror(errno));
-            }
-            const std::string name = o.times == "-" ? "<stdin>" : o.times;
-            check_times_input(o.times, name);
-            std::istream& in = o.times == "-" ? std::cin : file;
-            OutputFile output(o.output, {{o.spec, "spec"}, {o.times, "--times file"}});
-            auto writer = open_writer(output.stream());
-            answer_times(in, name, motion, *writer, output);
-            writer->finish();
-            output.commit();
-            if (gltf_writer) report_gltf(o, gltf_writer->report());
-            return kExitOk;
+    if (!o.times.empty()) {
+        std::ifstream file;
+        if (o.times != "-") {
+            file.open(o.times);
+            if (!file) throw IoFailure(o.times + ": cannot open: " + std::strerror(errno));
         }
-        if (o.tolerance) {  // the keys are planned, with their values, before the file opens
-            const GltfOptions options = gltf_options(o, format);
-            const GltfKeys keys = gltf_keys_within(motion, info.t0, info.t1, *o.tolerance, options.interpolation,
-                                                   static_cast<std::size_t>(std::clamp(o.max_samples, 2.0, double(kMaxGltfKeys))));
-            OutputFile output(o.output, {{o.spec, "spec"}});
-            write_gltf(output.stream(), motion, keys, options, info);
-            output.commit();
-            report_gltf(o, keys.report);
-            return kExitOk;
-        }
-        const SampleTimes times = sample_times(o, motion, info);
-        if (gltf) check_gltf_key_count(times.size());
-        OutputFile output(o.output, {{o.spec, "spec"}});
+        const std::string name = o.times == "-" ? "<stdin>" : o.times;
+        check_times_input(o.times, name);
+        std::istream& in = o.times == "-" ? std::cin : file;
+        OutputFile output(o.output, {{o.spec, "spec"}, {o.times, "--times file"}});
         auto writer = open_writer(output.stream());
-        Sampler(motion).run(times, *writer);
+        answer_times(in, name, motion, *output_format, *writer, output);
         writer->finish();
         output.commit();
         if (gltf_writer) report_gltf(o, gltf_writer->report());
         return kExitOk;
-    } catch (const std::invalid_argument& e) {
-        throw UsageError(e.what());
     }
+    if (o.tolerance) {  // the keys are planned, with their values, before the file opens
+        const GltfOptions options = gltf_options(o, format);
+        const GltfKeys keys = gltf_keys_within(motion, info.t0, info.t1, *o.tolerance, options.interpolation,
+                                               static_cast<std::size_t>(std::clamp(o.max_samples, 2.0, double(kMaxGltfKeys))));
+        OutputFile output(o.output, {{o.spec, "spec"}});
+        write_gltf(output.stream(), motion, keys, options, info);
+        output.commit();
+        report_gltf(o, keys.report);
+        return kExitOk;
+    }
+    const SampleTimes times = sample_times(o, motion, info);
+    if (gltf) check_gltf_key_count(times.size());
+    OutputFile output(o.output, {{o.spec, "spec"}});
+    auto writer = open_writer(output.stream());
+    Sampler(motion).run(times, *writer);
+    writer->finish();
+    output.commit();
+    if (gltf_writer) report_gltf(o, gltf_writer->report());
+    return kExitOk;
 }
 
 }  // namespace scriptmotion::cli

@@ -9,11 +9,13 @@
 #include <scriptmotion/compare/output_table.hpp>
 #include <scriptmotion/motion/build_motion.hpp>
 #include <scriptmotion/motion/motion.hpp>
+#include <scriptmotion/output/columns.hpp>
 #include <scriptmotion/output/gltf.hpp>
 #include <scriptmotion/output/svg_plot.hpp>
 #include <scriptmotion/output/writers.hpp>
 #include <scriptmotion/sampling/sampling.hpp>
 #include <scriptmotion/sampling/summary.hpp>
+#include <scriptmotion/sampling/summary_json.hpp>
 #include <scriptmotion/spec/source_map.hpp>
 #include <scriptmotion/spec/spec.hpp>
 #include <scriptmotion/version.hpp>

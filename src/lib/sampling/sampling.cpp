@@ -1,11 +1,36 @@
 #include <scriptmotion/sampling/sampling.hpp>
 
+#include <scriptmotion/base/error.hpp>
 #include <scriptmotion/base/number_format.hpp>
 
 #include <cmath>
-#include <stdexcept>
 
 namespace scriptmotion {
+
+namespace {
+
+// How many times every() gives, and whether the last one is t1 itself.
+struct StepCount {
+    double count;
+    bool exact_end;
+};
+
+StepCount step_count(double t0, double t1, double dt) {
+    if (dt > t1 - t0 && t1 > t0) return {2, true};  // a step longer than the range still gives both ends
+    const double steps = (t1 - t0) / dt;
+    // Past 2^52 steps t0 + k dt no longer tells k from k + 1: a count far above any sampling limit.
+    if (!(steps < 0x1p52)) return {std::floor(steps) + 1, false};
+    const double n = std::round(steps);
+    if (std::abs(t0 + n * dt - t1) <= 1e-9 * dt) return {n + 1, true};
+    double k = std::floor(steps);
+    while (k > 0 && t0 + k * dt > t1) k -= 1;
+    while (t0 + (k + 1) * dt <= t1) k += 1;
+    return {k + 1, false};
+}
+
+}  // namespace
+
+double SampleTimes::count_every(double t0, double t1, double dt) { return step_count(t0, t1, dt).count; }
 
 SampleTimes SampleTimes::every(double t0, double t1, double dt) {
     SampleTimes s;
@@ -13,19 +38,9 @@ SampleTimes SampleTimes::every(double t0, double t1, double dt) {
     s.t0_ = t0;
     s.t1_ = t1;
     s.step_ = dt;
-    const double n = std::round((t1 - t0) / dt);
-    if (dt > t1 - t0 && t1 > t0) {  // a step longer than the range still gives both ends
-        s.count_ = 2;
-        s.exact_end_ = true;
-    } else if (std::abs(t0 + n * dt - t1) <= 1e-9 * dt) {
-        s.count_ = static_cast<std::size_t>(n) + 1;
-        s.exact_end_ = true;
-    } else {
-        double k = std::floor((t1 - t0) / dt);
-        while (k > 0 && t0 + k * dt > t1) k -= 1;
-        while (t0 + (k + 1) * dt <= t1) k += 1;
-        s.count_ = static_cast<std::size_t>(k) + 1;
-    }
+    const StepCount c = step_count(t0, t1, dt);
+    s.count_ = static_cast<std::size_t>(c.count);
+    s.exact_end_ = c.exact_end;
     return s;
 }
 
@@ -74,18 +89,22 @@ void Sampler::run(const SampleTimes& times, SampleSink& sink) {
     for (std::size_t k = 0; k < times.size(); ++k) sink.write(next(times[k]));
 }
 
-void check_in_time_range(const Motion& motion, double t, const std::string& what) {
+void check_in_time_range(const Motion& motion, double t, const std::string& name) {
     if (!(t >= motion.start_time() && t <= motion.end_time())) {
-        throw std::invalid_argument(what + " = " + number_text(t) + " is outside the motion's time range [" +
-                                    number_text(motion.start_time()) + ", " + number_text(motion.end_time()) + "]");
+        throw ArgumentError({parameter(name), " = " + number_text(t) + " is outside the motion's time range [" +
+                                                  number_text(motion.start_time()) + ", " +
+                                                  number_text(motion.end_time()) + "]"});
     }
 }
 
 TimeWindow checked_window(const Motion& motion, std::optional<double> from, std::optional<double> to) {
     const TimeWindow w{from.value_or(motion.start_time()), to.value_or(motion.end_time())};
-    if (from) check_in_time_range(motion, w.t0, "--from");
-    if (to) check_in_time_range(motion, w.t1, "--to");
-    if (w.t0 > w.t1) throw std::invalid_argument("--from " + number_text(w.t0) + " is after --to " + number_text(w.t1));
+    if (from) check_in_time_range(motion, w.t0, "from");
+    if (to) check_in_time_range(motion, w.t1, "to");
+    if (w.t0 > w.t1) {
+        throw ArgumentError(
+            {parameter("from"), " " + number_text(w.t0) + " is after ", parameter("to"), " " + number_text(w.t1)});
+    }
     return w;
 }
 

@@ -54,7 +54,7 @@ int report_failure(std::ostream& err) {
     } catch (const ArgumentError& e) {
         return print(err, prefix + e.message(flag_of), kExitBadInput);
     } catch (const std::invalid_argument& e) {
-        // The glTF writer and key planner still throw std::invalid_argument, with flag names.
+        // Not scriptmotion's own (its refusals are ArgumentErrors): the text as it is.
         return print(err, prefix + e.what(), kExitBadInput);
     } catch (const OutputTableError& e) {
         return print(err, prefix + e.what(), kExitBadInput);

@@ -63,14 +63,14 @@ public:
 /// a key for .gltf and 290 for .glb, so 2^21 keys stay near 1 GB and a few seconds.
 inline constexpr std::size_t kMaxGltfKeys = 2097152;
 
-/// Throws std::invalid_argument, saying why, when a glTF file of `keys` keys is over kMaxGltfKeys.
+/// Throws ArgumentError, saying why, when a glTF file of `keys` keys is over kMaxGltfKeys.
 void check_gltf_key_count(std::size_t keys);
 
 /// glTF 2.0 (cli.md "glTF"): one scene, a node named after the spec carrying a box, one animation
 /// with a translation and a rotation channel. Keys are at the written states' times rounded to
 /// float32 (glTF stores float32 seconds), where the motion is evaluated again; CUBICSPLINE
 /// tangents are the exact v and dq/dt per second (the viewer multiplies them by the key
-/// interval). write() throws std::invalid_argument when a time is not after the one before in
+/// interval). write() throws ArgumentError when a time is not after the one before in
 /// float32 or past kMaxGltfKeys times, finish() when there are fewer than two keys.
 std::unique_ptr<GltfWriter> make_gltf_writer(std::ostream& out, const Motion& motion, const GltfOptions& options,
                                              const DocumentInfo& info);
@@ -79,14 +79,14 @@ std::unique_ptr<GltfWriter> make_gltf_writer(std::ostream& out, const Motion& mo
 /// (length units for position, radians for rotation): the ends and every breakpoint of the
 /// motion, rounded to float32, then each interval bisected until its errors at 1/4, 1/2 and 3/4
 /// are within tolerance (or within float32 resolution, or the interval cannot be split in
-/// float32). The keys come with their values, ready for write_gltf. Throws std::invalid_argument
+/// float32). The keys come with their values, ready for write_gltf. Throws ArgumentError
 /// if more than max_keys keys would be needed: at once when the breakpoints of the cycles in the
 /// window are more (their count in one cycle times the cycles).
 GltfKeys gltf_keys_within(const Motion& motion, double t0, double t1, double tolerance,
                           GltfInterpolation interpolation, std::size_t max_keys);
 
 /// Writes the glTF asset of `keys` (make_gltf_writer's, for keys chosen elsewhere), assembled
-/// before its first byte is written. Throws std::invalid_argument when there are fewer than two
+/// before its first byte is written. Throws ArgumentError when there are fewer than two
 /// keys, a value exceeds float32, or a GLB file would exceed 4 GiB.
 void write_gltf(std::ostream& out, const Motion& motion, const GltfKeys& keys, const GltfOptions& options,
                 const DocumentInfo& info);

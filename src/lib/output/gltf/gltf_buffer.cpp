@@ -1,5 +1,7 @@
 #include "output/gltf/gltf_buffer.hpp"
 
+#include <scriptmotion/base/error.hpp>
+
 #include <algorithm>
 #include <bit>
 #include <cmath>
@@ -20,9 +22,9 @@ void put_u32(std::string& out, std::uint32_t v) {
 int Buffer::add_floats(const std::vector<float>& data, const char* type, int components, int target, bool bounds) {
     for (float f : data) {
         if (!std::isfinite(f)) {
-            throw std::invalid_argument("glTF stores its numbers as float32, which holds at most 3.4e38: the "
+            throw ArgumentError({"glTF stores its numbers as float32, which holds at most 3.4e38: the "
                                         "motion's positions, velocities or angular rates exceed it; choose "
-                                        "larger length units or smaller time units, or write another format");
+                                        "larger length units or smaller time units, or write another format"});
         }
     }
     const std::size_t offset = bytes_.size();

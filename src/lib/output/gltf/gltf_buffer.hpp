@@ -17,7 +17,7 @@ class Buffer {
 public:
     /// An accessor of data.size() / components elements of `type` ("SCALAR", "VEC3", ...) over
     /// float32 data, with its min and max when `bounds`; target 0: none. Returns its index.
-    /// Throws std::invalid_argument when a value is not finite (beyond float32's range).
+    /// Throws ArgumentError when a value is not finite (beyond float32's range).
     int add_floats(const std::vector<float>& data, const char* type, int components, int target, bool bounds);
     /// An accessor of unsigned short indices (an ELEMENT_ARRAY_BUFFER). Returns its index.
     int add_indices(const std::vector<std::uint16_t>& data);

@@ -1,5 +1,7 @@
 #include "output/gltf/gltf_container.hpp"
 
+#include <scriptmotion/base/error.hpp>
+
 #include "output/gltf/gltf_buffer.hpp"
 
 #include <algorithm>
@@ -42,7 +44,7 @@ void write_glb(std::ostream& out, ordered_json doc, const std::string& bin) {
     doc["buffers"] = ordered_json::array({buffer});
     std::string json = doc.dump(-1, ' ', false, kReplace);
     while (json.size() % 4 != 0) json.push_back(' ');
-    if (json.size() + bin.size() > 0xFFFFFF00u) throw std::invalid_argument("the GLB file would exceed 4 GiB: sample less densely");
+    if (json.size() + bin.size() > 0xFFFFFF00u) throw ArgumentError({"the GLB file would exceed 4 GiB: sample less densely"});
     std::string glb;
     put_u32(glb, 0x46546C67);  // "glTF"
     put_u32(glb, 2);

@@ -13,7 +13,7 @@ namespace scriptmotion::gltf {
 void write_gltf_text(std::ostream& out, nlohmann::ordered_json doc, const std::string& bin);
 
 /// One GLB file: a 12-byte header, the document as a JSON chunk padded with spaces, `bin` (4-aligned)
-/// as a BIN chunk. Throws std::invalid_argument, writing nothing, past GLB's 4 GiB.
+/// as a BIN chunk. Throws ArgumentError, writing nothing, past GLB's 4 GiB.
 void write_glb(std::ostream& out, nlohmann::ordered_json doc, const std::string& bin);
 
 }  // namespace scriptmotion::gltf

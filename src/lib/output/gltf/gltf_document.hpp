@@ -12,7 +12,7 @@
 namespace scriptmotion::gltf {
 
 /// The document of one animated body moving by `keys` (at least two), its data added to
-/// `buffer`; everything but "buffers", which the container adds. Throws std::invalid_argument
+/// `buffer`; everything but "buffers", which the container adds. Throws ArgumentError
 /// when a value is beyond float32's range.
 nlohmann::ordered_json gltf_document(const Motion& motion, const GltfKeys& keys, const GltfOptions& options,
                                      const DocumentInfo& info, Buffer& buffer);

@@ -7,6 +7,7 @@
 #include "output/gltf/key_planner.hpp"
 #include "output/gltf/viewer_curve.hpp"
 
+#include <scriptmotion/base/error.hpp>
 #include <scriptmotion/base/number_format.hpp>
 
 #include <cmath>
@@ -26,13 +27,13 @@ public:
         if (times_.empty()) report_.time_offset = state.time < 0 ? state.time : 0;
         const double t = gltf::float_time(state.time - report_.time_offset);
         if (!std::isfinite(t)) {
-            throw std::invalid_argument("glTF stores times as float32, which holds at most 3.4e38: t = " +
-                                        number_text(state.time) + " exceeds it; choose larger time units");
+            throw ArgumentError({"glTF stores times as float32, which holds at most 3.4e38: t = " +
+                                        number_text(state.time) + " exceeds it; choose larger time units"});
         }
         if (!times_.empty() && !(t > times_.back())) {
-            throw std::invalid_argument("glTF stores times as float32, in which t = " + number_text(state.time) +
+            throw ArgumentError({"glTF stores times as float32, in which t = " + number_text(state.time) +
                                         " is not after the sample before it (" +
-                                        number_text(report_.time_offset + times_.back()) + "): sample less densely");
+                                        number_text(report_.time_offset + times_.back()) + "): sample less densely"});
         }
         check_gltf_key_count(times_.size() + 1);
         times_.push_back(t);
@@ -58,7 +59,7 @@ private:
 
 void write_gltf(std::ostream& out, const Motion& motion, const GltfKeys& keys, const GltfOptions& options,
                 const DocumentInfo& info) {
-    if (keys.keys.size() < 2) throw std::invalid_argument("glTF animation needs at least two sample times");
+    if (keys.keys.size() < 2) throw ArgumentError({"glTF animation needs at least two sample times"});
     gltf::Buffer buffer;
     nlohmann::ordered_json doc = gltf::gltf_document(motion, keys, options, info, buffer);
     if (options.binary) {

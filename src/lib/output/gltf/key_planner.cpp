@@ -2,6 +2,7 @@
 
 #include "output/gltf/viewer_curve.hpp"
 
+#include <scriptmotion/base/error.hpp>
 #include <scriptmotion/base/number_format.hpp>
 #include <scriptmotion/rotation/rotation.hpp>
 
@@ -110,9 +111,11 @@ GltfKeys keys_at(const Motion& motion, const std::vector<double>& key_times, dou
 std::vector<double> breakpoints(const Motion& motion, double t0, double t1, std::size_t max_count) {
     std::optional<std::vector<double>> out = motion.breakpoints(t0, t1, max_count);
     if (!out) {
-        throw std::invalid_argument("the motion has more than " + std::to_string(max_count) +
-                                    " breakpoints in the window, each a key (raise --max-samples, up to glTF's limit of " +
-                                    std::to_string(kMaxGltfKeys) + " keys, or shorten the window with --from/--to)");
+        throw ArgumentError({"the motion has more than " + std::to_string(max_count) +
+                                 " breakpoints in the window, each a key (raise ",
+                             parameter("max_keys"), ", up to glTF's limit of " + std::to_string(kMaxGltfKeys) +
+                                 " keys, or shorten the window with ",
+                             parameter("from"), "/", parameter("to"), ")"});
     }
     return std::move(*out);
 }
@@ -123,16 +126,16 @@ namespace scriptmotion {
 
 void check_gltf_key_count(std::size_t keys) {
     if (keys > kMaxGltfKeys) {
-        throw std::invalid_argument("glTF output keeps every key in memory, so it takes at most " +
-                                    std::to_string(kMaxGltfKeys) + " keys, and " + std::to_string(keys) +
-                                    " were asked for: sample less densely, or write csv or json");
+        throw ArgumentError({"glTF output keeps every key in memory, so it takes at most " +
+                             std::to_string(kMaxGltfKeys) + " keys, and " + std::to_string(keys) +
+                             " were asked for: sample less densely, or write csv or json"});
     }
 }
 
 GltfKeys gltf_keys_within(const Motion& motion, double t0, double t1, double tolerance,
                           GltfInterpolation interpolation, std::size_t max_keys) {
     using namespace gltf;
-    if (!(tolerance > 0) || !std::isfinite(tolerance)) throw std::invalid_argument("the tolerance must be a positive number");
+    if (!(tolerance > 0) || !std::isfinite(tolerance)) throw ArgumentError({"the tolerance must be a positive number"});
     // glTF times are not negative: a window starting before 0 is shifted to start at 0, as the
     // writer does (GltfReport::time_offset).
     const double offset = t0 < 0 ? t0 : 0;
@@ -142,13 +145,13 @@ GltfKeys gltf_keys_within(const Motion& motion, double t0, double t1, double tol
     for (double& t : fixed) t = float_time(t - offset);
     fixed.erase(std::unique(fixed.begin(), fixed.end()), fixed.end());
     if (fixed.size() < 2) {
-        throw std::invalid_argument("the window [" + number_text(t0) + ", " + number_text(t1) +
-                                    "] is a single time in float32: glTF needs at least two keys");
+        throw ArgumentError({"the window [" + number_text(t0) + ", " + number_text(t1) +
+                             "] is a single time in float32: glTF needs at least two keys"});
     }
     const auto too_many = [&] {
-        return std::invalid_argument("--tolerance " + number_text(tolerance) + " needs more than " +
-                                     std::to_string(max_keys) + " keys (raise the tolerance, or --max-samples up to glTF's limit of " +
-                                     std::to_string(kMaxGltfKeys) + " keys)");
+        return ArgumentError({parameter("tolerance"), " " + number_text(tolerance) + " needs more than " +
+                                  std::to_string(max_keys) + " keys (raise the tolerance, or ",
+                              parameter("max_keys"), " up to glTF's limit of " + std::to_string(kMaxGltfKeys) + " keys)"});
     };
     // Float32 rounding of the stored values alone gives errors of about 2^-24 |r| and 2^-23 rad,
     // which more keys cannot reduce: an interval is not split for errors within 4 times that.

@@ -15,7 +15,7 @@ namespace scriptmotion::gltf {
 GltfKeys keys_at(const Motion& motion, const std::vector<double>& key_times, double time_offset,
                  GltfInterpolation interpolation);
 
-/// Motion::breakpoints(t0, t1, max_count), each one a key: throws std::invalid_argument past
+/// Motion::breakpoints(t0, t1, max_count), each one a key: throws ArgumentError past
 /// max_count (naming --max-samples).
 std::vector<double> breakpoints(const Motion& motion, double t0, double t1, std::size_t max_count);
 

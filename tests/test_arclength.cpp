@@ -1,6 +1,7 @@
 // Arc length S(u) and its inverse U(s) against closed forms and an independent long-double
 // Gauss-Legendre quadrature (test_support.hpp).
 
+#include "curve/arclength_layout.hpp"
 #include "curve/double_double.hpp"
 #include "test_support.hpp"
 
@@ -94,13 +95,14 @@ TEST_CASE("arc length: inversion is exact to 1e-14 of the length on a 200-point 
     const double total_error = static_cast<double>(std::fabs(total - arc.length()) / total);
     const double in_order = inversion_error(arc, 20000, false);
     const double shuffled = inversion_error(arc, 5000, true);
-    MESSAGE("200-point path: length " << arc.length() << ", " << arc.panel_count() << " panels, " << arc.segment_count()
-                                      << " segments of U (" << arc.newton_segment_count() << " with Newton); relative errors: length "
+    const ArcLengthCounts counts = arc_length_counts(arc);
+    MESSAGE("200-point path: length " << arc.length() << ", " << counts.panels << " panels, " << counts.segments
+                                      << " segments of U (" << counts.newton_segments << " with Newton); relative errors: length "
                                       << total_error << ", |S(U(s)) - s|/L in order " << in_order << ", shuffled "
                                       << shuffled);
     // A smooth path needs no root finding at run time: every segment's polynomial is within rounding.
-    CHECK(arc.newton_segment_count() == 0);
-    CHECK(arc.segment_count() <= 8 * arc.panel_count());
+    CHECK(counts.newton_segments == 0);
+    CHECK(counts.segments <= 8 * counts.panels);
     CHECK(total_error <= 1e-14);
     CHECK(in_order <= 1e-14);
     CHECK(shuffled <= 1e-14);
@@ -110,7 +112,7 @@ TEST_CASE("arc length: the examples' paths invert to 1e-14 of their length") {
     for (unsigned seed : {1u, 2u, 3u}) {
         const ArcLength arc(to_piecewise(random_path(8, seed)));
         CHECK(inversion_error(arc, 2000, false) <= 1e-14);
-        CHECK(arc.newton_segment_count() == 0);
+        CHECK(arc_length_counts(arc).newton_segments == 0);
     }
 }
 
@@ -129,7 +131,7 @@ TEST_CASE("arc length: U increases with s across the joins of its segments and s
         previous_u = u;
         worst = std::max(worst, static_cast<double>(std::fabs(reference(where.piece, where.x) - s)) / arc.length());
     }
-    MESSAGE(arc.segment_count() << " segments, max |S(U(s)) - s|/L " << worst);
+    MESSAGE(arc_length_counts(arc).segments << " segments, max |S(U(s)) - s|/L " << worst);
     CHECK(worst <= 1e-15);
 }
 
@@ -157,11 +159,12 @@ TEST_CASE("arc length: inversion is exact to 1e-14 of the length where |C'(u)| v
         }
     }
     const double in_order = inversion_error(arc, 20000, false), shuffled = inversion_error(arc, 5000, true);
+    const ArcLengthCounts counts = arc_length_counts(arc);
     MESSAGE("path with |C'| from " << lowest << " to " << highest << " (ratio " << highest / lowest << "): "
-                                   << arc.panel_count() << " panels, " << arc.segment_count() << " segments of U ("
-                                   << arc.newton_segment_count() << " with Newton); |S(U(s)) - s|/L in order " << in_order
+                                   << counts.panels << " panels, " << counts.segments << " segments of U ("
+                                   << counts.newton_segments << " with Newton); |S(U(s)) - s|/L in order " << in_order
                                    << ", shuffled " << shuffled);
-    CHECK(arc.newton_segment_count() == 0);
+    CHECK(counts.newton_segments == 0);
     CHECK(highest / lowest >= 1000);
     CHECK(in_order <= 1e-14);
     CHECK(shuffled <= 1e-14);

@@ -1,6 +1,7 @@
 // The article's degenerate cases: near cusps, stops of the parameterisation, multiple knots,
 // coincident and collinear control points. Evaluation stays finite and exact; validate warns.
 
+#include "curve/arclength_layout.hpp"
 #include "test_support.hpp"
 
 #include <doctest/doctest.h>
@@ -29,11 +30,12 @@ TEST_CASE("degenerate: a near cusp builds quickly, warns, and inverts exactly") 
 path: {bspline: {points: [[0, 0, 0], [3, 0, 0], [0, 0.02, 0], [3, 0.04, 0]]}}
 timing: {constant_speed: {duration: 1}}
 )");
+    const ArcLengthCounts counts = arc_length_counts(motion.arc_length());  // builds every fit
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    MESSAGE("near cusp: " << motion.arc_length().panel_count() << " panels, " << motion.arc_length().segment_count()
-                          << " segments of U (" << motion.arc_length().newton_segment_count() << " with Newton), built in "
+    MESSAGE("near cusp: " << counts.panels << " panels, " << counts.segments
+                          << " segments of U (" << counts.newton_segments << " with Newton), built in "
                           << seconds << " s");
-    CHECK(motion.arc_length().panel_count() <= 4096);
+    CHECK(counts.panels <= 4096);
     CHECK(warnings_of(motion).find("near cusp") != std::string::npos);
     const ReferenceArcLength reference(motion.arc_length().path());
     double worst = 0;

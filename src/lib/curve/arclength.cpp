@@ -1,14 +1,28 @@
 #include <scriptmotion/curve/arclength.hpp>
 
+#include "curve/arclength_layout.hpp"
 #include "curve/double_double.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <exception>
+#include <functional>
+#include <mutex>
 #include <numbers>
+#include <thread>
 #include <type_traits>
 
 namespace scriptmotion {
+
+using arc_length_detail::Fit;
+using arc_length_detail::kInverseDegree;
+using arc_length_detail::kPanelDegree;
+using arc_length_detail::Layout;
+using arc_length_detail::Panel;
+using arc_length_detail::PanelSegments;
+using arc_length_detail::Segment;
+
 namespace {
 
 constexpr int kN = kPanelDegree;
@@ -125,183 +139,24 @@ struct CompensatedSum {
     double value() const { return sum + compensation; }
 };
 
-}  // namespace
-
-ArcLength::ArcLength(const PiecewisePolynomial<3>& path) : path_(path) {
-    for (std::size_t i = 0; i < path_.pieces.size(); ++i) {
-        piece_first_panel_.push_back(panels_.size());
-        double scale = 0;
-        for (int k = 0; k <= 64; ++k) scale = std::max(scale, speed(path_.pieces[i], k / 64.0));
-        std::size_t budget = kPanelBudget;
-        add_panels(i, 0.0, 1.0, 0, scale, budget);
-    }
-    piece_first_panel_.push_back(panels_.size());
-    CompensatedSum running;
-    std::size_t piece = 0;
-    for (auto& panel : panels_) {
-        while (piece <= panel.piece) {
-            if (piece == panel.piece) piece_start_.push_back(running.value());
-            ++piece;
-        }
-        panel.s0 = running.value();
-        panel_start_.push_back(panel.s0);
-        running.add(panel.length);
-    }
-    total_ = running.value();
-    piece_start_.push_back(total_);
-    for (std::size_t k = 0; k < panels_.size(); ++k) add_segments(k, panel_start_[k], panel_end(k), 0);
-    for (const auto& segment : segments_) segment_start_.push_back(segment.s_begin);
-}
-
-double ArcLength::panel_end(std::size_t k) const { return k + 1 < panels_.size() ? panel_start_[k + 1] : total_; }
-
-// Halves [s_begin, s_end] until the polynomial of each half is within rounding of U, or the
-// depth limit is reached (then the segment polishes its polynomial by Newton's method).
-void ArcLength::add_segments(std::size_t k, double s_begin, double s_end, int depth) {
-    const Panel& panel = panels_[k];
-    Segment segment;
-    segment.s_begin = s_begin;
-    segment.s_end = s_end;
-    segment.center = (s_begin + s_end) / 2;
-    segment.inverse_half = 2 / (s_end - s_begin);
-    segment.piece = static_cast<std::uint32_t>(panel.piece);
-    segment.panel = static_cast<std::uint32_t>(k);
-    // A panel of zero length has one point, s_begin, which locate() answers from x_begin.
-    const Fit fit = s_end > s_begin ? fit_segment(panel, segment) : Fit::within_rounding;
-    const double mid = segment.center;
-    if (fit == Fit::too_coarse && depth < kMaxSegmentDepth && mid > s_begin && mid < s_end) {
-        add_segments(k, s_begin, mid, depth + 1);
-        add_segments(k, mid, s_end, depth + 1);
-        return;
-    }
-    segment.newton = fit != Fit::within_rounding;
-    segment.x_begin = s_begin == panel_start_[k] ? panel.x0 : root(panel, s_begin);
-    segment.x_end = s_end == panel_end(k) ? panel.x1 : root(panel, s_end);
-    segments_.push_back(segment);
-}
-
-// Interpolates the exact roots x(sigma) at the Chebyshev points, turns the series into powers
-// of sigma (evaluated by Estrin's scheme at run time) and checks the result, evaluated exactly
-// as locate() does, against exact roots between the nodes: |x - U(s)| |dS/dx| must be within
-// 2^-51 of |x| dS/dx and of the panel's length. That is the rounding of the Newton iteration
-// it replaces, whose root is rounded in x (and in the panel's y) and whose S has the rounding
-// of the panel's series; the polynomial's own sum rounds by an ulp or two of x. A fit that
-// fails although its series has converged (its last two coefficients are below 2^-56 of x)
-// fails by rounding, which halving would not cure.
-ArcLength::Fit ArcLength::fit_segment(const Panel& panel, Segment& segment) const {
-    // sigma as locate() computes it, from the rounded center and scale: s = center + sigma / scale.
-    // The roots in double-double; the series of their differences from one of them in double.
-    const auto& t = tables<kM>();
-    std::array<DoubleDouble, kM + 1> roots{};
-    for (int k = 0; k <= kM; ++k) {
-        roots[k] = x_of(panel, root_y(panel, DoubleDouble(segment.center) + DoubleDouble(t.node[k]) / segment.inverse_half));
-    }
-    const DoubleDouble reference = roots[kM / 2];
-    std::array<double, kM + 1> f{};
-    double largest = 0;
-    for (int k = 0; k <= kM; ++k) {
-        f[k] = static_cast<double>(roots[k] - reference);
-        largest = std::max(largest, std::abs(static_cast<double>(roots[k])));
-    }
-    const std::array<double, kM + 1> chebyshev = chebyshev_coefficients<kM>(f);
-    const auto& powers = chebyshev_powers();
-    std::array<double, kM + 1> monomial{};
-    for (int k = kM; k >= 0; --k) {
-        for (int j = 0; j <= k; ++j) monomial[j] += chebyshev[k] * powers[k][j];
-    }
-    segment.x = monomial;
-    segment.x[0] = static_cast<double>(reference + monomial[0]);
-    const bool converged = std::abs(chebyshev[kM]) + std::abs(chebyshev[kM - 1]) <= 0x1p-56 * largest;
-    const Fit failure = converged ? Fit::rounding : Fit::too_coarse;
-
-    const auto& poly = path_.pieces[panel.piece];
-    constexpr int kChecks = 3 * kM;  // three between each pair of nodes, on average
-    for (int j = 0; j < kChecks; ++j) {
-        const double half = (segment.s_end - segment.s_begin) / 2;
-        const double s = segment.center + half * std::cos(std::numbers::pi * (j + 0.5) / kChecks);
-        const DoubleDouble exact = x_of(panel, root_y(panel, s));
-        const double slope = speed(poly, static_cast<double>(exact));
-        const double error = std::abs(static_cast<double>(DoubleDouble(evaluate(segment, s)) - exact)) * slope;
-        const double tolerance = 0x1p-51 * (std::abs(static_cast<double>(exact)) * slope + panel.length);
-        if (!(error <= tolerance)) return failure;
-    }
-    return Fit::within_rounding;
-}
-
-// The root at s in the panel's y, in double-double for the fits: the double root y, then one
-// Newton step from it on the series evaluated in double-double at that double y (quadratic
-// convergence takes its error of about 1e-16 to about 1e-32), or the whole bracketed
-// iteration in double-double should the step not be that small.
-DoubleDouble ArcLength::root_y(const Panel& panel, const DoubleDouble& s) const {
-    const DoubleDouble target = s - panel.s0;
-    const double start = static_cast<double>(target);
-    const double y = solve(panel, start, 2 * start / panel.length - 1);
-    const double half_width = (panel.x1 - panel.x0) / 2;
-    const double slope = speed(path_.pieces[panel.piece], panel.x0 + half_width * (y + 1)) * half_width;
-    const DoubleDouble correction = (clenshaw<DoubleDouble>(panel.antiderivative, y, panel.terms) - target) / slope;
-    if (!(std::abs(correction.hi) < 1e-12)) return solve(panel, target, target / panel.length * 2 - 1);
-    return DoubleDouble(y) - correction;
-}
-
-double ArcLength::root(const Panel& panel, double s) const { return static_cast<double>(x_of(panel, root_y(panel, s))); }
-
 template <class Real>
-Real ArcLength::x_of(const Panel& panel, Real y) {
+Real x_of(const Panel& panel, Real y) {
     return panel.x0 + (Real{panel.x1} - panel.x0) / 2 * (y + 1);
 }
 
-double ArcLength::evaluate(const Segment& segment, double s) {
+double evaluate(const Segment& segment, double s) {
     return estrin(segment.x, (s - segment.center) * segment.inverse_half);
 }
 
-void ArcLength::add_panels(std::size_t piece, double x0, double x1, int depth, double scale, std::size_t& budget) {
-    const auto& t = tables<kN>();
-    const auto& poly = path_.pieces[piece];
-    std::array<double, kN + 1> f{};
-    double largest = 0;
-    for (int k = 0; k <= kN; ++k) {
-        f[k] = speed(poly, x0 + (x1 - x0) * (t.node[k] + 1) / 2);
-        largest = std::max(largest, f[k]);
-    }
-    const std::array<double, kN + 1> a = chebyshev_coefficients<kN>(f);
-    const double tail = std::abs(a[kN - 1]) + std::abs(a[kN]);
-    if (tail > kTailTolerance * std::max(largest, scale) && depth < kMaxDepth && budget >= 2) {
-        --budget;  // one panel becomes two
-        const double mid = (x0 + x1) / 2;
-        add_panels(piece, x0, mid, depth + 1, scale, budget);
-        add_panels(piece, mid, x1, depth + 1, scale, budget);
-        return;
-    }
-    // Antiderivative of sum a_j T_j: int T_0 = T_1, int T_1 = T_2/4 + c,
-    // int T_j = T_{j+1}/(2(j+1)) - T_{j-1}/(2(j-1)); scaled by dx/dy and pinned to 0 at y = -1.
-    Panel panel;
-    panel.piece = piece;
-    panel.x0 = x0;
-    panel.x1 = x1;
-    auto& b = panel.antiderivative;
-    b[1] += a[0];
-    b[2] += a[1] / 4;
-    for (int j = 2; j <= kN; ++j) {
-        b[j + 1] += a[j] / (2.0 * (j + 1));
-        b[j - 1] -= a[j] / (2.0 * (j - 1));
-    }
-    const double half_width = (x1 - x0) / 2;
-    double at_minus_one = 0;
-    for (int k = 1; k <= kN + 1; ++k) {
-        b[k] *= half_width;
-        at_minus_one += (k % 2 == 0 ? 1.0 : -1.0) * b[k];
-    }
-    b[0] = -at_minus_one;
-    panel.length = clenshaw<double>(b, 1.0);
-    panel.terms = trimmed(b);
-    panels_.push_back(panel);
+template <class Real>
+Real panel_length_to(const Panel& panel, Real y) {
+    return clenshaw<Real>(panel.antiderivative, y, panel.terms);
 }
 
 // Solves panel_length_to(y) = target by Newton's method from y, kept inside the bracket
 // (bisection fallback). The iterates depend only on (target, y).
 template <class Real>
-Real ArcLength::solve(const Panel& panel, Real target, Real y) const {
-    const auto& poly = path_.pieces[panel.piece];
+Real solve(const PolynomialPiece<3>& poly, const Panel& panel, Real target, Real y) {
     const double half_width = (panel.x1 - panel.x0) / 2;
     // A bracket this narrow has reached rounding; after a Newton step this small, the next
     // error (the step squared, by quadratic convergence) is below rounding.
@@ -329,63 +184,334 @@ Real ArcLength::solve(const Panel& panel, Real target, Real y) const {
     return y;
 }
 
-template <class Real>
-Real ArcLength::panel_length_to(const Panel& panel, Real y) const {
-    return clenshaw<Real>(panel.antiderivative, y, panel.terms);
+// The segments of U on one panel (see arclength.hpp): a pure function of the panel and its
+// s range, built on the panel's first lookup.
+class SegmentBuilder {
+public:
+    SegmentBuilder(const PolynomialPiece<3>& poly, const Panel& panel, std::size_t index, double start, double end)
+        : poly_(poly), panel_(panel), index_(index), start_(start), end_(end) {}
+
+    std::vector<Segment> build() {
+        add_segments(start_, end_, 0);
+        return std::move(segments_);
+    }
+
+private:
+    void add_segments(double s_begin, double s_end, int depth);
+    Fit fit_segment(Segment& segment) const;
+    DoubleDouble root_y(const DoubleDouble& s) const;
+    double root(double s) const { return static_cast<double>(x_of(panel_, root_y(s))); }
+
+    const PolynomialPiece<3>& poly_;
+    const Panel& panel_;
+    std::size_t index_;
+    double start_, end_;  // the panel's s range: its s0, and the next panel's
+    std::vector<Segment> segments_;
+};
+
+// Halves [s_begin, s_end] until the polynomial of each half is within rounding of U, or the
+// depth limit is reached (then the segment polishes its polynomial by Newton's method).
+void SegmentBuilder::add_segments(double s_begin, double s_end, int depth) {
+    Segment segment;
+    segment.s_begin = s_begin;
+    segment.s_end = s_end;
+    segment.center = (s_begin + s_end) / 2;
+    segment.inverse_half = 2 / (s_end - s_begin);
+    segment.piece = static_cast<std::uint32_t>(panel_.piece);
+    segment.panel = static_cast<std::uint32_t>(index_);
+    // A panel of zero length has one point, s_begin, which locate() answers from x_begin.
+    const Fit fit = s_end > s_begin ? fit_segment(segment) : Fit::within_rounding;
+    const double mid = segment.center;
+    if (fit == Fit::too_coarse && depth < kMaxSegmentDepth && mid > s_begin && mid < s_end) {
+        add_segments(s_begin, mid, depth + 1);
+        add_segments(mid, s_end, depth + 1);
+        return;
+    }
+    segment.newton = fit != Fit::within_rounding;
+    segment.x_begin = s_begin == start_ ? panel_.x0 : root(s_begin);
+    segment.x_end = s_end == end_ ? panel_.x1 : root(s_end);
+    segments_.push_back(segment);
+}
+
+// Interpolates the exact roots x(sigma) at the Chebyshev points, turns the series into powers
+// of sigma (evaluated by Estrin's scheme at run time) and checks the result, evaluated exactly
+// as locate() does, against exact roots between the nodes: |x - U(s)| |dS/dx| must be within
+// 2^-51 of |x| dS/dx and of the panel's length. That is the rounding of the Newton iteration
+// it replaces, whose root is rounded in x (and in the panel's y) and whose S has the rounding
+// of the panel's series; the polynomial's own sum rounds by an ulp or two of x. A fit that
+// fails although its series has converged (its last two coefficients are below 2^-56 of x)
+// fails by rounding, which halving would not cure.
+Fit SegmentBuilder::fit_segment(Segment& segment) const {
+    // sigma as locate() computes it, from the rounded center and scale: s = center + sigma / scale.
+    // The roots in double-double; the series of their differences from one of them in double.
+    const auto& t = tables<kM>();
+    std::array<DoubleDouble, kM + 1> roots{};
+    for (int k = 0; k <= kM; ++k) {
+        roots[k] = x_of(panel_, root_y(DoubleDouble(segment.center) + DoubleDouble(t.node[k]) / segment.inverse_half));
+    }
+    const DoubleDouble reference = roots[kM / 2];
+    std::array<double, kM + 1> f{};
+    double largest = 0;
+    for (int k = 0; k <= kM; ++k) {
+        f[k] = static_cast<double>(roots[k] - reference);
+        largest = std::max(largest, std::abs(static_cast<double>(roots[k])));
+    }
+    const std::array<double, kM + 1> chebyshev = chebyshev_coefficients<kM>(f);
+    const auto& powers = chebyshev_powers();
+    std::array<double, kM + 1> monomial{};
+    for (int k = kM; k >= 0; --k) {
+        for (int j = 0; j <= k; ++j) monomial[j] += chebyshev[k] * powers[k][j];
+    }
+    segment.x = monomial;
+    segment.x[0] = static_cast<double>(reference + monomial[0]);
+    const bool converged = std::abs(chebyshev[kM]) + std::abs(chebyshev[kM - 1]) <= 0x1p-56 * largest;
+    const Fit failure = converged ? Fit::rounding : Fit::too_coarse;
+
+    constexpr int kChecks = 3 * kM;  // three between each pair of nodes, on average
+    for (int j = 0; j < kChecks; ++j) {
+        const double half = (segment.s_end - segment.s_begin) / 2;
+        const double s = segment.center + half * std::cos(std::numbers::pi * (j + 0.5) / kChecks);
+        const DoubleDouble exact = x_of(panel_, root_y(s));
+        const double slope = speed(poly_, static_cast<double>(exact));
+        const double error = std::abs(static_cast<double>(DoubleDouble(evaluate(segment, s)) - exact)) * slope;
+        const double tolerance = 0x1p-51 * (std::abs(static_cast<double>(exact)) * slope + panel_.length);
+        if (!(error <= tolerance)) return failure;
+    }
+    return Fit::within_rounding;
+}
+
+// The root at s in the panel's y, in double-double for the fits: the double root y, then one
+// Newton step from it on the series evaluated in double-double at that double y (quadratic
+// convergence takes its error of about 1e-16 to about 1e-32), or the whole bracketed
+// iteration in double-double should the step not be that small.
+DoubleDouble SegmentBuilder::root_y(const DoubleDouble& s) const {
+    const Panel& panel = panel_;
+    const DoubleDouble target = s - panel.s0;
+    const double start = static_cast<double>(target);
+    const double y = solve(poly_, panel, start, 2 * start / panel.length - 1);
+    const double half_width = (panel.x1 - panel.x0) / 2;
+    const double slope = speed(poly_, panel.x0 + half_width * (y + 1)) * half_width;
+    const DoubleDouble correction = (clenshaw<DoubleDouble>(panel.antiderivative, y, panel.terms) - target) / slope;
+    if (!(std::abs(correction.hi) < 1e-12)) return solve(poly_, panel, target, target / panel.length * 2 - 1);
+    return DoubleDouble(y) - correction;
+}
+
+// Splits [x0, x1] of a piece until the Chebyshev interpolant of the speed has converged, and
+// appends the panels with the series of their antiderivatives.
+void add_panels(const PolynomialPiece<3>& poly, std::size_t piece, double x0, double x1, int depth, double scale,
+                std::size_t& budget, std::vector<Panel>& panels) {
+    const auto& t = tables<kN>();
+    std::array<double, kN + 1> f{};
+    double largest = 0;
+    for (int k = 0; k <= kN; ++k) {
+        f[k] = speed(poly, x0 + (x1 - x0) * (t.node[k] + 1) / 2);
+        largest = std::max(largest, f[k]);
+    }
+    const std::array<double, kN + 1> a = chebyshev_coefficients<kN>(f);
+    const double tail = std::abs(a[kN - 1]) + std::abs(a[kN]);
+    if (tail > kTailTolerance * std::max(largest, scale) && depth < kMaxDepth && budget >= 2) {
+        --budget;  // one panel becomes two
+        const double mid = (x0 + x1) / 2;
+        add_panels(poly, piece, x0, mid, depth + 1, scale, budget, panels);
+        add_panels(poly, piece, mid, x1, depth + 1, scale, budget, panels);
+        return;
+    }
+    // Antiderivative of sum a_j T_j: int T_0 = T_1, int T_1 = T_2/4 + c,
+    // int T_j = T_{j+1}/(2(j+1)) - T_{j-1}/(2(j-1)); scaled by dx/dy and pinned to 0 at y = -1.
+    Panel panel;
+    panel.piece = piece;
+    panel.x0 = x0;
+    panel.x1 = x1;
+    auto& b = panel.antiderivative;
+    b[1] += a[0];
+    b[2] += a[1] / 4;
+    for (int j = 2; j <= kN; ++j) {
+        b[j + 1] += a[j] / (2.0 * (j + 1));
+        b[j - 1] -= a[j] / (2.0 * (j - 1));
+    }
+    const double half_width = (x1 - x0) / 2;
+    double at_minus_one = 0;
+    for (int k = 1; k <= kN + 1; ++k) {
+        b[k] *= half_width;
+        at_minus_one += (k % 2 == 0 ? 1.0 : -1.0) * b[k];
+    }
+    b[0] = -at_minus_one;
+    panel.length = clenshaw<double>(b, 1.0);
+    panel.terms = trimmed(b);
+    panels.push_back(panel);
+}
+
+// The segments of panel k, built and published on first use. Two threads may both build
+// them; one publishes, the other drops its copy (the same bits).
+const PanelSegments& segments_of(const Layout& layout, const PiecewisePolynomial<3>& path, std::size_t k) {
+    std::atomic<const PanelSegments*>& slot = layout.segments[k];
+    if (const PanelSegments* built = slot.load(std::memory_order_acquire)) return *built;
+    const Panel& panel = layout.panels[k];
+    auto fresh = std::make_unique<PanelSegments>();
+    fresh->segments = SegmentBuilder(path.pieces[panel.piece], panel, k, layout.panel_start[k], layout.panel_end(k)).build();
+    const PanelSegments* expected = nullptr;
+    if (slot.compare_exchange_strong(expected, fresh.get(), std::memory_order_acq_rel, std::memory_order_acquire)) {
+        return *fresh.release();
+    }
+    return *expected;
+}
+
+// Whether s falls in the segment, on its left or right side at its ends (see find_segment).
+bool contains(const Segment& segment, double s, bool left) {
+    return left ? segment.s_begin < s && s <= segment.s_end : segment.s_begin <= s && s < segment.s_end;
+}
+
+// The hint's panel, if the hint names a segment of it (a hint may come from anywhere).
+const PanelSegments* hinted_panel(const Layout& layout, const ArcLengthHint& hint) {
+    if (!(hint.panel < layout.panels.size())) return nullptr;
+    const PanelSegments* built = layout.segments[hint.panel].load(std::memory_order_acquire);
+    if (built == nullptr) return nullptr;
+    const Segment* first = built->segments.data();
+    const bool inside = std::greater_equal<const Segment*>()(hint.segment, first) &&
+                        std::less<const Segment*>()(hint.segment, first + built->segments.size());
+    return inside ? built : nullptr;
+}
+
+// The segment of s: the last one that starts at or before s (left: before s) over the whole
+// path, so the same for every hint. Segments tile [0, length] without gaps, so one that
+// contains s (contains()) is that segment: the hint's neighbours are tried first.
+const Segment& find_segment(const Layout& layout, const PiecewisePolynomial<3>& path, double s, ArcLengthHint& hint,
+                            bool left) {
+    const std::size_t n = layout.panels.size();
+    if (const PanelSegments* built = hinted_panel(layout, hint)) {
+        const std::vector<Segment>& segments = built->segments;
+        const auto j = static_cast<std::size_t>(hint.segment - segments.data());
+        for (std::size_t i : {j, j + 1, j - 1}) {
+            if (i < segments.size() && contains(segments[i], s, left)) {
+                hint.segment = &segments[i];
+                return segments[i];
+            }
+        }
+    }
+    const auto& starts = layout.panel_start;
+    auto it = left ? std::lower_bound(starts.begin(), starts.end(), s) : std::upper_bound(starts.begin(), starts.end(), s);
+    const auto k = static_cast<std::size_t>(it - starts.begin());
+    const std::size_t panel = k == 0 ? 0 : std::min(k - 1, n - 1);
+    const std::vector<Segment>& segments = segments_of(layout, path, panel).segments;
+    auto at = left ? std::lower_bound(segments.begin(), segments.end(), s, [](const Segment& g, double v) { return g.s_begin < v; })
+                   : std::upper_bound(segments.begin(), segments.end(), s, [](double v, const Segment& g) { return v < g.s_begin; });
+    const auto j = static_cast<std::size_t>(at - segments.begin());
+    const Segment& segment = segments[j == 0 ? 0 : std::min(j - 1, segments.size() - 1)];
+    hint.panel = panel;
+    hint.segment = &segment;
+    return segment;
+}
+
+}  // namespace
+
+arc_length_detail::Layout::~Layout() {
+    if (!segments) return;
+    for (std::size_t k = 0; k < panels.size(); ++k) delete segments[k].load(std::memory_order_acquire);
+}
+
+ArcLength::ArcLength(const PiecewisePolynomial<3>& path) : path_(path) {
+    auto layout = std::make_shared<Layout>();
+    std::vector<Panel>& panels = layout->panels;
+    for (std::size_t i = 0; i < path_.pieces.size(); ++i) {
+        layout->piece_first_panel.push_back(panels.size());
+        double scale = 0;
+        for (int k = 0; k <= 64; ++k) scale = std::max(scale, speed(path_.pieces[i], k / 64.0));
+        std::size_t budget = kPanelBudget;
+        add_panels(path_.pieces[i], i, 0.0, 1.0, 0, scale, budget, panels);
+    }
+    layout->piece_first_panel.push_back(panels.size());
+    CompensatedSum running;
+    std::size_t piece = 0;
+    for (auto& panel : panels) {
+        while (piece <= panel.piece) {
+            if (piece == panel.piece) piece_start_.push_back(running.value());
+            ++piece;
+        }
+        panel.s0 = running.value();
+        layout->panel_start.push_back(panel.s0);
+        running.add(panel.length);
+    }
+    total_ = running.value();
+    layout->total = total_;
+    piece_start_.push_back(total_);
+    layout->segments = std::make_unique<std::atomic<const PanelSegments*>[]>(panels.size());  // all null
+    layout_ = std::move(layout);
+}
+
+void ArcLength::prepare() const {
+    if (!layout_) return;
+    const std::size_t n = layout_->panels.size();
+    constexpr std::size_t kChunk = 16;  // panels per claim: a few ms of work
+    std::atomic<std::size_t> next{0};
+    std::exception_ptr failure;
+    std::mutex failure_mutex;
+    auto work = [&] {
+        try {
+            for (std::size_t first; (first = next.fetch_add(kChunk)) < n;) {
+                for (std::size_t k = first; k < std::min(first + kChunk, n); ++k) segments_of(*layout_, path_, k);
+            }
+        } catch (...) {
+            const std::lock_guard<std::mutex> lock(failure_mutex);
+            if (!failure) failure = std::current_exception();
+            next = n;
+        }
+    };
+    const std::size_t threads = std::min<std::size_t>(std::max(1u, std::thread::hardware_concurrency()), n / (4 * kChunk) + 1);
+    std::vector<std::thread> helpers;
+    for (std::size_t i = 1; i < threads; ++i) helpers.emplace_back(work);
+    work();
+    for (auto& helper : helpers) helper.join();
+    if (failure) std::rethrow_exception(failure);
 }
 
 double ArcLength::at(const PathLocation& where) const {
-    const auto first = panels_.begin() + static_cast<std::ptrdiff_t>(piece_first_panel_[where.piece]);
-    const auto last = panels_.begin() + static_cast<std::ptrdiff_t>(piece_first_panel_[where.piece + 1]);
+    const std::vector<Panel>& panels = layout_->panels;
+    const auto first = panels.begin() + static_cast<std::ptrdiff_t>(layout_->piece_first_panel[where.piece]);
+    const auto last = panels.begin() + static_cast<std::ptrdiff_t>(layout_->piece_first_panel[where.piece + 1]);
     auto it = std::upper_bound(first, last, where.x, [](double x, const Panel& p) { return x < p.x0; });
     const Panel& panel = it == first ? *first : *(it - 1);
     const double y = std::clamp(2 * (where.x - panel.x0) / (panel.x1 - panel.x0) - 1, -1.0, 1.0);
     return panel.s0 + panel_length_to(panel, y);
 }
 
-std::size_t ArcLength::newton_segment_count() const {
-    return static_cast<std::size_t>(std::count_if(segments_.begin(), segments_.end(), [](const Segment& g) { return g.newton; }));
-}
-
-std::size_t ArcLength::find_segment(double s, const ArcLengthHint& hint, bool left) const {
-    const std::size_t n = segments_.size();
-    auto contains = [&](std::size_t k) {
-        const double lo = segments_[k].s_begin, hi = segments_[k].s_end;
-        return left ? (lo < s && s <= hi) || (k == 0 && s <= hi) : (lo <= s && s < hi) || (k + 1 == n && s >= lo);
-    };
-    if (hint.segment < n) {
-        if (contains(hint.segment)) return hint.segment;
-        if (hint.segment + 1 < n && contains(hint.segment + 1)) return hint.segment + 1;
-        if (hint.segment > 0 && contains(hint.segment - 1)) return hint.segment - 1;
-    }
-    auto it = left ? std::lower_bound(segment_start_.begin(), segment_start_.end(), s)
-                   : std::upper_bound(segment_start_.begin(), segment_start_.end(), s);
-    const auto k = static_cast<std::size_t>(it - segment_start_.begin());
-    return k == 0 ? 0 : std::min(k - 1, n - 1);
-}
-
-PathLocation ArcLength::locate(double s, ArcLengthHint& hint, bool left) const {
-    // The ends exactly, so that the body starts and stops on the path's end points.
-    if (!(s > 0)) return {panels_.front().piece, panels_.front().x0};
-    if (!(s < total_)) return {panels_.back().piece, panels_.back().x1};
-    // Strictly inside the hint's segment (the common case in order) left and right agree.
-    std::size_t k = hint.segment;
-    if (!(k < segments_.size() && s > segments_[k].s_begin && s < segments_[k].s_end)) k = find_segment(s, hint, left);
-    hint.segment = k;
-    const Segment& segment = segments_[k];
-    double x;
-    if (s == segment.s_begin) {
-        x = segment.x_begin;
-    } else if (s == segment.s_end) {
-        x = segment.x_end;
-    } else {
-        x = evaluate(segment, s);
-        if (segment.newton) {
-            const Panel& panel = panels_[segment.panel];
-            x = x_of(panel, solve(panel, s - panel.s0, (x - panel.x0) / ((panel.x1 - panel.x0) / 2) - 1));
+ArcLengthCounts arc_length_counts(const ArcLength& arc_length) {
+    arc_length.prepare();
+    const Layout& layout = *arc_length.layout_;
+    ArcLengthCounts counts;
+    counts.panels = layout.panels.size();
+    for (std::size_t k = 0; k < counts.panels; ++k) {
+        for (const Segment& g : layout.segments[k].load(std::memory_order_acquire)->segments) {
+            ++counts.segments;
+            if (g.newton) ++counts.newton_segments;
         }
     }
-    return {segment.piece, std::clamp(x, 0.0, 1.0)};
+    return counts;
+}
+
+
+PathLocation ArcLength::locate(double s, ArcLengthHint& hint, bool left) const {
+    const Layout& layout = *layout_;
+    // The ends exactly, so that the body starts and stops on the path's end points.
+    if (!(s > 0)) return {layout.panels.front().piece, layout.panels.front().x0};
+    if (!(s < total_)) return {layout.panels.back().piece, layout.panels.back().x1};
+    // Strictly inside the hint's segment (the common case in order) left and right agree.
+    const Segment* segment = hint.segment;
+    if (!(hinted_panel(layout, hint) != nullptr && s > segment->s_begin && s < segment->s_end)) {
+        segment = &find_segment(layout, path_, s, hint, left);
+    }
+    double x;
+    if (s == segment->s_begin) {
+        x = segment->x_begin;
+    } else if (s == segment->s_end) {
+        x = segment->x_end;
+    } else {
+        x = evaluate(*segment, s);
+        if (segment->newton) {
+            const Panel& panel = layout.panels[segment->panel];
+            x = x_of(panel, solve(path_.pieces[panel.piece], panel, s - panel.s0, (x - panel.x0) / ((panel.x1 - panel.x0) / 2) - 1));
+        }
+    }
+    return {segment->piece, std::clamp(x, 0.0, 1.0)};
 }
 
 }  // namespace scriptmotion

@@ -11,7 +11,9 @@
 #include <doctest/doctest.h>
 
 #include <algorithm>
+#include <cstring>
 #include <random>
+#include <thread>
 
 using namespace scriptmotion;
 using namespace scriptmotion::test;
@@ -168,6 +170,96 @@ TEST_CASE("arc length: inversion is exact to 1e-14 of the length where |C'(u)| v
     CHECK(highest / lowest >= 1000);
     CHECK(in_order <= 1e-14);
     CHECK(shuffled <= 1e-14);
+}
+
+TEST_CASE("arc length: a 3000-point path inverts to rounding, S(U(s)) = s and U(s) the independent root") {
+    // Long enough that s reaches thousands of length units, where a double's ulp of s is large
+    // against a panel and some of the fits near the panels' ends fall back to Newton's method.
+    const ArcLength arc(to_piecewise(random_path(3000, 11)));
+    const ReferenceArcLength reference(arc.path());
+    const auto& starts = arc.piece_starts();
+    std::mt19937_64 rng(3);
+    std::uniform_real_distribution<double> fraction(0, 1);
+    ArcLengthHint hint;
+    double worst_s = 0, worst_u = 0;
+    const int n = 3000;
+    for (int i = 0; i < n; ++i) {
+        const double s = arc.length() * fraction(rng);
+        const PathLocation where = arc.locate(s, hint);
+        // The residual of the reference S at U(s), in units of the rounding of s itself.
+        const long double ulp = std::nextafter(s, INFINITY) - s;
+        worst_s = std::max(worst_s, static_cast<double>(std::fabs(reference(where.piece, where.x) - s) / ulp));
+        // The independent root of the reference S(u) = s: its piece from the reference's own
+        // starts (within rounding of the library's), then Newton's method in long double.
+        std::size_t piece = static_cast<std::size_t>(std::upper_bound(starts.begin(), starts.end(), s) - starts.begin()) - 1;
+        piece = std::min(piece, arc.path().pieces.size() - 1);
+        long double x = (s - starts[piece]) / (starts[piece + 1] - starts[piece]);
+        for (int step = 0; step < 30; ++step) {
+            const long double dx = (reference(piece, x) - s) / piece_speed(arc.path().pieces[piece], x);
+            x -= dx;
+            if (std::fabs(dx) < 1e-19L) break;
+        }
+        // |C(U(s)) - C(u)| in long double (near a piece's end U may answer on the other side of it).
+        auto position = [&](std::size_t k, long double at) {
+            const auto& c = arc.path().pieces[k].coefficients;
+            std::array<long double, 3> p{};
+            for (int d = 0; d < 3; ++d) {
+                for (int j = arc.path().pieces[k].degree; j >= 0; --j) p[d] = p[d] * at + c[j][d];
+            }
+            return p;
+        };
+        const auto a = position(where.piece, where.x), b = position(piece, x);
+        const long double error = std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) + (a[2] - b[2]) * (a[2] - b[2]));
+        worst_u = std::max(worst_u, static_cast<double>(error / ulp));
+    }
+    const ArcLengthCounts counts = arc_length_counts(arc);
+    MESSAGE("3000-point path of length " << arc.length() << ": " << counts.panels << " panels, " << counts.segments
+                                         << " segments (" << counts.newton_segments << " with Newton); worst |S(U(s)) - s| "
+                                         << worst_s << " ulp of s, |C(U(s)) - C(u)| " << worst_u << " ulp of s");
+    CHECK(worst_s <= 4);
+    CHECK(worst_u <= 4);
+}
+
+TEST_CASE("arc length: fits built on first use, from several threads at once, are the bits prepare() builds") {
+    const auto path = to_piecewise(random_path(400, 17));
+    const ArcLength prepared(path);
+    prepared.prepare();
+    const ArcLength lazy(path);
+    const ArcLength copy = lazy;  // shares the fits lazy builds
+    std::vector<double> targets;
+    std::mt19937_64 rng(5);
+    for (int i = 0; i < 20000; ++i) targets.push_back(std::uniform_real_distribution<double>(0, lazy.length())(rng));
+    targets.push_back(lazy.piece_starts()[7]);  // exactly at a piece boundary, from both sides
+    auto same = [](const PathLocation& a, const PathLocation& b) {
+        return a.piece == b.piece && std::memcmp(&a.x, &b.x, sizeof(double)) == 0;
+    };
+    std::vector<int> mismatches(4, 0);
+    std::vector<std::thread> threads;
+    for (int t = 0; t < 4; ++t) {
+        threads.emplace_back([&, t] {
+            const ArcLength& arc = t % 2 == 0 ? lazy : copy;
+            ArcLengthHint hint, reference_hint;
+            for (std::size_t i = 0; i < targets.size(); ++i) {
+                const double s = targets[t < 2 ? i : targets.size() - 1 - i];  // two threads from either end
+                const bool left = i % 3 == 0;
+                if (!same(arc.locate(s, hint, left), prepared.locate(s, reference_hint, left))) ++mismatches[static_cast<std::size_t>(t)];
+            }
+        });
+    }
+    for (auto& thread : threads) thread.join();
+    for (int m : mismatches) CHECK(m == 0);
+    // In order with a hint, the same bits as without one.
+    ArcLengthHint hint;
+    std::sort(targets.begin(), targets.end());
+    int order_mismatches = 0;
+    for (double s : targets) {
+        ArcLengthHint cold;
+        if (!same(lazy.locate(s, hint), prepared.locate(s, cold))) ++order_mismatches;
+    }
+    CHECK(order_mismatches == 0);
+    const ArcLengthCounts a = arc_length_counts(prepared), b = arc_length_counts(lazy);
+    CHECK(a.segments == b.segments);
+    CHECK(a.newton_segments == b.newton_segments);
 }
 
 TEST_CASE("arc length: double-double arithmetic of the fits is exact where it must be") {

@@ -58,18 +58,22 @@ const ChebyshevTables<N>& tables() {
     return t;
 }
 
-// Chebyshev coefficients of the interpolant through values f at the points cos(pi k / N).
+// Chebyshev coefficient j of the interpolant through values f at the points cos(pi k / N).
+template <int N>
+double chebyshev_coefficient(const std::array<double, N + 1>& f, int j) {
+    const auto& t = tables<N>();
+    double sum = 0;
+    for (int k = 0; k <= N; ++k) sum += (k == 0 || k == N ? 0.5 : 1.0) * f[k] * t.cosine[j][k];
+    double a = sum * 2 / N;
+    if (j == 0 || j == N) a /= 2;
+    return a;
+}
+
+// All of them.
 template <int N>
 std::array<double, N + 1> chebyshev_coefficients(const std::array<double, N + 1>& f) {
-    const auto& t = tables<N>();
     std::array<double, N + 1> a{};
-    for (int j = 0; j <= N; ++j) {
-        double sum = 0;
-        for (int k = 0; k <= N; ++k) sum += (k == 0 || k == N ? 0.5 : 1.0) * f[k] * t.cosine[j][k];
-        a[j] = sum * 2 / N;
-    }
-    a[0] /= 2;
-    a[N] /= 2;
+    for (int j = 0; j <= N; ++j) a[j] = chebyshev_coefficient<N>(f, j);
     return a;
 }
 
@@ -307,8 +311,8 @@ void add_panels(const PolynomialPiece<3>& poly, std::size_t piece, double x0, do
         f[k] = speed(poly, x0 + (x1 - x0) * (t.node[k] + 1) / 2);
         largest = std::max(largest, f[k]);
     }
-    const std::array<double, kN + 1> a = chebyshev_coefficients<kN>(f);
-    const double tail = std::abs(a[kN - 1]) + std::abs(a[kN]);
+    // The tail first: a panel that is split needs no other coefficient.
+    const double tail = std::abs(chebyshev_coefficient<kN>(f, kN - 1)) + std::abs(chebyshev_coefficient<kN>(f, kN));
     if (tail > kTailTolerance * std::max(largest, scale) && depth < kMaxDepth && budget >= 2) {
         --budget;  // one panel becomes two
         const double mid = (x0 + x1) / 2;
@@ -318,6 +322,7 @@ void add_panels(const PolynomialPiece<3>& poly, std::size_t piece, double x0, do
     }
     // Antiderivative of sum a_j T_j: int T_0 = T_1, int T_1 = T_2/4 + c,
     // int T_j = T_{j+1}/(2(j+1)) - T_{j-1}/(2(j-1)); scaled by dx/dy and pinned to 0 at y = -1.
+    const std::array<double, kN + 1> a = chebyshev_coefficients<kN>(f);
     Panel panel;
     panel.piece = piece;
     panel.x0 = x0;

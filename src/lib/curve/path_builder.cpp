@@ -59,10 +59,9 @@ std::vector<double> through_parameters(const std::vector<Vec3>& points, Paramete
     return u;
 }
 
-PiecewisePolynomial<3> build_through_path(const std::vector<Vec3>& points, Parameterization parameterization,
-                                          bool closed, const std::string& key,
-                                          const std::function<std::string(std::size_t)>& point_key,
-                                          const SourceMap& source, Diagnostics& warnings) {
+CheckedPath build_through_path(const std::vector<Vec3>& points, Parameterization parameterization, bool closed,
+                               const std::string& key, const std::function<std::string(std::size_t)>& point_key,
+                               const SourceMap& source, Diagnostics& warnings) {
     const std::size_t needed = closed ? 3 : 2;
     if (points.size() < needed) {
         source.fail(key, std::string(closed ? "a closed path" : "a path") + " through points needs at least " +
@@ -108,11 +107,11 @@ PiecewisePolynomial<3> build_through_path(const std::vector<Vec3>& points, Param
     CubicEnds ends;  // natural
     ends.periodic = closed;
     auto path = cubic_through<3>(u, values, {ends, ends, ends});
-    check_path_speed(path, key, source, warnings);
-    return path;
+    std::vector<PieceSpeeds> speeds = check_path_speed(path, key, source, warnings);
+    return {std::move(path), std::move(speeds)};
 }
 
-PiecewisePolynomial<3> build_path(const PathSpec& spec, const SourceMap& source, Diagnostics& warnings) {
+CheckedPath build_path(const PathSpec& spec, const SourceMap& source, Diagnostics& warnings) {
     if (spec.form == PathSpec::Form::through) {
         return build_through_path(spec.points, spec.parameterization, spec.closed, "path.through",
                                   [](std::size_t i) { return "path.through[" + std::to_string(i) + "]"; }, source,
@@ -155,8 +154,8 @@ PiecewisePolynomial<3> build_path(const PathSpec& spec, const SourceMap& source,
     }
     auto path = to_piecewise(spline);
     if (spec.closed) path.pieces.back().end_value = path.pieces.front().coefficients[0];  // the loop closes exactly
-    check_path_speed(path, key + ".points", source, warnings);
-    return path;
+    std::vector<PieceSpeeds> speeds = check_path_speed(path, key + ".points", source, warnings);
+    return {std::move(path), std::move(speeds)};
 }
 
 }  // namespace scriptmotion

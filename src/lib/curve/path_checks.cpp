@@ -86,21 +86,22 @@ ScaledPath scaled_derivatives(const PiecewisePolynomial<3>& path) {
     return out;
 }
 
+// The extremes of a scaled piece on the path's own scale.
+PieceSpeeds unscaled(const SpeedMinimum& m, int exponent) {
+    return {std::scalbn(static_cast<long double>(m.speed), exponent), std::scalbn(static_cast<long double>(m.largest), exponent)};
+}
+
 }  // namespace
 
 std::vector<PieceSpeeds> path_piece_speeds(const PiecewisePolynomial<3>& path) {
     const ScaledPath scaled = scaled_derivatives(path);
     std::vector<PieceSpeeds> out;
-    for (const auto& piece : scaled.path.pieces) {
-        const SpeedMinimum m = speed_extremes(piece);
-        out.push_back({std::scalbn(static_cast<long double>(m.speed), scaled.exponent),
-                       std::scalbn(static_cast<long double>(m.largest), scaled.exponent)});
-    }
+    for (const auto& piece : scaled.path.pieces) out.push_back(unscaled(speed_extremes(piece), scaled.exponent));
     return out;
 }
 
-void check_path_speed(PiecewisePolynomial<3>& path, const std::string& key, const SourceMap& source,
-                      Diagnostics& warnings) {
+std::vector<PieceSpeeds> check_path_speed(PiecewisePolynomial<3>& path, const std::string& key,
+                                          const SourceMap& source, Diagnostics& warnings) {
     const ScaledPath scaled = scaled_derivatives(path);
     if (!scaled.finite) {
         source.fail(key, "the path cannot be held in double precision: its polynomial pieces overflow (the "
@@ -193,6 +194,12 @@ void check_path_speed(PiecewisePolynomial<3>& path, const std::string& key, cons
                                                    number_text(std::scalbn(mean_speed, e))));
         }
     }
+    // The pieces dropped have no derivative coefficients of any size (their |C'| is 0 at the
+    // ends and at its stationary points), so the kept path scales by the same e, and these
+    // are path_piece_speeds(path).
+    std::vector<PieceSpeeds> speeds;
+    for (const SpeedMinimum& m : kept_minima) speeds.push_back(unscaled(m, e));
+    return speeds;
 }
 
 }  // namespace scriptmotion

@@ -18,6 +18,7 @@ namespace {
 // the arc length at the path's breakpoint u_i, so that the body is at p_i at exactly t_i.
 struct KeyedMotion {
     ArcLength arc_length;
+    std::vector<PieceSpeeds> speeds;  // of the path's pieces
     Timing timing;
 };
 
@@ -60,9 +61,9 @@ KeyedMotion keyed_motion(const Spec& spec, Diagnostics& warnings) {
 
     std::vector<Vec3> points;
     for (const KeySpec& k : keys) points.push_back(k.p);
-    const auto path = build_through_path(points, spec.keys_parameterization.value_or(Parameterization::centripetal),
+    CheckedPath path = build_through_path(points, spec.keys_parameterization.value_or(Parameterization::centripetal),
                                          false, "keys", [&](std::size_t i) { return key(i) + ".p"; }, source, warnings);
-    KeyedMotion out{ArcLength(path), {}};
+    KeyedMotion out{ArcLength(path.path), std::move(path.speeds), {}};
     const std::vector<double>& breakpoints = out.arc_length.piece_starts();  // S(u_i), one per key
     TimingSpec timing;
     timing.form = TimingSpec::Form::through;
@@ -82,15 +83,18 @@ Motion build_motion(const Spec& spec) {
     const bool keyed = !spec.keys.empty() || source.locations.contains("keys");  // `keys: []` too
     if (!keyed && !spec.path) source.fail("", "missing key 'path'");
     if (!keyed && !spec.timing) source.fail("", "missing key 'timing'");
+    std::vector<PieceSpeeds> speeds;  // |dC/dx| on each piece of the path, from its checks
     if (keyed) {
         KeyedMotion linear = keyed_motion(spec, motion.warnings_);
         motion.arc_length_ = std::move(linear.arc_length);
+        speeds = std::move(linear.speeds);
         motion.timing_ = std::move(linear.timing);
     }
     if (!keyed) {
-        auto path = build_path(*spec.path, source, motion.warnings_);
+        CheckedPath path = build_path(*spec.path, source, motion.warnings_);
         motion.closed_path_ = spec.path->closed;
-        motion.arc_length_ = ArcLength(path);
+        motion.arc_length_ = ArcLength(path.path);
+        speeds = std::move(path.speeds);
         motion.timing_ = build_timing(*spec.timing, motion.arc_length_.length(), spec.path->closed, source,
                                       motion.warnings_);
         motion.cycle_advance_modulo_ = std::fmod(motion.timing_.cycle_advance(), motion.arc_length_.length());
@@ -106,7 +110,7 @@ Motion build_motion(const Spec& spec) {
             case TimingSpec::Form::ease_in_out: timing_key = "timing.ease_in_out.duration"; break;
         }
     }
-    check_motion_rates(motion.arc_length_.path(), motion.timing_, spec.rotation.form == RotationSpec::Form::follow_path,
+    check_motion_rates(motion.arc_length_.path(), speeds, motion.timing_, spec.rotation.form == RotationSpec::Form::follow_path,
                        path_key, timing_key, source);
     motion.rotation_ = build_rotation(spec, motion.arc_length_, motion.timing_, motion.closed_path_, motion.warnings_);
     return motion;

@@ -115,8 +115,9 @@ constexpr Real kSmallestSine = 1e-6L;
 
 }  // namespace
 
-void check_motion_rates(const PiecewisePolynomial<3>& path, const Timing& timing, bool follow_path,
-                        const std::string& path_key, const std::string& timing_key, const SourceMap& source) {
+void check_motion_rates(const PiecewisePolynomial<3>& path, const std::vector<PieceSpeeds>& speeds, const Timing& timing,
+                        bool follow_path, const std::string& path_key, const std::string& timing_key,
+                        const SourceMap& source) {
     TimingRates most;
     for (const auto& piece : timing.curve().pieces) {
         const TimingRates r = timing_rates(piece);
@@ -138,7 +139,6 @@ void check_motion_rates(const PiecewisePolynomial<3>& path, const Timing& timing
         source.fail(timing_key, "the speed could reach " + magnitude_text(most.speed) + " length units per time unit" +
                                     squared + units);
     }
-    const std::vector<PieceSpeeds> speeds = path_piece_speeds(path);
     const PathBends bends = path_bends(path, speeds);
     const Real centripetal = bends.curvature * most.speed * most.speed;
     if (!(most.acceleration + centripetal <= kLargestRate)) {

@@ -2,11 +2,14 @@
 // The numeric range of the finished motion (scriptmotion-spec(5), NUMERIC RANGE): the rates
 // it can reach, bounded before anything samples it.
 
+#include "curve/path_builder.hpp"
+
 #include <scriptmotion/curve/piecewise.hpp>
 #include <scriptmotion/spec/spec.hpp>
 #include <scriptmotion/timing/timing.hpp>
 
 #include <string>
+#include <vector>
 
 namespace scriptmotion {
 
@@ -15,7 +18,9 @@ namespace scriptmotion {
 /// of the path's sharpest bend), the jerk and, with follow_path, the angular velocity and
 /// acceleration; and with follow_path the path's |dC/dx| within [1e-100, 1e100]. An error at
 /// timing_key (the timing: "timing.through", "keys", ...) or path_key for what exceeds them.
-void check_motion_rates(const PiecewisePolynomial<3>& path, const Timing& timing, bool follow_path,
-                        const std::string& path_key, const std::string& timing_key, const SourceMap& source);
+/// speeds: the extremes of |dC/dx| on each piece (CheckedPath::speeds, path_piece_speeds).
+void check_motion_rates(const PiecewisePolynomial<3>& path, const std::vector<PieceSpeeds>& speeds, const Timing& timing,
+                        bool follow_path, const std::string& path_key, const std::string& timing_key,
+                        const SourceMap& source);
 
 }  // namespace scriptmotion

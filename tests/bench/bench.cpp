@@ -1,6 +1,7 @@
 // scriptmotion benchmark (scripts/bench): the exact evaluation against a lookup table and a
 // naive exact method on the reference path of the performance issue, their accuracy against
-// a 40-digit reference (reference_path.txt), and `eval` to CSV against a to_chars floor.
+// a 40-digit reference (reference_path.txt), `eval` to CSV against a to_chars floor, and the
+// set-up time per span on paths of 10^2 to 10^5 control points.
 // Rounds are interleaved and medians reported; only ratios within one run mean anything.
 
 #include <scriptmotion/curve/bspline.hpp>
@@ -294,6 +295,61 @@ double format_floor(const Motion& motion, int samples) {
     });
 }
 
+// ---------------------------------------------------------------------------------------------
+// Set-up: parse_spec + build_motion (what `scriptmotion validate` does) on smooth random paths
+// of 10^2 .. 10^5 control points, per span; and the fits of the inverse arc length, which
+// build_motion leaves to the first lookup of each panel (ArcLength::prepare() builds them all).
+
+// A random walk of control points (steps of 0.5 to 1.5, turning by less than 90 degrees) as a
+// spec, as scripts/random-spec writes it.
+std::string random_path_spec(std::size_t count, unsigned seed) {
+    std::mt19937_64 rng(seed);
+    std::uniform_real_distribution<double> unit(-1, 1), step(0.5, 1.5);
+    std::string text = "scriptmotion: 1\npath:\n  bspline:\n    points:\n      - [0, 0, 0]\n";
+    double p[3] = {0, 0, 0}, d[3] = {1, 0, 0};
+    char number[32];
+    for (std::size_t i = 1; i < count; ++i) {
+        double turn[3], n = 0;
+        for (int k = 0; k < 3; ++k) {
+            turn[k] = d[k] + 0.8 * unit(rng);
+            n += turn[k] * turn[k];
+        }
+        const double h = step(rng);
+        text += "      - [";
+        for (int k = 0; k < 3; ++k) {
+            d[k] = turn[k] / std::sqrt(n);
+            p[k] += h * d[k];
+            text.append(number, static_cast<std::size_t>(std::to_chars(number, number + sizeof number, p[k]).ptr - number));
+            text += k < 2 ? ", " : "]\n";
+        }
+    }
+    return text + "timing:\n  constant_speed: {start: 0, duration: " + std::to_string(count) + "}\n";
+}
+
+// Medians over the rounds, in seconds per span; 10^5 points are built once per round.
+void print_setup_times(int rounds) {
+    std::printf("\nset-up on a smooth random path, us per span (median of %d rounds; build_motion target <= 10):\n", rounds);
+    std::printf("%10s %8s %12s %14s %16s %20s\n", "points", "spans", "parse_spec", "build_motion", "validate (both)",
+                "fits, prepare()");
+    for (std::size_t count : {std::size_t{100}, std::size_t{1000}, std::size_t{10000}, std::size_t{100000}}) {
+        const std::string text = random_path_spec(count, 1);
+        std::vector<double> parse, build, fits;
+        double spans = 0;
+        for (int r = 0; r < rounds; ++r) {
+            Spec spec;
+            parse.push_back(seconds_of([&] { spec = parse_spec(text, "random.yaml"); }));
+            Motion motion;
+            build.push_back(seconds_of([&] { motion = build_motion(spec); }));
+            spans = static_cast<double>(motion.arc_length().path().pieces.size());
+            // The fits of every panel (several seconds per 10^4 spans): only on the small paths.
+            if (count <= 1000) fits.push_back(seconds_of([&] { motion.arc_length().prepare(); }));
+        }
+        const double p = median(parse) / spans * 1e6, b = median(build) / spans * 1e6;
+        const std::string f = fits.empty() ? "-" : std::to_string(median(fits) / spans * 1e6).substr(0, 6);
+        std::printf("%10zu %8.0f %12.2f %14.2f %16.2f %20s\n", count, spans, p, b, p + b, f.c_str());
+    }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -301,6 +357,7 @@ int main(int argc, char** argv) {
     const std::string reference_file = argc > 2 ? argv[2] : SCRIPTMOTION_BENCH_REFERENCE;
     const int rounds = argc > 3 ? std::atoi(argv[3]) : 5;
     const Motion motion = build_motion(parse_spec(kSpec, "reference.yaml"));
+    motion.arc_length().prepare();  // the fits now, not in the first timed round
     const ArcLength& arc = motion.arc_length();
     const auto& path = arc.path();
     const double L = arc.length(), c = L / 10;
@@ -391,6 +448,7 @@ int main(int argc, char** argv) {
                 kEvalN, ev, fl, fl / ev);
     std::printf("eval peak RSS: 1e3 samples %ld KiB, 1e7 samples %ld KiB, ratio %.3f (target <= 1.10)\n", rss_small,
                 rss_large, static_cast<double>(rss_large) / static_cast<double>(rss_small));
+    print_setup_times(rounds);
     std::printf("(checksum %g)\n", sink);
     return 0;
 }

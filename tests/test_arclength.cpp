@@ -257,6 +257,15 @@ TEST_CASE("arc length: fits built on first use, from several threads at once, ar
         if (!same(lazy.locate(s, hint), prepared.locate(s, cold))) ++order_mismatches;
     }
     CHECK(order_mismatches == 0);
+    // A hint from another path's ArcLength is ignored, not followed.
+    const ArcLength other(to_piecewise(random_path(30, 2)));
+    int foreign_mismatches = 0;
+    for (double s : targets) {
+        ArcLengthHint foreign, cold;
+        (void)other.locate(s * other.length() / lazy.length(), foreign);
+        if (!same(lazy.locate(s, foreign), prepared.locate(s, cold))) ++foreign_mismatches;
+    }
+    CHECK(foreign_mismatches == 0);
     const ArcLengthCounts a = arc_length_counts(prepared), b = arc_length_counts(lazy);
     CHECK(a.segments == b.segments);
     CHECK(a.newton_segments == b.newton_segments);

@@ -346,11 +346,11 @@ void add_panels(const PolynomialPiece<3>& poly, std::size_t piece, double x0, do
     panels.push_back(panel);
 }
 
-// The segments of panel k, built and published on first use. Two threads may both build
-// them; one publishes, the other drops its copy (the same bits).
-const PanelSegments& segments_of(const Layout& layout, const PiecewisePolynomial<3>& path, std::size_t k) {
+// The segments of panel k, built and published. Two threads may both build them; one
+// publishes, the other drops its copy (the same bits).
+[[gnu::noinline]] const PanelSegments& build_segments(const Layout& layout, const PiecewisePolynomial<3>& path,
+                                                      std::size_t k) {
     std::atomic<const PanelSegments*>& slot = layout.segments[k];
-    if (const PanelSegments* built = slot.load(std::memory_order_acquire)) return *built;
     const Panel& panel = layout.panels[k];
     auto fresh = std::make_unique<PanelSegments>();
     fresh->segments = SegmentBuilder(path.pieces[panel.piece], panel, k, layout.panel_start[k], layout.panel_end(k)).build();
@@ -361,30 +361,44 @@ const PanelSegments& segments_of(const Layout& layout, const PiecewisePolynomial
     return *expected;
 }
 
+// The segments of panel k, built on first use.
+const PanelSegments& segments_of(const Layout& layout, const PiecewisePolynomial<3>& path, std::size_t k) {
+    if (const PanelSegments* built = layout.segments[k].load(std::memory_order_acquire)) return *built;
+    return build_segments(layout, path, k);
+}
+
 // Whether s falls in the segment, on its left or right side at its ends (see find_segment).
 bool contains(const Segment& segment, double s, bool left) {
     return left ? segment.s_begin < s && s <= segment.s_end : segment.s_begin <= s && s < segment.s_end;
 }
 
-// The hint's panel, if the hint names a segment of it (a hint may come from anywhere).
-const PanelSegments* hinted_panel(const Layout& layout, const ArcLengthHint& hint) {
-    if (!(hint.panel < layout.panels.size())) return nullptr;
-    const PanelSegments* built = layout.segments[hint.panel].load(std::memory_order_acquire);
-    if (built == nullptr) return nullptr;
-    const Segment* first = built->segments.data();
-    const bool inside = std::greater_equal<const Segment*>()(hint.segment, first) &&
-                        std::less<const Segment*>()(hint.segment, first + built->segments.size());
-    return inside ? built : nullptr;
+// The last segment of a panel that starts at or before s (left: before s); the first always
+// does. Most panels have a few segments: a short scan, else a binary search.
+const Segment& segment_in(const std::vector<Segment>& segments, double s, bool left) {
+    const std::size_t n = segments.size();
+    std::size_t j = 1;
+    if (n <= 8) {
+        if (left) {
+            while (j < n && segments[j].s_begin < s) ++j;
+        } else {
+            while (j < n && segments[j].s_begin <= s) ++j;
+        }
+    } else {
+        auto starts_before = [&](const Segment& g) { return left ? g.s_begin < s : g.s_begin <= s; };
+        j = static_cast<std::size_t>(std::partition_point(segments.begin() + 1, segments.end(), starts_before) - segments.begin());
+    }
+    return segments[j - 1];
 }
 
 // The segment of s: the last one that starts at or before s (left: before s) over the whole
 // path, so the same for every hint. Segments tile [0, length] without gaps, so one that
-// contains s (contains()) is that segment: the hint's neighbours are tried first.
+// contains s (contains()) is that segment: the hint's neighbours are tried first, and the
+// first segment of the next panel. hinted: whether the hint comes from this layout.
 const Segment& find_segment(const Layout& layout, const PiecewisePolynomial<3>& path, double s, ArcLengthHint& hint,
-                            bool left) {
+                            bool left, bool hinted) {
     const std::size_t n = layout.panels.size();
-    if (const PanelSegments* built = hinted_panel(layout, hint)) {
-        const std::vector<Segment>& segments = built->segments;
+    if (hinted) {  // then its panel's segments are built, and its segment is one of them
+        const std::vector<Segment>& segments = layout.segments[hint.panel].load(std::memory_order_acquire)->segments;
         const auto j = static_cast<std::size_t>(hint.segment - segments.data());
         for (std::size_t i : {j, j + 1, j - 1}) {
             if (i < segments.size() && contains(segments[i], s, left)) {
@@ -392,16 +406,20 @@ const Segment& find_segment(const Layout& layout, const PiecewisePolynomial<3>& 
                 return segments[i];
             }
         }
+        if (j + 1 == segments.size() && hint.panel + 1 < n) {
+            const PanelSegments* next = layout.segments[hint.panel + 1].load(std::memory_order_acquire);
+            if (next != nullptr && contains(next->segments.front(), s, left)) {
+                ++hint.panel;
+                hint.segment = next->segments.data();
+                return next->segments.front();
+            }
+        }
     }
     const auto& starts = layout.panel_start;
     auto it = left ? std::lower_bound(starts.begin(), starts.end(), s) : std::upper_bound(starts.begin(), starts.end(), s);
     const auto k = static_cast<std::size_t>(it - starts.begin());
     const std::size_t panel = k == 0 ? 0 : std::min(k - 1, n - 1);
-    const std::vector<Segment>& segments = segments_of(layout, path, panel).segments;
-    auto at = left ? std::lower_bound(segments.begin(), segments.end(), s, [](const Segment& g, double v) { return g.s_begin < v; })
-                   : std::upper_bound(segments.begin(), segments.end(), s, [](double v, const Segment& g) { return v < g.s_begin; });
-    const auto j = static_cast<std::size_t>(at - segments.begin());
-    const Segment& segment = segments[j == 0 ? 0 : std::min(j - 1, segments.size() - 1)];
+    const Segment& segment = segment_in(segments_of(layout, path, panel).segments, s, left);
     hint.panel = panel;
     hint.segment = &segment;
     return segment;
@@ -441,6 +459,8 @@ ArcLength::ArcLength(const PiecewisePolynomial<3>& path) : path_(path) {
     piece_start_.push_back(total_);
     layout->segments = std::make_unique<std::atomic<const PanelSegments*>[]>(panels.size());  // all null
     layout_ = std::move(layout);
+    static std::atomic<std::uint64_t> next_id{1};
+    id_ = next_id.fetch_add(1, std::memory_order_relaxed);
 }
 
 void ArcLength::prepare() const {
@@ -501,8 +521,10 @@ PathLocation ArcLength::locate(double s, ArcLengthHint& hint, bool left) const {
     if (!(s < total_)) return {layout.panels.back().piece, layout.panels.back().x1};
     // Strictly inside the hint's segment (the common case in order) left and right agree.
     const Segment* segment = hint.segment;
-    if (!(hinted_panel(layout, hint) != nullptr && s > segment->s_begin && s < segment->s_end)) {
-        segment = &find_segment(layout, path_, s, hint, left);
+    const bool hinted = hint.arc_length == id_;
+    if (!(hinted && s > segment->s_begin && s < segment->s_end)) {
+        segment = &find_segment(layout, path_, s, hint, left, hinted);
+        hint.arc_length = id_;
     }
     double x;
     if (s == segment->s_begin) {

@@ -21,6 +21,7 @@
 #include <scriptmotion/curve/piecewise.hpp>
 
 #include <cstddef>
+#include <cstdint>
 #include <memory>
 #include <vector>
 
@@ -41,8 +42,9 @@ struct PathLocation {
 /// The segment of the last inversion, so that sequential lookups skip the binary search. The
 /// answer itself never depends on the hint: the same s gives the same bits in any order.
 struct ArcLengthHint {
-    std::size_t panel = static_cast<std::size_t>(-1);      ///< panel of the last answer, or -1 for none
-    const arc_length_detail::Segment* segment = nullptr;  ///< its segment (used only once checked to be one)
+    std::uint64_t arc_length = 0;                         ///< the ArcLength (its copies) that answered, 0 for none
+    std::size_t panel = 0;                                ///< the panel of its answer
+    const arc_length_detail::Segment* segment = nullptr;  ///< and the segment
 };
 
 /// S(u) and U(s) for one path.
@@ -74,6 +76,7 @@ private:
 
     PiecewisePolynomial<3> path_;
     std::shared_ptr<const arc_length_detail::Layout> layout_;  // shared by copies
+    std::uint64_t id_ = 0;  // names layout_ in hints: unique to this ArcLength and its copies
     std::vector<double> piece_start_;
     double total_ = 0;
 };

@@ -353,6 +353,9 @@ NB_MODULE(_scriptmotion, m) {
         .def_prop_ro("path_length", [](const PyMotion& p) { return p.motion.path_length(); })
         .def_ro("warnings", &PyMotion::warnings, "the load's warnings, as the CLI prints them")
         .def(
+            "prepare", [](const PyMotion& p) { p.motion.prepare(); }, nb::call_guard<nb::gil_scoped_release>(),
+            "Builds now, on every core, what sampling would build on first use (long paths).")
+        .def(
             "at",
             [](const PyMotion& p, double t) {
                 check_in_time_range(p.motion, t, "t");

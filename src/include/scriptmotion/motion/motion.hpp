@@ -2,8 +2,11 @@
 // The scripted motion function Y(t) = {r, v, a, q, omega, alpha} of one body.
 //
 // build_motion() (build_motion.hpp) checks every rule of the spec (spec-format.md) and precomputes all that
-// sampling needs; the result is immutable. Motion::at() neither allocates nor fails: a time
-// outside [start_time(), end_time()] is clamped. Where a quantity jumps (the acceleration at a
+// sampling needs; the result is immutable. Motion::at() never fails: a time outside
+// [start_time(), end_time()] is clamped. The inverse arc length's fits are built per panel on
+// the first lookup there (thread-safe, the same bits in any order); after prepare(), which
+// builds them all at once on every core, at() never allocates either: a simulator calls it at
+// start-up. Where a quantity jumps (the acceleration at a
 // knot of a degree-2 path, say) at() returns the limit from the right, except at end_time()
 // where it returns the limit from the left.
 //
@@ -64,6 +67,8 @@ public:
     double start_time() const { return timing_.begin(); }   ///< [T]
     double end_time() const { return timing_.end(); }       ///< [T]
     double path_length() const { return arc_length_.length(); }  ///< [L]
+    /// Builds everything at() would otherwise build on first use, so that at() never allocates.
+    void prepare() const { arc_length_.prepare(); }
     const std::string& name() const { return name_; }
     /// Warnings found while building (near cusps, reversing timing, ...).
     const std::vector<Diagnostic>& warnings() const { return warnings_; }

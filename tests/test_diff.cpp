@@ -5,11 +5,15 @@
 
 #include <scriptmotion/base/number_format.hpp>
 #include <scriptmotion/compare/output_table.hpp>
+#include <scriptmotion/output/writers.hpp>
+#include <scriptmotion/sampling/sampling.hpp>
 
 #include <doctest/doctest.h>
 
 #include <cmath>
 #include <limits>
+#include <sstream>
+#include <utility>
 
 using namespace scriptmotion;
 using namespace scriptmotion::test;
@@ -292,4 +296,37 @@ TEST_CASE("output table: a value passes when it is within either tolerance") {
     CHECK(py.max_rel == doctest::Approx(0.5 / 6.5));
     CHECK(!comparison.agree());
     CHECK(compare_tables(a, b, {0.5, 0}).agree());
+}
+
+TEST_CASE("output table: eval's npy reads back bit for bit, and a broken one is refused by name") {
+    const Motion motion = motion_from_yaml(kConstantSpeedSpec);
+    WriterOptions options;
+    options.columns = parse_columns("t,px,vy,qw,speed");
+    const SampleTimes times = SampleTimes::evenly(motion.start_time(), motion.end_time(), 7);
+    std::ostringstream npy, csv;
+    for (const auto& writer : {make_npy_writer(npy, options, times.size()), make_delimited_writer(csv, options, ',')}) {
+        Sampler(motion).run(times, *writer);
+        writer->finish();
+    }
+    const std::string bytes = npy.str();
+    CHECK(bytes.size() % 64 == (7 * 5 * 8) % 64);  // the header is padded to 64 bytes
+    const OutputTable table = parse_output_table(bytes, "x.npy");
+    CHECK(table.format == TableFormat::npy);
+    CHECK(table.columns == options.columns);
+    REQUIRE(table.rows() == 7);
+    Sampler sampler(motion);
+    for (std::size_t k = 0; k < 7; ++k) {
+        const State s = sampler.next(times[k]);
+        CHECK(table.at(k, 0) == s.time);
+        CHECK(table.at(k, 1) == s.position.x);
+        CHECK(table.at(k, 4) == s.speed());
+    }
+    CHECK(compare_tables(table, parse_output_table(csv.str(), "x.csv"), {}).agree());
+    CHECK_THROWS_WITH_AS(parse_output_table(bytes.substr(0, bytes.size() - 8), "x.npy"),
+                         doctest::Contains("x.npy: npy: "), OutputTableError);
+    std::string renamed = bytes;
+    renamed.replace(renamed.find("'px'"), 4, "'pw'");
+    CHECK_THROWS_WITH_AS(parse_output_table(renamed, "x.npy"), doctest::Contains("unknown column 'pw'"),
+                         OutputTableError);
+    CHECK_THROWS_AS(parse_output_table(bytes.substr(0, 9), "x.npy"), OutputTableError);
 }

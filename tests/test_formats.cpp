@@ -99,7 +99,7 @@ TEST_CASE("formats: each factory writes its format (text formats read back as th
     for (const OutputFormat& format : output_formats()) {
         CAPTURE(format.name);
         std::ostringstream out;
-        auto writer = format.make(out, {motion, text, gltf, info});
+        auto writer = format.make(out, {motion, text, gltf, info, times.size()});
         REQUIRE(writer);
         Sampler(motion).run(times, *writer);
         writer->finish();
@@ -119,7 +119,8 @@ TEST_CASE("formats: each factory writes its format (text formats read back as th
 }
 
 TEST_CASE("formats: every format eval's output reader tells apart is a registry name") {
-    for (const TableFormat f : {TableFormat::csv, TableFormat::tsv, TableFormat::json, TableFormat::jsonl}) {
+    for (const TableFormat f :
+         {TableFormat::csv, TableFormat::tsv, TableFormat::json, TableFormat::jsonl, TableFormat::npy}) {
         const OutputFormat* format = find_output_format(format_name(f));
         REQUIRE(format != nullptr);
         CHECK(!format->keyframes);

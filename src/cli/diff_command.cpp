@@ -38,7 +38,7 @@ void print_aligned(std::ostream& out, const std::vector<std::vector<std::string>
 }  // namespace
 
 void setup_diff(CLI::App& app, DiffOptions& o) {
-    app.add_option("A", o.a, "first output of eval (csv, tsv, json or jsonl; - for standard input)")->required();
+    app.add_option("A", o.a, "first output of eval (csv, tsv, json, jsonl or npy; - for standard input)")->required();
     app.add_option("B", o.b, "second output of eval")->required();
     add_number_option(app, "--abs", o.abs, kNotNegative, "absolute tolerance (default 0)");
     add_number_option(app, "--rel", o.rel, kNotNegative, "relative tolerance, of the larger magnitude (default 0)");

@@ -206,10 +206,17 @@ int run_eval(const EvalOptions& o) {
                          "--format gltf and glb only");
     }
     GltfWriter* gltf_writer = nullptr;
-    const auto open_writer = [&](std::ostream& out) -> std::unique_ptr<Writer> {
+    const auto open_writer = [&](std::ostream& out, std::optional<std::size_t> rows) -> std::unique_ptr<Writer> {
         if (output_format == nullptr) unknown_format(o.format);
         const GltfOptions keyframe_options = gltf ? gltf_options(o, format) : GltfOptions{};
-        auto writer = output_format->make(out, {motion, writer_options, keyframe_options, info});
+        if (!gltf && output_format->binary && o.precision != 0) {
+            throw UsageError("--precision does not apply to --format " + format + " (it stores the doubles themselves)");
+        }
+        if (output_format->needs_rows && !rows) {
+            throw UsageError("--format " + format + " needs the number of rows before the first, so not --times: "
+                             "give --dt, --rate, --samples or --at, or write csv, tsv or jsonl");
+        }
+        auto writer = output_format->make(out, {motion, writer_options, keyframe_options, info, rows});
         gltf_writer = dynamic_cast<GltfWriter*>(writer.get());
         return writer;
     };
@@ -223,7 +230,7 @@ int run_eval(const EvalOptions& o) {
         check_times_input(o.times, name);
         std::istream& in = o.times == "-" ? std::cin : file;
         OutputFile output(o.output, {{o.spec, "spec"}, {o.times, "--times file"}});
-        auto writer = open_writer(output.stream());
+        auto writer = open_writer(output.stream(), std::nullopt);
         answer_times(in, name, motion, *output_format, *writer, output);
         writer->finish();
         output.commit();
@@ -243,7 +250,7 @@ int run_eval(const EvalOptions& o) {
     const SampleTimes times = sample_times(o, motion, info);
     if (gltf) check_gltf_key_count(times.size());
     OutputFile output(o.output, {{o.spec, "spec"}});
-    auto writer = open_writer(output.stream());
+    auto writer = open_writer(output.stream(), times.size());
     Sampler(motion).run(times, *writer);
     writer->finish();
     output.commit();

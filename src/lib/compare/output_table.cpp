@@ -1,5 +1,7 @@
 #include <scriptmotion/compare/output_table.hpp>
 
+#include "compare/npy_table.hpp"
+
 #include <scriptmotion/base/error.hpp>
 #include <scriptmotion/base/number_format.hpp>
 #include <scriptmotion/base/text_quote.hpp>
@@ -360,6 +362,7 @@ const char* format_name(TableFormat format) {
         case TableFormat::tsv: return "tsv";
         case TableFormat::json: return "json";
         case TableFormat::jsonl: return "jsonl";
+        case TableFormat::npy: return "npy";
     }
     return "csv";
 }
@@ -373,6 +376,10 @@ std::optional<std::size_t> OutputTable::find(Column column) const {
 OutputTable parse_output_table(std::string_view text, const std::string& source_name) {
     OutputTable table;
     table.source = source_name;
+    if (is_npy(text)) {
+        parse_npy(text, table);
+        return table;
+    }
     if (text.substr(0, 3) == "\xEF\xBB\xBF") text.remove_prefix(3);  // a byte order mark
     const std::size_t first = text.find_first_not_of(" \t\r\n");
     if (first == std::string_view::npos) throw OutputTableError(source_name + ": empty (not an output of eval)");

@@ -17,6 +17,9 @@ std::unique_ptr<Writer> make_json(std::ostream& out, const WriterContext& c) {
 std::unique_ptr<Writer> make_jsonl(std::ostream& out, const WriterContext& c) {
     return make_json_lines_writer(out, c.text);
 }
+std::unique_ptr<Writer> make_npy(std::ostream& out, const WriterContext& c) {
+    return make_npy_writer(out, c.text, c.rows.value());  // needs_rows: the caller knows the count
+}
 std::unique_ptr<Writer> make_gltf(std::ostream& out, const WriterContext& c) {
     GltfOptions options = c.gltf;
     options.binary = false;
@@ -28,14 +31,17 @@ std::unique_ptr<Writer> make_glb(std::ostream& out, const WriterContext& c) {
     return make_gltf_writer(out, c.motion, options, c.info);
 }
 
-// The glTF writer keeps every key until finish(), so it does not stream.
-constexpr std::array<OutputFormat, 6> kFormats = {{
-    {"csv", {"csv", ""}, true, false, make_csv},
-    {"tsv", {"tsv", ""}, true, false, make_tsv},
-    {"json", {"json", ""}, true, false, make_json},
-    {"jsonl", {"jsonl", ""}, true, false, make_jsonl},
-    {"gltf", {"gltf", ""}, false, true, make_gltf},
-    {"glb", {"glb", ""}, false, true, make_glb},
+// The glTF writer keeps every key until finish(), so it does not stream; npy's header holds
+// the row count, so it cannot answer a co-process either.
+constexpr std::array<OutputFormat, 7> kFormats = {{
+    // name, extensions, streams, keyframes, needs_rows, binary, make
+    {"csv", {"csv", ""}, true, false, false, false, make_csv},
+    {"tsv", {"tsv", ""}, true, false, false, false, make_tsv},
+    {"json", {"json", ""}, true, false, false, false, make_json},
+    {"jsonl", {"jsonl", ""}, true, false, false, false, make_jsonl},
+    {"npy", {"npy", ""}, false, false, true, true, make_npy},
+    {"gltf", {"gltf", ""}, false, true, false, true, make_gltf},
+    {"glb", {"glb", ""}, false, true, false, true, make_glb},
 }};
 
 }  // namespace

@@ -37,9 +37,9 @@ public:
 };
 
 /// The formats eval writes that can be read back.
-enum class TableFormat { csv, tsv, json, jsonl };
+enum class TableFormat { csv, tsv, json, jsonl, npy };
 
-/// "csv", "tsv", "json" or "jsonl".
+/// "csv", "tsv", "json", "jsonl" or "npy".
 const char* format_name(TableFormat format);
 
 /// An eval output: named columns and rows of numbers.

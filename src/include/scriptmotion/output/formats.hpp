@@ -10,6 +10,7 @@
 #include <array>
 #include <iosfwd>
 #include <memory>
+#include <optional>
 #include <span>
 #include <string>
 #include <string_view>
@@ -22,6 +23,7 @@ struct WriterContext {
     const WriterOptions& text;  ///< columns, precision, body frame (formats without keyframes)
     const GltfOptions& gltf;    ///< formats with keyframes
     const DocumentInfo& info;
+    std::optional<std::size_t> rows;  ///< how many states will be written, when known before the first
 };
 
 /// One output format.
@@ -30,10 +32,12 @@ struct OutputFormat {
     std::array<std::string_view, 2> extensions;  ///< extensions of -o that choose it ("" for none)
     bool streams;    ///< each sample leaves when written (co-process answers); else all at finish()
     bool keyframes;  ///< the glTF options apply (GltfOptions); else the text ones (WriterOptions)
+    bool needs_rows; ///< the writer needs WriterContext::rows (its header holds the count: npy)
+    bool binary;     ///< numbers are stored as doubles: --precision does not apply
     std::unique_ptr<Writer> (*make)(std::ostream& out, const WriterContext& context);
 };
 
-/// Every format, the default (csv) first: csv, tsv, json, jsonl, gltf, glb.
+/// Every format, the default (csv) first: csv, tsv, json, jsonl, npy, gltf, glb.
 std::span<const OutputFormat> output_formats();
 /// The format used when neither a name nor an extension chooses one (csv).
 const OutputFormat& default_output_format();

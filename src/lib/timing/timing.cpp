@@ -40,7 +40,8 @@ std::size_t Timing::find_piece(double t, const TimingHint& hint, bool left) cons
     return k == 0 ? 0 : std::min(k - 1, n - 1);
 }
 
-TimingJet Timing::at(double t, TimingHint& hint, bool left) const {
+// at(), inlined into both at() and at_each(): the same operations, so the same bits.
+[[gnu::always_inline]] inline TimingJet Timing::evaluate(double t, TimingHint& hint, bool left) const {
     t = std::clamp(t, begin_, end_);
     // Which cycle: the one starting at t, unless `left` or at the very end.
     double cycle = 0;
@@ -100,6 +101,11 @@ TimingJet Timing::at(double t, TimingHint& hint, bool left) const {
     hint.piece = k;
     hint.x = x;
 
+    return rates(j, cycle);
+}
+
+// S and its rates at time t from the jet of the piece's (t, s) at the x of t.
+[[gnu::always_inline]] inline TimingJet Timing::rates(const Jet<2>& j, double cycle) const {
     const double t1d = j.d1[0], t2d = j.d2[0], t3d = j.d3[0];
     const double s1d = j.d1[1], s2d = j.d2[1], s3d = j.d3[1];
     const double cross = s2d * t1d - s1d * t2d;
@@ -113,6 +119,50 @@ TimingJet Timing::at(double t, TimingHint& hint, bool left) const {
     out.acceleration = cross * r3;
     out.jerk = (s3d * t1d - s1d * t3d) * r4 - 3 * t2d * cross * (r4 * r);
     return out;
+}
+
+// evaluate() for n times strictly inside piece k, whose t(x) is linear, of a timing of one
+// cycle: there it is x = (t - t0) / (t1 - t0) and the jet, in a loop that vectorises; the
+// exact end value of the piece is then set where x rounds to 1.
+template <int D>
+void Timing::linear_run(std::size_t k, const double* t, std::size_t n, TimingJet* out) const {
+    const auto& piece = curve_.pieces[k];
+    const double t0 = spans_[k].t0, t1 = spans_[k].t1;
+    for (std::size_t i = 0; i < n; ++i) {
+        out[i] = rates(piece.template sums_of_degree<D>(std::clamp((t[i] - t0) / (t1 - t0), 0.0, 1.0)), 0);
+    }
+    if (!piece.has_end_value) return;
+    for (std::size_t i = 0; i < n; ++i) {
+        const double x = std::clamp((t[i] - t0) / (t1 - t0), 0.0, 1.0);
+        if (x == 1) out[i] = rates(piece.template jet_of_degree<D>(x), 0);
+    }
+}
+
+TimingJet Timing::at(double t, TimingHint& hint, bool left) const { return evaluate(t, hint, left); }
+
+void Timing::at_each(std::span<const double> times, std::span<TimingJet> out, TimingHint& hint) const {
+    for (std::size_t i = 0; i < times.size();) {
+        // The run of times strictly inside the hint's piece, where left and right agree.
+        const std::size_t k = hint.piece;
+        std::size_t end = i;
+        if (repeat_ == 1 && k < spans_.size() && spans_[k].linear) {
+            while (end < times.size() && times[end] > spans_[k].t0 && times[end] < spans_[k].t1) ++end;
+        }
+        if (end == i) {
+            out[i] = evaluate(times[i], hint, times[i] >= end_);
+            ++i;
+            continue;
+        }
+        switch (curve_.pieces[k].degree) {  // jet()'s choice of its unrolled loop
+            case 2: linear_run<2>(k, &times[i], end - i, &out[i]); break;
+            case 3: linear_run<3>(k, &times[i], end - i, &out[i]); break;
+            case 4: linear_run<4>(k, &times[i], end - i, &out[i]); break;
+            case 5: linear_run<5>(k, &times[i], end - i, &out[i]); break;
+            default: linear_run<1>(k, &times[i], end - i, &out[i]); break;
+        }
+        hint.x = std::clamp((times[end - 1] - spans_[k].t0) / (spans_[k].t1 - spans_[k].t0), 0.0, 1.0);
+        i = end;
+    }
 }
 
 }  // namespace scriptmotion

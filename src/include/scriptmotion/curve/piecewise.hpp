@@ -46,6 +46,14 @@ struct PolynomialPiece {
     /// jet() for a known degree D (<= kMaxDegree).
     template <int D, int Order = 3>
     Jet<Dim> jet_of_degree(double x) const {
+        Jet<Dim> j = sums_of_degree<D, Order>(x);
+        if (has_end_value && x == 1) j.value = end_value;
+        return j;
+    }
+    /// jet_of_degree() without the exact end value: the sums alone, in a loop without branches
+    /// (a loop over samples vectorises; it then sets end_value where x == 1 itself).
+    template <int D, int Order = 3>
+    Jet<Dim> sums_of_degree(double x) const {
         // Each derivative by its own Horner sum of k c_k x^(k-1), ...: then the derivative at
         // x = 0 or 1 is exactly the sum of its coefficients (0 where the ends are at rest),
         // which the joint Horner recurrence would miss by rounding.
@@ -62,7 +70,6 @@ struct PolynomialPiece {
                 j.value[i] = k == D ? c : j.value[i] * x + c;
             }
         }
-        if (has_end_value && x == 1) j.value = end_value;
         return j;
     }
     /// The spline parameter at local x.

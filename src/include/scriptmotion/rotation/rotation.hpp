@@ -3,8 +3,9 @@
 //
 // A form is one alternative of Rotation::Form; Motion::at() calls Rotation::at() once per
 // sample. The dispatch is a switch on the variant's index, inline here: one predictable branch
-// per sample, no call through a table and no exception path. A new form adds its alternative,
-// its case in at(), and its case in build_rotation().
+// per sample, no call through a table and no exception path. Motion::sample() visits the form
+// once per call and calls form_at() for it. A new form adds its alternative, its form_at(), its
+// case in at(), and its case in build_rotation().
 
 #include <scriptmotion/base/math.hpp>
 #include <scriptmotion/rotation/follow_path.hpp>
@@ -34,14 +35,20 @@ public:
     /// q, omega and alpha at one time.
     RotationState at(const RotationInput& in) const {
         switch (form_.index()) {
-            case 1:  // The curve is C2, so the side taken at its knots does not matter.
-                return std::get_if<1>(&form_)->at(std::clamp(in.time, in.begin, in.end), in.at_end);
-            case 2:
-                return std::get_if<2>(&form_)->at(in.tangent, in.curvature, in.curvature_derivative, in.speed,
-                                                  in.acceleration);
-            default:
-                return {std::get_if<0>(&form_)->orientation, {}, {}};
+            case 1: return form_at(*std::get_if<1>(&form_), in);
+            case 2: return form_at(*std::get_if<2>(&form_), in);
+            default: return form_at(*std::get_if<0>(&form_), in);
         }
+    }
+
+    /// at() for one known form: a batch loop visits the form once and calls these per sample.
+    static RotationState form_at(const FixedRotation& form, const RotationInput&) { return {form.orientation, {}, {}}; }
+    static RotationState form_at(const QuaternionSpline& form, const RotationInput& in) {
+        // The curve is C2, so the side taken at its knots does not matter.
+        return form.at(std::clamp(in.time, in.begin, in.end), in.at_end);
+    }
+    static RotationState form_at(const FollowPathFrame& form, const RotationInput& in) {
+        return form.at(in.tangent, in.curvature, in.curvature_derivative, in.speed, in.acceleration);
     }
 
     /// True when at() reads dK/ds, which takes C''' of the path (follow_path).

@@ -13,6 +13,7 @@
 #include <scriptmotion/curve/piecewise.hpp>
 
 #include <cstddef>
+#include <span>
 #include <vector>
 
 namespace scriptmotion {
@@ -50,6 +51,9 @@ public:
     /// S(t) and derivatives. At a breakpoint the piece on the right is used, or with `left`
     /// the piece on the left. t is clamped into [begin(), end()].
     TimingJet at(double t, TimingHint& hint, bool left = false) const;
+    /// out[k] = at(times[k], hint, times[k] >= end()) for each k (the limit from the left at the
+    /// end, as Motion takes it), in one loop. Precondition: out.size() >= times.size().
+    void at_each(std::span<const double> times, std::span<TimingJet> out, TimingHint& hint) const;
     /// The velocity curve of one cycle.
     const PiecewisePolynomial<2>& curve() const { return curve_; }
     int repeat() const { return repeat_; }
@@ -59,6 +63,10 @@ public:
     double cycle_advance() const { return cycle_advance_; }
 
 private:
+    TimingJet evaluate(double t, TimingHint& hint, bool left) const;
+    TimingJet rates(const Jet<2>& jet, double cycle) const;
+    template <int D>
+    void linear_run(std::size_t piece, const double* t, std::size_t n, TimingJet* out) const;
     std::size_t find_piece(double t, const TimingHint& hint, bool left) const;
 
     PiecewisePolynomial<2> curve_;

@@ -24,6 +24,7 @@
 
 #include <cstddef>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -60,6 +61,11 @@ public:
     State at(double t) const;
     /// Y(t), warm-started from the previous call with the same hint (much faster in order).
     State at(double t, SampleHint& hint) const;
+    /// out[k] = at(times[k]) for every k, the same bits, a block of samples at a time (fastest
+    /// when the times increase). Throws std::invalid_argument unless the sizes are equal.
+    void sample(std::span<const double> times, std::span<State> out) const;
+    /// The same, warm-started from `hint` and leaving it as at(t, hint) in turn would.
+    void sample(std::span<const double> times, std::span<State> out, SampleHint& hint) const;
 
     double start_time() const { return timing_.begin(); }   ///< [T]
     double end_time() const { return timing_.end(); }       ///< [T]
@@ -88,6 +94,11 @@ public:
 
 private:
     friend Motion build_motion(const Spec& spec);
+    struct Travel;  // the arc length that the timing reaches on the path
+
+    Travel travel(const TimingJet& timing, bool at_end) const;
+    template <class Form>
+    void sample_form(const Form& form, std::span<const double> times, std::span<State> out, SampleHint& hint) const;
 
     std::string name_;
     ArcLength arc_length_;

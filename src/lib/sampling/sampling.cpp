@@ -2,6 +2,7 @@
 
 #include <scriptmotion/base/number_format.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -60,18 +61,35 @@ double SampleTimes::operator[](std::size_t k) const {
     return list_[k];
 }
 
-State Sampler::next(double t) {
-    State state = motion_->at(t, hint_);
+void Sampler::continue_sign(State& state) {
     if (first_ ? state.orientation.w < 0 : dot(state.orientation, previous_) < 0) {
         state.orientation = -state.orientation;
     }
     previous_ = state.orientation;
     first_ = false;
+}
+
+State Sampler::next(double t) {
+    State state = motion_->at(t, hint_);
+    continue_sign(state);
     return state;
 }
 
 void Sampler::run(const SampleTimes& times, SampleSink& sink) {
-    for (std::size_t k = 0; k < times.size(); ++k) sink.write(next(times[k]));
+    // A block of times at a time through the batch call, in a buffer of fixed size: the same
+    // states as next() gives one by one, faster, and memory does not grow with the count.
+    constexpr std::size_t kBlock = 128;
+    double block_times[kBlock];
+    State block[kBlock];
+    for (std::size_t first = 0; first < times.size(); first += kBlock) {
+        const std::size_t n = std::min(kBlock, times.size() - first);
+        for (std::size_t i = 0; i < n; ++i) block_times[i] = times[first + i];
+        motion_->sample({block_times, n}, {block, n}, hint_);
+        for (std::size_t i = 0; i < n; ++i) {
+            continue_sign(block[i]);
+            sink.write(block[i]);
+        }
+    }
 }
 
 void check_in_time_range(const Motion& motion, double t, const std::string& what) {

@@ -47,10 +47,13 @@ public:
     explicit Sampler(const Motion& motion) : motion_(&motion) {}
     /// The state at t, sign-continuous with the previous sample.
     State next(double t);
-    /// All of `times`, to sink.
+    /// All of `times`, to sink: the states next() would give, computed a block at a time
+    /// (Motion::sample).
     void run(const SampleTimes& times, SampleSink& sink);
 
 private:
+    void continue_sign(State& state);  // the sign of q closest to the previous sample's
+
     const Motion* motion_;
     SampleHint hint_;
     Quat previous_;

@@ -1,6 +1,7 @@
-// scriptmotion benchmark (scripts/bench): the exact evaluation against a lookup table and a
-// naive exact method on the reference path of the performance issue, their accuracy against
-// a 40-digit reference (reference_path.txt), and `eval` to CSV against a to_chars floor.
+// scriptmotion benchmark (scripts/bench): the exact evaluation (batch, hinted, random order)
+// against the plain lookup table of issue 16 and a naive exact method on the reference path,
+// their accuracy against a 40-digit reference (reference_path.txt), and `eval` to CSV against
+// a to_chars floor.
 // Rounds are interleaved and medians reported; only ratios within one run mean anything.
 
 #include <scriptmotion/curve/bspline.hpp>
@@ -9,6 +10,7 @@
 #include <scriptmotion/spec/spec.hpp>
 
 #include <algorithm>
+#include <array>
 #include <charconv>
 #include <chrono>
 #include <cmath>
@@ -18,6 +20,7 @@
 #include <fstream>
 #include <functional>
 #include <random>
+#include <span>
 #include <spawn.h>
 #include <sstream>
 #include <string>
@@ -68,34 +71,66 @@ Linear linear_state(const PolynomialPiece<3>& piece, double x, double c) {
     return {{j.value[0], j.value[1], j.value[2]}, T * c, K * (c * c)};
 }
 
-// Unreal-style table: 10 (s, u) samples per span, linear interpolation of u in s.
-class LookupTable {
+// 16-point Gauss-Legendre on [-1, 1]: the nodes +-kGaussNode[i], weights kGaussWeight[i].
+constexpr double kGaussNode[8] = {0.0950125098376374, 0.2816035507792589, 0.4580167776572274, 0.6178762444026438,
+                                  0.7554044083550030, 0.8656312023878318, 0.9445750230732326, 0.9894009349916499};
+constexpr double kGaussWeight[8] = {0.1894506104550685, 0.1826034150449236, 0.1691565193950025, 0.1495959888165767,
+                                    0.1246289712555339, 0.0951585116824928, 0.0622535239386479, 0.0271524594117541};
+
+// The plain Unreal-style table of issue 16, the baseline of the sampling rows: per span 10
+// pairs (s, u), s by 16-point Gauss-Legendre, a binary search for s, u linearly interpolated,
+// then the span's cubic jet from its power-basis coefficients and v = T c, a = K c^2.
+class PlainTable {
 public:
-    LookupTable(const ArcLength& arc, int per_span) : arc_(arc) {
-        const auto& pieces = arc.path().pieces;
-        for (std::size_t k = 0; k < pieces.size(); ++k) {
-            for (int i = 0; i < per_span; ++i) {
-                const double x = static_cast<double>(i) / per_span;
-                s_.push_back(arc.at({k, x}));
-                where_.push_back({k, x});
+    static constexpr int kPerSpan = 10;
+    explicit PlainTable(const PiecewisePolynomial<3>& path) {
+        for (const auto& piece : path.pieces) {
+            std::array<Vec3, 4> c{};
+            for (int k = 0; k <= std::min(piece.degree, 3); ++k) c[k] = {piece.coefficients[k][0], piece.coefficients[k][1], piece.coefficients[k][2]};
+            cubic_.push_back(c);
+        }
+        double s = 0;
+        for (std::size_t k = 0; k < cubic_.size(); ++k) {
+            for (int i = 0; i < kPerSpan; ++i) {
+                s_.push_back(s);
+                u_.push_back(static_cast<double>(k) + static_cast<double>(i) / kPerSpan);
+                const double half = 0.5 / kPerSpan, mid = (i + 0.5) / kPerSpan;
+                double sum = 0;
+                for (int g = 0; g < 8; ++g) {
+                    for (double sign : {-1.0, 1.0}) sum += kGaussWeight[g] * norm(jet(k, mid + sign * half * kGaussNode[g]).d1);
+                }
+                s += sum * half;
             }
         }
-        s_.push_back(arc.length());
-        where_.push_back({pieces.size() - 1, 1.0});
+        s_.push_back(s);
+        u_.push_back(static_cast<double>(cubic_.size()));
+    }
+    struct CubicJet {
+        Vec3 p, d1, d2;
+    };
+    CubicJet jet(std::size_t span, double x) const {
+        const auto& c = cubic_[span];
+        return {((c[3] * x + c[2]) * x + c[1]) * x + c[0], (c[3] * (3 * x) + c[2] * 2) * x + c[1], c[3] * (6 * x) + c[2] * 2};
     }
     PathLocation locate(double s) const {
         const auto it = std::upper_bound(s_.begin(), s_.end(), s);
         const std::size_t i = std::min<std::size_t>(static_cast<std::size_t>(std::max<std::ptrdiff_t>(it - s_.begin() - 1, 0)), s_.size() - 2);
-        const double w = (s - s_[i]) / (s_[i + 1] - s_[i]);
-        const PathLocation a = where_[i], b = where_[i + 1];
-        const double xb = b.piece == a.piece ? b.x : 1.0;
-        return {a.piece, a.x + w * (xb - a.x)};
+        const double u = u_[i] + (s - s_[i]) / (s_[i + 1] - s_[i]) * (u_[i + 1] - u_[i]);
+        const std::size_t span = std::min(static_cast<std::size_t>(u), cubic_.size() - 1);
+        return {span, u - static_cast<double>(span)};
+    }
+    // p, v = T c and a = K c^2 at arc length s (K is the same in x as in u: no scale needed).
+    Linear at(double s, double c) const {
+        const PathLocation w = locate(s);
+        const CubicJet j = jet(w.piece, w.x);
+        const double n2 = dot(j.d1, j.d1);
+        const Vec3 T = j.d1 * (1 / std::sqrt(n2));
+        return {j.p, T * c, (j.d2 - T * dot(j.d2, T)) * (c * c / n2)};
     }
 
 private:
-    const ArcLength& arc_;
-    std::vector<double> s_;
-    std::vector<PathLocation> where_;
+    std::vector<std::array<Vec3, 4>> cubic_;
+    std::vector<double> s_, u_;
 };
 
 // The naive exact method: S(u) integrated from the path start for every evaluation, with
@@ -106,10 +141,6 @@ class NaiveExact {
 public:
     NaiveExact(const PiecewisePolynomial<3>& path, int subdivisions) : path_(path), subdivisions_(subdivisions) {}
     double length_to(std::size_t piece, double x) const {
-        static const double node[8] = {0.0950125098376374, 0.2816035507792589, 0.4580167776572274, 0.6178762444026438,
-                                       0.7554044083550030, 0.8656312023878318, 0.9445750230732326, 0.9894009349916499};
-        static const double weight[8] = {0.1894506104550685, 0.1826034150449236, 0.1691565193950025, 0.1495959888165767,
-                                         0.1246289712555339, 0.0951585116824928, 0.0622535239386479, 0.0271524594117541};
         double s = 0, compensation = 0;  // Neumaier's sum over the parts: rounding stays below 1e-16 L
         for (std::size_t k = 0; k <= piece; ++k) {
             const double end = k == piece ? x : 1.0, part = end / subdivisions_;
@@ -118,8 +149,8 @@ public:
                 double sum = 0;
                 for (int i = 0; i < 8; ++i) {
                     for (double sign : {-1.0, 1.0}) {
-                        const auto j = path_.pieces[k].jet<1>(mid + sign * half * node[i]);
-                        sum += weight[i] * std::sqrt(j.d1[0] * j.d1[0] + j.d1[1] * j.d1[1] + j.d1[2] * j.d1[2]);
+                        const auto j = path_.pieces[k].jet<1>(mid + sign * half * kGaussNode[i]);
+                        sum += kGaussWeight[i] * std::sqrt(j.d1[0] * j.d1[0] + j.d1[1] * j.d1[1] + j.d1[2] * j.d1[2]);
                     }
                 }
                 const double v = sum * half, t = s + v;
@@ -304,7 +335,6 @@ int main(int argc, char** argv) {
     const ArcLength& arc = motion.arc_length();
     const auto& path = arc.path();
     const double L = arc.length(), c = L / 10;
-    const LookupTable table(arc, 10);
     const Reference ref = read_reference(reference_file);
     // The naive method with the fewest Gauss-Legendre parts per span that is exact to 1e-15 L.
     int parts = 1;
@@ -328,22 +358,39 @@ int main(int argc, char** argv) {
     shuffled = times;
     std::shuffle(shuffled.begin(), shuffled.end(), std::mt19937_64(1));
 
+    // The sampling rows, interleaved round by round. Each stores its whole result (the table
+    // p, v, a; the exact methods the whole State) into a ring of 4096 entries, as a caller would.
     double sink = 0;
-    std::vector<double> sequential, random_order, lut, naive_time, romberg_time;
+    const PlainTable plain(path);
+    constexpr std::size_t kRing = 4096;
+    std::vector<Linear> plain_ring(kRing);
+    std::vector<State> state_ring(kRing);
+    const auto batch = [&](const std::vector<double>& t) {
+        SampleHint hint;
+        for (std::size_t k = 0; k < t.size(); k += kRing) {
+            const std::size_t n = std::min(kRing, t.size() - k);
+            motion.sample(std::span(t).subspan(k, n), std::span(state_ring).first(n), hint);
+        }
+    };
+    std::vector<double> plain_time, batch_time, hinted_time, batch_random_time, random_time, naive_time, romberg_time;
     for (int r = 0; r < rounds; ++r) {
-        sequential.push_back(seconds_of([&] {
+        plain_time.push_back(seconds_of([&] {
+            for (std::size_t k = 0; k < times.size(); ++k) plain_ring[k % kRing] = plain.at(c * times[k], c);
+        }) / kN);
+        sink += plain_ring[static_cast<std::size_t>(r)].a.x;
+        batch_time.push_back(seconds_of([&] { batch(times); }) / kN);
+        sink += state_ring[static_cast<std::size_t>(r)].acceleration.x;
+        hinted_time.push_back(seconds_of([&] {
             SampleHint hint;
-            for (double t : times) sink += motion.at(t, hint).acceleration.x;
+            for (std::size_t k = 0; k < times.size(); ++k) state_ring[k % kRing] = motion.at(times[k], hint);
         }) / kN);
-        random_order.push_back(seconds_of([&] {
-            for (double t : shuffled) sink += motion.at(t).acceleration.x;
+        sink += state_ring[static_cast<std::size_t>(r)].acceleration.x;
+        batch_random_time.push_back(seconds_of([&] { batch(shuffled); }) / kN);
+        sink += state_ring[static_cast<std::size_t>(r)].acceleration.x;
+        random_time.push_back(seconds_of([&] {
+            for (std::size_t k = 0; k < shuffled.size(); ++k) state_ring[k % kRing] = motion.at(shuffled[k]);
         }) / kN);
-        lut.push_back(seconds_of([&] {
-            for (double t : times) {
-                const PathLocation w = table.locate(c * t);
-                sink += linear_state(path.pieces[w.piece], w.x, c).a.x;
-            }
-        }) / kN);
+        sink += state_ring[static_cast<std::size_t>(r)].acceleration.x;
         naive_time.push_back(seconds_of([&] {
             for (int i = 0; i < kNaiveN; ++i) {
                 const PathLocation w = naive.locate(c * times[static_cast<std::size_t>(i) * (kN / kNaiveN)]);
@@ -357,9 +404,10 @@ int main(int argc, char** argv) {
             }
         }) / kRombergN);
     }
+    // The batch call gives the bits of at(): its accuracy is at()'s, warm or cold.
     const Accuracy exact = accuracy(ref, path, [&](double s) { ArcLengthHint h; return arc.locate(s, h); });
     const Accuracy exact_warm = [&] { ArcLengthHint h; return accuracy(ref, path, [&](double s) { return arc.locate(s, h); }); }();
-    const Accuracy table_accuracy = accuracy(ref, path, [&](double s) { return table.locate(s); });
+    const Accuracy plain_accuracy = accuracy(ref, path, [&](double s) { return plain.locate(s); });
     const Accuracy naive_accuracy = accuracy(ref, path, [&](double s) { return naive.locate(s); });
     const Accuracy romberg_accuracy = accuracy(ref, path, [&](double s) { return romberg.locate(s); });
 
@@ -371,23 +419,32 @@ int main(int argc, char** argv) {
     }
     std::remove(spec_file);
 
-    const double seq = median(sequential), rnd = median(random_order), tab = median(lut), nai = median(naive_time),
+    const double tab = median(plain_time), bat = median(batch_time), seq = median(hinted_time),
+                 bat_rnd = median(batch_random_time), rnd = median(random_time), nai = median(naive_time),
                  rom = median(romberg_time);
     std::printf("scriptmotion benchmark: reference path (10 control points, 7 spans, length %.6f), %d rounds, medians\n\n", L, rounds);
     const std::string naive_name = "naive exact, GL16 x" + std::to_string(naive.subdivisions()) + " per span";
-    std::printf("%-36s %12s %14s %14s\n", "method (position, velocity, accel)", "ns/sample", "max|S(u)-s|/L", "max|dp|/L");
-    std::printf("%-36s %12.1f %14.1e %14.1e\n", "exact, sequential (warm start)", seq * 1e9, exact_warm.arc, exact_warm.position);
-    std::printf("%-36s %12.1f %14.1e %14.1e\n", "exact, random order (cold)", rnd * 1e9, exact.arc, exact.position);
-    std::printf("%-36s %12.1f %14.1e %14.1e\n", "lookup table, 10 per span", tab * 1e9, table_accuracy.arc, table_accuracy.position);
-    std::printf("%-36s %12.1f %14.1e %14.1e\n", naive_name.c_str(), nai * 1e9, naive_accuracy.arc, naive_accuracy.position);
-    std::printf("%-36s %12.1f %14.1e %14.1e\n", "GTE GetTime style (Romberg 8, bisect)", rom * 1e9, romberg_accuracy.arc,
-                romberg_accuracy.position);
-    std::printf("\n(the naive method integrates from the path start with the fewest 16-point Gauss-Legendre parts per\n"
-                " span that reach 1e-15 L, then bisects; the GTE-style row integrates the whole curve by Romberg)\n");
-    std::printf("\nratios: sequential / LUT %.2f (target <= 3), naive / sequential %.0f (target >= 1000), "
-                "GTE-style / sequential %.0f, random / sequential %.2f (target <= 3)\n", seq / tab, nai / seq, rom / seq, rnd / seq);
+    const auto row = [](const char* name, double seconds, const Accuracy& a) {
+        std::printf("%-38s %12.1f %14.1e %14.1e\n", name, seconds * 1e9, a.arc, a.position);
+    };
+    std::printf("%-38s %12s %14s %14s\n", "method (sequential unless said)", "ns/sample", "max|S(u)-s|/L", "max|dp|/L");
+    row("plain table, 10 per span: p, v, a", tab, plain_accuracy);
+    row("exact, batch sample(): whole State", bat, exact_warm);
+    row("exact, at(t, hint): whole State", seq, exact_warm);
+    row("exact, batch sample(), random order", bat_rnd, exact);
+    row("exact, at(t), random order (cold)", rnd, exact);
+    row(naive_name.c_str(), nai, naive_accuracy);
+    row("GTE GetTime style (Romberg 8, bisect)", rom, romberg_accuracy);
+    std::printf("\n(the table: per span 10 pairs (s, u), s by 16-point Gauss-Legendre, binary search, u interpolated\n"
+                " linearly, the span's cubic in powers; every sampling row stores into a 4096-entry ring. The naive\n"
+                " method integrates from the path start with the fewest 16-point Gauss-Legendre parts per span that\n"
+                " reach 1e-15 L, then bisects; the GTE-style row integrates the whole curve by Romberg)\n");
+    std::printf("\nratios to the table: batch %.2f (target <= 1.0), at(t, hint) %.2f (target <= 1.5), random batch %.2f, "
+                "random at(t) %.2f\n", bat / tab, seq / tab, bat_rnd / tab, rnd / tab);
+    std::printf("ratios: naive / at(t, hint) %.0f (target >= 1000), GTE-style / at(t, hint) %.0f, random / in order: "
+                "at(t) %.2f (target <= 3), batch %.2f\n", nai / seq, rom / seq, rnd / seq, bat_rnd / bat);
     const double ev = median(eval_time), fl = median(floor_time);
-    std::printf("eval to CSV, %d samples x 20 columns: %.3f s; to_chars floor %.3f s; throughput ratio %.2f (target >= 0.85)\n",
+    std::printf("eval to CSV, %d samples x 20 columns: %.3f s; to_chars floor %.3f s; throughput ratio %.2f (target >= 0.95)\n",
                 kEvalN, ev, fl, fl / ev);
     std::printf("eval peak RSS: 1e3 samples %ld KiB, 1e7 samples %ld KiB, ratio %.3f (target <= 1.10)\n", rss_small,
                 rss_large, static_cast<double>(rss_large) / static_cast<double>(rss_small));

@@ -59,9 +59,12 @@ struct PolynomialPiece {
         // which the joint Horner recurrence would miss by rounding.
         // Each sum starts at its leading term (not at 0 x + c, which costs the same steps again
         // and differs at most in the sign of a zero).
+        // (unrolled whatever the compiler's size heuristics: with k known each line is one step)
         Jet<Dim> j;
+#pragma GCC unroll 8
         for (int k = D; k >= 0; --k) {
             const double f1 = k, f2 = k * (k - 1), f3 = k * (k - 1) * (k - 2);
+#pragma GCC unroll 4
             for (int i = 0; i < Dim; ++i) {
                 const double c = coefficients[k][i];
                 if (Order >= 3 && k >= 3) j.d3[i] = k == D ? f3 * c : j.d3[i] * x + f3 * c;

@@ -8,10 +8,12 @@
 #include <scriptmotion/base/number_format.hpp>
 #include <scriptmotion/scriptmotion.hpp>
 #include <scriptmotion/output/gltf.hpp>
+#include <scriptmotion/sampling/summary_json.hpp>
 
 #include <nanobind/nanobind.h>
 #include <nanobind/ndarray.h>
 #include <nanobind/stl/optional.h>
+#include <nanobind/stl/pair.h>
 #include <nanobind/stl/map.h>
 #include <nanobind/stl/string.h>
 #include <nanobind/stl/vector.h>
@@ -124,10 +126,11 @@ Times as_times(nb::handle times) {
 struct PyMotion {
     Motion motion;
     std::vector<std::string> warnings;
+    SourceMap source;  // where the spec's keys are, for located errors after the load
 };
 
 PyMotion make_motion(const Spec& spec) {
-    PyMotion m{build_motion(spec), {}};
+    PyMotion m{build_motion(spec), {}, spec.source};
     for (const Diagnostic& d : m.motion.warnings()) m.warnings.push_back(d.format());
     return m;
 }
@@ -144,23 +147,30 @@ Samples sample(const Motion& motion, const double* times, std::size_t n, bool bo
             }
         }
         Sampler sampler(motion);
-        for (std::size_t k = 0; k < n; ++k) {
-            const State state = sampler.next(times[k]);
-            Vec3 omega = state.angular_velocity, dot_omega = state.angular_acceleration;
-            if (body_frame) {  // the CLI's --body-frame: omega_b = q* omega q
-                const Quat inverse = conjugate(state.orientation);
-                omega = rotate(inverse, omega);
-                dot_omega = rotate(inverse, dot_omega);
+        constexpr std::size_t kBlock = 128;  // the batch call a block at a time, then the columns
+        State block[kBlock];
+        for (std::size_t first = 0; first < n; first += kBlock) {
+            const std::size_t count = std::min(kBlock, n - first);
+            sampler.sample({times + first, count}, {block, count});
+            for (std::size_t i = 0; i < count; ++i) {
+                const State& state = block[i];
+                const std::size_t k = first + i;
+                Vec3 omega = state.angular_velocity, dot_omega = state.angular_acceleration;
+                if (body_frame) {  // the CLI's --body-frame: omega_b = q* omega q
+                    const Quat inverse = conjugate(state.orientation);
+                    omega = rotate(inverse, omega);
+                    dot_omega = rotate(inverse, dot_omega);
+                }
+                t.data()[k] = state.time;
+                put(p.data() + 3 * k, state.position);
+                put(v.data() + 3 * k, state.velocity);
+                put(a.data() + 3 * k, state.acceleration);
+                put(q.data() + 4 * k, state.orientation);
+                put(w.data() + 3 * k, omega);
+                put(alpha.data() + 3 * k, dot_omega);
+                s.data()[k] = state.distance;
+                u.data()[k] = state.path_parameter;
             }
-            t.data()[k] = state.time;
-            put(p.data() + 3 * k, state.position);
-            put(v.data() + 3 * k, state.velocity);
-            put(a.data() + 3 * k, state.acceleration);
-            put(q.data() + 4 * k, state.orientation);
-            put(w.data() + 3 * k, omega);
-            put(alpha.data() + 3 * k, dot_omega);
-            s.data()[k] = state.distance;
-            u.data()[k] = state.path_parameter;
         }
     }
     return {t.release({n}),        p.release({n, 3}),     v.release({n, 3}), a.release({n, 3}),
@@ -212,6 +222,20 @@ void write_csv(const Samples& samples, const std::string& path, std::optional<st
     writer->finish();
     out.close();
     if (!out) throw std::runtime_error(path + ": cannot write");
+}
+
+// What `info --json` prints, as a dict; a motion too large to summarise is the CLI's located error.
+nb::object summary(const PyMotion& p) {
+    std::string json;
+    {
+        nb::gil_scoped_release released;
+        try {
+            json = summary_json(p.motion.name(), summarize(p.motion));
+        } catch (const SummaryTooLarge& e) {
+            p.source.fail(e.key_path(), e.what());
+        }
+    }
+    return nb::module_::import_("json").attr("loads")(json);
 }
 
 // A glTF 2.0 asset as `eval --format gltf|glb` writes it: keys at the times of --dt, or chosen
@@ -274,15 +298,22 @@ std::map<std::string, double> write_gltf_file(const Motion& motion, const std::s
             {"time_offset", report.time_offset}};
 }
 
-// scripts/bench-python's baseline: the seconds the library takes for these states in C++
-// alone (the same Sampler loop as sample(), into a reused State), with no arrays.
-double time_states(const Motion& motion, const double* times, std::size_t n) {
+// scripts/bench-python's baselines: the seconds the library's batch call (Sampler::sample, as
+// sample() uses) takes for these states in C++ alone, without the arrays: into fresh memory
+// (allocated in the timing, as sample()'s arrays are), and again into the same, warm buffer.
+std::pair<double, double> time_states(const Motion& motion, const double* times, std::size_t n) {
     nb::gil_scoped_release released;
-    Sampler sampler(motion);
-    volatile double sink = 0;
-    const auto start = std::chrono::steady_clock::now();
-    for (std::size_t k = 0; k < n; ++k) sink = sink + sampler.next(times[k]).position.x;
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    using Clock = std::chrono::steady_clock;
+    const auto seconds = [](Clock::time_point since) {
+        return std::chrono::duration<double>(Clock::now() - since).count();
+    };
+    auto start = Clock::now();
+    std::unique_ptr<State[]> states(new State[n]);
+    Sampler(motion).sample({times, n}, {states.get(), n});
+    const double fresh = seconds(start);
+    start = Clock::now();
+    Sampler(motion).sample({times, n}, {states.get(), n});
+    return {fresh, seconds(start)};
 }
 
 // SpecError and InputError as the package's exception classes (defined in __init__.py).
@@ -352,6 +383,7 @@ NB_MODULE(_scriptmotion, m) {
         .def_prop_ro("end_time", [](const PyMotion& p) { return p.motion.end_time(); })
         .def_prop_ro("path_length", [](const PyMotion& p) { return p.motion.path_length(); })
         .def_ro("warnings", &PyMotion::warnings, "the load's warnings, as the CLI prints them")
+        .def("summary", &summary, "What `scriptmotion info --json` prints, as a dict (the extremes found by sampling).")
         .def(
             "prepare", [](const PyMotion& p) { p.motion.prepare(); }, nb::call_guard<nb::gil_scoped_release>(),
             "Builds now, on every core, what sampling would build on first use (long paths).")
@@ -409,7 +441,7 @@ NB_MODULE(_scriptmotion, m) {
             const Times array = as_times(times);
             return time_states(p.motion, array.data(), array.shape(0));
         },
-        "motion"_a, "times"_a, "For scripts/bench-python: seconds for these states in C++ alone.");
+        "motion"_a, "times"_a, "For scripts/bench-python: seconds for these states in C++ alone (fresh, warm).");
     m.def(
         "_load", [](const std::string& path) { return make_motion(load_spec(path)); }, "path"_a);
     m.def(

@@ -98,10 +98,11 @@ def test_to_csv_is_eval_bytes(example, tmp_path):
                                       "--precision", 6)
 
 
-def test_properties_are_info(example):
+def test_properties_and_summary_are_info(example):
     import json
     motion = scriptmotion.load(example)
     info = json.loads(run_cli("info", "--json", example))
+    assert motion.summary() == info
     assert motion.name == info["name"]
     assert motion.start_time == info["t0"] and motion.end_time == info["t1"]
     assert motion.path_length == info["path_length"]
@@ -123,3 +124,21 @@ def test_write_gltf_is_eval_bytes(example, tmp_path, ext):
     assert verbose.returncode == 0, verbose.stderr
     assert mine.read_bytes() == theirs.read_bytes()
     assert f"glTF: {int(report['keys'])} keys" in verbose.stderr
+
+
+def test_npy_from_the_cli_is_sample(example, tmp_path):
+    """eval --format npy holds the doubles themselves: equal to sample()'s arrays bit for bit."""
+    motion = scriptmotion.load(example)
+    out = tmp_path / "x.npy"
+    run_cli("eval", example, "--samples", 123, "--body-frame", "--columns", ",".join(COLUMNS), "-o", out)
+    table = np.load(out)
+    samples = motion.sample_count(123, body_frame=True)
+    mine = as_table(samples)
+    assert table.dtype.names == tuple(COLUMNS)
+    for name in COLUMNS:
+        assert table[name].tobytes() == mine[name].tobytes(), name  # -0 included
+    run_cli("eval", example, "--samples", 5, "--columns", "t,speed,qw", "-o", out)
+    small = np.load(out)
+    assert small.dtype.names == ("t", "speed", "qw") and small.shape == (5,)
+    v = motion.sample_count(5).velocity
+    assert np.array_equal(small["speed"], np.sqrt(v[:, 0] * v[:, 0] + v[:, 1] * v[:, 1] + v[:, 2] * v[:, 2]))

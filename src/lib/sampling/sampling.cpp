@@ -90,6 +90,11 @@ State Sampler::next(double t) {
     return state;
 }
 
+void Sampler::sample(std::span<const double> times, std::span<State> out) {
+    motion_->sample(times, out, hint_);
+    for (State& state : out) continue_sign(state);
+}
+
 void Sampler::run(const SampleTimes& times, SampleSink& sink) {
     // A block of times at a time through the batch call, in a buffer of fixed size: the same
     // states as next() gives one by one, faster, and memory does not grow with the count.
@@ -99,11 +104,8 @@ void Sampler::run(const SampleTimes& times, SampleSink& sink) {
     for (std::size_t first = 0; first < times.size(); first += kBlock) {
         const std::size_t n = std::min(kBlock, times.size() - first);
         for (std::size_t i = 0; i < n; ++i) block_times[i] = times[first + i];
-        motion_->sample({block_times, n}, {block, n}, hint_);
-        for (std::size_t i = 0; i < n; ++i) {
-            continue_sign(block[i]);
-            sink.write(block[i]);
-        }
+        sample({block_times, n}, {block, n});
+        for (std::size_t i = 0; i < n; ++i) sink.write(block[i]);
     }
 }
 

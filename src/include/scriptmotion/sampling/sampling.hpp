@@ -6,6 +6,7 @@
 
 #include <cstddef>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -50,8 +51,10 @@ public:
     explicit Sampler(const Motion& motion) : motion_(&motion) {}
     /// The state at t, sign-continuous with the previous sample.
     State next(double t);
-    /// All of `times`, to sink: the states next() would give, computed a block at a time
-    /// (Motion::sample).
+    /// out[k] = the state next(times[k]) would give, for each k in turn, through the batch call
+    /// (Motion::sample). Throws std::invalid_argument unless the sizes are equal.
+    void sample(std::span<const double> times, std::span<State> out);
+    /// All of `times`, to sink: the states next() would give, computed a block at a time.
     void run(const SampleTimes& times, SampleSink& sink);
 
 private:

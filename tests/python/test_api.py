@@ -61,20 +61,18 @@ def test_files_that_cannot_be_read_raise_oserror(tmp_path):
 
 
 def test_warnings_are_python_warnings():
-    text = (ROOT / "specs" / "examples" / "01_simple_constant_speed.yaml").read_text()
-    text += "\nunknown_key_here: 1\n" if "unknown" not in text else ""
-    cli = subprocess.run([CLI, "validate", "-"], input=text, capture_output=True, text=True)
-    with warnings.catch_warnings(record=True) as seen:
-        warnings.simplefilter("always")
-        try:
-            motion = scriptmotion.loads(text, name="<stdin>")
-        except scriptmotion.SpecError as e:
-            assert cli.returncode == 2 and str(e) in cli.stderr
-            return
+    """Example 09 warns (the body reverses): the same lines as validate prints, as SpecWarnings."""
+    spec = ROOT / "specs" / "examples" / "09_out_and_back_repeat.yaml"
+    cli = subprocess.run([CLI, "validate", str(spec)], capture_output=True, text=True)
     assert cli.returncode == 0
     printed = [line for line in cli.stderr.splitlines() if ": warning: " in line]
+    assert printed
+    with warnings.catch_warnings(record=True) as seen:
+        warnings.simplefilter("always")
+        motion = scriptmotion.load(spec)
     assert motion.warnings == printed
     assert [str(w.message) for w in seen if w.category is scriptmotion.SpecWarning] == printed
+    assert all(w.filename == __file__ for w in seen)  # pointed at the caller's line
 
 
 def test_bad_arguments_raise_value_error():

@@ -19,9 +19,9 @@ constexpr std::string_view kMagic = "\x93NUMPY";
 // 'fortran_order': False, 'shape': (N,), }. Read with a small cursor, not a Python parser.
 class HeaderReader {
 public:
-    HeaderReader(std::string_view text, const OutputTable& table) : text_(text), table_(table) {}
-    [[noreturn]] void fail(const std::string& what) const {
-        throw OutputTableError(table_.source + ": npy: " + what + " (eval writes one '<f8' field per column)");
+    explicit HeaderReader(std::string_view text) : text_(text) {}
+    [[noreturn]] static void refuse(const std::string& what) {
+        throw NpyFormatError(what + " (eval writes one '<f8' field per column)");
     }
     void skip_space() {
         while (at_ < text_.size() && (text_[at_] == ' ' || text_[at_] == '\n')) ++at_;
@@ -33,14 +33,14 @@ public:
         return true;
     }
     void expect(std::string_view token) {
-        if (!take(token)) fail("expected " + quote_text(std::string(token)) + " in the header");
+        if (!take(token)) refuse("expected " + quote_text(std::string(token)) + " in the header");
     }
     std::string_view quoted() {
         skip_space();
         const char quote = at_ < text_.size() ? text_[at_] : '\0';
-        if (quote != '\'' && quote != '"') fail("expected a quoted name in the header");
+        if (quote != '\'' && quote != '"') refuse("expected a quoted name in the header");
         const std::size_t end = text_.find(quote, at_ + 1);
-        if (end == std::string_view::npos) fail("unterminated name in the header");
+        if (end == std::string_view::npos) refuse("unterminated name in the header");
         const std::string_view name = text_.substr(at_ + 1, end - at_ - 1);
         at_ = end + 1;
         return name;
@@ -49,14 +49,13 @@ public:
         skip_space();
         std::size_t value = 0;
         const auto [end, error] = std::from_chars(text_.data() + at_, text_.data() + text_.size(), value);
-        if (error != std::errc()) fail("expected the row count in 'shape'");
+        if (error != std::errc()) refuse("expected the row count in 'shape'");
         at_ = static_cast<std::size_t>(end - text_.data());
         return value;
     }
 
 private:
     std::string_view text_;
-    const OutputTable& table_;
     std::size_t at_ = 0;
 };
 
@@ -68,21 +67,21 @@ std::uint32_t little_endian(std::string_view bytes) {
 
 }  // namespace
 
-bool is_npy(std::string_view text) { return text.substr(0, kMagic.size()) == kMagic; }
+bool is_npy(std::string_view bytes) { return bytes.substr(0, kMagic.size()) == kMagic; }
 
-void parse_npy(std::string_view text, OutputTable& table) {
-    table.format = TableFormat::npy;
-    const auto fail = [&](const std::string& what) { HeaderReader(std::string_view(), table).fail(what); };
-    if (text.size() < kMagic.size() + 4) fail("truncated header");
+NpyColumns read_npy(std::string_view text) {
+    NpyColumns table;
+    const auto refuse = [](const std::string& what) { HeaderReader::refuse(what); };
+    if (text.size() < kMagic.size() + 4) refuse("truncated header");
     const int major = static_cast<unsigned char>(text[kMagic.size()]);
-    if (major < 1 || major > 3) fail("format version " + std::to_string(major) + " (1 to 3 are read)");
+    if (major < 1 || major > 3) refuse("format version " + std::to_string(major) + " (1 to 3 are read)");
     const std::size_t length_bytes = major == 1 ? 2 : 4;
     const std::size_t preamble = kMagic.size() + 2 + length_bytes;
-    if (text.size() < preamble) fail("truncated header");
+    if (text.size() < preamble) refuse("truncated header");
     const std::size_t header_length = little_endian(text.substr(kMagic.size() + 2, length_bytes));
-    if (text.size() < preamble + header_length) fail("truncated header");
+    if (text.size() < preamble + header_length) refuse("truncated header");
 
-    HeaderReader header(text.substr(preamble, header_length), table);
+    HeaderReader header(text.substr(preamble, header_length));
     std::size_t rows = 0;
     bool have_descr = false, have_shape = false;
     header.expect("{");
@@ -95,19 +94,19 @@ void parse_npy(std::string_view text, OutputTable& table) {
                 header.expect("(");
                 const std::string name(header.quoted());
                 header.expect(",");
-                if (header.quoted() != "<f8") header.fail("field " + quote_text(name) + " is not '<f8'");
+                if (header.quoted() != "<f8") header.refuse("field " + quote_text(name) + " is not '<f8'");
                 header.expect(")");
                 const auto column = find_column(name);
-                if (!column) header.fail("unknown column " + quote_text(name));
-                if (std::find(table.columns.begin(), table.columns.end(), *column) != table.columns.end()) {
-                    header.fail("column " + quote_text(name) + " twice");
+                if (!column) header.refuse("unknown column " + quote_text(name));
+                if (std::count(table.columns.begin(), table.columns.end(), *column) > 0) {
+                    header.refuse("column " + quote_text(name) + " twice");
                 }
                 table.columns.push_back(*column);
                 header.take(",");
             }
             have_descr = true;
         } else if (key == "fortran_order") {
-            if (!header.take("False")) header.fail("'fortran_order' is not False");
+            if (!header.take("False")) header.refuse("'fortran_order' is not False");
         } else if (key == "shape") {
             header.expect("(");
             rows = header.integer();
@@ -115,22 +114,23 @@ void parse_npy(std::string_view text, OutputTable& table) {
             header.expect(")");
             have_shape = true;
         } else {
-            header.fail("unknown header key " + quote_text(std::string(key)));
+            header.refuse("unknown header key " + quote_text(std::string(key)));
         }
         header.take(",");
     }
-    if (!have_descr || table.columns.empty()) header.fail("no 'descr' with the columns");
-    if (!have_shape) header.fail("no one-dimensional 'shape'");
+    if (!have_descr || table.columns.empty()) header.refuse("no 'descr' with the columns");
+    if (!have_shape) header.refuse("no one-dimensional 'shape'");
 
     static_assert(std::endian::native == std::endian::little, "'<f8' values are read as the machine's doubles");
     const std::string_view data = text.substr(preamble + header_length);
     const std::size_t row_bytes = table.columns.size() * sizeof(double);
     if (rows > data.size() / row_bytes || data.size() != rows * row_bytes) {
-        fail(std::to_string(data.size()) + " bytes of data for " + std::to_string(rows) + " rows of " +
+        refuse(std::to_string(data.size()) + " bytes of data for " + std::to_string(rows) + " rows of " +
              std::to_string(row_bytes) + " bytes");
     }
     table.values.resize(rows * table.columns.size());
     std::memcpy(table.values.data(), data.data(), data.size());
+    return table;
 }
 
 }  // namespace scriptmotion

@@ -2,17 +2,30 @@
 // eval's .npy output read back (numpy.lib.format, version 1.0 to 3.0): a one-dimensional
 // structured array whose fields are columns, each '<f8'.
 
-#include <scriptmotion/compare/output_table.hpp>
+#include <scriptmotion/output/columns.hpp>
 
+#include <stdexcept>
 #include <string_view>
+#include <vector>
 
 namespace scriptmotion {
 
-/// Whether `text` starts with the .npy magic string.
-bool is_npy(std::string_view text);
+/// Whether `bytes` start with the .npy magic string.
+bool is_npy(std::string_view bytes);
 
-/// Reads the columns and rows of an .npy file into `table` (format npy); throws
-/// OutputTableError, naming table.source, for anything else.
-void parse_npy(std::string_view text, OutputTable& table);
+/// The columns of an .npy file and its values, row after row.
+struct NpyColumns {
+    std::vector<Column> columns;
+    std::vector<double> values;
+};
+
+/// What is wrong with an .npy file that is not one of eval's (what() says it).
+class NpyFormatError : public std::runtime_error {
+public:
+    using std::runtime_error::runtime_error;
+};
+
+/// Reads an .npy file; throws NpyFormatError for anything but one-dimensional '<f8' columns.
+NpyColumns read_npy(std::string_view bytes);
 
 }  // namespace scriptmotion

@@ -377,7 +377,14 @@ OutputTable parse_output_table(std::string_view text, const std::string& source_
     OutputTable table;
     table.source = source_name;
     if (is_npy(text)) {
-        parse_npy(text, table);
+        try {
+            NpyColumns npy = read_npy(text);
+            table.format = TableFormat::npy;
+            table.columns = std::move(npy.columns);
+            table.values = std::move(npy.values);
+        } catch (const NpyFormatError& e) {
+            throw OutputTableError(source_name + ": npy: " + e.what());
+        }
         return table;
     }
     if (text.substr(0, 3) == "\xEF\xBB\xBF") text.remove_prefix(3);  // a byte order mark

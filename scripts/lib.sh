@@ -49,8 +49,15 @@ python_module_test() {
     local venv="$SCRIPTMOTION_BUILD/python-venv"
     [ -x "$venv/bin/python" ] || python3 -m venv "$venv"
     "$venv/bin/pip" install -q --disable-pip-version-check -r "$SCRIPTMOTION_ROOT/scripts/requirements-python.txt"
+    local wheels="$SCRIPTMOTION_BUILD/python-wheels"
+    rm -rf "$wheels"
+    # `pip wheel .` then `pip install .`, both on the same CMake build folder (the second build is
+    # then a no-op); the tests check the wheel's name and version.
+    CMAKE_BUILD_PARALLEL_LEVEL="$(nproc)" "$venv/bin/pip" wheel -q --disable-pip-version-check --no-deps \
+        --config-settings=build-dir="$SCRIPTMOTION_BUILD/python-wheel" -w "$wheels" "$SCRIPTMOTION_ROOT"
     CMAKE_BUILD_PARALLEL_LEVEL="$(nproc)" "$venv/bin/pip" install -q --disable-pip-version-check \
         --config-settings=build-dir="$SCRIPTMOTION_BUILD/python-wheel" "$SCRIPTMOTION_ROOT"
     (cd "$SCRIPTMOTION_ROOT/tests/python" &&
-        SCRIPTMOTION_CLI="$SCRIPTMOTION_BUILD/scriptmotion" "$venv/bin/python" -m pytest -q "$@")
+        SCRIPTMOTION_CLI="$SCRIPTMOTION_BUILD/scriptmotion" SCRIPTMOTION_WHEELS="$wheels" \
+        "$venv/bin/python" -m pytest -q "$@")
 }

@@ -169,3 +169,16 @@ def test_stubs_name_what_the_module_has():
         declared = {m.name for m in node.body if isinstance(m, ast.FunctionDef)}
         actual = {a for a in dir(getattr(core, name)) if not a.startswith("_")} | ({"__len__"} & declared)
         assert declared == actual, name
+
+
+@pytest.mark.skipif("SCRIPTMOTION_WHEELS" not in os.environ, reason="scripts/test builds the wheel")
+def test_pip_wheel_builds_the_projects_version():
+    import zipfile
+    wheels = list(pathlib.Path(os.environ["SCRIPTMOTION_WHEELS"]).glob("scriptmotion-*.whl"))
+    assert len(wheels) == 1
+    assert wheels[0].name.startswith(f"scriptmotion-{scriptmotion.__version__}-")
+    names = zipfile.ZipFile(wheels[0]).namelist()
+    assert "scriptmotion/__init__.py" in names and "scriptmotion/_scriptmotion.pyi" in names
+    assert "scriptmotion/py.typed" in names
+    assert any(n.startswith("scriptmotion/_scriptmotion.") and n.endswith(".so") for n in names)
+    assert not any(n.endswith(".hpp") or "/bin/" in n for n in names)  # the module only

@@ -84,8 +84,12 @@ void Sampler::continue_sign(State& state) {
     first_ = false;
 }
 
+Sampler::Sampler(const Motion& motion, std::optional<double> step) : motion_(&motion), step_(step) {
+    if (step_) motion.check_step(*step_);
+}
+
 State Sampler::next(double t) {
-    State state = motion_->at(t, hint_);
+    State state = step_ ? motion_->step_state(t, *step_, hint_) : motion_->at(t, hint_);
     continue_sign(state);
     return state;
 }
@@ -99,7 +103,11 @@ void Sampler::run(const SampleTimes& times, SampleSink& sink) {
     for (std::size_t first = 0; first < times.size(); first += kBlock) {
         const std::size_t n = std::min(kBlock, times.size() - first);
         for (std::size_t i = 0; i < n; ++i) block_times[i] = times[first + i];
-        motion_->sample({block_times, n}, {block, n}, hint_);
+        if (step_) {
+            motion_->sample_steps({block_times, n}, *step_, {block, n}, hint_);
+        } else {
+            motion_->sample({block_times, n}, {block, n}, hint_);
+        }
         for (std::size_t i = 0; i < n; ++i) {
             continue_sign(block[i]);
             sink.write(block[i]);
@@ -107,21 +115,33 @@ void Sampler::run(const SampleTimes& times, SampleSink& sink) {
     }
 }
 
-void check_in_time_range(const Motion& motion, double t, const std::string& name) {
-    if (!(t >= motion.start_time() && t <= motion.end_time())) {
-        throw ArgumentError({parameter(name), " = " + number_text(t) + " is outside the motion's time range [" +
-                                                  number_text(motion.start_time()) + ", " +
-                                                  number_text(motion.end_time()) + "]"});
-    }
+double end_tolerance(const Motion& motion) {
+    return kEndUlps * motion.time_spacing();
 }
 
-TimeWindow checked_window(const Motion& motion, std::optional<double> from, std::optional<double> to) {
-    const TimeWindow w{from.value_or(motion.start_time()), to.value_or(motion.end_time())};
-    if (from) check_in_time_range(motion, w.t0, "from");
-    if (to) check_in_time_range(motion, w.t1, "to");
-    if (w.t0 > w.t1) {
-        throw ArgumentError(
-            {parameter("from"), " " + number_text(w.t0) + " is after ", parameter("to"), " " + number_text(w.t1)});
+double time_in_range(const Motion& motion, double t, OutsideRange outside, const std::string& name) {
+    const double t0 = motion.start_time(), t1 = motion.end_time();
+    if (t >= t0 && t <= t1) return t;
+    const double tolerance = end_tolerance(motion);
+    if (t < t0 && (t0 - t <= tolerance || outside == OutsideRange::clamp)) return t0;
+    if (t > t1 && (t - t1 <= tolerance || outside == OutsideRange::clamp)) return t1;
+    throw ArgumentError({parameter(name), " = " + number_text(t) + " is outside the motion's time range [" +
+                                              number_text(t0) + ", " + number_text(t1) + "]"});
+}
+
+void check_in_time_range(const Motion& motion, double t, const std::string& name) {
+    time_in_range(motion, t, OutsideRange::error, name);
+}
+
+TimeWindow checked_window(const Motion& motion, std::optional<double> from, std::optional<double> to,
+                          OutsideRange outside) {
+    TimeWindow w{motion.start_time(), motion.end_time()};
+    if (from) w.t0 = time_in_range(motion, *from, outside, "from");
+    if (to) w.t1 = time_in_range(motion, *to, outside, "to");
+    const double given_t0 = from.value_or(w.t0), given_t1 = to.value_or(w.t1);
+    if (given_t0 > given_t1) {  // snapping and clamping keep the order: the given times decide
+        throw ArgumentError({parameter("from"), " " + number_text(given_t0) + " is after ", parameter("to"),
+                             " " + number_text(given_t1)});
     }
     return w;
 }

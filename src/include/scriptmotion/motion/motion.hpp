@@ -70,6 +70,28 @@ public:
     /// The same, warm-started from `hint` and leaving it as at(t, hint) in turn would.
     void sample(std::span<const double> times, std::span<State> out, SampleHint& hint) const;
 
+    /// The step [begin, end] of the step velocities at t with the step h: [t, min(t + h,
+    /// end_time())], or [max(t - h, start_time()), t] when t is end_time(); t is clamped first.
+    struct Step {
+        double begin = 0, end = 0;  ///< [T]
+    };
+    Step step(double t, double h) const;
+    /// at(t) with step velocities (scriptmotion(1) STEP VELOCITIES): over the step [a, b] =
+    /// step(t, h), velocity = (r(b) - r(a)) / (b - a), the mean velocity, and angular_velocity =
+    /// 2 log(q(b) q(a)*) / (b - a), the constant rate (world frame, the shorter way round: an
+    /// angle <= pi) that turns q(a) into q(b). Everything else, a and alpha included, is at(t)'s,
+    /// bit for bit. Throws ArgumentError (naming "step") unless check_step(h) passes.
+    State step_state(double t, double h) const;
+    State step_state(double t, double h, SampleHint& hint) const;
+    /// out[k] = step_state(times[k], h) for every k, the same bits, through the batch call.
+    void sample_steps(std::span<const double> times, double h, std::span<State> out) const;
+    void sample_steps(std::span<const double> times, double h, std::span<State> out, SampleHint& hint) const;
+    /// Throws ArgumentError naming "step" unless h is finite and at least time_spacing(), so that
+    /// every step within the time range is longer than zero.
+    void check_step(double h) const;
+    /// The spacing of doubles at the larger of |start_time()| and |end_time()| [T].
+    double time_spacing() const;
+
     double start_time() const { return timing_.begin(); }   ///< [T]
     double end_time() const { return timing_.end(); }       ///< [T]
     double path_length() const { return arc_length_.length(); }  ///< [L]

@@ -44,10 +44,12 @@ public:
 };
 
 /// Samples the motion at each time in order and hands each state to `sink`. The first
-/// quaternion has w >= 0; each later one is the sign closest to the one before.
+/// quaternion has w >= 0; each later one is the sign closest to the one before. With a step h,
+/// the states are Motion::step_state(t, h)'s (step velocities; h is checked by check_step).
 class Sampler {
 public:
     explicit Sampler(const Motion& motion) : motion_(&motion) {}
+    Sampler(const Motion& motion, std::optional<double> step);
     /// The state at t, sign-continuous with the previous sample.
     State next(double t);
     /// All of `times`, to sink: the states next() would give, computed a block at a time
@@ -58,6 +60,7 @@ private:
     void continue_sign(State& state);  // the sign of q closest to the previous sample's
 
     const Motion* motion_;
+    std::optional<double> step_;  // step velocities over this step, else the exact ones
     SampleHint hint_;
     Quat previous_;
     bool first_ = true;
@@ -68,13 +71,32 @@ struct TimeWindow {
     double t0 = 0, t1 = 0;  ///< [T]
 };
 
-/// Throws ArgumentError "NAME = t is outside the motion's time range [t0, t1]", NAME being the
-/// parameter `name`, unless t is within the motion's time range.
+/// What to do with a time outside the motion's time range (scriptmotion(1) --outside).
+enum class OutsideRange {
+    error,  ///< refuse it (ArgumentError)
+    clamp,  ///< take the nearest end instead
+};
+
+/// How far past an end a time is still that end, in either mode: kEndUlps ulps of the larger
+/// of |start_time()| and |end_time()| (an accumulated clock lands a rounding or two past the end).
+inline constexpr int kEndUlps = 4;
+/// kEndUlps ulps of max(|start_time()|, |end_time()|) [T].
+double end_tolerance(const Motion& motion);
+
+/// The time at which to evaluate t: t itself within the motion's time range; the end within
+/// end_tolerance() of it; else the nearest end with OutsideRange::clamp, and with
+/// OutsideRange::error an ArgumentError "NAME = t is outside the motion's time range [t0, t1]",
+/// NAME being the parameter `name` (a NaN is refused in both modes).
+double time_in_range(const Motion& motion, double t, OutsideRange outside, const std::string& name);
+
+/// time_in_range(motion, t, OutsideRange::error, name) for its refusal alone: t itself is not
+/// changed, and Motion::at clamps a time within end_tolerance() past an end to that end.
 void check_in_time_range(const Motion& motion, double t, const std::string& name);
 
-/// The window of cli.md: from/to, by default the motion's whole time range. Throws
-/// ArgumentError (naming the parameters "from" and "to") when one is outside the range or from
-/// is after to.
-TimeWindow checked_window(const Motion& motion, std::optional<double> from, std::optional<double> to);
+/// The window of cli.md: from/to, by default the motion's whole time range, each taken by
+/// time_in_range (naming the parameters "from" and "to"). Throws ArgumentError when from is
+/// after to (as given: with OutsideRange::clamp, from = 6, to = 5 past an end at 4 is refused too).
+TimeWindow checked_window(const Motion& motion, std::optional<double> from, std::optional<double> to,
+                          OutsideRange outside = OutsideRange::error);
 
 }  // namespace scriptmotion

@@ -31,7 +31,9 @@ namespace {
                      ")");
 }
 
-std::vector<double> parse_time_list(const std::string& list, const Motion& motion) {
+OutsideRange outside_range(const EvalOptions& o) { return o.outside == "clamp" ? OutsideRange::clamp : OutsideRange::error; }
+
+std::vector<double> parse_time_list(const std::string& list, const Motion& motion, OutsideRange outside) {
     std::vector<double> times;
     std::size_t begin = 0;
     while (begin <= list.size()) {
@@ -41,8 +43,7 @@ std::vector<double> parse_time_list(const std::string& list, const Motion& motio
         if (!t) {
             throw UsageError("--at item " + std::to_string(times.size() + 1) + ": " + quote_text(item) + " is not a number");
         }
-        check_in_time_range(motion, *t, "at");
-        times.push_back(*t);
+        times.push_back(time_in_range(motion, *t, outside, "at"));
         begin = end + 1;
     }
     return times;
@@ -52,7 +53,7 @@ std::vector<double> parse_time_list(const std::string& list, const Motion& motio
 DocumentInfo window(const EvalOptions& o, const Motion& motion) {
     DocumentInfo info;
     info.name = motion.name();
-    const TimeWindow w = checked_window(motion, o.from, o.to);
+    const TimeWindow w = checked_window(motion, o.from, o.to, outside_range(o));
     info.t0 = w.t0;
     info.t1 = w.t1;
     return info;
@@ -60,7 +61,7 @@ DocumentInfo window(const EvalOptions& o, const Motion& motion) {
 
 SampleTimes sample_times(const EvalOptions& o, const Motion& motion, const DocumentInfo& info) {
     const double t0 = info.t0, t1 = info.t1;
-    if (!o.at.empty()) return SampleTimes::listed(parse_time_list(o.at, motion));
+    if (!o.at.empty()) return SampleTimes::listed(parse_time_list(o.at, motion, outside_range(o)));
     if (o.samples) {  // 2 <= N <= 1e15 (option_checks.hpp)
         if (static_cast<double>(*o.samples) > o.max_samples) {
             throw UsageError("--samples " + std::to_string(*o.samples) + " is above the limit of " +
@@ -78,6 +79,21 @@ SampleTimes sample_times(const EvalOptions& o, const Motion& motion, const Docum
                          " (raise it with --max-samples)");
     }
     return SampleTimes::every(t0, t1, dt);
+}
+
+// The step of --velocity step: --step, else the sampling step (the caller has checked that
+// there is one), checked against the motion's time range; nullopt for --velocity exact.
+std::optional<double> velocity_step(const EvalOptions& o, const Motion& motion) {
+    if (o.velocity != "step") return std::nullopt;
+    const double h = o.step ? *o.step : o.dt ? *o.dt : 1 / *o.rate;
+    try {
+        motion.check_step(h);
+    } catch (const ArgumentError& e) {
+        if (o.step) throw;
+        const std::string name = o.dt ? "--dt" : "1/--rate";
+        throw UsageError(e.message([&](std::string_view) { return "the step " + name; }));
+    }
+    return h;
 }
 
 // The glTF writer's options, checked; text-only options are refused.
@@ -124,8 +140,8 @@ void check_times_input(const std::string& path, const std::string& name) {
 // Co-process mode: answer each line as it arrives and flush, so a driver can wait for it.
 // The header (CSV/TSV) or document opening (JSON) is flushed before the first line is read.
 void answer_times(std::istream& in, const std::string& name, const Motion& motion, const OutputFormat& format,
-                  Writer& writer, OutputFile& out) {
-    Sampler sampler(motion);
+                  Writer& writer, OutputFile& out, OutsideRange outside, std::optional<double> step) {
+    Sampler sampler(motion, step);
     std::string line;
     writer.flush();
     for (std::size_t number = 1; std::getline(in, line); ++number) {
@@ -140,8 +156,7 @@ void answer_times(std::istream& in, const std::string& name, const Motion& motio
             throw UsageError(where + ": " + quote_text(std::string_view(line).substr(first, last + 1 - first)) +
                              " is not a number");
         }
-        check_in_time_range(motion, *t, where + ": t");
-        writer.write(sampler.next(*t));
+        writer.write(sampler.next(time_in_range(motion, *t, outside, where + ": t")));
         if (format.streams) writer.flush();
         out.check();
     }
@@ -172,6 +187,15 @@ void setup_eval(CLI::App& app, EvalOptions& o) {
     app.add_option("--columns", o.columns, "comma-separated columns to write, in order");
     add_number_option(app, "--precision", o.precision, kPrecision, "N significant digits instead of shortest round trip");
     app.add_flag("--body-frame", o.body_frame, "angular velocity and acceleration in the body frame");
+    app.add_option("--velocity", o.velocity,
+                   "exact (v(t) and omega(t), default) or step (the mean velocity and the constant angular "
+                   "velocity over each step [t, t + H])")
+        ->check(one_of({"exact", "step"}));
+    add_number_option(app, "--step", o.step, kPositiveSeconds,
+                      "the step H of --velocity step (default --dt or 1/--rate; needed with --samples, --at, --times)");
+    app.add_option("--outside", o.outside,
+                   "a time outside the motion's time range: error (default) or clamp (the nearest end)")
+        ->check(one_of({"error", "clamp"}));
     app.add_option("-o,--output", o.output, "write to FILE (atomically) instead of standard output");
     add_number_option(app, "--max-samples", o.max_samples, kSampleLimit, "refuse to write more samples than this (default 1e8)");
     app.add_option("--interpolation", o.interpolation, "glTF: cubic (CUBICSPLINE with exact tangents, default) or linear")
@@ -190,6 +214,11 @@ int run_eval(const EvalOptions& o) {
         throw UsageError("give one of --dt, --rate, --samples, --at, --times");
     }
     if (o.times == "-" && o.spec == "-") throw UsageError("SPEC and --times cannot both be standard input");
+    if (o.step && o.velocity != "step") throw UsageError("--step applies to --velocity step only");
+    if (o.velocity == "step" && !o.step && !o.dt && !o.rate && !o.tolerance) {  // glTF refuses it below
+        throw UsageError("--velocity step needs --step H with --samples, --at and --times "
+                         "(there is no sampling step to take H from)");
+    }
     const Motion motion = load_motion(o.spec);
 
     WriterOptions writer_options;
@@ -205,6 +234,11 @@ int run_eval(const EvalOptions& o) {
         throw UsageError("--tolerance, --interpolation, --mesh-size, --no-mesh, --path-line and --up apply to "
                          "--format gltf and glb only");
     }
+    if (gltf && o.velocity == "step") {
+        throw UsageError("--velocity step does not apply to --format " + format +
+                         " (its tangents are the exact derivatives)");
+    }
+    const std::optional<double> step = velocity_step(o, motion);
     GltfWriter* gltf_writer = nullptr;
     const auto open_writer = [&](std::ostream& out, std::optional<std::size_t> rows) -> std::unique_ptr<Writer> {
         if (output_format == nullptr) unknown_format(o.format);
@@ -231,7 +265,7 @@ int run_eval(const EvalOptions& o) {
         std::istream& in = o.times == "-" ? std::cin : file;
         OutputFile output(o.output, {{o.spec, "spec"}, {o.times, "--times file"}});
         auto writer = open_writer(output.stream(), std::nullopt);
-        answer_times(in, name, motion, *output_format, *writer, output);
+        answer_times(in, name, motion, *output_format, *writer, output, outside_range(o), step);
         writer->finish();
         output.commit();
         if (gltf_writer) report_gltf(o, gltf_writer->report());
@@ -251,7 +285,7 @@ int run_eval(const EvalOptions& o) {
     if (gltf) check_gltf_key_count(times.size());
     OutputFile output(o.output, {{o.spec, "spec"}});
     auto writer = open_writer(output.stream(), times.size());
-    Sampler(motion).run(times, *writer);
+    Sampler(motion, step).run(times, *writer);
     writer->finish();
     output.commit();
     if (gltf_writer) report_gltf(o, gltf_writer->report());

@@ -18,6 +18,9 @@ struct EvalOptions {
     std::string format, columns, output;
     int precision = 0;
     bool body_frame = false;
+    std::string velocity = "exact";  ///< exact, or step (scriptmotion(1) STEP VELOCITIES)
+    std::optional<double> step;      ///< the step of --velocity step (default --dt, 1/--rate)
+    std::string outside = "error";   ///< a time outside the motion's range: error or clamp
     double max_samples = 1e8;  ///< refuse larger requests (they would run for hours)
     // glTF and GLB only (cli.md "glTF")
     std::optional<double> tolerance;    ///< choose the keys adaptively instead of a sampling option

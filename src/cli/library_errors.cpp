@@ -14,11 +14,12 @@ namespace scriptmotion::cli {
 namespace {
 
 // Library parameter -> flag. Parameters are named as the library's functions and options name them.
-constexpr std::array<std::pair<std::string_view, std::string_view>, 9> kFlags = {{
+constexpr std::array<std::pair<std::string_view, std::string_view>, 10> kFlags = {{
     {"from", "--from"},
     {"to", "--to"},
     {"at", "--at"},
     {"dt", "--dt"},
+    {"step", "--step"},
     {"tolerance", "--tolerance"},
     {"max_keys", "--max-samples"},
     {"columns", "--columns"},

@@ -20,6 +20,8 @@ _scriptmotion() {
         --interpolation) COMPREPLY=($(compgen -W "cubic linear" -- "$cur")); return ;;
         --view) COMPREPLY=($(compgen -W "auto xy xz yz iso" -- "$cur")); return ;;
         --up) COMPREPLY=($(compgen -W "y z" -- "$cur")); return ;;
+        --velocity) COMPREPLY=($(compgen -W "exact step" -- "$cur")); return ;;
+        --outside) COMPREPLY=($(compgen -W "error clamp" -- "$cur")); return ;;
         --columns)
             local columns="t px py pz vx vy vz ax ay az qw qx qy qz wx wy wz alphax alphay alphaz s u speed"
             local prefix="${cur%"${cur##*,}"}"
@@ -27,13 +29,13 @@ _scriptmotion() {
             compopt -o nospace 2>/dev/null
             return ;;
         -o|--output|--times) COMPREPLY=($(compgen -f -- "$cur")); return ;;
-        --dt|--rate|--samples|--at|--from|--to|--precision|--max-samples|--abs|--rel|--tolerance|--mesh-size|--scale-v|--scale-a)
+        --dt|--rate|--samples|--at|--from|--to|--step|--precision|--max-samples|--abs|--rel|--tolerance|--mesh-size|--scale-v|--scale-a)
             return ;;
     esac
     if [[ "$cur" == -* ]]; then
         local options
         case "$command" in
-            eval) options="--dt --rate --samples --at --times --from --to --format --columns --precision --body-frame -o --output --max-samples --interpolation --tolerance --mesh-size --no-mesh --path-line --up --help" ;;
+            eval) options="--dt --rate --samples --at --times --from --to --format --columns --precision --body-frame --velocity --step --outside -o --output --max-samples --interpolation --tolerance --mesh-size --no-mesh --path-line --up --help" ;;
             validate) options="--help" ;;
             diff) options="--abs --rel --columns --help" ;;
             info) options="--json --max-speed --max-accel --max-angular-speed --max-angular-accel --help" ;;

@@ -137,7 +137,19 @@ PyMotion make_motion(const Spec& spec) {
 
 // The states at `times` (each checked to be in the motion's time range first), in the order
 // given, sign-continuous as the CLI's.
-Samples sample(const Motion& motion, const double* times, std::size_t n, bool body_frame) {
+// velocity "step": the velocities of the step [t, t + step] (scriptmotion(1) STEP VELOCITIES).
+std::optional<double> step_of(const std::string& velocity, std::optional<double> step, std::optional<double> dt) {
+    if (velocity == "exact") {
+        if (step) throw std::invalid_argument("step applies to velocity='step' only");
+        return std::nullopt;
+    }
+    if (velocity != "step") throw std::invalid_argument("velocity must be 'exact' or 'step'");
+    if (!step && !dt) throw std::invalid_argument("velocity='step' needs step=H (the simulator's time step)");
+    return step ? step : dt;
+}
+
+Samples sample(const Motion& motion, const double* times, std::size_t n, bool body_frame,
+               std::optional<double> step) {
     Buffer t(n), p(3 * n), v(3 * n), a(3 * n), q(4 * n), w(3 * n), alpha(3 * n), s(n), u(n);
     {
         nb::gil_scoped_release released;
@@ -146,7 +158,7 @@ Samples sample(const Motion& motion, const double* times, std::size_t n, bool bo
                 check_in_time_range(motion, times[k], "times[" + std::to_string(k) + "]");  // throws, saying why
             }
         }
-        Sampler sampler(motion);
+        Sampler sampler(motion, step);
         constexpr std::size_t kBlock = 128;  // the batch call a block at a time, then the columns
         State block[kBlock];
         for (std::size_t first = 0; first < n; first += kBlock) {
@@ -178,17 +190,17 @@ Samples sample(const Motion& motion, const double* times, std::size_t n, bool bo
             u.release({n}),        body_frame};
 }
 
-Samples sample_times(const Motion& motion, const SampleTimes& plan, bool body_frame) {
+Samples sample_times(const Motion& motion, const SampleTimes& plan, bool body_frame, std::optional<double> step) {
     std::vector<double> times(plan.size());
     for (std::size_t k = 0; k < times.size(); ++k) times[k] = plan[k];
-    return sample(motion, times.data(), times.size(), body_frame);
+    return sample(motion, times.data(), times.size(), body_frame, step);
 }
 
 // The most samples one call makes: 2^32 rows are 800 GB of arrays already.
 constexpr double kMaxSamples = 4294967296.0;
 
 Samples sample_dt(const Motion& motion, double dt, std::optional<double> start, std::optional<double> end,
-                  bool body_frame) {
+                  bool body_frame, const std::string& velocity, std::optional<double> step) {
     if (!(dt > 0) || !std::isfinite(dt)) throw std::invalid_argument("dt must be positive and finite");
     const TimeWindow w = checked_window(motion, start, end);
     const double count = std::max(std::floor((w.t1 - w.t0) / dt) + 1, w.t1 > w.t0 ? 2.0 : 1.0);
@@ -196,16 +208,17 @@ Samples sample_dt(const Motion& motion, double dt, std::optional<double> start, 
         throw std::invalid_argument("dt = " + number_text(dt) + " asks for more than " + number_text(kMaxSamples) +
                                     " samples");
     }
-    return sample_times(motion, SampleTimes::every(w.t0, w.t1, dt), body_frame);
+    return sample_times(motion, SampleTimes::every(w.t0, w.t1, dt), body_frame, step_of(velocity, step, dt));
 }
 
 Samples sample_count(const Motion& motion, long long n, std::optional<double> start, std::optional<double> end,
-                     bool body_frame) {
+                     bool body_frame, const std::string& velocity, std::optional<double> step) {
     if (n < 2 || static_cast<double>(n) > kMaxSamples) {
         throw std::invalid_argument("n = " + std::to_string(n) + " must be between 2 and " + number_text(kMaxSamples));
     }
     const TimeWindow w = checked_window(motion, start, end);
-    return sample_times(motion, SampleTimes::evenly(w.t0, w.t1, static_cast<std::size_t>(n)), body_frame);
+    return sample_times(motion, SampleTimes::evenly(w.t0, w.t1, static_cast<std::size_t>(n)), body_frame,
+                        step_of(velocity, step, std::nullopt));
 }
 
 // The rows as `scriptmotion eval --format csv` writes them (the values already in the frame
@@ -405,21 +418,32 @@ NB_MODULE(_scriptmotion, m) {
             "The times in (t0, t1) where the state is not smooth (knots, piece joins), sorted.")
         .def(
             "sample",
-            [](const PyMotion& p, nb::handle times, bool body_frame) {
+            [](const PyMotion& p, nb::handle times, bool body_frame, const std::string& velocity,
+               std::optional<double> step) {
                 const Times array = as_times(times);
-                return sample(p.motion, array.data(), array.shape(0), body_frame);
+                return sample(p.motion, array.data(), array.shape(0), body_frame,
+                              step_of(velocity, step, std::nullopt));
             },
-            "times"_a, nb::kw_only(), "body_frame"_a = false)
+            "times"_a, nb::kw_only(), "body_frame"_a = false, "velocity"_a = "exact", "step"_a = nb::none(),
+            "The states at `times` (sign-continuous q), as `eval --times` gives them; velocity='step' "
+            "with step=H gives the step velocities over [t, t + H] (`eval --velocity step --step H`).")
         .def(
             "sample_dt",
             [](const PyMotion& p, double dt, std::optional<double> start, std::optional<double> end,
-               bool body_frame) { return sample_dt(p.motion, dt, start, end, body_frame); },
-            "dt"_a, nb::kw_only(), "start"_a = nb::none(), "end"_a = nb::none(), "body_frame"_a = false)
+               bool body_frame, const std::string& velocity, std::optional<double> step) {
+                return sample_dt(p.motion, dt, start, end, body_frame, velocity, step);
+            },
+            "dt"_a, nb::kw_only(), "start"_a = nb::none(), "end"_a = nb::none(), "body_frame"_a = false,
+            "velocity"_a = "exact", "step"_a = nb::none(),
+            "The times of `eval --dt DT` (start/end: --from/--to); velocity='step' steps by dt unless step is given.")
         .def(
             "sample_count",
             [](const PyMotion& p, long long n, std::optional<double> start, std::optional<double> end,
-               bool body_frame) { return sample_count(p.motion, n, start, end, body_frame); },
-            "n"_a, nb::kw_only(), "start"_a = nb::none(), "end"_a = nb::none(), "body_frame"_a = false)
+               bool body_frame, const std::string& velocity, std::optional<double> step) {
+                return sample_count(p.motion, n, start, end, body_frame, velocity, step);
+            },
+            "n"_a, nb::kw_only(), "start"_a = nb::none(), "end"_a = nb::none(), "body_frame"_a = false,
+            "velocity"_a = "exact", "step"_a = nb::none(), "The times of `eval --samples N`.")
         .def(
             "write_gltf",
             [](const PyMotion& p, const std::string& path, std::optional<double> dt, std::optional<double> tolerance,

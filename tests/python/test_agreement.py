@@ -142,3 +142,25 @@ def test_npy_from_the_cli_is_sample(example, tmp_path):
     assert small.dtype.names == ("t", "speed", "qw") and small.shape == (5,)
     v = motion.sample_count(5).velocity
     assert np.array_equal(small["speed"], np.sqrt(v[:, 0] * v[:, 0] + v[:, 1] * v[:, 1] + v[:, 2] * v[:, 2]))
+
+
+def test_step_velocities_are_eval_velocity_step(example):
+    motion = scriptmotion.load(example)
+    dt = (motion.end_time - motion.start_time) / 61
+    cli = cli_table(run_cli("eval", example, "--dt", repr(dt), "--velocity", "step", "--body-frame",
+                            "--columns", ",".join(COLUMNS)))
+    assert_same(motion.sample_dt(dt, velocity="step", body_frame=True), cli)
+    h = dt / 3
+    times = np.linspace(motion.start_time, motion.end_time, 50)
+    stdin = "".join(repr(float(t)) + "\n" for t in times)
+    cli = cli_table(run_cli("eval", example, "--times", "-", "--velocity", "step", "--step", repr(h),
+                            "--columns", ",".join(COLUMNS), stdin=stdin))
+    assert_same(motion.sample(times, velocity="step", step=h), cli)
+    exact = motion.sample(times)
+    stepped = motion.sample(times, velocity="step", step=h)
+    assert np.array_equal(exact.position, stepped.position)  # only the velocities differ
+    assert np.array_equal(exact.acceleration, stepped.acceleration)
+    with pytest.raises(ValueError):
+        motion.sample(times, velocity="step")  # no step to take
+    with pytest.raises(ValueError):
+        motion.sample(times, step=h)  # a step without velocity='step'

@@ -496,8 +496,12 @@ TEST_CASE("gltf: --tolerance keys keep the viewer within TOL, breakpoints includ
             REQUIRE(r.status == 0);
             CHECK(r.err.find("warning") == std::string::npos);
             const Track track = track_of(read_glb(out));
-            CHECK(r.err.find(std::to_string(track.times.size()) + " keys") != std::string::npos);
-            CHECK(track.times.front() == static_cast<double>(static_cast<float>(motion.start_time())));
+            // A motion starting after 0 gets a hold key at 0, named apart in the report.
+            const bool hold = motion.start_time() > 0;
+            CHECK(r.err.find(std::to_string(track.times.size() - hold) + " keys" +
+                             (hold ? " and a hold key at t = 0;" : ";")) != std::string::npos);
+            CHECK(track.times.front() == 0);
+            CHECK(track.times[hold] == static_cast<double>(static_cast<float>(motion.start_time())));
             CHECK(track.times.back() == static_cast<double>(static_cast<float>(motion.end_time())));
             for (double t : breaks) {
                 CHECK(std::binary_search(track.times.begin(), track.times.end(), static_cast<double>(static_cast<float>(t))));
@@ -701,6 +705,106 @@ timing:
     const Track tol = track_of(read_gltf(dir / "tol.gltf"));
     CHECK(tol.times.front() == 0);
     CHECK(errors(tol, motion, 16, -1).position <= 1e-4);
+}
+
+TEST_CASE("gltf: a first key after t = 0 gets a hold key at 0, the node still until it, the rest unchanged") {
+    const ScratchDir dir("gltf-hold");
+    const fs::path late = example_path("03_advanced_constant_speed.yaml");  // starts at 1
+    const fs::path early = example_path("01_simple_constant_speed.yaml");   // starts at 0
+    struct Case {
+        fs::path spec;
+        std::string options, file;
+    };
+    const Case cases[] = {{late, "--dt 0.25", "cubic.gltf"},
+                          {late, "--dt 0.25 --interpolation linear", "linear.glb"},
+                          {late, "--tolerance 1e-3", "tolerance.glb"},
+                          {early, "--from 0.7 --dt 0.1", "from.gltf"},
+                          {early, "--from 0.7 --tolerance 1e-3 --interpolation linear", "from_linear.gltf"}};
+    for (const Case& c : cases) {
+        INFO(c.spec.filename().string() << " " << c.options);
+        const Motion motion = motion_of(c.spec);
+        const fs::path out = dir / c.file;
+        const CommandResult r = run_cli("eval " + quoted(c.spec) + " " + c.options + " --verbose -o " + quoted(out));
+        REQUIRE(r.status == 0);
+        const Asset a = out.extension() == ".glb" ? read_glb(out) : read_gltf(out);
+        const Track track = track_of(a);
+        const std::size_t n = track.times.size();
+        REQUIRE(n >= 3);
+        CHECK(r.err.find(std::to_string(n - 1) + " keys and a hold key at t = 0;") != std::string::npos);
+        // The hold key: time 0, the first key's pose, zero tangents; the first key's in-tangent zero.
+        const double first = track.times[1];
+        CHECK(track.times[0] == 0);
+        CHECK(first == static_cast<double>(static_cast<float>(c.options.find("--from") != std::string::npos ? 0.7 : 1.0)));
+        const State s0 = motion.at(first);
+        for (int i = 0; i < 3; ++i) {
+            CHECK(track.at(track.translation, 3, 0, 1, i) == track.at(track.translation, 3, 1, 1, i));
+            if (track.cubic) {
+                CHECK(track.at(track.translation, 3, 0, 0, i) == 0);
+                CHECK(track.at(track.translation, 3, 0, 2, i) == 0);
+                CHECK(track.at(track.translation, 3, 1, 0, i) == 0);
+            }
+        }
+        for (int i = 0; i < 4; ++i) {
+            CHECK(track.at(track.rotation, 4, 0, 1, i) == track.at(track.rotation, 4, 1, 1, i));
+            if (track.cubic) {
+                CHECK(track.at(track.rotation, 4, 0, 0, i) == 0);
+                CHECK(track.at(track.rotation, 4, 0, 2, i) == 0);
+                CHECK(track.at(track.rotation, 4, 1, 0, i) == 0);
+            }
+        }
+        if (track.cubic) CHECK(track.at(track.translation, 3, 1, 2, 0) == static_cast<float>(s0.velocity.x));
+        // The viewer's curve on [0, first] (the glTF Hermite, or lerp and slerp) is the first pose.
+        const Vec3 p0{track.at(track.translation, 3, 1, 1, 0), track.at(track.translation, 3, 1, 1, 1),
+                      track.at(track.translation, 3, 1, 1, 2)};
+        double moved = 0, turned = 0;
+        for (int i = 0; i <= 64; ++i) {
+            const double t = first * i / 64;
+            moved = std::max(moved, norm(track.position(t) - p0));
+            turned = std::max(turned, rotation_angle(track.orientation(t), s0.orientation));
+        }
+        CHECK(moved <= 1e-14 * std::max(1.0, norm(p0)));
+        CHECK(turned <= 1e-6);  // float32 quaternion of q(first)
+        CHECK(norm(p0 - s0.position) <= 1e-6 * std::max(1.0, norm(s0.position)));
+        // From the first key on, the keys are the planner's, as without a hold key.
+        std::vector<double> times(track.times.begin() + 1, track.times.end());
+        const GltfKeys planned = gltf::keys_at(motion, times, 0, track.cubic ? GltfInterpolation::cubic : GltfInterpolation::linear);
+        CHECK(planned.report.hold_key);
+        REQUIRE(planned.keys.size() == n - 1);
+        for (std::size_t k = 1; k < n; ++k) {
+            const GltfKey& key = planned.keys[k - 1];
+            for (int i = 0; i < 3; ++i) {
+                CHECK(track.at(track.translation, 3, k, 1, i) == key.translation[i]);
+                if (track.cubic && k > 1) CHECK(track.at(track.translation, 3, k, 0, i) == key.translation_rate[i]);
+                if (track.cubic && k + 1 < n) CHECK(track.at(track.translation, 3, k, 2, i) == key.translation_rate[i]);
+            }
+            for (int i = 0; i < 4; ++i) {
+                CHECK(track.at(track.rotation, 4, k, 1, i) == key.rotation[i]);
+                if (track.cubic && k > 1) CHECK(track.at(track.rotation, 4, k, 0, i) == key.rotation_rate[i]);
+                if (track.cubic && k + 1 < n) CHECK(track.at(track.rotation, 4, k, 2, i) == key.rotation_rate[i]);
+            }
+        }
+        const json& input = a.doc["accessors"][a.doc["animations"][0]["samplers"][0]["input"].get<int>()];
+        CHECK(input["min"][0] == 0.0);
+        CHECK(a.doc["nodes"][0]["translation"][0].get<double>() == track.at(track.translation, 3, 1, 1, 0));
+    }
+}
+
+TEST_CASE("gltf: a first time that rounds to 0 in float32 is the key at 0, a later one gets a hold key") {
+    const Motion motion = motion_of(example_path("01_simple_constant_speed.yaml"));  // [0, 4]
+    for (const double from : {0.0, 1e-50, 1e-40, 1e-3}) {
+        INFO("from " << from);
+        const GltfKeys keys = gltf_keys_within(motion, from, motion.end_time(), 1e-3, GltfInterpolation::cubic, kMaxGltfKeys);
+        const bool hold = static_cast<float>(from) > 0;  // 1e-50 rounds to 0; 1e-40 is a float32 subnormal
+        CHECK(hold == (from >= 1e-40));
+        CHECK(keys.report.hold_key == hold);
+        CHECK(keys.report.keys == keys.keys.size());
+        std::ostringstream out;
+        write_gltf(out, motion, keys, GltfOptions{}, DocumentInfo{motion.name(), from, motion.end_time()});
+        const json doc = json::parse(out.str());
+        const json& input = doc["accessors"][doc["animations"][0]["samplers"][0]["input"].get<int>()];
+        CHECK(input["count"] == keys.keys.size() + hold);
+        CHECK(input["min"][0] == 0.0);
+    }
 }
 
 TEST_CASE("gltf: refused requests exit 2 and leave no file") {

@@ -99,7 +99,8 @@ GltfOptions gltf_options(const EvalOptions& o, const std::string& format) {
 // (float32 resolution, or intervals too short to split in float32).
 void report_gltf(const EvalOptions& o, const GltfReport& r) {
     if (o.verbose) {
-        std::cerr << "scriptmotion: glTF: " << r.keys << " keys; largest error found at 1/4, 1/2 and 3/4 of the "
+        std::cerr << "scriptmotion: glTF: " << r.keys << " keys" << (r.hold_key ? " and a hold key at t = 0" : "")
+                  << "; largest error found at 1/4, 1/2 and 3/4 of the "
                   << "key intervals: position " << number_text(r.position_error);
         if (r.position_error > 0) std::cerr << " at t = " << number_text(r.position_error_time);
         std::cerr << ", rotation " << number_text(r.rotation_error) << " rad";

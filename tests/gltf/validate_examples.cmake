@@ -1,6 +1,7 @@
 # The gltf_validator test (tests/CMakeLists.txt): writes every spec of specs/examples as glTF
 # and GLB, in variants that between them use every glTF option, and runs the Khronos
-# glTF-Validator on all the files: the test fails on any error or warning.
+# glTF-Validator on all the files: the test fails on any error or warning. Example 03 starts at
+# 1 s, so its files begin with a hold key at t = 0.
 # cmake -DCLI=scriptmotion -DNODE=node -DMODULES=node_modules -DSOURCE=repo -DWORK=dir -P this
 foreach(var CLI NODE MODULES SOURCE WORK)
   if(NOT DEFINED ${var})

@@ -28,7 +28,8 @@ struct GltfOptions {
 /// What the key planner measured: the largest differences between the exact motion and the
 /// viewer's curve, checked at 1/4, 1/2 and 3/4 of every key interval.
 struct GltfReport {
-    std::size_t keys = 0;
+    std::size_t keys = 0;            ///< the keys at motion states (GltfKeys::keys), the hold key not counted
+    bool hold_key = false;           ///< the file starts with a hold key at t = 0: the first key is after 0 (its pose, zero tangents)
     double position_error = 0;       ///< max |r - viewer| [L]
     double position_error_time = 0;  ///< where [T]
     double rotation_error = 0;       ///< max angle between q and the viewer's rotation [rad]
@@ -70,7 +71,10 @@ void check_gltf_key_count(std::size_t keys);
 /// with a translation and a rotation channel. Keys are at the written states' times rounded to
 /// float32 (glTF stores float32 seconds), where the motion is evaluated again; CUBICSPLINE
 /// tangents are the exact v and dq/dt per second (the viewer multiplies them by the key
-/// interval). write() throws ArgumentError when a time is not after the one before in
+/// interval). When the first key is after t = 0 (a motion or window starting later), the
+/// animation starts with a hold key at 0: the first pose with zero tangents, so that every viewer
+/// holds the node still until the first key (GltfReport::hold_key; write_gltf does the same).
+/// write() throws ArgumentError when a time is not after the one before in
 /// float32 or past kMaxGltfKeys times, finish() when there are fewer than two keys.
 std::unique_ptr<GltfWriter> make_gltf_writer(std::ostream& out, const Motion& motion, const GltfOptions& options,
                                              const DocumentInfo& info);

@@ -1,5 +1,7 @@
 #include "output/gltf/gltf_document.hpp"
 
+#include "output/gltf/viewer_curve.hpp"
+
 #include <scriptmotion/version.hpp>
 
 #include <algorithm>
@@ -89,11 +91,20 @@ ordered_json widened(const std::array<float, N>& a) {
 
 // LINEAR: one value per key. CUBICSPLINE: in-tangent, value, out-tangent per key, the tangents
 // being the time derivative itself (the viewer scales them by the key interval); the first
-// in-tangent and the last out-tangent, never used, are zero.
-int sampler_output(Buffer& buffer, const std::vector<GltfKey>& keys, bool rotation, GltfInterpolation interpolation) {
+// key's in-tangent and the last out-tangent are zero. With a hold key (has_hold_key) the
+// first entry is the first pose with zero tangents: with the first key's zero in-tangent, the
+// Hermite between them is that pose throughout.
+int sampler_output(Buffer& buffer, const std::vector<GltfKey>& keys, bool rotation, GltfInterpolation interpolation,
+                   bool hold) {
     const bool cubic = interpolation == GltfInterpolation::cubic;
     const int n = rotation ? 4 : 3;
     std::vector<float> data;
+    if (hold) {
+        const float* value = rotation ? keys.front().rotation.data() : keys.front().translation.data();
+        if (cubic) data.insert(data.end(), static_cast<std::size_t>(n), 0.0f);
+        data.insert(data.end(), value, value + n);
+        if (cubic) data.insert(data.end(), static_cast<std::size_t>(n), 0.0f);
+    }
     for (std::size_t k = 0; k < keys.size(); ++k) {
         const float* value = rotation ? keys[k].rotation.data() : keys[k].translation.data();
         const float* rate = rotation ? keys[k].rotation_rate.data() : keys[k].translation_rate.data();
@@ -111,16 +122,18 @@ struct Parts {
     ordered_json channels = ordered_json::array(), samplers = ordered_json::array();
 };
 
-// One animated body: the accessors of its keys, a node named `name` carrying the box (when
-// there is one) and posed at its first key, and its translation and rotation channels.
-// Returns the node's index.
+// One animated body: the accessors of its keys (after a hold key at t = 0 when the first key
+// is later), a node named `name` carrying the box (when there is one) and posed at its first
+// key, and its translation and rotation channels. Returns the node's index.
 int add_body(Parts& parts, const std::string& name, const std::vector<GltfKey>& keys, GltfInterpolation interpolation,
              std::optional<double> box) {
+    const bool hold = has_hold_key(keys);
     std::vector<float> times;
+    if (hold) times.push_back(0.0f);
     for (const GltfKey& key : keys) times.push_back(static_cast<float>(key.time));
     const int input = parts.buffer.add_floats(times, "SCALAR", 1, 0, true);
-    const int translation = sampler_output(parts.buffer, keys, false, interpolation);
-    const int rotation = sampler_output(parts.buffer, keys, true, interpolation);
+    const int translation = sampler_output(parts.buffer, keys, false, interpolation, hold);
+    const int rotation = sampler_output(parts.buffer, keys, true, interpolation, hold);
     ordered_json body{{"name", name}};
     if (box) {
         parts.materials.push_back(material("body", {1, 1, 1, 1}, 0.6));

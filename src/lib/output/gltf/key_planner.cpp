@@ -44,6 +44,7 @@ public:
     GltfKeys take() {
         GltfReport& r = result_.report;
         r.keys = result_.keys.size();
+        r.hold_key = !result_.keys.empty() && has_hold_key(result_.keys);
         r.position_error = worst_.position;
         r.position_error_time = worst_.position_time;
         r.rotation_error = worst_.rotation;

@@ -63,6 +63,8 @@ void IntervalError::merge(const IntervalError& other) {
 
 double float_time(double time) { return static_cast<double>(static_cast<float>(time)); }
 
+bool has_hold_key(const std::vector<GltfKey>& keys) { return keys.front().time > 0; }
+
 GltfKey make_key(const State& state, bool flip) {
     const Quat q = flip ? -state.orientation : state.orientation;
     const Vec3& w = state.angular_velocity;

@@ -8,6 +8,7 @@
 #include <scriptmotion/output/gltf.hpp>
 
 #include <array>
+#include <vector>
 
 namespace scriptmotion::gltf {
 
@@ -23,6 +24,13 @@ struct IntervalError {
 
 /// time rounded to the nearest float32, widened back.
 double float_time(double time);
+
+/// Whether the file starts with a hold key at t = 0 before `keys` (not empty): when the first
+/// key's float32 time is after 0. Viewers play from t = 0, and some (Babylon.js) fill the gap
+/// with a key of their own copying the first key's tangents, so that the node moves before the
+/// motion starts; the hold key, the first pose with zero tangents, keeps it still there.
+/// A first time that rounds to 0 in float32 (below 2^-150 s) is the key at 0: no hold key.
+bool has_hold_key(const std::vector<GltfKey>& keys);
 
 /// The key of state at its (float32) time; flip stores -q and -dq/dt.
 GltfKey make_key(const State& state, bool flip);

@@ -5,6 +5,7 @@
 
 #include "test_support.hpp"
 
+#include <scriptmotion/base/units.hpp>
 #include <scriptmotion/compare/output_table.hpp>
 #include <scriptmotion/output/columns.hpp>
 #include <scriptmotion/output/formats.hpp>
@@ -131,6 +132,8 @@ TEST_CASE("formats: the bash completion lists the registry's formats and the sch
     const std::string script = source_file("scripts/completion/scriptmotion.bash");
     CHECK(words(captured(script, R"re(--format\)\s+COMPREPLY=\(\$\(compgen -W "([^"]*)")re")) == registry_names());
     CHECK(words(captured(script, R"re(local columns="([^"]*)")re")) == words(column_names(" ")));
+    CHECK(words(captured(script, R"re(--length-unit\)\s+COMPREPLY=\(\$\(compgen -W "([^"]*)")re")) ==
+          words(length_unit_names(" ", " ")));
 }
 
 TEST_CASE("formats: the man page's --format line lists the registry's formats, the default marked") {

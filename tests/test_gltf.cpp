@@ -8,6 +8,8 @@
 
 #include "output/gltf/key_planner.hpp"
 
+#include <scriptmotion/base/number_format.hpp>
+#include <scriptmotion/base/units.hpp>
 #include <scriptmotion/output/gltf.hpp>
 #include <scriptmotion/rotation/rotation.hpp>
 #include <scriptmotion/sampling/sampling.hpp>
@@ -236,6 +238,12 @@ Track track_of(const Asset& a) {
     return track;
 }
 
+// The state's position in metres, glTF's unit: the spec's units.length converted.
+Vec3 metres(const Motion& motion, const Vec3& p) {
+    const LengthConversion c(motion.length_unit(), LengthUnit::m);
+    return {c(p.x), c(p.y), c(p.z)};
+}
+
 struct Errors {
     double position = 0, rotation = 0;
 };
@@ -248,7 +256,7 @@ Errors errors(const Track& track, const Motion& motion, int per_interval, double
         for (int i = 1; i < per_interval; ++i) {
             const double t = track.times[k] + (track.times[k + 1] - track.times[k]) * i / per_interval;
             const State s = motion.at(t + time_offset);
-            e.position = std::max(e.position, norm(s.position - track.position(t)));
+            e.position = std::max(e.position, norm(metres(motion, s.position) - track.position(t)));
             e.rotation = std::max(e.rotation, rotation_angle(s.orientation, track.orientation(t)));
         }
     }
@@ -408,6 +416,7 @@ TEST_CASE("gltf: every example at --dt 0.05 stays within the Hermite bound on in
             for (double t = a + 2 * d; t <= b - 2 * d + 1e-12; t += d) {
                 State s[5];
                 for (int j = 0; j < 5; ++j) s[j] = motion.at(t + (j - 2) * d);
+                for (State& state : s) state.position = metres(motion, state.position);
                 const double p[5][3] = {{s[0].position.x, s[0].position.y, s[0].position.z},
                                         {s[1].position.x, s[1].position.y, s[1].position.z},
                                         {s[2].position.x, s[2].position.y, s[2].position.z},
@@ -419,8 +428,9 @@ TEST_CASE("gltf: every example at --dt 0.05 stays within the Hermite bound on in
             const double bound = std::pow(h, 4) / 384 * std::sqrt(m4[0] * m4[0] + m4[1] * m4[1] + m4[2] * m4[2]);
             for (int i = 1; i < 8; ++i) {
                 const double t = a + h * i / 8;
-                const double e = norm(motion.at(t).position - track.position(t));
-                const double floor = 4e-7 * std::max(1.0, norm(motion.at(t).position));  // float32 values
+                const Vec3 exact = metres(motion, motion.at(t).position);
+                const double e = norm(exact - track.position(t));
+                const double floor = 4e-7 * std::max(1.0, norm(exact));  // float32 values
                 CHECK(e <= 1.25 * bound + floor);
                 if (bound > floor) {
                     worst = std::max(worst, e / bound);
@@ -509,7 +519,7 @@ TEST_CASE("gltf: --tolerance keys keep the viewer within TOL, breakpoints includ
             const Errors e = errors(track, motion, 32);  // 31 points inside every key interval
             MESSAGE(spec.filename().string() << " " << options << ": " << track.times.size() << " keys, error "
                                              << e.position << ", " << e.rotation << " rad");
-            CHECK(e.position <= tol);
+            CHECK(e.position <= LengthConversion(motion.length_unit(), LengthUnit::m)(tol));  // TOL in the spec's unit
             CHECK(e.rotation <= tol);
             keys[i++] = track.times.size();
         }
@@ -554,8 +564,8 @@ rotation:
             for (const GltfKey& key : planned.keys) {
                 const double t = planned.report.time_offset + key.time;
                 const State s = motion.at(t);
-                CHECK(key.translation[0] == static_cast<float>(s.position.x));
-                CHECK(key.translation_rate[2] == static_cast<float>(s.velocity.z));
+                CHECK(key.translation[0] == static_cast<float>(metres(motion, s.position).x));
+                CHECK(key.translation_rate[2] == static_cast<float>(metres(motion, s.velocity).z));
                 CHECK(std::abs(key.rotation[3]) == std::abs(static_cast<float>(s.orientation.w)));
                 times.push_back(t);
             }
@@ -805,6 +815,69 @@ TEST_CASE("gltf: a first time that rounds to 0 in float32 is the key at 0, a lat
         CHECK(input["count"] == keys.keys.size() + hold);
         CHECK(input["min"][0] == 0.0);
     }
+}
+
+TEST_CASE("gltf: a spec in millimetres is written in metres: keys, tangents, box and path line") {
+    const ScratchDir dir("gltf-units");
+    const fs::path spec = example_path("06_feeder_tray_loop.yaml");  // units: {length: mm}
+    const Motion motion = motion_of(spec);
+    REQUIRE(motion.length_unit() == LengthUnit::mm);
+    eval_to(spec, "--samples 33 --to 0.04 --path-line", dir / "mm.gltf");
+    const Asset a = read_gltf(dir / "mm.gltf");
+    const Track track = track_of(a);
+    REQUIRE(track.times.size() == 33);
+    // The positions eval writes in metres, at the key times, rounded to float32, are the keys.
+    std::string at;
+    for (double t : track.times) at += (at.empty() ? "" : ",") + number_text(t);
+    const CommandResult r = run_cli("eval " + quoted(spec) + " --at " + at + " --columns t,px,py,pz,vx,vy,vz --length-unit m");
+    REQUIRE(r.status == 0);
+    const auto rows = csv_numbers(r.out);
+    REQUIRE(rows.size() == track.times.size());
+    for (std::size_t k = 0; k < rows.size(); ++k) {
+        for (int i = 0; i < 3; ++i) {
+            CHECK(track.at(track.translation, 3, k, 1, i) == static_cast<float>(rows[k][1 + i]));
+            if (k > 0) CHECK(track.at(track.translation, 3, k, 0, i) == static_cast<float>(rows[k][4 + i]));
+        }
+    }
+    CHECK(std::abs(rows[0][1] - 0.00094) < 1e-12);  // 0.94 mm
+    CHECK(a.doc["nodes"][0]["translation"][0].get<double>() == static_cast<double>(static_cast<float>(rows[0][1])));
+    // The viewer's curve, in metres, follows the motion converted to metres (h = 1.25 ms on a 20 ms lap).
+    double worst = 0;
+    for (std::size_t k = 0; k + 1 < track.times.size(); ++k) {
+        const double t = (track.times[k] + track.times[k + 1]) / 2;
+        worst = std::max(worst, norm(motion.at(t).position * 1e-3 - track.position(t)));
+    }
+    CHECK(worst < 3e-5);    // metres: about 1% of the 2 mm loop (C2 joins of the through path)
+    CHECK(worst > 1e-9);    // and not a curve in millimetres read as metres (off by ~1e-3)
+    // The box is 5% of the path's diagonal in metres; the path line is in metres.
+    const json& mesh = a.doc["meshes"][0]["primitives"][0]["attributes"];
+    const double half_edge = a.doc["accessors"][mesh["POSITION"].get<int>()]["max"][0].get<double>();
+    CHECK(half_edge > 2e-5);
+    CHECK(half_edge < 1e-4);
+    const json& line = a.doc["meshes"][1]["primitives"][0]["attributes"];
+    const double line_max_x = a.doc["accessors"][line["POSITION"].get<int>()]["max"][0].get<double>();
+    CHECK(line_max_x == doctest::Approx(0.00094).epsilon(0.01));
+    // --mesh-size and --tolerance are in the spec's unit (mm): the box's edge is 0.5 mm, and the
+    // viewer within 1e-3 mm = 1e-6 m; --verbose reports millimetres.
+    const CommandResult tol = run_cli("eval " + quoted(spec) + " --to 0.02 --tolerance 1e-3 --mesh-size 0.5 --verbose -o " +
+                                      quoted(dir / "tol.glb"));
+    REQUIRE(tol.status == 0);
+    const Asset b = read_glb(dir / "tol.glb");
+    const json& box = b.doc["meshes"][0]["primitives"][0]["attributes"];
+    CHECK(b.doc["accessors"][box["POSITION"].get<int>()]["max"][0].get<double>() == static_cast<double>(static_cast<float>(0.00025)));
+    const Track fine = track_of(b);
+    double error = 0;
+    for (std::size_t k = 0; k + 1 < fine.times.size(); ++k)
+        for (int i = 1; i < 8; ++i) {
+            const double t = fine.times[k] + (fine.times[k + 1] - fine.times[k]) * i / 8;
+            error = std::max(error, norm(motion.at(t).position * 1e-3 - fine.position(t)));
+        }
+    CHECK(error <= 1e-6);
+    CHECK(error > 1e-9);
+    const GltfKeys planned = gltf_keys_within(motion, 0, 0.02, 1e-3, GltfInterpolation::cubic, kMaxGltfKeys);
+    CHECK(planned.report.position_error <= 1e-3);
+    CHECK(planned.report.position_error > 1e-6);  // millimetres, not metres
+    CHECK(planned.keys.size() == fine.times.size());
 }
 
 TEST_CASE("gltf: refused requests exit 2 and leave no file") {

@@ -20,6 +20,7 @@ _scriptmotion() {
         --interpolation) COMPREPLY=($(compgen -W "cubic linear" -- "$cur")); return ;;
         --view) COMPREPLY=($(compgen -W "auto xy xz yz iso" -- "$cur")); return ;;
         --up) COMPREPLY=($(compgen -W "y z" -- "$cur")); return ;;
+        --length-unit) COMPREPLY=($(compgen -W "m cm mm in ft" -- "$cur")); return ;;
         --columns)
             local columns="t px py pz vx vy vz ax ay az qw qx qy qz wx wy wz alphax alphay alphaz s u speed"
             local prefix="${cur%"${cur##*,}"}"
@@ -33,7 +34,7 @@ _scriptmotion() {
     if [[ "$cur" == -* ]]; then
         local options
         case "$command" in
-            eval) options="--dt --rate --samples --at --times --from --to --format --columns --precision --body-frame -o --output --max-samples --interpolation --tolerance --mesh-size --no-mesh --path-line --up --help" ;;
+            eval) options="--dt --rate --samples --at --times --from --to --format --columns --precision --body-frame --length-unit -o --output --max-samples --interpolation --tolerance --mesh-size --no-mesh --path-line --up --help" ;;
             validate) options="--help" ;;
             diff) options="--abs --rel --columns --help" ;;
             info) options="--json --max-speed --max-accel --max-angular-speed --max-angular-accel --help" ;;

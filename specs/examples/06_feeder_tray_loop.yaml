@@ -9,6 +9,9 @@
 # (50 Hz), and the loop is repeated 300 times: 6 s of motion.
 scriptmotion: 1
 name: feeder_tray
+# Every length below is in millimetres (time is always in seconds): eval --length-unit m writes
+# metres, and glTF output is in metres whatever the spec's unit.
+units: {length: mm}
 
 path:
   # closed: true makes the curve a periodic C2 loop through the points and back to the first:

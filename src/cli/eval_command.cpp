@@ -6,6 +6,7 @@
 #include "spec_input.hpp"
 
 #include <scriptmotion/base/text_quote.hpp>
+#include <scriptmotion/base/units.hpp>
 #include <scriptmotion/motion/motion.hpp>
 #include <scriptmotion/output/formats.hpp>
 #include <scriptmotion/output/gltf.hpp>
@@ -85,6 +86,7 @@ GltfOptions gltf_options(const EvalOptions& o, const std::string& format) {
     if (!o.columns.empty() || o.precision != 0 || o.body_frame) {
         throw UsageError("--columns, --precision and --body-frame do not apply to --format " + format);
     }
+    if (!o.length_unit.empty()) throw UsageError("--length-unit does not apply to --format " + format + " (glTF is always in metres)");
     GltfOptions g;
     g.binary = format == "glb";
     g.interpolation = o.interpolation == "linear" ? GltfInterpolation::linear : GltfInterpolation::cubic;
@@ -173,6 +175,12 @@ void setup_eval(CLI::App& app, EvalOptions& o) {
     app.add_option("--columns", o.columns, "comma-separated columns to write, in order");
     add_number_option(app, "--precision", o.precision, kPrecision, "N significant digits instead of shortest round trip");
     app.add_flag("--body-frame", o.body_frame, "angular velocity and acceleration in the body frame");
+    std::vector<std::string> units;
+    for (LengthUnit unit : kLengthUnits) units.emplace_back(length_unit_name(unit));
+    app.add_option("--length-unit", o.length_unit,
+                   "write lengths, velocities and accelerations in UNIT: " + length_unit_names(", ", " or ") +
+                       " (default: the spec's units.length)")
+        ->check(one_of(units));
     app.add_option("-o,--output", o.output, "write to FILE (atomically) instead of standard output");
     add_number_option(app, "--max-samples", o.max_samples, kSampleLimit, "refuse to write more samples than this (default 1e8)");
     app.add_option("--interpolation", o.interpolation, "glTF: cubic (CUBICSPLINE with exact tangents, default) or linear")
@@ -197,6 +205,7 @@ int run_eval(const EvalOptions& o) {
     if (!o.columns.empty()) writer_options.columns = parse_columns(o.columns);
     writer_options.precision = o.precision;
     writer_options.body_frame = o.body_frame;
+    if (!o.length_unit.empty()) writer_options.lengths = LengthConversion(motion.length_unit(), *find_length_unit(o.length_unit));
     const OutputFormat* const output_format =
         o.format.empty() ? &output_format_of_path(o.output) : find_output_format(o.format);
     const std::string format = o.format.empty() ? std::string(output_format->name) : o.format;

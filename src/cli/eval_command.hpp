@@ -18,6 +18,7 @@ struct EvalOptions {
     std::string format, columns, output;
     int precision = 0;
     bool body_frame = false;
+    std::string length_unit;   ///< convert lengths on output to this unit (m, cm, mm, in, ft); empty: the spec's
     double max_samples = 1e8;  ///< refuse larger requests (they would run for hours)
     // glTF and GLB only (cli.md "glTF")
     std::optional<double> tolerance;    ///< choose the keys adaptively instead of a sampling option

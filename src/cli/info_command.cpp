@@ -60,6 +60,7 @@ int run_info(const InfoOptions& o, std::ostream& out) {
                 << '\n';
         };
         out << "name: " << motion.name() << '\n'
+            << "length unit: " << length_unit_name(s.length_unit) << "\n"
             << "time range: [" << number_text(s.start_time) << ", " << number_text(s.end_time) << "]\n"
             << "path length: " << number_text(s.path_length) << " (" << s.path_spans << " spans)\n"
             << "timing: " << s.timing_spans << " spans x " << s.repeat << (s.repeat == 1 ? " cycle\n" : " cycles\n");

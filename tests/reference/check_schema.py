@@ -21,6 +21,7 @@ TYPE_ERRORS = [
     "number_quoted", "point_wrong_length", "degree_one", "degree_unsupported", "duration_zero",
     "duration_missing", "distance_with_constant_speed", "two_timing_forms", "timing_missing",
     "keys_with_path", "rotation_wrong_length", "not_a_mapping", "repeat_zero", "parameterization_with_path",
+    "units_length_unknown", "units_time_key",
 ]
 
 

@@ -80,6 +80,7 @@ Motion build_motion(const Spec& spec) {
     const SourceMap& source = spec.source;
     Motion motion;
     motion.name_ = spec.name;
+    motion.length_unit_ = spec.length_unit;
     const bool keyed = !spec.keys.empty() || source.locations.contains("keys");  // `keys: []` too
     if (!keyed && !spec.path) source.fail("", "missing key 'path'");
     if (!keyed && !spec.timing) source.fail("", "missing key 'timing'");

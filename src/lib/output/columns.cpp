@@ -36,6 +36,11 @@ const ColumnGroup* group_of(Column column) {
     return nullptr;
 }
 
+bool is_length(Column column) {
+    const std::size_t i = index_of(column);
+    return (i >= index_of(Column::px) && i <= index_of(Column::az)) || column == Column::s || column == Column::speed;
+}
+
 const char* column_name(Column column) { return kNames[index_of(column)]; }
 
 std::optional<Column> find_column(std::string_view name) {

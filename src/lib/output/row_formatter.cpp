@@ -38,6 +38,10 @@ const std::vector<double>& RowFormatter::values(const State& state) {
         }
         values_[i] = v;
     }
+    if (!lengths_.identity()) {
+        for (std::size_t i = 0; i < columns_.size(); ++i)
+            if (is_length(columns_[i])) values_[i] = lengths_(values_[i]);
+    }
     return values_;
 }
 

@@ -17,7 +17,7 @@ class RowFormatter {
 public:
     explicit RowFormatter(const WriterOptions& options)
         : columns_(options.columns), precision_(options.precision), body_frame_(options.body_frame),
-          values_(options.columns.size()) {}
+          lengths_(options.lengths), values_(options.columns.size()) {}
     /// The column values of `state` (a reference to storage reused for every row).
     const std::vector<double>& values(const State& state);
     int precision() const { return precision_; }
@@ -27,6 +27,7 @@ private:
     std::vector<Column> columns_;
     int precision_;
     bool body_frame_;
+    LengthConversion lengths_;
     std::vector<double> values_;
 };
 

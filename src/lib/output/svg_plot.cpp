@@ -1,5 +1,6 @@
 #include <scriptmotion/base/error.hpp>
 #include <scriptmotion/base/number_format.hpp>
+#include <scriptmotion/base/units.hpp>
 #include <scriptmotion/output/svg_plot.hpp>
 #include <scriptmotion/sampling/sampling.hpp>
 
@@ -136,7 +137,7 @@ struct Frame {
     double y(double v) const { return bottom - (v - v0) / (v1 - v0) * (bottom - top); }
 };
 
-void axis_ticks(std::ostream& out, const Frame& f, const char* u_label, const char* v_label, bool grid) {
+void axis_ticks(std::ostream& out, const Frame& f, const std::string& u_label, const std::string& v_label, bool grid) {
     const double su = tick_step(f.u1 - f.u0, 8), sv = tick_step(f.v1 - f.v0, 6);
     out << "<g class=\"axes\" stroke=\"#000000\" stroke-width=\"1\" fill=\"none\">\n";
     out << "<rect x=\"" << fixed(f.left) << "\" y=\"" << fixed(f.top) << "\" width=\"" << fixed(f.right - f.left)
@@ -274,8 +275,10 @@ void write_svg_plot(std::ostream& out, const Motion& motion, const PlotOptions& 
     time.u0 = w.t0; time.u1 = w.t1 > w.t0 ? w.t1 : w.t0 + 1;
     time.v0 = 0; time.v1 = top_value * 1.08;
 
-    const char* label_u = view == PlotView::xz ? "x [L]" : view == PlotView::yz ? "y [L]" : view == PlotView::iso ? "iso: (x - y) cos 30° [L]" : "x [L]";
-    const char* label_v = view == PlotView::xy ? "y [L]" : view == PlotView::iso ? "iso: z + (x + y) / 2 [L]" : "z [L]";
+    // Labels in the spec's length unit (units.length) and seconds.
+    const std::string unit(length_unit_name(motion.length_unit()));
+    const std::string label_u = std::string(view == PlotView::yz ? "y" : view == PlotView::iso ? "iso: (x - y) cos 30°" : "x") + " [" + unit + "]";
+    const std::string label_v = std::string(view == PlotView::xy ? "y" : view == PlotView::iso ? "iso: z + (x + y) / 2" : "z") + " [" + unit + "]";
 
     out << "<svg xmlns=\"http://www.w3.org/2000/svg\" version=\"1.1\" width=\"" << fixed(kWidth, 0) << "\" height=\""
         << fixed(kHeight, 0) << "\" viewBox=\"0 0 " << fixed(kWidth, 0) << ' ' << fixed(kHeight, 0) << "\">\n";
@@ -288,8 +291,8 @@ void write_svg_plot(std::ostream& out, const Motion& motion, const PlotOptions& 
     out << "</defs>\n<rect width=\"100%\" height=\"100%\" fill=\"#ffffff\"/>\n";
     out << "<text x=\"" << fixed(kWidth / 2) << "\" y=\"28\" text-anchor=\"middle\" font-family=\"sans-serif\" font-size=\"16\">"
         << xml_escape(motion.name()) << ": view " << view_name(view) << ", t = " << xml_escape(number_text(w.t0)) << " .. "
-        << xml_escape(number_text(w.t1)) << " T, a ball every " << short_number(balls.size() > 1 ? balls[1] - balls[0] : 0)
-        << " T</text>\n";
+        << xml_escape(number_text(w.t1)) << " s, a ball every " << short_number(balls.size() > 1 ? balls[1] - balls[0] : 0)
+        << " s</text>\n";
 
     // Panel 1: the trajectory.
     out << "<g class=\"trajectory\">\n";
@@ -340,16 +343,17 @@ void write_svg_plot(std::ostream& out, const Motion& motion, const PlotOptions& 
     out << "<line x1=\"" << fixed(lx + 8) << "\" y1=\"" << fixed(ly + 14) << "\" x2=\"" << fixed(lx + 38) << "\" y2=\"" << fixed(ly + 14) << "\" stroke=\"" << kPathColour << "\" stroke-width=\"1.2\"/>\n";
     out << "<text x=\"" << fixed(lx + 46) << "\" y=\"" << fixed(ly + 18) << "\">path r(t)</text>\n";
     out << "<circle cx=\"" << fixed(lx + 23) << "\" cy=\"" << fixed(ly + 32) << "\" r=\"" << fixed(kBallRadius) << "\" fill=\"" << kBallColour << "\" stroke=\"#000000\"/>\n";
-    out << "<text x=\"" << fixed(lx + 46) << "\" y=\"" << fixed(ly + 36) << "\">position every " << short_number(balls.size() > 1 ? balls[1] - balls[0] : 0) << " T</text>\n";
+    out << "<text x=\"" << fixed(lx + 46) << "\" y=\"" << fixed(ly + 36) << "\">position every " << short_number(balls.size() > 1 ? balls[1] - balls[0] : 0) << " s</text>\n";
     arrow(out, "legend-velocity", kVelocityColour, "head-v", lx + 8, ly + 50, lx + 38, ly + 50);
-    out << "<text x=\"" << fixed(lx + 46) << "\" y=\"" << fixed(ly + 54) << "\">velocity v × " << scale_text(o.scale_velocity) << " T</text>\n";
+    out << "<text x=\"" << fixed(lx + 46) << "\" y=\"" << fixed(ly + 54) << "\">velocity v × " << scale_text(o.scale_velocity) << " s</text>\n";
     arrow(out, "legend-acceleration", kAccelerationColour, "head-a", lx + 8, ly + 68, lx + 38, ly + 68);
-    out << "<text x=\"" << fixed(lx + 46) << "\" y=\"" << fixed(ly + 72) << "\">acceleration a × " << scale_text(o.scale_acceleration) << " T²</text>\n";
+    out << "<text x=\"" << fixed(lx + 46) << "\" y=\"" << fixed(ly + 72) << "\">acceleration a × " << scale_text(o.scale_acceleration) << " s²</text>\n";
     out << "</g>\n</g>\n";
 
     // Panel 2: |v|, |a| and |omega| over time.
     out << "<g class=\"time\">\n";
-    axis_ticks(out, time, "t [T]", turns ? "|v| [L/T], |a| [L/T²], |ω| [rad/T]" : "|v| [L/T], |a| [L/T²]", true);
+    const std::string rates = "|v| [" + unit + "/s], |a| [" + unit + "/s²]";
+    axis_ticks(out, time, "t [s]", turns ? rates + ", |ω| [rad/s]" : rates, true);
     std::vector<Point2> speed, accel, omega;
     for (const State& s : dense_states) {
         speed.push_back({time.x(s.time), time.y(norm(s.velocity))});

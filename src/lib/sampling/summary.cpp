@@ -211,6 +211,7 @@ MotionSummary summarize(const Motion& motion) {
     MotionSummary summary;
     summary.start_time = motion.start_time();
     summary.end_time = motion.end_time();
+    summary.length_unit = motion.length_unit();
     summary.path_length = motion.path_length();
     summary.path_spans = motion.arc_length().path().pieces.size();
     summary.timing_spans = motion.timing().curve().pieces.size();

@@ -122,6 +122,7 @@ private:
     OrientationSpec orientation(const Mapping& m);
     std::vector<KeySpec> keys(std::uint32_t index);
     RotationSpec rotation(std::uint32_t index);
+    LengthUnit units(std::uint32_t index);
 
     const YamlTree& tree_;
     SourceMap& source_;
@@ -439,9 +440,29 @@ RotationSpec SpecReader::rotation(std::uint32_t index) {
     return spec;
 }
 
+// `units: {length: U}`; time is always in seconds, so length is the only key.
+LengthUnit SpecReader::units(std::uint32_t index) {
+    const YamlNode& n = at(index, "units");
+    for (std::size_t i = 0; n.kind == Kind::mapping && i + 1 < n.items.size(); i += 2) {
+        const YamlNode& key = node(n.items[i]);
+        if (key.kind == Kind::scalar && key.value == "time") {
+            throw SpecError(Diagnostic{Severity::error, source_.file, tree_.nodes[n.items[i]].where, "units",
+                                       "time is always in seconds: 'units' takes only 'length'"});
+        }
+    }
+    const Mapping m = mapping(index, "units", {"length"});
+    const auto length = m.get("length");
+    if (!length) return LengthUnit::m;
+    const YamlNode& value = at(*length, "units.length");
+    if (value.kind == Kind::scalar) {  // quoted or not, as the other names (parameterization)
+        if (const auto unit = find_length_unit(value.value)) return *unit;
+    }
+    wrong_type(*length, "units.length", "a length unit: " + length_unit_names(", ", " or "));
+}
+
 Spec SpecReader::read() {
     Spec spec;
-    const Mapping top = mapping(tree_.root, "", {"scriptmotion", "name", "path", "timing", "keys", "rotation",
+    const Mapping top = mapping(tree_.root, "", {"scriptmotion", "name", "units", "path", "timing", "keys", "rotation",
                                                  "parameterization", "start_speed", "end_speed"});
     const auto version = top.get("scriptmotion");
     const std::string format_version = std::to_string(kSpecFormatVersion);
@@ -454,6 +475,7 @@ Spec SpecReader::read() {
         }
     }
     if (auto n = top.get("name")) spec.name = text(*n, "name");
+    if (auto u = top.get("units")) spec.length_unit = units(*u);
     const bool has_keys = top.has("keys");
     if (has_keys && (top.has("path") || top.has("timing"))) {
         fail(top.has("path") ? "path" : "timing", "'keys' and 'path' + 'timing' are alternative forms: give only one");

@@ -21,6 +21,7 @@
 
 #include <scriptmotion/base/error.hpp>
 #include <scriptmotion/base/math.hpp>
+#include <scriptmotion/base/units.hpp>
 #include <scriptmotion/curve/arclength.hpp>
 #include <scriptmotion/rotation/rotation.hpp>
 #include <scriptmotion/timing/timing.hpp>
@@ -76,6 +77,8 @@ public:
     /// Builds everything at() would otherwise build on first use, so that at() never allocates.
     void prepare() const { arc_length_.prepare(); }
     const std::string& name() const { return name_; }
+    /// The spec's `units.length`: the unit of every length the motion gives [L].
+    LengthUnit length_unit() const { return length_unit_; }
     /// Warnings found while building (near cusps, reversing timing, ...).
     const std::vector<Diagnostic>& warnings() const { return warnings_; }
     const ArcLength& arc_length() const { return arc_length_; }
@@ -106,6 +109,7 @@ private:
     void sample_form(const Form& form, std::span<const double> times, std::span<State> out, SampleHint& hint) const;
 
     std::string name_;
+    LengthUnit length_unit_ = LengthUnit::m;
     ArcLength arc_length_;
     Timing timing_;
     Rotation rotation_;

@@ -37,6 +37,10 @@ std::span<const ColumnGroup> column_groups();
 /// The group `column` is a component of, if any.
 const ColumnGroup* group_of(Column column);
 
+/// True for the columns that are lengths or their time derivatives, in the spec's length unit:
+/// p, v, a, s and speed (not t, q, omega, alpha or u).
+bool is_length(Column column);
+
 /// The column's name in headers, e.g. "alphax".
 const char* column_name(Column column);
 /// The column named `name`, if there is one.

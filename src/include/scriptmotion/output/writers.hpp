@@ -3,6 +3,7 @@
 // into a large block buffer, so that output is streamed with no allocation per sample;
 // numbers are shortest round trip (std::to_chars) unless a precision is asked for.
 
+#include <scriptmotion/base/units.hpp>
 #include <scriptmotion/output/columns.hpp>
 #include <scriptmotion/sampling/sampling.hpp>
 
@@ -19,6 +20,9 @@ struct WriterOptions {
     std::vector<Column> columns = default_columns();
     int precision = 0;        ///< significant digits; 0: shortest round trip
     bool body_frame = false;  ///< angular velocity and acceleration in the body frame
+    /// Lengths (p, v, a, s, speed; not angles, q, omega, alpha, u or t) from the motion's unit
+    /// to the unit asked for; the identity by default, which leaves the values untouched.
+    LengthConversion lengths;
 };
 
 /// A SampleSink that formats into an ostream. finish() must be called after the last sample.

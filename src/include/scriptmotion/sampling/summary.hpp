@@ -17,6 +17,7 @@
 // over the whole time range, 64 samples between its knots. Cycles that are not alike are all
 // sampled, up to kMaxSummarySamples; more is refused (SummaryTooLarge).
 
+#include <scriptmotion/base/units.hpp>
 #include <scriptmotion/motion/motion.hpp>
 
 #include <cstddef>
@@ -35,6 +36,7 @@ struct Extreme {
 
 /// The summary of a motion.
 struct MotionSummary {
+    LengthUnit length_unit = LengthUnit::m;  ///< L, the spec's units.length; T is the second
     double start_time = 0, end_time = 0;  ///< [T]
     double path_length = 0;               ///< [L]
     std::size_t path_spans = 0;           ///< polynomial pieces of the path

@@ -7,7 +7,7 @@
 
 namespace scriptmotion {
 
-/// {"name":..,"t0":..,"t1":..,"path_length":..,"path_spans":..,"timing_spans":..,"repeat":..,
+/// {"name":..,"t0":..,"t1":..,"length_unit":"m","path_length":..,"path_spans":..,"timing_spans":..,"repeat":..,
 /// "min_speed":E,"max_speed":E,"max_acceleration":E,"max_angular_speed":E,
 /// "max_angular_acceleration":E,"max_curvature":E} on one line, without a final newline; each E
 /// is {"value":..,"t":..,"position":[x,y,z]}. The name is quoted as the JSON writers quote it;

@@ -7,6 +7,7 @@
 
 #include <scriptmotion/base/error.hpp>
 #include <scriptmotion/base/math.hpp>
+#include <scriptmotion/base/units.hpp>
 #include <scriptmotion/spec/source_map.hpp>
 
 #include <array>
@@ -85,6 +86,7 @@ struct KeySpec {
 /// A whole spec, version 1.
 struct Spec {
     std::string name = "scripted_body";
+    LengthUnit length_unit = LengthUnit::m;   ///< `units.length`: the unit of every length in the spec
     std::optional<PathSpec> path;              ///< path + timing form
     std::optional<TimingSpec> timing;
     std::vector<KeySpec> keys;                 ///< keys form (empty when path + timing is used)

@@ -52,14 +52,14 @@ ordered_json box_mesh(Buffer& buffer, double size, int material) {
     return {{"name", "body"}, {"primitives", ordered_json::array({primitive})}};
 }
 
-// Points along the whole path C(u), `per_piece` segments per polynomial piece.
-std::vector<Vec3> path_points(const Motion& motion, int per_piece) {
+// Points along the whole path C(u), `per_piece` segments per polynomial piece, in metres.
+std::vector<Vec3> path_points(const Motion& motion, int per_piece, const LengthConversion& to_metres) {
     std::vector<Vec3> points;
     const auto& pieces = motion.arc_length().path().pieces;
     for (std::size_t j = 0; j < pieces.size(); ++j) {
         for (int i = j == 0 ? 0 : 1; i <= per_piece; ++i) {
             const auto v = pieces[j].jet(static_cast<double>(i) / per_piece).value;
-            points.push_back({v[0], v[1], v[2]});
+            points.push_back(converted(to_metres, Vec3{v[0], v[1], v[2]}));
         }
     }
     return points;
@@ -170,10 +170,12 @@ int add_path_line(Parts& parts, const std::string& name, const std::vector<Vec3>
 
 ordered_json gltf_document(const Motion& motion, const GltfKeys& keys, const GltfOptions& options,
                            const DocumentInfo& info, Buffer& buffer) {
+    // glTF's unit is the metre: the keys are already (make_key), the path and the box are made so here.
+    const LengthConversion to_metres(motion.length_unit(), LengthUnit::m);
     Parts parts{buffer};
-    const std::vector<Vec3> outline = path_points(motion, options.path_line ? 32 : 8);
+    const std::vector<Vec3> outline = path_points(motion, options.path_line ? 32 : 8, to_metres);
     std::optional<double> box;
-    if (options.mesh) box = box_size(options.mesh_size, outline);
+    if (options.mesh) box = box_size(to_metres(options.mesh_size), outline);
     ordered_json roots = ordered_json::array({add_body(parts, info.name, keys.keys, options.interpolation, box)});
     if (options.path_line) roots.push_back(add_path_line(parts, info.name + " path", outline));
     if (options.z_up) {

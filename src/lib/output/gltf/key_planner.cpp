@@ -25,7 +25,8 @@ class KeyChain {
 public:
     /// Key times are motion times less time_offset.
     KeyChain(const Motion& motion, GltfInterpolation interpolation, double time_offset)
-        : motion_(&motion), interpolation_(interpolation), time_offset_(time_offset) {
+        : motion_(&motion), interpolation_(interpolation), time_offset_(time_offset),
+          to_metres_(motion.length_unit(), LengthUnit::m), from_metres_(LengthUnit::m, motion.length_unit()) {
         result_.report.time_offset = time_offset;
     }
 
@@ -40,6 +41,10 @@ public:
     }
 
     const std::vector<GltfKey>& keys() const { return result_.keys; }
+    /// |translation| of a key, in the motion's length unit [L].
+    double translation_norm(const GltfKey& key) const {
+        return from_metres_(norm(Vec3{key.translation[0], key.translation[1], key.translation[2]}));
+    }
     /// The keys and their report; the chain is spent.
     GltfKeys take() {
         GltfReport& r = result_.report;
@@ -56,6 +61,7 @@ private:
     const Motion* motion_;
     GltfInterpolation interpolation_;
     double time_offset_;
+    LengthConversion to_metres_, from_metres_;  // the keys are in metres, errors in the motion's unit
     SampleHint check_hint_;
     GltfKeys result_;
     IntervalError worst_;
@@ -64,12 +70,12 @@ private:
 GltfKey KeyChain::candidate(double time, const State& state, IntervalError& error) {
     error = {};
     if (result_.keys.empty()) {
-        GltfKey key = make_key(state, state.orientation.w < 0);
+        GltfKey key = make_key(state, state.orientation.w < 0, to_metres_);
         key.time = time;
         return key;
     }
     const GltfKey& a = result_.keys.back();
-    GltfKey plus = make_key(state, false), minus = make_key(state, true);
+    GltfKey plus = make_key(state, false, to_metres_), minus = make_key(state, true, to_metres_);
     plus.time = minus.time = time;
     State checks[3];
     for (int i = 0; i < 3; ++i) checks[i] = motion_->at(time_offset_ + a.time + (time - a.time) * (i + 1) / 4, check_hint_);
@@ -87,7 +93,7 @@ GltfKey KeyChain::candidate(double time, const State& state, IntervalError& erro
     for (int i = 0; i < 3; ++i) {
         const double t = a.time + (time - a.time) * (i + 1) / 4;
         IntervalError e;
-        e.position = norm(checks[i].position - viewer_translation(a, key, t, interpolation_));
+        e.position = from_metres_(norm(converted(to_metres_, checks[i].position) - viewer_translation(a, key, t, interpolation_)));
         e.rotation = rotation_angle(checks[i].orientation, viewer_rotation(a, key, t, interpolation_));
         e.position_time = e.rotation_time = time_offset_ + t;
         error.merge(e);
@@ -174,7 +180,7 @@ GltfKeys gltf_keys_within(const Motion& motion, double t0, double t1, double tol
             const GltfKey key = chain.candidate(right.time, right.state, error);
             const GltfKey& left = chain.keys().back();
             const double mid = float_time(left.time + (right.time - left.time) / 2);
-            const double scale = std::max(norm(right.state.position), norm(Vec3{left.translation[0], left.translation[1], left.translation[2]}));
+            const double scale = std::max(norm(right.state.position), chain.translation_norm(left));
             const bool within = error.position <= std::max(tolerance, position_floor * scale) &&
                                 error.rotation <= std::max(tolerance, rotation_floor);
             if (within || !(mid > left.time && mid < right.time)) {

@@ -65,14 +65,16 @@ double float_time(double time) { return static_cast<double>(static_cast<float>(t
 
 bool has_hold_key(const std::vector<GltfKey>& keys) { return keys.front().time > 0; }
 
-GltfKey make_key(const State& state, bool flip) {
+Vec3 converted(const LengthConversion& conversion, const Vec3& v) { return {conversion(v.x), conversion(v.y), conversion(v.z)}; }
+
+GltfKey make_key(const State& state, bool flip, const LengthConversion& to_metres) {
     const Quat q = flip ? -state.orientation : state.orientation;
     const Vec3& w = state.angular_velocity;
     const Quat rate = Quat{0, w.x, w.y, w.z} * q * 0.5;  // q' = omega q / 2, world frame
     GltfKey key;
     key.time = state.time;
-    key.translation = to_float(state.position);
-    key.translation_rate = to_float(state.velocity);
+    key.translation = to_float(converted(to_metres, state.position));
+    key.translation_rate = to_float(converted(to_metres, state.velocity));
     key.rotation = to_float_xyzw(q);
     key.rotation_rate = to_float_xyzw(rate);
     return key;

@@ -4,6 +4,7 @@
 // Interpolation"). Times and values are float32, as the file stores them; quaternions are
 // x, y, z, w in keys, as in glTF, and w, x, y, z everywhere else.
 
+#include <scriptmotion/base/units.hpp>
 #include <scriptmotion/motion/motion.hpp>
 #include <scriptmotion/output/gltf.hpp>
 
@@ -32,8 +33,12 @@ double float_time(double time);
 /// A first time that rounds to 0 in float32 (below 2^-150 s) is the key at 0: no hold key.
 bool has_hold_key(const std::vector<GltfKey>& keys);
 
-/// The key of state at its (float32) time; flip stores -q and -dq/dt.
-GltfKey make_key(const State& state, bool flip);
+/// The key of state at its (float32) time, its translation and velocity converted to metres by
+/// `to_metres` before they are rounded to float32; flip stores -q and -dq/dt.
+GltfKey make_key(const State& state, bool flip, const LengthConversion& to_metres);
+
+/// v, each component converted.
+Vec3 converted(const LengthConversion& conversion, const Vec3& v);
 
 /// The viewer's translation at t in [a.time, b.time] (Appendix C, or lerp).
 Vec3 viewer_translation(const GltfKey& a, const GltfKey& b, double t, GltfInterpolation interpolation);

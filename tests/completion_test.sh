@@ -21,6 +21,8 @@ expect "$(complete_line scriptmotion eval spec.yaml --columns t,p)" "t,px t,py t
 expect "$(complete_line scriptmotion eval spec.yaml --velocity "")" "exact step"
 expect "$(complete_line scriptmotion eval spec.yaml --outside c)" "clamp"
 expect "$(complete_line scriptmotion eval spec.yaml --ou)" "--outside --output"
+expect "$(complete_line scriptmotion eval spec.yaml --length-unit m)" "m mm"
+expect "$(complete_line scriptmotion eval spec.yaml --len)" "--length-unit"
 cd "$1/specs/examples"
 expect "$(complete_line scriptmotion validate 01_)" "01_simple_constant_speed.yaml"
 echo "bash completion: ok"

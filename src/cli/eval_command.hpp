@@ -21,6 +21,7 @@ struct EvalOptions {
     std::string velocity = "exact";  ///< exact, or step (scriptmotion(1) STEP VELOCITIES)
     std::optional<double> step;      ///< the step of --velocity step (default --dt, 1/--rate)
     std::string outside = "error";   ///< a time outside the motion's range: error or clamp
+    std::string length_unit;   ///< convert lengths on output to this unit (m, cm, mm, in, ft); empty: the spec's
     double max_samples = 1e8;  ///< refuse larger requests (they would run for hours)
     // glTF and GLB only (cli.md "glTF")
     std::optional<double> tolerance;    ///< choose the keys adaptively instead of a sampling option

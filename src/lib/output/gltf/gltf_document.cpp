@@ -1,5 +1,7 @@
 #include "output/gltf/gltf_document.hpp"
 
+#include "output/gltf/viewer_curve.hpp"
+
 #include <scriptmotion/version.hpp>
 
 #include <algorithm>
@@ -50,14 +52,14 @@ ordered_json box_mesh(Buffer& buffer, double size, int material) {
     return {{"name", "body"}, {"primitives", ordered_json::array({primitive})}};
 }
 
-// Points along the whole path C(u), `per_piece` segments per polynomial piece.
-std::vector<Vec3> path_points(const Motion& motion, int per_piece) {
+// Points along the whole path C(u), `per_piece` segments per polynomial piece, in metres.
+std::vector<Vec3> path_points(const Motion& motion, int per_piece, const LengthConversion& to_metres) {
     std::vector<Vec3> points;
     const auto& pieces = motion.arc_length().path().pieces;
     for (std::size_t j = 0; j < pieces.size(); ++j) {
         for (int i = j == 0 ? 0 : 1; i <= per_piece; ++i) {
             const auto v = pieces[j].jet(static_cast<double>(i) / per_piece).value;
-            points.push_back({v[0], v[1], v[2]});
+            points.push_back(converted(to_metres, Vec3{v[0], v[1], v[2]}));
         }
     }
     return points;
@@ -89,11 +91,20 @@ ordered_json widened(const std::array<float, N>& a) {
 
 // LINEAR: one value per key. CUBICSPLINE: in-tangent, value, out-tangent per key, the tangents
 // being the time derivative itself (the viewer scales them by the key interval); the first
-// in-tangent and the last out-tangent, never used, are zero.
-int sampler_output(Buffer& buffer, const std::vector<GltfKey>& keys, bool rotation, GltfInterpolation interpolation) {
+// key's in-tangent and the last out-tangent are zero. With a hold key (has_hold_key) the
+// first entry is the first pose with zero tangents: with the first key's zero in-tangent, the
+// Hermite between them is that pose throughout.
+int sampler_output(Buffer& buffer, const std::vector<GltfKey>& keys, bool rotation, GltfInterpolation interpolation,
+                   bool hold) {
     const bool cubic = interpolation == GltfInterpolation::cubic;
     const int n = rotation ? 4 : 3;
     std::vector<float> data;
+    if (hold) {
+        const float* value = rotation ? keys.front().rotation.data() : keys.front().translation.data();
+        if (cubic) data.insert(data.end(), static_cast<std::size_t>(n), 0.0f);
+        data.insert(data.end(), value, value + n);
+        if (cubic) data.insert(data.end(), static_cast<std::size_t>(n), 0.0f);
+    }
     for (std::size_t k = 0; k < keys.size(); ++k) {
         const float* value = rotation ? keys[k].rotation.data() : keys[k].translation.data();
         const float* rate = rotation ? keys[k].rotation_rate.data() : keys[k].translation_rate.data();
@@ -111,16 +122,18 @@ struct Parts {
     ordered_json channels = ordered_json::array(), samplers = ordered_json::array();
 };
 
-// One animated body: the accessors of its keys, a node named `name` carrying the box (when
-// there is one) and posed at its first key, and its translation and rotation channels.
-// Returns the node's index.
+// One animated body: the accessors of its keys (after a hold key at t = 0 when the first key
+// is later), a node named `name` carrying the box (when there is one) and posed at its first
+// key, and its translation and rotation channels. Returns the node's index.
 int add_body(Parts& parts, const std::string& name, const std::vector<GltfKey>& keys, GltfInterpolation interpolation,
              std::optional<double> box) {
+    const bool hold = has_hold_key(keys);
     std::vector<float> times;
+    if (hold) times.push_back(0.0f);
     for (const GltfKey& key : keys) times.push_back(static_cast<float>(key.time));
     const int input = parts.buffer.add_floats(times, "SCALAR", 1, 0, true);
-    const int translation = sampler_output(parts.buffer, keys, false, interpolation);
-    const int rotation = sampler_output(parts.buffer, keys, true, interpolation);
+    const int translation = sampler_output(parts.buffer, keys, false, interpolation, hold);
+    const int rotation = sampler_output(parts.buffer, keys, true, interpolation, hold);
     ordered_json body{{"name", name}};
     if (box) {
         parts.materials.push_back(material("body", {1, 1, 1, 1}, 0.6));
@@ -157,10 +170,12 @@ int add_path_line(Parts& parts, const std::string& name, const std::vector<Vec3>
 
 ordered_json gltf_document(const Motion& motion, const GltfKeys& keys, const GltfOptions& options,
                            const DocumentInfo& info, Buffer& buffer) {
+    // glTF's unit is the metre: the keys are already (make_key), the path and the box are made so here.
+    const LengthConversion to_metres(motion.length_unit(), LengthUnit::m);
     Parts parts{buffer};
-    const std::vector<Vec3> outline = path_points(motion, options.path_line ? 32 : 8);
+    const std::vector<Vec3> outline = path_points(motion, options.path_line ? 32 : 8, to_metres);
     std::optional<double> box;
-    if (options.mesh) box = box_size(options.mesh_size, outline);
+    if (options.mesh) box = box_size(to_metres(options.mesh_size), outline);
     ordered_json roots = ordered_json::array({add_body(parts, info.name, keys.keys, options.interpolation, box)});
     if (options.path_line) roots.push_back(add_path_line(parts, info.name + " path", outline));
     if (options.z_up) {

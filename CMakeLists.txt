@@ -25,13 +25,17 @@ else()
   set(SCRIPTMOTION_YAML_TARGET yaml-cpp)
 endif()
 
-# Results must not depend on whether the compiler fuses a*b+c.
 set(SCRIPTMOTION_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
 # g++ 12 warns falsely on std::string concatenation at -O2 (GCC bug 105329).
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
   list(APPEND SCRIPTMOTION_WARNINGS -Wno-restrict)
 endif()
+# Results must not depend on whether the compiler fuses a*b+c: every target of this project
+# (library, CLI, tests, bench, Python module) is compiled without contraction. A directory
+# option, not a usage requirement: nothing leaks into a consumer's targets, and the public
+# headers hold no arithmetic whose bits a consumer's flags could change (README, "Embedding").
 set(SCRIPTMOTION_FP_FLAGS -ffp-contract=off)
+add_compile_options(${SCRIPTMOTION_FP_FLAGS})
 
 configure_file(src/include/scriptmotion/version.hpp.in
                ${CMAKE_CURRENT_BINARY_DIR}/include/scriptmotion/version.hpp @ONLY)
@@ -45,8 +49,11 @@ target_include_directories(scriptmotion
     $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/include>
     $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
   PRIVATE src/lib)
-target_compile_options(scriptmotion PRIVATE ${SCRIPTMOTION_WARNINGS} PUBLIC ${SCRIPTMOTION_FP_FLAGS})
-target_link_libraries(scriptmotion PRIVATE ${SCRIPTMOTION_YAML_TARGET} nlohmann_json::nlohmann_json)
+# The public headers need C++20 (a consumer with no standard set gets it); nothing else is asked of it.
+target_compile_features(scriptmotion PUBLIC cxx_std_20)
+target_compile_options(scriptmotion PRIVATE ${SCRIPTMOTION_WARNINGS})
+# nlohmann_json is header-only and used inside only: the exported target does not name it.
+target_link_libraries(scriptmotion PRIVATE ${SCRIPTMOTION_YAML_TARGET} $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)
 set_target_properties(scriptmotion PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 file(GLOB SCRIPTMOTION_CLI_SOURCES CONFIGURE_DEPENDS src/cli/*.cpp)
@@ -69,7 +76,7 @@ install(FILES scripts/completion/scriptmotion.bash
   DESTINATION ${CMAKE_INSTALL_DATADIR}/bash-completion/completions RENAME scriptmotion)
 
 # The CMake package: find_package(scriptmotion) gives scriptmotion::scriptmotion. The library
-# is static, so its private dependencies are found again by the package config.
+# is static, so the package config finds again what a consumer must link with it (yaml-cpp).
 include(CMakePackageConfigHelpers)
 set(SCRIPTMOTION_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/scriptmotion)
 install(EXPORT scriptmotionTargets NAMESPACE scriptmotion:: DESTINATION ${SCRIPTMOTION_CMAKE_DIR})

@@ -2,6 +2,7 @@
 
 #include "curve/arclength_layout.hpp"
 #include "curve/double_double.hpp"
+#include "curve/piecewise_eval.hpp"
 
 #include <algorithm>
 #include <cmath>

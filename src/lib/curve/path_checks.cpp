@@ -1,4 +1,5 @@
 #include "curve/path_builder.hpp"
+#include "curve/piecewise_eval.hpp"
 #include "curve/polynomial.hpp"
 #include "spec/numeric_range.hpp"
 

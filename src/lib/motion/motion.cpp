@@ -1,5 +1,7 @@
 #include <scriptmotion/motion/motion.hpp>
 
+#include "curve/piecewise_eval.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>

@@ -1,3 +1,4 @@
+#include "curve/piecewise_eval.hpp"
 #include "curve/polynomial.hpp"
 #include "rotation/rotation_builder.hpp"
 

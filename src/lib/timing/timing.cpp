@@ -1,5 +1,7 @@
 #include <scriptmotion/timing/timing.hpp>
 
+#include "curve/piecewise_eval.hpp"
+
 #include <algorithm>
 #include <cmath>
 

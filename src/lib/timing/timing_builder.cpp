@@ -2,6 +2,7 @@
 #include "curve/knots.hpp"
 #include "spec/numeric_range.hpp"
 #include "curve/cubic_interpolation.hpp"
+#include "curve/piecewise_eval.hpp"
 #include "curve/polynomial.hpp"
 
 #include <scriptmotion/base/number_format.hpp>

@@ -47,8 +47,8 @@ struct State {
     double distance = 0;          ///< s = S(t), distance along the path [L]
     double path_parameter = 0;    ///< u = U(s), the path spline's own parameter
 
-    /// |v(t)| [L/T].
-    double speed() const { return norm(velocity); }
+    /// |v(t)| [L/T], computed in the library (as eval's speed column, whatever the caller's flags).
+    double speed() const;
 };
 
 /// What a sequential sampler carries from one sample to the next (warm starts).

@@ -9,6 +9,8 @@
 #include <scriptmotion/motion/motion.hpp>
 #include <scriptmotion/spec/spec.hpp>
 
+#include "curve/piecewise_eval.hpp"  // the baselines inline the pieces as the library does
+
 #include <algorithm>
 #include <array>
 #include <charconv>

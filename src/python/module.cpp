@@ -6,6 +6,7 @@
 // for bit. The GIL is released while sampling and writing.
 
 #include <scriptmotion/base/number_format.hpp>
+#include <scriptmotion/base/units.hpp>
 #include <scriptmotion/scriptmotion.hpp>
 #include <scriptmotion/output/gltf.hpp>
 #include <scriptmotion/sampling/summary_json.hpp>
@@ -395,6 +396,9 @@ NB_MODULE(_scriptmotion, m) {
         .def_prop_ro("start_time", [](const PyMotion& p) { return p.motion.start_time(); })
         .def_prop_ro("end_time", [](const PyMotion& p) { return p.motion.end_time(); })
         .def_prop_ro("path_length", [](const PyMotion& p) { return p.motion.path_length(); })
+        .def_prop_ro(
+            "length_unit", [](const PyMotion& p) { return std::string(length_unit_name(p.motion.length_unit())); },
+            "the spec's units.length (m, cm, mm, in or ft): every length the module returns is in it")
         .def_ro("warnings", &PyMotion::warnings, "the load's warnings, as the CLI prints them")
         .def("summary", &summary, "What `scriptmotion info --json` prints, as a dict (the extremes found by sampling).")
         .def(

@@ -106,6 +106,7 @@ def test_properties_and_summary_are_info(example):
     assert motion.name == info["name"]
     assert motion.start_time == info["t0"] and motion.end_time == info["t1"]
     assert motion.path_length == info["path_length"]
+    assert motion.length_unit == info["length_unit"]
 
 
 @pytest.mark.parametrize("ext", ["gltf", "glb"])

@@ -43,12 +43,14 @@ python_env() {
 }
 
 # `pip install .` of the Python module into a virtual environment under the build folder (its
-# CMake build kept there too, so a second run is quick), then its tests against the CLI built in
-# $SCRIPTMOTION_BUILD.
+# CMake build kept there too, so a second run is quick), with the physics engines of the
+# examples under examples/ (scripts/requirements-engines.txt), then its tests against the CLI
+# built in $SCRIPTMOTION_BUILD.
 python_module_test() {
     local venv="$SCRIPTMOTION_BUILD/python-venv"
     [ -x "$venv/bin/python" ] || python3 -m venv "$venv"
-    "$venv/bin/pip" install -q --disable-pip-version-check -r "$SCRIPTMOTION_ROOT/scripts/requirements-python.txt"
+    "$venv/bin/pip" install -q --disable-pip-version-check -r "$SCRIPTMOTION_ROOT/scripts/requirements-python.txt" \
+        -r "$SCRIPTMOTION_ROOT/scripts/requirements-engines.txt"
     local wheels="$SCRIPTMOTION_BUILD/python-wheels"
     rm -rf "$wheels"
     # `pip wheel .` then `pip install .`, both on the same CMake build folder (the second build is
@@ -58,6 +60,6 @@ python_module_test() {
     CMAKE_BUILD_PARALLEL_LEVEL="$(nproc)" "$venv/bin/pip" install -q --disable-pip-version-check \
         --config-settings=build-dir="$SCRIPTMOTION_BUILD/python-wheel" "$SCRIPTMOTION_ROOT"
     (cd "$SCRIPTMOTION_ROOT/tests/python" &&
-        SCRIPTMOTION_CLI="$SCRIPTMOTION_BUILD/scriptmotion" SCRIPTMOTION_WHEELS="$wheels" \
+        SCRIPTMOTION_CLI="$SCRIPTMOTION_BUILD/scriptmotion" SCRIPTMOTION_WHEELS="$wheels" SCRIPTMOTION_REQUIRE_ENGINES=1 \
         "$venv/bin/python" -m pytest -q "$@")
 }

@@ -12,7 +12,7 @@ import pytest
 from conftest import ROOT
 
 SPECS = ["02_simple_ease_in_out", "10_follow_path_helix"]
-ENGINES = {"mujoco": "mujoco"}  # example folder: module it needs
+ENGINES = {"mujoco": "mujoco", "pybullet": "pybullet"}  # example folder: module it needs
 
 
 def engine_available(module):
@@ -32,7 +32,7 @@ def test_step_velocities_keep_the_box_in_place(engine, spec):
                           str(ROOT / "specs" / "examples" / f"{spec}.yaml")],
                          capture_output=True, text=True, timeout=600)
     assert run.returncode == 0, run.stderr
-    lines = run.stdout.splitlines()
+    lines = [line for line in run.stdout.splitlines() if line.startswith("{")]  # pybullet prints a banner
     assert len(lines) == 1, run.stdout
     result = json.loads(lines[0])
     print(lines[0])  # the figures, for pytest -s

@@ -4,7 +4,7 @@
 SCRIPTMOTION_ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 SCRIPTMOTION_BUILD="${SCRIPTMOTION_BUILD:-$SCRIPTMOTION_ROOT/build}"
 # Debian packages the build and the tests need.
-SCRIPTMOTION_DEBS="cmake ninja-build g++ libcli11-dev nlohmann-json3-dev libyaml-cpp-dev doctest-dev python3-venv python3-dev groff-base time libxml2-utils librsvg2-bin"
+SCRIPTMOTION_DEBS="cmake ninja-build g++ libcli11-dev nlohmann-json3-dev libyaml-cpp-dev doctest-dev python3-venv python3-dev groff-base time libxml2-utils librsvg2-bin pkg-config libbullet-dev"
 
 as_root() {
     if [ "$(id -u)" = 0 ]; then "$@"; else sudo "$@"; fi

@@ -35,6 +35,17 @@ endif()
 add_test(NAME install_consumer
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
 
+# examples/bullet built against an installed copy and run on examples 02 and 10 (its test.sh);
+# defined where pkg-config finds Bullet (Debian libbullet-dev, which scripts/test installs).
+find_package(PkgConfig QUIET)
+if(PkgConfig_FOUND)
+  pkg_check_modules(SCRIPTMOTION_BULLET QUIET bullet)
+endif()
+if(SCRIPTMOTION_BULLET_FOUND)
+  add_test(NAME bullet_example
+    COMMAND ${PROJECT_SOURCE_DIR}/examples/bullet/test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+endif()
+
 add_test(NAME bash_completion COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/completion_test.sh ${PROJECT_SOURCE_DIR})
 
 add_test(NAME man_pages COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/man_test.sh $<TARGET_FILE:scriptmotion_cli> ${PROJECT_SOURCE_DIR})

@@ -15,7 +15,8 @@
 //   motion state's getWorldTransform at every step.
 // - stepSimulation's saveKinematicState then overwrites the body's velocities with the
 //   difference of its last two poses, so velocities set before stepSimulation are lost. They
-//   are set in an internal PRE-tick callback, which runs after that, before the solver.
+//   are set in an internal PRE-tick callback, which runs after that, before the solver. (Even
+//   for a tray held still: float Bullet's difference of two equal tilted poses is not zero.)
 // - btQuaternion takes x, y, z, w; scriptmotion's Quat is w, x, y, z. btQuaternion(q.w, q.x,
 //   q.y, q.z) compiles and is wrong.
 // - Bullet's velocities are world-frame, as Motion's are. Friction coefficients multiply:

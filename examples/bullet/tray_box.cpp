@@ -15,8 +15,7 @@
 //   motion state's getWorldTransform at every step.
 // - stepSimulation's saveKinematicState then overwrites the body's velocities with the
 //   difference of its last two poses, so velocities set before stepSimulation are lost. They
-//   are set in an internal PRE-tick callback, which runs after that, before the solver. (Even
-//   for a tray held still: float Bullet's difference of two equal tilted poses is not zero.)
+//   are set in an internal PRE-tick callback, which runs after that, before the solver.
 // - btQuaternion takes x, y, z, w; scriptmotion's Quat is w, x, y, z. btQuaternion(q.w, q.x,
 //   q.y, q.z) compiles and is wrong.
 // - Bullet's velocities are world-frame, as Motion's are. Friction coefficients multiply:
@@ -37,8 +36,8 @@ namespace {
 using scriptmotion::Motion;
 using scriptmotion::State;
 
-constexpr double box_half = 0.05;  // a 10 cm cube
-const btVector3 tray_half(0.3, 0.3, 0.01);
+constexpr btScalar box_half = btScalar(0.05);  // a 10 cm cube
+const btVector3 tray_half(btScalar(0.3), btScalar(0.3), btScalar(0.01));
 
 enum class Velocity { inferred, exact, step };
 
@@ -89,7 +88,8 @@ Slip run(const Motion& motion, double h, Velocity velocity) {
     world.setGravity(btVector3(0, 0, btScalar(-9.81)));
 
     btBoxShape tray_shape(tray_half), box_shape(btVector3(box_half, box_half, box_half));
-    TrayMotionState tray_state;
+    TrayMotionState tray_state;  // at the first pose before the body reads it, else its first
+    tray_state.pose = pose_of(motion.at(motion.start_time()));  // step jumps from the origin
     btRigidBody tray(btRigidBody::btRigidBodyConstructionInfo(0, &tray_state, &tray_shape));
     tray.setCollisionFlags(tray.getCollisionFlags() | btCollisionObject::CF_KINEMATIC_OBJECT);
     tray.setActivationState(DISABLE_DEACTIVATION);
@@ -98,8 +98,6 @@ Slip run(const Motion& motion, double h, Velocity velocity) {
     const btScalar box_mass(0.1);
     btVector3 inertia;
     box_shape.calculateLocalInertia(box_mass, inertia);
-    State first = motion.at(motion.start_time());
-    tray_state.pose = pose_of(first);
     btDefaultMotionState box_state(tray_state.pose * btTransform(btQuaternion::getIdentity(),
                                                                  btVector3(0, 0, tray_half.z() + box_half)));
     btRigidBody box(btRigidBody::btRigidBodyConstructionInfo(box_mass, &box_state, &box_shape, inertia));

@@ -95,7 +95,7 @@ Slip run(const Motion& motion, double h, Velocity velocity) {
     tray.setActivationState(DISABLE_DEACTIVATION);
     tray.setFriction(1);
 
-    const btScalar box_mass(0.1);
+    const auto box_mass = btScalar(0.1);
     btVector3 inertia;
     box_shape.calculateLocalInertia(box_mass, inertia);
     btDefaultMotionState box_state(tray_state.pose * btTransform(btQuaternion::getIdentity(),

@@ -44,6 +44,8 @@ endif()
 if(SCRIPTMOTION_BULLET_FOUND)
   add_test(NAME bullet_example
     COMMAND ${PROJECT_SOURCE_DIR}/examples/bullet/test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+  # Both run cmake --install on this build folder (its install_manifest.txt): one at a time.
+  set_tests_properties(install_consumer bullet_example PROPERTIES RESOURCE_LOCK cmake_install_of_the_build)
 endif()
 
 add_test(NAME bash_completion COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/completion_test.sh ${PROJECT_SOURCE_DIR})

@@ -168,19 +168,16 @@ Samples sample(const Motion& motion, const double* times, std::size_t n, bool bo
             for (std::size_t i = 0; i < count; ++i) {
                 const State& state = block[i];
                 const std::size_t k = first + i;
-                Vec3 omega = state.angular_velocity, dot_omega = state.angular_acceleration;
-                if (body_frame) {  // the CLI's --body-frame: omega_b = q* omega q
-                    const Quat inverse = conjugate(state.orientation);
-                    omega = rotate(inverse, omega);
-                    dot_omega = rotate(inverse, dot_omega);
-                }
+                const BodyFrameRates rates =  // as the CLI's --body-frame
+                    body_frame ? body_frame_rates(state)
+                               : BodyFrameRates{state.angular_velocity, state.angular_acceleration};
                 t.data()[k] = state.time;
                 put(p.data() + 3 * k, state.position);
                 put(v.data() + 3 * k, state.velocity);
                 put(a.data() + 3 * k, state.acceleration);
                 put(q.data() + 4 * k, state.orientation);
-                put(w.data() + 3 * k, omega);
-                put(alpha.data() + 3 * k, dot_omega);
+                put(w.data() + 3 * k, rates.angular_velocity);
+                put(alpha.data() + 3 * k, rates.angular_acceleration);
                 s.data()[k] = state.distance;
                 u.data()[k] = state.path_parameter;
             }
@@ -200,16 +197,20 @@ Samples sample_times(const Motion& motion, const SampleTimes& plan, bool body_fr
 // The most samples one call makes: 2^32 rows are 800 GB of arrays already.
 constexpr double kMaxSamples = 4294967296.0;
 
-Samples sample_dt(const Motion& motion, double dt, std::optional<double> start, std::optional<double> end,
-                  bool body_frame, const std::string& velocity, std::optional<double> step) {
+// The times of `eval --dt`, dt checked and their count bounded.
+SampleTimes every_dt(const TimeWindow& w, double dt) {
     if (!(dt > 0) || !std::isfinite(dt)) throw std::invalid_argument("dt must be positive and finite");
-    const TimeWindow w = checked_window(motion, start, end);
-    const double count = std::max(std::floor((w.t1 - w.t0) / dt) + 1, w.t1 > w.t0 ? 2.0 : 1.0);
-    if (!(count <= kMaxSamples)) {
+    if (!(SampleTimes::count_every(w.t0, w.t1, dt) <= kMaxSamples)) {
         throw std::invalid_argument("dt = " + number_text(dt) + " asks for more than " + number_text(kMaxSamples) +
                                     " samples");
     }
-    return sample_times(motion, SampleTimes::every(w.t0, w.t1, dt), body_frame, step_of(velocity, step, dt));
+    return SampleTimes::every(w.t0, w.t1, dt);
+}
+
+Samples sample_dt(const Motion& motion, double dt, std::optional<double> start, std::optional<double> end,
+                  bool body_frame, const std::string& velocity, std::optional<double> step) {
+    const SampleTimes times = every_dt(checked_window(motion, start, end), dt);
+    return sample_times(motion, times, body_frame, step_of(velocity, step, dt));
 }
 
 Samples sample_count(const Motion& motion, long long n, std::optional<double> start, std::optional<double> end,
@@ -290,8 +291,7 @@ std::map<std::string, double> write_gltf_file(const Motion& motion, const std::s
             write_gltf(out, motion, keys, options, info);
             report = keys.report;
         } else {
-            if (!(*dt > 0) || !std::isfinite(*dt)) throw std::invalid_argument("dt must be positive and finite");
-            const SampleTimes times = SampleTimes::every(w.t0, w.t1, *dt);
+            const SampleTimes times = every_dt(w, *dt);
             check_gltf_key_count(times.size());
             const auto writer = make_gltf_writer(out, motion, options, info);
             Sampler(motion).run(times, *writer);

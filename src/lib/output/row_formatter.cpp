@@ -3,12 +3,9 @@
 namespace scriptmotion {
 
 const std::vector<double>& RowFormatter::values(const State& state) {
-    Vec3 w = state.angular_velocity, alpha = state.angular_acceleration;
-    if (body_frame_) {  // omega_b = q* omega q
-        const Quat inverse = conjugate(state.orientation);
-        w = rotate(inverse, w);
-        alpha = rotate(inverse, alpha);
-    }
+    const BodyFrameRates rates = body_frame_ ? body_frame_rates(state)
+                                             : BodyFrameRates{state.angular_velocity, state.angular_acceleration};
+    const Vec3 &w = rates.angular_velocity, &alpha = rates.angular_acceleration;
     for (std::size_t i = 0; i < columns_.size(); ++i) {
         double v = 0;
         switch (columns_[i]) {

@@ -52,6 +52,14 @@ struct State {
     double speed() const;
 };
 
+/// The angular velocity and acceleration of a state in the body frame.
+struct BodyFrameRates {
+    Vec3 angular_velocity;      ///< q* omega q [rad/T]
+    Vec3 angular_acceleration;  ///< q* alpha q [rad/T^2]
+};
+/// omega and alpha of `state` in its body frame (eval --body-frame), computed in the library.
+BodyFrameRates body_frame_rates(const State& state);
+
 /// What a sequential sampler carries from one sample to the next (warm starts).
 struct SampleHint {
     TimingHint timing;

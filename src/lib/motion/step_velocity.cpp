@@ -79,25 +79,44 @@ void Motion::sample_steps(std::span<const double> times, double h, std::span<Sta
     }
     check_step(h);
     // The rows through the batch call, then the steps' other ends through it: the same states
-    // as at(), so the same bits as step_state().
+    // as at(), so the same bits as step_state(). Where a step's other end is exactly the next
+    // row's time (or, at the end, the row before's: with H the sampling step, often; with a dt
+    // that is a power of two, always), that row's state is taken instead of evaluating the same
+    // time twice (at() does not depend on the hint).
     constexpr std::size_t kBlock = 64;
     Step steps[kBlock];
     double other_times[kBlock];
     State others[kBlock];
+    const State* other_of[kBlock];  // the state at each row's other end (nullptr: in others, in order)
     bool forward[kBlock];
     for (std::size_t first = 0; first < times.size(); first += kBlock) {
         const std::size_t n = std::min(kBlock, times.size() - first);
-        sample(times.subspan(first, n), out.subspan(first, n), hint);
+        const std::span<State> rows = out.subspan(first, n);
+        sample(times.subspan(first, n), rows, hint);
+        std::size_t count = 0;
         for (std::size_t i = 0; i < n; ++i) {
             const double t = times[first + i];
             steps[i] = step(t, h);
             forward[i] = steps[i].begin == std::clamp(t, start_time(), end_time());
-            other_times[i] = forward[i] ? steps[i].end : steps[i].begin;
+            const double other = forward[i] ? steps[i].end : steps[i].begin;
+            if (i + 1 < n && times[first + i + 1] == other) {
+                other_of[i] = &rows[i + 1];
+            } else if (i > 0 && times[first + i - 1] == other) {
+                other_of[i] = &rows[i - 1];
+            } else {
+                other_of[i] = nullptr;
+                other_times[count++] = other;
+            }
         }
-        sample({other_times, n}, {others, n}, hint);
+        sample({other_times, count}, {others, count}, hint);
+        for (std::size_t i = 0, j = 0; i < n; ++i)
+            if (!other_of[i]) other_of[i] = &others[j++];
+        // The velocities last: every row's position and orientation are read before any is written
+        // (set_step_velocities writes only velocities, which no other end reads).
         for (std::size_t i = 0; i < n; ++i) {
-            State& row = out[first + i];
-            set_step_velocities(row, forward[i] ? row : others[i], forward[i] ? others[i] : row, steps[i]);
+            State& row = rows[i];
+            const State& other = *other_of[i];
+            set_step_velocities(row, forward[i] ? row : other, forward[i] ? other : row, steps[i]);
         }
     }
 }

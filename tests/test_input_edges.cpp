@@ -303,10 +303,10 @@ TEST_CASE("input edges: spec text in messages is quoted, escaped and bounded") {
     const CommandResult big = run_cli("validate -", std::string(kSpec) + "? " + big_key + "\n: 1\n");
     CHECK(refused(big) == "<stdin>:8:3: error: unknown key '" + std::string(80, 'k') +
                               "...' (10485760 bytes) (expected one of: scriptmotion, name, units, path, timing, keys, rotation, "
-                              "parameterization, start_speed, end_speed)\n");
+                              "parameterization, start_speed, end_speed, bodies)\n");
     CHECK(refused(run_cli("validate -", std::string(kSpec) + "\"a\\x01\\u202Eb\\r\": 1\n")) ==
           "<stdin>:8:1: error: unknown key 'a\\x01\\u202eb\\r' (expected one of: scriptmotion, name, units, path, timing, keys, "
-          "rotation, parameterization, start_speed, end_speed)\n");
+          "rotation, parameterization, start_speed, end_speed, bodies)\n");
     const std::string digits = "1" + std::string(5000, '0');
     CHECK(refused(run_cli("validate -", replace_all(kSpec, "  bspline:\n", "  bspline:\n    degree: " + digits + "\n"))) ==
           "<stdin>:5:13: error: path.bspline.degree: the number 1" + std::string(79, '0') +
@@ -365,7 +365,7 @@ TEST_CASE("spec encoding: a UTF-8 byte order mark is skipped; columns after it a
     CHECK(marked.out == plain.out);
     const std::string flow = "{scriptmotion: 1, nmae: x}\n";
     const std::string expected = "<stdin>:1:19: error: unknown key 'nmae', did you mean 'name'? (expected one of: "
-                                 "scriptmotion, name, units, path, timing, keys, rotation, parameterization, start_speed, end_speed)\n";
+                                 "scriptmotion, name, units, path, timing, keys, rotation, parameterization, start_speed, end_speed, bodies)\n";
     CHECK(refused(run_cli("validate -", flow)) == expected);
     CHECK(refused(run_cli("validate -", "\xEF\xBB\xBF" + flow)) == expected);
 }

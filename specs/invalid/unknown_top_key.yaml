@@ -1,4 +1,4 @@
-# expect: 6:1: error: unknown key 'timng', did you mean 'timing'? (expected one of: scriptmotion, name, units, path, timing, keys, rotation, parameterization, start_speed, end_speed)
+# expect: 6:1: error: unknown key 'timng', did you mean 'timing'? (expected one of: scriptmotion, name, units, path, timing, keys, rotation, parameterization, start_speed, end_speed, bodies)
 scriptmotion: 1
 path:
   bspline:

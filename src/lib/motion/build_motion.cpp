@@ -6,6 +6,7 @@
 #include "timing/timing_builder.hpp"
 
 #include <scriptmotion/base/number_format.hpp>
+#include "rotation/look_at_checks.hpp"
 #include "rotation/rotation_builder.hpp"
 
 #include <cmath>
@@ -81,7 +82,7 @@ Motion build_motion(const Spec& spec) {
     Motion motion;
     motion.name_ = spec.name;
     motion.length_unit_ = spec.length_unit;
-    const bool keyed = !spec.keys.empty() || source.locations.contains("keys");  // `keys: []` too
+    const bool keyed = !spec.keys.empty() || source.locations.contains(source.full_path("keys"));  // `keys: []` too
     if (!keyed && !spec.path) source.fail("", "missing key 'path'");
     if (!keyed && !spec.timing) source.fail("", "missing key 'timing'");
     std::vector<PieceSpeeds> speeds;  // |dC/dx| on each piece of the path, from its checks
@@ -114,6 +115,14 @@ Motion build_motion(const Spec& spec) {
     check_motion_rates(motion.arc_length_.path(), speeds, motion.timing_, spec.rotation.form == RotationSpec::Form::follow_path,
                        path_key, timing_key, source);
     motion.rotation_ = build_rotation(spec, motion.arc_length_, motion.timing_, motion.closed_path_, motion.warnings_);
+    if (const LookAtPoint* aim = motion.rotation_.get<LookAtPoint>()) {
+        const double t0 = motion.start_time(), t1 = motion.end_time();
+        const auto breakpoints = motion.breakpoints(t0, t1, 16384);
+        check_look_at(
+            aim->frame, [&](double t) { return AimGeometry{motion.at(t).position, aim->target}; }, t0, t1,
+            breakpoints ? std::span<const double>(*breakpoints) : std::span<const double>(), source, "rotation.look_at",
+            motion.warnings_);
+    }
     return motion;
 }
 

@@ -144,7 +144,7 @@ State Motion::at(double t, SampleHint& hint) const {
     const PathFrame frame = rotation_.needs_curvature_derivative() ? path_frame<true>(piece, where.x)
                                                                    : path_frame<false>(piece, where.x);
     const RotationState rotation = rotation_.at({t, start_time(), end_time(), at_end, frame.tangent, frame.curvature,
-                                                 frame.curvature_derivative, timing.speed, timing.acceleration});
+                                                 frame.curvature_derivative, timing.speed, timing.acceleration, frame.position});
     State state;
     compose(t, timing, frame, rotation, piece.parameter(where.x), state);
     return state;
@@ -189,7 +189,7 @@ void Motion::sample_form(const Form& form, std::span<const double> times, std::s
             const PathFrame frame = path_frame<follow_path>(piece, where[i].x);
             const RotationState rotation =
                 Rotation::form_at(form, {t[i], start_time(), end_time(), t[i] >= end_time(), frame.tangent, frame.curvature,
-                                         frame.curvature_derivative, timing[i].speed, timing[i].acceleration});
+                                         frame.curvature_derivative, timing[i].speed, timing[i].acceleration, frame.position});
             compose(t[i], timing[i], frame, rotation, piece.parameter(where[i].x), out[first + i]);
         }
     }

@@ -31,8 +31,12 @@ Quat from_columns(const Vec3& a, const Vec3& b, const Vec3& c) {
 
 }  // namespace
 
-FollowPathFrame::FollowPathFrame(const Vec3& forward, const Vec3& up) : forward_(unit(forward)), up_(unit(up)) {
-    body_up_ = unit(up_ - forward_ * dot(up_, forward_));  // spec-format.md: b = normalise(w - (w.f) f)
+FollowPathFrame::FollowPathFrame(const Vec3& forward, const Vec3& up) : FollowPathFrame(forward, up, up) {}
+
+FollowPathFrame::FollowPathFrame(const Vec3& forward, const Vec3& up, const Vec3& body_up)
+    : forward_(unit(forward)), up_(unit(up)) {
+    const Vec3 w = unit(body_up);
+    body_up_ = unit(w - forward_ * dot(w, forward_));  // spec-format.md: b = normalise(w - (w.f) f)
     body_inverse_ = conjugate(from_columns(forward_, cross(body_up_, forward_), body_up_));
 }
 

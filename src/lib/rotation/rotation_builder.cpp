@@ -133,8 +133,8 @@ QuaternionSpline through(const std::vector<Key>& keys, const std::string& list_k
     return fit.spline;
 }
 
-FollowPathFrame follow_path(const RotationSpec& rotation, const SourceMap& source) {
-    const std::string key = "rotation.follow_path";
+// The forward and up of follow_path or look_at, checked.
+void check_aim_axes(const RotationSpec& rotation, const std::string& key, const SourceMap& source) {
     if (!has_direction(rotation.forward)) source.fail(key + ".forward", "the forward axis " + vector_text(rotation.forward) + " has no direction");
     if (!has_direction(rotation.up)) source.fail(key + ".up", "the up direction " + vector_text(rotation.up) + " has no direction");
     const double sine = norm(cross(direction(rotation.forward), direction(rotation.up)));
@@ -142,10 +142,31 @@ FollowPathFrame follow_path(const RotationSpec& rotation, const SourceMap& sourc
         source.fail(key + ".forward", "the forward axis " + vector_text(rotation.forward) + " is parallel to up " +
                                           vector_text(rotation.up) + ": the body's own up axis is then undefined");
     }
-    return FollowPathFrame(rotation.forward, rotation.up);
 }
 
 }  // namespace
+
+// The body's up axis: body_up, else up (as follow_path); where forward is parallel to up (a
+// camera looking down its -z with world z up), the camera's +y, or +z when forward is along y.
+LookAtFrame look_at_frame(const RotationSpec& rotation, const SourceMap& source) {
+    const std::string key = "rotation.look_at";
+    if (!has_direction(rotation.forward)) source.fail(key + ".forward", "the forward axis " + vector_text(rotation.forward) + " has no direction");
+    if (!has_direction(rotation.up)) source.fail(key + ".up", "the up direction " + vector_text(rotation.up) + " has no direction");
+    const Vec3 f = direction(rotation.forward);
+    const auto parallel = [&](const Vec3& axis) { return !(norm(cross(f, direction(axis))) > std::sin(1e-6)); };
+    Vec3 body_up = rotation.up;
+    if (rotation.body_up) {
+        if (!has_direction(*rotation.body_up)) source.fail(key + ".body_up", "the body's up axis " + vector_text(*rotation.body_up) + " has no direction");
+        if (parallel(*rotation.body_up)) {
+            source.fail(key + ".body_up", "the body's up axis " + vector_text(*rotation.body_up) +
+                                              " is parallel to forward " + vector_text(rotation.forward));
+        }
+        body_up = *rotation.body_up;
+    } else if (parallel(body_up)) {
+        body_up = parallel({0, 1, 0}) ? Vec3{0, 0, 1} : Vec3{0, 1, 0};
+    }
+    return LookAtFrame(rotation.forward, rotation.up, body_up);
+}
 
 Rotation build_rotation(const Spec& spec, const ArcLength& arc_length, const Timing& timing, bool closed_path,
                         std::vector<Diagnostic>& warnings) {
@@ -176,9 +197,18 @@ Rotation build_rotation(const Spec& spec, const ArcLength& arc_length, const Tim
                                     rotation.end_angular_velocity, timing, source, warnings));
         }
         case RotationSpec::Form::follow_path: {
-            const FollowPathFrame frame = follow_path(rotation, source);
+            check_aim_axes(rotation, "rotation.follow_path", source);
+            const FollowPathFrame frame(rotation.forward, rotation.up);
             check_follow_path(frame, arc_length, timing, closed_path, source, warnings);
             return Rotation(frame);
+        }
+        case RotationSpec::Form::look_at: {
+            if (!rotation.look_at_body.empty()) {
+                source.fail("rotation.look_at.body", "a body to look at needs a scene: this spec has no 'bodies' "
+                                                     "(give a 'point', or write the bodies under 'bodies')");
+            }
+            // build_motion checks the aim over the time range, which needs the whole motion.
+            return Rotation(LookAtPoint{look_at_frame(rotation, source), *rotation.look_at_point});
         }
     }
     return Rotation();

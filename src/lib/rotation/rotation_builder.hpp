@@ -20,6 +20,9 @@ namespace scriptmotion {
 Rotation build_rotation(const Spec& spec, const ArcLength& arc_length, const Timing& timing, bool closed_path,
                         std::vector<Diagnostic>& warnings);
 
+/// The aim frame of rotation.look_at: forward and up checked as follow_path's. Throws SpecError.
+LookAtFrame look_at_frame(const RotationSpec& rotation, const SourceMap& source);
+
 /// follow_path's exact check (math.md 3.5): over the part of the path travelled in the time
 /// range, the first time the tangent comes within 1e-6 rad of +-up is an error and within 5
 /// degrees a warning. The set where it does is found per piece from the roots of the

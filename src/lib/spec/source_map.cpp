@@ -2,8 +2,14 @@
 
 namespace scriptmotion {
 
+std::string SourceMap::full_path(const std::string& key_path) const {
+    if (prefix.empty()) return key_path;
+    if (key_path.empty()) return prefix;
+    return prefix + "." + key_path;
+}
+
 SourceLocation SourceMap::find(const std::string& key_path) const {
-    std::string path = key_path;
+    std::string path = full_path(key_path);
     while (true) {
         if (auto it = locations.find(path); it != locations.end()) return it->second;
         if (path.empty()) return {};
@@ -14,7 +20,7 @@ SourceLocation SourceMap::find(const std::string& key_path) const {
 }
 
 Diagnostic SourceMap::diagnose(Severity severity, const std::string& key_path, std::string message) const {
-    return Diagnostic{severity, file, find(key_path), key_path, std::move(message)};
+    return Diagnostic{severity, file, find(key_path), full_path(key_path), std::move(message)};
 }
 
 void SourceMap::fail(const std::string& key_path, std::string message) const {

@@ -59,7 +59,7 @@ class SpecReader {
 public:
     SpecReader(const YamlTree& tree, SourceMap& source) : tree_(tree), source_(source) {}
 
-    Spec read();
+    SceneSpec read();
 
 private:
     // A mapping's entries, checked against the keys allowed there.
@@ -88,7 +88,7 @@ private:
 
     // Records where path stands and returns the node there.
     const YamlNode& at(std::uint32_t index, const std::string& path) {
-        source_.locations[path] = tree_.nodes[index].where;
+        source_.locations[source_.full_path(path)] = tree_.nodes[index].where;
         return node(index);
     }
 
@@ -123,6 +123,9 @@ private:
     std::vector<KeySpec> keys(std::uint32_t index);
     RotationSpec rotation(std::uint32_t index);
     LengthUnit units(std::uint32_t index);
+    std::vector<BodySpec> bodies(std::uint32_t index, const SceneSpec& scene);
+    std::optional<std::string> parent(std::uint32_t index);
+    Spec read_motion(const Mapping& top);
 
     const YamlTree& tree_;
     SourceMap& source_;
@@ -138,7 +141,7 @@ SpecReader::Mapping SpecReader::mapping(std::uint32_t index, const std::string& 
         const YamlNode& key = node(key_index);
         const SourceLocation key_where = tree_.nodes[key_index].where;
         auto fail_at_key = [&](const std::string& message) {
-            throw SpecError(Diagnostic{Severity::error, source_.file, key_where, path, message});
+            throw SpecError(Diagnostic{Severity::error, source_.file, key_where, source_.full_path(path), message});
         };
         if (key.kind != Kind::scalar) fail_at_key("expected a key name, found " + describe(key));
         const std::string& name = key.value;
@@ -155,7 +158,7 @@ SpecReader::Mapping SpecReader::mapping(std::uint32_t index, const std::string& 
                         std::to_string(source_.find(child_path(path, name)).line) + ")");
         }
         const std::string value_path = child_path(path, name);
-        source_.locations[value_path] = tree_.nodes[n.items[i + 1]].where;
+        source_.locations[source_.full_path(value_path)] = tree_.nodes[n.items[i + 1]].where;
         m.entries.push_back({name, n.items[i + 1]});
     }
     return m;
@@ -400,10 +403,10 @@ std::vector<KeySpec> SpecReader::keys(std::uint32_t index) {
 }
 
 RotationSpec SpecReader::rotation(std::uint32_t index) {
-    const Mapping m = mapping(index, "rotation", {"fixed", "through", "follow_path", "start_angular_velocity",
+    const Mapping m = mapping(index, "rotation", {"fixed", "through", "follow_path", "look_at", "start_angular_velocity",
                                                   "end_angular_velocity"});
     RotationSpec spec;
-    exactly_one(m, {"fixed", "through", "follow_path"}, true);
+    exactly_one(m, {"fixed", "through", "follow_path", "look_at"}, true);
     for (const char* key : {"start_angular_velocity", "end_angular_velocity"}) {
         if (auto v = m.get(key)) {
             if (!m.has("through")) fail(child_path("rotation", key), std::string("'") + key + "' is only allowed with 'rotation.through'");
@@ -428,6 +431,18 @@ RotationSpec SpecReader::rotation(std::uint32_t index) {
             if (!key.orientation.q && !key.orientation.axis) fail(path, "missing key 'q' (or 'axis' + 'angle_deg')");
             spec.keys.push_back(std::move(key));
         }
+    } else if (auto l = m.get("look_at")) {
+        spec.form = RotationSpec::Form::look_at;
+        const Mapping lm = mapping(*l, "rotation.look_at", {"point", "body", "forward", "up", "body_up"});
+        exactly_one(lm, {"point", "body"}, true);
+        if (auto v = lm.get("point")) spec.look_at_point = vec3(*v, "rotation.look_at.point");
+        if (auto v = lm.get("body")) {
+            spec.look_at_body = text(*v, "rotation.look_at.body");
+            if (spec.look_at_body.empty()) fail("rotation.look_at.body", "expected the name of a body, found an empty name");
+        }
+        if (auto v = lm.get("forward")) spec.forward = vec3(*v, "rotation.look_at.forward");
+        if (auto v = lm.get("up")) spec.up = vec3(*v, "rotation.look_at.up");
+        if (auto v = lm.get("body_up")) spec.body_up = vec3(*v, "rotation.look_at.body_up");
     } else {
         spec.form = RotationSpec::Form::follow_path;
         const std::uint32_t follow = *m.get("follow_path");
@@ -446,7 +461,7 @@ LengthUnit SpecReader::units(std::uint32_t index) {
     for (std::size_t i = 0; n.kind == Kind::mapping && i + 1 < n.items.size(); i += 2) {
         const YamlNode& key = node(n.items[i]);
         if (key.kind == Kind::scalar && key.value == "time") {
-            throw SpecError(Diagnostic{Severity::error, source_.file, tree_.nodes[n.items[i]].where, "units",
+            throw SpecError(Diagnostic{Severity::error, source_.file, tree_.nodes[n.items[i]].where, source_.full_path("units"),
                                        "time is always in seconds: 'units' takes only 'length'"});
         }
     }
@@ -460,10 +475,10 @@ LengthUnit SpecReader::units(std::uint32_t index) {
     wrong_type(*length, "units.length", "a length unit: " + length_unit_names(", ", " or "));
 }
 
-Spec SpecReader::read() {
-    Spec spec;
+SceneSpec SpecReader::read() {
+    SceneSpec scene;
     const Mapping top = mapping(tree_.root, "", {"scriptmotion", "name", "units", "path", "timing", "keys", "rotation",
-                                                 "parameterization", "start_speed", "end_speed"});
+                                                 "parameterization", "start_speed", "end_speed", "bodies"});
     const auto version = top.get("scriptmotion");
     const std::string format_version = std::to_string(kSpecFormatVersion);
     if (!version) fail("", "missing key 'scriptmotion' (the format version: write 'scriptmotion: " + format_version + "' first)");
@@ -474,8 +489,100 @@ Spec SpecReader::read() {
             fail("scriptmotion", "expected the format version, the integer " + format_version + ", found " + describe(n));
         }
     }
-    if (auto n = top.get("name")) spec.name = text(*n, "name");
-    if (auto u = top.get("units")) spec.length_unit = units(*u);
+    if (auto n = top.get("name")) scene.name = text(*n, "name");
+    if (auto u = top.get("units")) scene.length_unit = units(*u);
+    if (auto b = top.get("bodies")) {
+        for (const char* key : {"path", "timing", "keys", "rotation", "parameterization", "start_speed", "end_speed"}) {
+            if (top.has(key)) {
+                fail(key, std::string("'") + key + "' and 'bodies' are alternative forms: in a scene each body carries "
+                                                   "its own motion (write it under bodies.NAME)");
+            }
+        }
+        scene.scene = true;
+        scene.bodies = bodies(*b, scene);
+        return scene;
+    }
+    BodySpec body;
+    body.name = scene.name;
+    body.motion = read_motion(top);
+    body.motion.name = scene.name;
+    body.motion.length_unit = scene.length_unit;
+    scene.bodies.push_back(std::move(body));
+    return scene;
+}
+
+// A body's name: it is a column value in eval's outputs and a glTF node's name.
+bool valid_body_name(const std::string& name) {
+    if (name.empty() || name.size() > 64) return false;
+    return std::all_of(name.begin(), name.end(), [](char c) {
+        return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_' || c == '-' || c == '.';
+    });
+}
+
+std::vector<BodySpec> SpecReader::bodies(std::uint32_t index, const SceneSpec& scene) {
+    const YamlNode& n = at(index, "bodies");
+    if (n.kind != Kind::mapping) wrong_type(index, "bodies", "a mapping of body names to bodies");
+    if (n.items.empty()) fail("bodies", "expected at least one body");
+    std::vector<BodySpec> out;
+    for (std::size_t i = 0; i + 1 < n.items.size(); i += 2) {
+        const YamlNode& key = node(n.items[i]);
+        const SourceLocation key_where = tree_.nodes[n.items[i]].where;
+        auto fail_at_key = [&](const std::string& message) {
+            throw SpecError(Diagnostic{Severity::error, source_.file, key_where, "bodies", message});
+        };
+        if (key.kind != Kind::scalar) fail_at_key("expected a body name, found " + describe(key));
+        const std::string& name = key.value;
+        if (!valid_body_name(name)) {
+            fail_at_key("the body name " + quote_text(name) + " is not a valid name: use 1 to 64 letters, digits, "
+                        "'_', '-' or '.' (it is a column value in eval's outputs)");
+        }
+        for (const BodySpec& b : out) {
+            if (b.name == name) {
+                fail_at_key("duplicate body '" + name + "' (first given at line " +
+                            std::to_string(source_.find("bodies." + name).line) + ")");
+            }
+        }
+        const std::string path = "bodies." + name;
+        BodySpec body;
+        body.name = name;
+        SourceMap body_source;
+        body_source.file = source_.file;
+        body_source.prefix = path;
+        SpecReader reader(tree_, body_source);
+        const std::uint32_t value = n.items[i + 1];
+        if (auto parent = reader.parent(value)) body.parent = *parent;
+        body.motion = reader.read_motion(reader.mapping(value, "", {"parent", "path", "timing", "keys", "rotation",
+                                                                     "parameterization", "start_speed", "end_speed"}));
+        body.motion.name = name;
+        body.motion.length_unit = scene.length_unit;
+        body.motion.source = std::move(body_source);
+        source_.locations[path] = tree_.nodes[value].where;
+        for (const auto& [key_path, where] : body.motion.source.locations) {
+            if (key_path == path + ".parent") source_.locations[key_path] = where;
+        }
+        out.push_back(std::move(body));
+    }
+    return out;
+}
+
+// bodies.NAME.parent: a body's name (checked against the scene by build_scene).
+std::optional<std::string> SpecReader::parent(std::uint32_t index) {
+    const YamlNode& n = node(index);
+    if (n.kind != Kind::mapping) return std::nullopt;  // mapping() says what is wrong
+    for (std::size_t i = 0; i + 1 < n.items.size(); i += 2) {
+        const YamlNode& key = node(n.items[i]);
+        if (key.kind == Kind::scalar && key.value == "parent") {
+            std::string name = text(n.items[i + 1], "parent");
+            if (name.empty()) fail("parent", "expected the name of a body, found an empty name");
+            return name;
+        }
+    }
+    return std::nullopt;
+}
+
+// The motion of one body: path + timing or keys, and rotation, from the mapping `top`.
+Spec SpecReader::read_motion(const Mapping& top) {
+    Spec spec;
     const bool has_keys = top.has("keys");
     if (has_keys && (top.has("path") || top.has("timing"))) {
         fail(top.has("path") ? "path" : "timing", "'keys' and 'path' + 'timing' are alternative forms: give only one");
@@ -501,13 +608,27 @@ Spec SpecReader::read() {
 
 }  // namespace
 
-Spec parse_spec(const std::string& yaml_text, const std::string& file_name) {
+SceneSpec parse_scene(const std::string& yaml_text, const std::string& file_name) {
     const YamlTree tree = parse_yaml(yaml_text, file_name);
     SourceMap source;
     source.file = file_name;
-    Spec spec = SpecReader(tree, source).read();
-    spec.source = std::move(source);
-    return spec;
+    SceneSpec scene = SpecReader(tree, source).read();
+    if (scene.scene) {
+        scene.source = std::move(source);
+    } else {
+        scene.source.file = file_name;
+        scene.bodies.front().motion.source = std::move(source);
+    }
+    return scene;
+}
+
+Spec parse_spec(const std::string& yaml_text, const std::string& file_name) {
+    SceneSpec scene = parse_scene(yaml_text, file_name);
+    if (scene.scene) {
+        scene.source.fail("bodies", "this spec is a scene of " + std::to_string(scene.bodies.size()) +
+                                        " bodies: read it as a scene (load_scene, build_scene)");
+    }
+    return std::move(scene.bodies.front().motion);
 }
 
 namespace {
@@ -528,13 +649,30 @@ std::string read_all(std::istream& in, const std::string& name) {
 
 Spec read_spec(std::istream& in, const std::string& name) { return parse_spec(read_all(in, name), name); }
 
-Spec load_spec(const std::string& path) {
+SceneSpec read_scene(std::istream& in, const std::string& name) { return parse_scene(read_all(in, name), name); }
+
+namespace {
+
+// The file at path, opened for reading: a file only, not a folder.
+std::ifstream open_spec_file(const std::string& path) {
     struct stat info {};
     if (::stat(path.c_str(), &info) != 0) throw InputError(path + ": cannot open: " + std::strerror(errno));
     if (S_ISDIR(info.st_mode)) throw InputError(path + ": cannot read: is a directory");
     std::ifstream in(path, std::ios::binary);
     if (!in) throw InputError(path + ": cannot open: " + std::strerror(errno));
+    return in;
+}
+
+}  // namespace
+
+Spec load_spec(const std::string& path) {
+    std::ifstream in = open_spec_file(path);
     return read_spec(in, path);
+}
+
+SceneSpec load_scene(const std::string& path) {
+    std::ifstream in = open_spec_file(path);
+    return read_scene(in, path);
 }
 
 }  // namespace scriptmotion

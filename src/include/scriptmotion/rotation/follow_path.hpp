@@ -17,6 +17,9 @@ public:
     FollowPathFrame() = default;
     /// forward (body frame) and up (world frame): nonzero and not parallel (checked by build_motion).
     FollowPathFrame(const Vec3& forward, const Vec3& up);
+    /// The same with the body's up axis b = normalise(body_up - (body_up.f) f) given instead of
+    /// taken from up (look_at's body_up; body_up not parallel to forward).
+    FollowPathFrame(const Vec3& forward, const Vec3& up, const Vec3& body_up);
 
     /// The frame at a point of the path with unit tangent T, curvature vector K = dT/ds and its
     /// derivative dK/ds, travelled at ds/dt = speed with d2s/dt2 = acceleration:

@@ -10,6 +10,7 @@
 #include <scriptmotion/base/math.hpp>
 #include <scriptmotion/rotation/follow_path.hpp>
 #include <scriptmotion/rotation/kks_spline.hpp>
+#include <scriptmotion/rotation/look_at.hpp>
 #include <scriptmotion/rotation/quaternion.hpp>
 #include <scriptmotion/rotation/rotation_state.hpp>
 
@@ -27,7 +28,7 @@ struct FixedRotation {
 /// The orientation q(t) of a motion and its angular rates.
 class Rotation {
 public:
-    using Form = std::variant<FixedRotation, QuaternionSpline, FollowPathFrame>;
+    using Form = std::variant<FixedRotation, QuaternionSpline, FollowPathFrame, LookAtPoint>;
 
     Rotation() = default;  ///< the identity
     explicit Rotation(Form form) : form_(std::move(form)) {}
@@ -37,6 +38,7 @@ public:
         switch (form_.index()) {
             case 1: return form_at(*std::get_if<1>(&form_), in);
             case 2: return form_at(*std::get_if<2>(&form_), in);
+            case 3: return form_at(*std::get_if<3>(&form_), in);
             default: return form_at(*std::get_if<0>(&form_), in);
         }
     }
@@ -49,6 +51,12 @@ public:
     }
     static RotationState form_at(const FollowPathFrame& form, const RotationInput& in) {
         return form.at(in.tangent, in.curvature, in.curvature_derivative, in.speed, in.acceleration);
+    }
+    static RotationState form_at(const LookAtPoint& form, const RotationInput& in) {
+        // v and a as Motion::at() forms them, so the same bits.
+        const Vec3 velocity = in.tangent * in.speed;
+        const Vec3 acceleration = in.tangent * in.acceleration + in.curvature * (in.speed * in.speed);
+        return form.frame.at(form.target - in.position, -velocity, -acceleration);
     }
 
     /// True when at() reads dK/ds, which takes C''' of the path (follow_path).

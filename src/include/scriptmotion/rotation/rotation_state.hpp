@@ -22,6 +22,7 @@ struct RotationInput {
     Vec3 curvature_derivative;  ///< dK/ds (0 unless Rotation::needs_curvature_derivative())
     double speed = 0;           ///< S' = ds/dt [L/T]
     double acceleration = 0;    ///< S'' [L/T^2]
+    Vec3 position;              ///< r, the body's position [L] (so v = T S', a = T S'' + K S'^2)
 };
 
 }  // namespace scriptmotion

@@ -12,9 +12,15 @@ namespace scriptmotion {
 /// Where each key path of a spec stands in its file, for error messages.
 struct SourceMap {
     std::string file = "<spec>";                       ///< file name as given, "<stdin>" for standard input
-    std::map<std::string, SourceLocation> locations;   ///< key path -> position of its node
+    std::map<std::string, SourceLocation> locations;   ///< full key path -> position of its node
+    /// Prepended to every key path given to find(), diagnose() and fail(): "bodies.slider" for
+    /// a body of a scene, so that the rules of one body name the body's keys in the file.
+    std::string prefix;
 
-    /// The location of key_path, or of its nearest recorded parent ("a.b[2].c" -> "a.b[2]" -> "a.b" -> "a").
+    /// key_path under the prefix: "bodies.slider.path" for "path", "bodies.slider" for "".
+    std::string full_path(const std::string& key_path) const;
+
+    /// The location of full_path(key_path), or of its nearest recorded parent ("a.b[2].c" -> "a.b[2]" -> "a.b" -> "a").
     SourceLocation find(const std::string& key_path) const;
     /// A Diagnostic about key_path, located by find().
     Diagnostic diagnose(Severity severity, const std::string& key_path, std::string message) const;

@@ -66,14 +66,17 @@ struct RotationKeySpec {
 
 /// `rotation`: the orientation q(t).
 struct RotationSpec {
-    enum class Form { none, fixed, through, follow_path };
+    enum class Form { none, fixed, through, follow_path, look_at };
     Form form = Form::none;
     Quat fixed;                                  ///< fixed: w, x, y, z (not necessarily normalised)
     std::vector<RotationKeySpec> keys;           ///< through
     Vec3 start_angular_velocity;                 ///< through: world frame [rad/T]
     Vec3 end_angular_velocity;                   ///< through: world frame [rad/T]
-    Vec3 forward{1, 0, 0};                       ///< follow_path: body axis along the tangent
-    Vec3 up{0, 0, 1};                            ///< follow_path: world up
+    Vec3 forward{1, 0, 0};                       ///< follow_path: body axis along the tangent; look_at: aimed at the target
+    Vec3 up{0, 0, 1};                            ///< follow_path, look_at: world up
+    std::optional<Vec3> look_at_point;           ///< look_at: a fixed target in the world frame [L]
+    std::string look_at_body;                    ///< look_at: the target body of a scene (when no point)
+    std::optional<Vec3> body_up;                 ///< look_at: the body axis kept closest to up (default: see look_at_frame)
 };
 
 /// One entry of `keys`.
@@ -97,6 +100,23 @@ struct Spec {
     SourceMap source;
 };
 
+/// One body of a scene: a single-body spec's motion (its name and unit are the scene's), and
+/// the body that carries it. Its key paths are under "bodies.NAME" (motion.source.prefix).
+struct BodySpec {
+    std::string name;
+    std::string parent;  ///< empty: the world; else its path, timing and rotation are in the parent's frame
+    Spec motion;
+};
+
+/// A spec as a file holds it: one body (the single-body form, `bodies` absent) or a scene.
+struct SceneSpec {
+    std::string name = "scripted_body";
+    LengthUnit length_unit = LengthUnit::m;
+    bool scene = false;             ///< the file has `bodies`; else bodies holds the one body, named as the spec
+    std::vector<BodySpec> bodies;   ///< in the file's order
+    SourceMap source;               ///< the top level's key paths ("bodies.slider.parent", ...)
+};
+
 /// Parses a spec from YAML text. file_name is used in messages. Throws SpecError for every
 /// syntax, type and shape problem (unknown or duplicate keys, wrong types, NaN, ...).
 Spec parse_spec(const std::string& yaml_text, const std::string& file_name);
@@ -109,5 +129,12 @@ Spec load_spec(const std::string& path);
 /// Reads and parses a spec from a stream; name is used in messages (the CLI's "<stdin>").
 /// Throws InputError if the stream cannot be read, SpecError if it is not a valid spec.
 Spec read_spec(std::istream& in, const std::string& name);
+
+/// parse_spec, load_spec and read_spec for either form: a single-body spec gives
+/// SceneSpec::scene false and its one body, named as the spec; parse_spec and its kin refuse a
+/// scene with a SpecError that says to read it as one.
+SceneSpec parse_scene(const std::string& yaml_text, const std::string& file_name);
+SceneSpec load_scene(const std::string& path);
+SceneSpec read_scene(std::istream& in, const std::string& name);
 
 }  // namespace scriptmotion

@@ -1,0 +1,104 @@
+#pragma once
+// A scene: several scripted bodies in one spec, bodies carried by bodies (`parent`) and
+// bodies aimed at points or bodies (`rotation.look_at`), with the exact composed state of
+// each (composition.hpp; scriptmotion-spec(5) SCENES).
+//
+// build_scene() checks the scene's rules and builds every body's own motion; the result is
+// immutable. Scene::at() evaluates the bodies in dependency order (a body after its parent and
+// after the body it looks at) and never allocates once prepare() has run. The scene's time
+// range is the intersection of its bodies' ranges, so that every body is evaluated where its
+// own motion is defined; at() clamps t into it.
+
+#include <scriptmotion/base/error.hpp>
+#include <scriptmotion/base/units.hpp>
+#include <scriptmotion/motion/motion.hpp>
+#include <scriptmotion/rotation/look_at.hpp>
+
+#include <cstddef>
+#include <optional>
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace scriptmotion {
+
+struct SceneSpec;
+
+/// What a look_at body aims at: a fixed point, or another body's world position.
+struct AimTarget {
+    LookAtFrame frame;
+    std::optional<std::size_t> body;  ///< the target body's index; none: `point`
+    Vec3 point;                       ///< world frame [L], when body is none
+};
+
+/// One body of a scene.
+struct SceneBody {
+    std::string name;
+    std::optional<std::size_t> parent;  ///< index of the body that carries it; none: the world
+    /// Its own motion, in the parent's frame (the world's when it has none). For a look_at body
+    /// the rotation of this motion is the identity: the scene aims it from world positions.
+    Motion motion;
+    std::optional<AimTarget> aim;       ///< rotation.look_at
+};
+
+/// An immutable, ready-to-sample scene.
+class Scene {
+public:
+    /// The bodies in the file's order.
+    std::span<const SceneBody> bodies() const { return bodies_; }
+    std::size_t size() const { return bodies_.size(); }
+    const SceneBody& body(std::size_t i) const { return bodies_[i]; }
+    /// The index of the body named `name`, if there is one.
+    std::optional<std::size_t> find(std::string_view name) const;
+    /// The order at() evaluates the bodies in: each after its parent and its look_at target.
+    std::span<const std::size_t> order() const { return order_; }
+
+    const std::string& name() const { return name_; }
+    LengthUnit length_unit() const { return length_unit_; }
+    double start_time() const { return t0_; }  ///< the latest of the bodies' start times [T]
+    double end_time() const { return t1_; }    ///< the earliest of the bodies' end times [T]
+
+    /// The world state of every body at t (clamped into [start_time(), end_time()]); out[i] is
+    /// body i's. Throws std::invalid_argument unless out.size() == size().
+    void at(double t, std::span<State> out) const;
+    /// The same, warm-started per body from hints (hints.size() == size()).
+    void at(double t, std::span<State> out, std::span<SampleHint> hints) const;
+    /// The world states and, in own, each body's state in its parent's frame (its own motion's;
+    /// for a look_at body with a parent, its world rotation seen from the parent). A body with
+    /// no parent has own == world.
+    void at(double t, std::span<State> world, std::span<State> own, std::span<SampleHint> hints) const;
+
+    /// The times in (t0, t1) where body i's world state is not smooth: its own motion's
+    /// breakpoints and those of every body it depends on (its parents, its target and theirs).
+    std::vector<double> breakpoints(std::size_t i, double t0, double t1) const;
+    /// The same, or nullopt as soon as there are more than max_count.
+    std::optional<std::vector<double>> breakpoints(std::size_t i, double t0, double t1, std::size_t max_count) const;
+    /// The bodies body i's world state depends on, i first, then in no set order.
+    std::vector<std::size_t> dependencies(std::size_t i) const;
+
+    /// prepare() of every body's motion: at() then never allocates.
+    void prepare() const;
+    /// Warnings found while building, every body's (their key paths name the body).
+    const std::vector<Diagnostic>& warnings() const { return warnings_; }
+
+private:
+    friend Scene build_scene(const SceneSpec& spec);
+    // at(): own may be world itself (then only the world states are written); hints may be null.
+    void evaluate(double t, std::span<State> world, std::span<State> own, SampleHint* hints) const;
+
+    std::string name_;
+    LengthUnit length_unit_ = LengthUnit::m;
+    std::vector<SceneBody> bodies_;
+    std::vector<std::size_t> order_;
+    double t0_ = 0, t1_ = 0;
+    std::vector<Diagnostic> warnings_;
+};
+
+/// Checks the scene's rules (scriptmotion-spec(5) SCENES) and every body's, and builds the
+/// scene. A single-body spec gives a scene of one body. Throws SpecError: an unknown parent
+/// or target, a chain of parents and targets that comes back to a body, bodies whose time
+/// ranges do not overlap, a look_at that is undefined somewhere in the range.
+Scene build_scene(const SceneSpec& spec);
+
+}  // namespace scriptmotion

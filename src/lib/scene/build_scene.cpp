@@ -1,0 +1,169 @@
+#include <scriptmotion/motion/build_motion.hpp>
+#include <scriptmotion/scene/scene.hpp>
+#include <scriptmotion/spec/spec.hpp>
+
+#include "rotation/look_at_checks.hpp"
+#include "rotation/rotation_builder.hpp"
+#include "spec/edit_distance.hpp"
+
+#include <scriptmotion/base/number_format.hpp>
+
+#include <algorithm>
+#include <string>
+
+namespace scriptmotion {
+namespace {
+
+// The body named `name`, or a SpecError at `key` of `body` listing the bodies.
+std::size_t named_body(const SceneSpec& scene, const BodySpec& body, const std::string& key, const std::string& name) {
+    std::vector<std::string> names;
+    for (std::size_t i = 0; i < scene.bodies.size(); ++i) {
+        if (scene.bodies[i].name == name) return i;
+        names.push_back(scene.bodies[i].name);
+    }
+    std::string message = "unknown body '" + name + "'";
+    if (auto suggestion = closest_name(name, names)) message += ", did you mean '" + *suggestion + "'?";
+    std::string list;
+    for (const auto& n : names) list += (list.empty() ? "" : ", ") + n;
+    body.motion.source.fail(key, message + " (the bodies are: " + list + ")");
+}
+
+// What body i waits for: its parent, then the body it looks at.
+struct Edge {
+    std::size_t to;
+    const char* what;  // "is carried by" or "looks at"
+    const char* key;   // the key that says so
+};
+
+std::vector<Edge> edges(const SceneBody& body) {
+    std::vector<Edge> out;
+    if (body.parent) out.push_back({*body.parent, "is carried by", "parent"});
+    if (body.aim && body.aim->body) out.push_back({*body.aim->body, "looks at", "rotation.look_at.body"});
+    return out;
+}
+
+// The evaluation order (each body after what it waits for), or a SpecError at the first body,
+// in the file's order, from which a chain of parents and targets comes back to itself.
+std::vector<std::size_t> evaluation_order(const SceneSpec& spec, const std::vector<SceneBody>& bodies) {
+    enum class Mark { none, open, done };
+    std::vector<Mark> mark(bodies.size(), Mark::none);
+    std::vector<std::size_t> order;
+    std::vector<std::pair<std::size_t, Edge>> chain;  // the open path, for the message
+    auto visit = [&](auto&& self, std::size_t i) -> void {
+        mark[i] = Mark::open;
+        for (const Edge& e : edges(bodies[i])) {
+            chain.push_back({i, e});
+            if (mark[e.to] == Mark::open) {
+                // The cycle runs from e.to's first appearance in the chain to here.
+                std::size_t first = 0;
+                while (chain[first].first != e.to) ++first;
+                std::string text;
+                for (std::size_t k = first; k < chain.size(); ++k) {
+                    text += "'" + bodies[chain[k].first].name + "' " + chain[k].second.what + " ";
+                }
+                text += "'" + bodies[e.to].name + "'";
+                const auto& [start, edge] = chain[first];
+                spec.bodies[start].motion.source.fail(
+                    edge.key, text + ": a body is evaluated after its parent and the body it looks at, so a chain of "
+                                     "them may not come back to a body");
+            }
+            if (mark[e.to] == Mark::none) self(self, e.to);
+            chain.pop_back();
+        }
+        mark[i] = Mark::done;
+        order.push_back(i);
+    };
+    for (std::size_t i = 0; i < bodies.size(); ++i) {
+        if (mark[i] == Mark::none) visit(visit, i);
+    }
+    return order;
+}
+
+std::string range_text(const Motion& m) { return "[" + number_text(m.start_time()) + ", " + number_text(m.end_time()) + "]"; }
+
+}  // namespace
+
+Scene build_scene(const SceneSpec& spec) {
+    Scene scene;
+    scene.name_ = spec.name;
+    scene.length_unit_ = spec.length_unit;
+    if (spec.bodies.empty()) spec.source.fail("bodies", "expected at least one body");
+    // Who carries whom and who looks at what, before any motion is built.
+    for (std::size_t i = 0; i < spec.bodies.size(); ++i) {
+        const BodySpec& b = spec.bodies[i];
+        SceneBody body;
+        body.name = b.name;
+        if (!b.parent.empty()) {
+            if (b.parent == b.name) b.motion.source.fail("parent", "a body cannot be its own parent");
+            body.parent = named_body(spec, b, "parent", b.parent);
+        }
+        const RotationSpec& rotation = b.motion.rotation;
+        if (rotation.form == RotationSpec::Form::look_at) {
+            AimTarget aim;
+            aim.frame = look_at_frame(rotation, b.motion.source);
+            if (rotation.look_at_point) {
+                aim.point = *rotation.look_at_point;
+            } else {
+                if (rotation.look_at_body == b.name) b.motion.source.fail("rotation.look_at.body", "a body cannot look at itself");
+                const std::size_t target = named_body(spec, b, "rotation.look_at.body", rotation.look_at_body);
+                const RotationSpec& other = spec.bodies[target].motion.rotation;
+                if (other.form == RotationSpec::Form::look_at && other.look_at_body == b.name) {
+                    b.motion.source.fail("rotation.look_at.body",
+                                         "'" + b.name + "' looks at '" + rotation.look_at_body + "', whose rotation looks back at it: "
+                                         "aim one of them at a point or give it another rotation");
+                }
+                aim.body = target;
+            }
+            body.aim = aim;
+        }
+        scene.bodies_.push_back(std::move(body));
+    }
+    scene.order_ = evaluation_order(spec, scene.bodies_);
+    // Each body's own motion; a look_at body's rotation is the scene's to compute.
+    for (std::size_t i = 0; i < spec.bodies.size(); ++i) {
+        const BodySpec& b = spec.bodies[i];
+        if (scene.bodies_[i].aim) {
+            Spec own = b.motion;
+            own.rotation = RotationSpec{};
+            scene.bodies_[i].motion = build_motion(own);
+        } else {
+            scene.bodies_[i].motion = build_motion(b.motion);
+        }
+        const auto& w = scene.bodies_[i].motion.warnings();
+        scene.warnings_.insert(scene.warnings_.end(), w.begin(), w.end());
+    }
+    // The time range: where every body is defined.
+    std::size_t latest = 0, earliest = 0;
+    for (std::size_t i = 1; i < scene.bodies_.size(); ++i) {
+        if (scene.bodies_[i].motion.start_time() > scene.bodies_[latest].motion.start_time()) latest = i;
+        if (scene.bodies_[i].motion.end_time() < scene.bodies_[earliest].motion.end_time()) earliest = i;
+    }
+    scene.t0_ = scene.bodies_[latest].motion.start_time();
+    scene.t1_ = scene.bodies_[earliest].motion.end_time();
+    if (!(scene.t1_ > scene.t0_)) {
+        spec.bodies[latest].motion.source.fail(
+            "", "its time range " + range_text(scene.bodies_[latest].motion) + " does not overlap body '" +
+                    scene.bodies_[earliest].name + "''s " + range_text(scene.bodies_[earliest].motion) +
+                    ": a scene is evaluated where every body is defined (the intersection of their time ranges), "
+                    "so the ranges must overlap by more than an instant");
+    }
+    // Every aim, over the whole range.
+    std::vector<State> world(scene.bodies_.size());
+    for (std::size_t i = 0; i < scene.bodies_.size(); ++i) {
+        const SceneBody& body = scene.bodies_[i];
+        if (!body.aim) continue;
+        const auto breakpoints = scene.breakpoints(i, scene.t0_, scene.t1_, 16384);
+        check_look_at(
+            body.aim->frame,
+            [&](double t) {
+                scene.at(t, world);
+                const Vec3 target = body.aim->body ? world[*body.aim->body].position : body.aim->point;
+                return AimGeometry{world[i].position, target};
+            },
+            scene.t0_, scene.t1_, breakpoints ? std::span<const double>(*breakpoints) : std::span<const double>(),
+            spec.bodies[i].motion.source, "rotation.look_at", scene.warnings_);
+    }
+    return scene;
+}
+
+}  // namespace scriptmotion

@@ -1,0 +1,101 @@
+#include <scriptmotion/scene/composition.hpp>
+#include <scriptmotion/scene/scene.hpp>
+
+#include <algorithm>
+#include <stdexcept>
+#include <string>
+
+namespace scriptmotion {
+
+std::optional<std::size_t> Scene::find(std::string_view name) const {
+    for (std::size_t i = 0; i < bodies_.size(); ++i) {
+        if (bodies_[i].name == name) return i;
+    }
+    return std::nullopt;
+}
+
+void Scene::at(double t, std::span<State> out) const { evaluate(t, out, out, nullptr); }
+
+void Scene::at(double t, std::span<State> out, std::span<SampleHint> hints) const {
+    if (hints.size() != bodies_.size()) {
+        throw std::invalid_argument("Scene::at: " + std::to_string(bodies_.size()) + " bodies but " +
+                                    std::to_string(hints.size()) + " hints");
+    }
+    evaluate(t, out, out, hints.data());  // the own states are composed in place, in order
+}
+
+void Scene::at(double t, std::span<State> world, std::span<State> own, std::span<SampleHint> hints) const {
+    if (hints.size() != bodies_.size() || own.size() != bodies_.size()) {
+        throw std::invalid_argument("Scene::at: " + std::to_string(bodies_.size()) + " bodies but room for " +
+                                    std::to_string(std::min(own.size(), hints.size())));
+    }
+    evaluate(t, world, own, hints.data());
+}
+
+void Scene::evaluate(double t, std::span<State> world, std::span<State> own, SampleHint* hints) const {
+    if (world.size() != bodies_.size()) {
+        throw std::invalid_argument("Scene::at: " + std::to_string(bodies_.size()) + " bodies but room for " +
+                                    std::to_string(world.size()) + " states");
+    }
+    t = std::clamp(t, t0_, t1_);
+    const bool in_place = world.data() == own.data();
+    for (const std::size_t i : order_) {
+        const SceneBody& body = bodies_[i];
+        const State self = hints ? body.motion.at(t, hints[i]) : body.motion.at(t);
+        State out = body.parent ? compose(world[*body.parent], self) : self;
+        State local = self;
+        if (body.aim) {
+            const AimTarget& aim = *body.aim;
+            Vec3 r = aim.point, v, a;
+            if (aim.body) {
+                const State& target = world[*aim.body];
+                r = target.position, v = target.velocity, a = target.acceleration;
+            }
+            const RotationState rotation = aim.frame.at(r - out.position, v - out.velocity, a - out.acceleration);
+            out.orientation = rotation.orientation;
+            out.angular_velocity = rotation.angular_velocity;
+            out.angular_acceleration = rotation.angular_acceleration;
+            // Seen from the parent, the aimed rotation is the world's less the parent's.
+            const State seen = body.parent ? relative(world[*body.parent], out) : out;
+            local.orientation = seen.orientation;
+            local.angular_velocity = seen.angular_velocity;
+            local.angular_acceleration = seen.angular_acceleration;
+        }
+        world[i] = out;
+        if (!in_place) own[i] = local;
+    }
+}
+
+std::vector<std::size_t> Scene::dependencies(std::size_t i) const {
+    std::vector<std::size_t> out{i};
+    for (std::size_t k = 0; k < out.size(); ++k) {
+        const SceneBody& body = bodies_[out[k]];
+        for (const auto next : {body.parent, body.aim ? body.aim->body : std::nullopt}) {
+            if (next && std::find(out.begin(), out.end(), *next) == out.end()) out.push_back(*next);
+        }
+    }
+    return out;
+}
+
+std::optional<std::vector<double>> Scene::breakpoints(std::size_t i, double t0, double t1, std::size_t max_count) const {
+    std::vector<double> out;
+    for (const std::size_t k : dependencies(i)) {
+        const auto some = bodies_[k].motion.breakpoints(t0, t1, max_count);
+        if (!some) return std::nullopt;
+        out.insert(out.end(), some->begin(), some->end());
+        std::sort(out.begin(), out.end());
+        out.erase(std::unique(out.begin(), out.end()), out.end());
+        if (out.size() > max_count) return std::nullopt;
+    }
+    return out;
+}
+
+std::vector<double> Scene::breakpoints(std::size_t i, double t0, double t1) const {
+    return *breakpoints(i, t0, t1, static_cast<std::size_t>(-1));
+}
+
+void Scene::prepare() const {
+    for (const SceneBody& body : bodies_) body.motion.prepare();
+}
+
+}  // namespace scriptmotion

@@ -3,6 +3,8 @@
 // in the step's time, which is what a fixed-step engine moving a scripted body needs.
 #include <scriptmotion/motion/motion.hpp>
 
+#include "motion/step_velocity.hpp"
+
 #include <scriptmotion/base/number_format.hpp>
 #include <scriptmotion/rotation/quaternion.hpp>
 
@@ -13,7 +15,7 @@
 #include <string>
 
 namespace scriptmotion {
-namespace {
+
 
 // The step's velocities into `row`, from the exact states at its ends. b - a is exact or within
 // half an ulp; r(b) - r(a) of two nearby positions is exact (Sterbenz), so the mean velocity's
@@ -28,7 +30,6 @@ void set_step_velocities(State& row, const State& begin, const State& end, const
     row.angular_velocity = angular_velocity;
 }
 
-}  // namespace
 
 double Motion::time_spacing() const {
     const double largest = std::max(std::abs(start_time()), std::abs(end_time()));

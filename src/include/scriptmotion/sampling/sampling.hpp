@@ -8,6 +8,7 @@
 #include <optional>
 #include <span>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace scriptmotion {
@@ -35,6 +36,11 @@ private:
     std::size_t count_ = 0;
     bool exact_end_ = false;
     std::vector<double> list_;
+};
+
+/// A window [t0, t1] of a motion's time range.
+struct TimeWindow {
+    double t0 = 0, t1 = 0;  ///< [T]
 };
 
 /// Receives samples in order (writers implement it).
@@ -70,10 +76,6 @@ private:
     bool first_ = true;
 };
 
-/// A window [t0, t1] of a motion's time range.
-struct TimeWindow {
-    double t0 = 0, t1 = 0;  ///< [T]
-};
 
 /// What to do with a time outside the motion's time range (scriptmotion(1) --outside).
 enum class OutsideRange {
@@ -101,6 +103,12 @@ void check_in_time_range(const Motion& motion, double t, const std::string& name
 /// time_in_range (naming the parameters "from" and "to"). Throws ArgumentError when from is
 /// after to (as given: with OutsideRange::clamp, from = 6, to = 5 past an end at 4 is refused too).
 TimeWindow checked_window(const Motion& motion, std::optional<double> from, std::optional<double> to,
+                          OutsideRange outside = OutsideRange::error);
+
+/// The same three for any time range (a scene's): `what` names it in messages ("the scene's").
+double end_tolerance(TimeWindow range);
+double time_in_range(TimeWindow range, std::string_view what, double t, OutsideRange outside, const std::string& name);
+TimeWindow checked_window(TimeWindow range, std::string_view what, std::optional<double> from, std::optional<double> to,
                           OutsideRange outside = OutsideRange::error);
 
 }  // namespace scriptmotion

@@ -13,6 +13,7 @@
 #include <scriptmotion/base/units.hpp>
 #include <scriptmotion/motion/motion.hpp>
 #include <scriptmotion/rotation/look_at.hpp>
+#include <scriptmotion/sampling/sampling.hpp>
 
 #include <cstddef>
 #include <optional>
@@ -58,6 +59,8 @@ public:
     LengthUnit length_unit() const { return length_unit_; }
     double start_time() const { return t0_; }  ///< the latest of the bodies' start times [T]
     double end_time() const { return t1_; }    ///< the earliest of the bodies' end times [T]
+    /// [start_time(), end_time()].
+    TimeWindow time_range() const { return {t0_, t1_}; }
 
     /// The world state of every body at t (clamped into [start_time(), end_time()]); out[i] is
     /// body i's. Throws std::invalid_argument unless out.size() == size().

@@ -15,6 +15,10 @@ Spec load_spec_argument(const std::string& path) {
 
 Motion load_motion(const std::string& path) { return build_motion(load_spec_argument(path)); }
 
+SceneSpec load_scene_argument(const std::string& path) {
+    return path == "-" ? read_scene(std::cin, "<stdin>") : load_scene(path);
+}
+
 std::optional<double> parse_time(const std::string& text) {
     const auto first = text.find_first_not_of(" \t");
     const auto last = text.find_last_not_of(" \t");

@@ -17,6 +17,10 @@ Spec load_spec_argument(const std::string& path);
 /// load_spec_argument + build_motion.
 Motion load_motion(const std::string& path);
 
+/// The spec named on the command line in either form (a single-body spec or a scene), read as
+/// load_spec_argument reads it.
+SceneSpec load_scene_argument(const std::string& path);
+
 /// The whole of `text` as a finite number, or nothing.
 std::optional<double> parse_time(const std::string& text);
 

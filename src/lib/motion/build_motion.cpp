@@ -120,7 +120,7 @@ Motion build_motion(const Spec& spec) {
         const auto breakpoints = motion.breakpoints(t0, t1, 16384);
         check_look_at(
             aim->frame, [&](double t) { return AimGeometry{motion.at(t).position, aim->target}; }, t0, t1,
-            breakpoints ? std::span<const double>(*breakpoints) : std::span<const double>(), source, "rotation.look_at",
+            breakpoints ? std::span<const double>(*breakpoints) : std::span<const double>(), 4096, source, "rotation.look_at",
             motion.warnings_);
     }
     return motion;

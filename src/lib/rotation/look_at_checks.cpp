@@ -19,16 +19,16 @@ std::string vector_text(const Vec3& v) {
 }
 
 // The sample times: each interval between consecutive breakpoints cut into equal pieces.
-std::vector<double> sample_grid(double t0, double t1, std::span<const double> breakpoints) {
+std::vector<double> sample_grid(double t0, double t1, std::span<const double> breakpoints, std::size_t samples) {
     std::vector<double> knots{t0};
-    if (breakpoints.size() < 16384) {
+    if (breakpoints.size() < 4 * samples) {
         for (double t : breakpoints) {
             if (t > knots.back() && t < t1) knots.push_back(t);
         }
     }
     knots.push_back(t1);
     const std::size_t intervals = knots.size() - 1;
-    const std::size_t pieces = std::clamp<std::size_t>((4096 + intervals - 1) / intervals, 4, std::max<std::size_t>(4, 65536 / intervals));
+    const std::size_t pieces = std::clamp<std::size_t>((samples + intervals - 1) / intervals, 4, std::max<std::size_t>(4, 16 * samples / intervals));
     std::vector<double> grid;
     grid.reserve(intervals * pieces + 1);
     for (std::size_t i = 0; i < intervals; ++i) {
@@ -52,10 +52,21 @@ std::optional<double> first_below(const std::vector<double>& grid, const std::ve
         }
         return b;
     };
+    // The 8 smallest sampled local minima are refined (a dip between samples that is not among
+    // them is shallower than 8 sampled ones).
+    std::vector<std::size_t> minima;
+    for (std::size_t i = 1; i + 1 < grid.size(); ++i) {
+        if (values[i] <= values[i - 1] && values[i] <= values[i + 1]) minima.push_back(i);
+    }
+    if (minima.size() > 8) {
+        std::nth_element(minima.begin(), minima.begin() + 8, minima.end(),
+                         [&](std::size_t a, std::size_t b) { return values[a] < values[b]; });
+        minima.resize(8);
+    }
+    std::sort(minima.begin(), minima.end());
     for (std::size_t i = 0; i < grid.size(); ++i) {
         if (values[i] <= threshold) return i == 0 ? grid[0] : entry(grid[i - 1], grid[i]);
-        const bool minimum = i > 0 && i + 1 < grid.size() && values[i] <= values[i - 1] && values[i] <= values[i + 1];
-        if (!minimum) continue;
+        if (!std::binary_search(minima.begin(), minima.end(), i)) continue;
         // Golden-section search for the minimum on [grid[i-1], grid[i+1]].
         const double g = (std::sqrt(5.0) - 1) / 2;
         double a = grid[i - 1], b = grid[i + 1];
@@ -78,9 +89,9 @@ std::optional<double> first_below(const std::vector<double>& grid, const std::ve
 }  // namespace
 
 void check_look_at(const LookAtFrame& frame, const std::function<AimGeometry(double)>& geometry, double t0, double t1,
-                   std::span<const double> breakpoints, const SourceMap& source, const std::string& key,
+                   std::span<const double> breakpoints, std::size_t samples, const SourceMap& source, const std::string& key,
                    std::vector<Diagnostic>& warnings) {
-    const std::vector<double> grid = sample_grid(t0, t1, breakpoints);
+    const std::vector<double> grid = sample_grid(t0, t1, breakpoints, samples);
     std::vector<double> distance(grid.size()), sine(grid.size());
     double size = 0;
     const Vec3& up = frame.up();

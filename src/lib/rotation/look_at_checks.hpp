@@ -22,12 +22,12 @@ struct AimGeometry {
 };
 
 /// Samples `geometry` over [t0, t1] (every interval between consecutive breakpoints cut into
-/// pieces, 4096 pieces or more in all, at most 65536), refines each sampled local minimum of
-/// |d| and of sin(angle(d, up)) by golden-section search, and throws SpecError at `key` for the
+/// pieces, `samples` pieces or more in all, at most 16 times that), refines the 8 smallest
+/// sampled local minima of |d| and of sin(angle(d, up)) by golden-section search, and throws SpecError at `key` for the
 /// first time |d| <= 1e-9 times the scene's size (the largest |position|, |target| seen) or
 /// the aim comes within 1e-6 rad of +-up; within 5 degrees of +-up it appends a warning.
 void check_look_at(const LookAtFrame& frame, const std::function<AimGeometry(double)>& geometry, double t0, double t1,
-                   std::span<const double> breakpoints, const SourceMap& source, const std::string& key,
+                   std::span<const double> breakpoints, std::size_t samples, const SourceMap& source, const std::string& key,
                    std::vector<Diagnostic>& warnings);
 
 }  // namespace scriptmotion

@@ -57,11 +57,11 @@ std::vector<std::size_t> evaluation_order(const SceneSpec& spec, const std::vect
                 // The cycle runs from e.to's first appearance in the chain to here.
                 std::size_t first = 0;
                 while (chain[first].first != e.to) ++first;
-                std::string text;
+                std::string text = "'" + bodies[e.to].name + "'";
                 for (std::size_t k = first; k < chain.size(); ++k) {
-                    text += "'" + bodies[chain[k].first].name + "' " + chain[k].second.what + " ";
+                    const std::size_t next = k + 1 < chain.size() ? chain[k + 1].first : e.to;
+                    text += std::string(k == first ? " " : ", which ") + chain[k].second.what + " '" + bodies[next].name + "'";
                 }
-                text += "'" + bodies[e.to].name + "'";
                 const auto& [start, edge] = chain[first];
                 spec.bodies[start].motion.source.fail(
                     edge.key, text + ": a body is evaluated after its parent and the body it looks at, so a chain of "
@@ -88,6 +88,10 @@ Scene build_scene(const SceneSpec& spec) {
     scene.name_ = spec.name;
     scene.length_unit_ = spec.length_unit;
     if (spec.bodies.empty()) spec.source.fail("bodies", "expected at least one body");
+    if (spec.bodies.size() > kMaxSceneBodies) {
+        spec.source.fail("bodies", std::to_string(spec.bodies.size()) + " bodies are more than the " +
+                                       std::to_string(kMaxSceneBodies) + " a scene may have");
+    }
     // Who carries whom and who looks at what, before any motion is built.
     for (std::size_t i = 0; i < spec.bodies.size(); ++i) {
         const BodySpec& b = spec.bodies[i];
@@ -119,6 +123,14 @@ Scene build_scene(const SceneSpec& spec) {
         scene.bodies_.push_back(std::move(body));
     }
     scene.order_ = evaluation_order(spec, scene.bodies_);
+    for (std::size_t i = 0; i < scene.bodies_.size(); ++i) {
+        if (const std::size_t n = scene.dependencies(i).size() - 1; n > kMaxSceneDependencies) {
+            spec.bodies[i].motion.source.fail(
+                scene.bodies_[i].parent ? "parent" : "rotation.look_at.body",
+                "the body depends on " + std::to_string(n) + " others (its parents, the body it looks at, and theirs), "
+                "more than the " + std::to_string(kMaxSceneDependencies) + " a body may depend on");
+        }
+    }
     // Each body's own motion; a look_at body's rotation is the scene's to compute.
     for (std::size_t i = 0; i < spec.bodies.size(); ++i) {
         const BodySpec& b = spec.bodies[i];
@@ -147,21 +159,30 @@ Scene build_scene(const SceneSpec& spec) {
                     ": a scene is evaluated where every body is defined (the intersection of their time ranges), "
                     "so the ranges must overlap by more than an instant");
     }
-    // Every aim, over the whole range.
+    // Every aim, over the whole range; each evaluation computes only the bodies the aim needs.
     std::vector<State> world(scene.bodies_.size());
+    std::size_t aims = 0;
     for (std::size_t i = 0; i < scene.bodies_.size(); ++i) {
         const SceneBody& body = scene.bodies_[i];
         if (!body.aim) continue;
+        std::vector<std::size_t> needed = scene.dependencies(i);
+        std::vector<std::size_t> order;  // needed, in evaluation order
+        for (const std::size_t k : scene.order_) {
+            if (std::find(needed.begin(), needed.end(), k) != needed.end()) order.push_back(k);
+        }
         const auto breakpoints = scene.breakpoints(i, scene.t0_, scene.t1_, 16384);
+        // Past the first 16 aims, fewer samples each: a scene of hundreds of aimed bodies is
+        // still checked in seconds.
+        const std::size_t samples = ++aims <= 16 ? 4096 : 512;
         check_look_at(
             body.aim->frame,
             [&](double t) {
-                scene.at(t, world);
+                scene.evaluate_bodies(order, t, world);
                 const Vec3 target = body.aim->body ? world[*body.aim->body].position : body.aim->point;
                 return AimGeometry{world[i].position, target};
             },
             scene.t0_, scene.t1_, breakpoints ? std::span<const double>(*breakpoints) : std::span<const double>(),
-            spec.bodies[i].motion.source, "rotation.look_at", scene.warnings_);
+            samples, spec.bodies[i].motion.source, "rotation.look_at", scene.warnings_);
     }
     return scene;
 }

@@ -40,30 +40,41 @@ void Scene::evaluate(double t, std::span<State> world, std::span<State> own, Sam
     t = std::clamp(t, t0_, t1_);
     const bool in_place = world.data() == own.data();
     for (const std::size_t i : order_) {
-        const SceneBody& body = bodies_[i];
-        const State self = hints ? body.motion.at(t, hints[i]) : body.motion.at(t);
-        State out = body.parent ? compose(world[*body.parent], self) : self;
-        State local = self;
-        if (body.aim) {
-            const AimTarget& aim = *body.aim;
-            Vec3 r = aim.point, v, a;
-            if (aim.body) {
-                const State& target = world[*aim.body];
-                r = target.position, v = target.velocity, a = target.acceleration;
-            }
-            const RotationState rotation = aim.frame.at(r - out.position, v - out.velocity, a - out.acceleration);
-            out.orientation = rotation.orientation;
-            out.angular_velocity = rotation.angular_velocity;
-            out.angular_acceleration = rotation.angular_acceleration;
-            // Seen from the parent, the aimed rotation is the world's less the parent's.
-            const State seen = body.parent ? relative(world[*body.parent], out) : out;
-            local.orientation = seen.orientation;
-            local.angular_velocity = seen.angular_velocity;
-            local.angular_acceleration = seen.angular_acceleration;
-        }
-        world[i] = out;
+        State local = hints ? bodies_[i].motion.at(t, hints[i]) : bodies_[i].motion.at(t);
+        world[i] = world_state(i, local, world);
         if (!in_place) own[i] = local;
     }
+}
+
+void Scene::evaluate_bodies(std::span<const std::size_t> order, double t, std::span<State> world) const {
+    t = std::clamp(t, t0_, t1_);
+    for (const std::size_t i : order) {
+        State local = bodies_[i].motion.at(t);
+        world[i] = world_state(i, local, world);
+    }
+}
+
+State Scene::world_state(std::size_t i, State& own, std::span<const State> world) const {
+    const SceneBody& body = bodies_[i];
+    State out = body.parent ? compose(world[*body.parent], own) : own;
+    if (body.aim) {
+        const AimTarget& aim = *body.aim;
+        Vec3 r = aim.point, v, a;
+        if (aim.body) {
+            const State& target = world[*aim.body];
+            r = target.position, v = target.velocity, a = target.acceleration;
+        }
+        const RotationState rotation = aim.frame.at(r - out.position, v - out.velocity, a - out.acceleration);
+        out.orientation = rotation.orientation;
+        out.angular_velocity = rotation.angular_velocity;
+        out.angular_acceleration = rotation.angular_acceleration;
+        // Seen from the parent, the aimed rotation is the world's less the parent's.
+        const State seen = body.parent ? relative(world[*body.parent], out) : out;
+        own.orientation = seen.orientation;
+        own.angular_velocity = seen.angular_velocity;
+        own.angular_acceleration = seen.angular_acceleration;
+    }
+    return out;
 }
 
 std::vector<std::size_t> Scene::dependencies(std::size_t i) const {

@@ -26,6 +26,11 @@ namespace scriptmotion {
 
 struct SceneSpec;
 
+/// The most bodies a scene may have, and the most other bodies one body's state may depend on
+/// (its chain of parents and look_at targets): bounds on the cost of building and checking.
+inline constexpr std::size_t kMaxSceneBodies = 1000;
+inline constexpr std::size_t kMaxSceneDependencies = 64;
+
 /// What a look_at body aims at: a fixed point, or another body's world position.
 struct AimTarget {
     LookAtFrame frame;
@@ -89,6 +94,12 @@ private:
     friend Scene build_scene(const SceneSpec& spec);
     // at(): own may be world itself (then only the world states are written); hints may be null.
     void evaluate(double t, std::span<State> world, std::span<State> own, SampleHint* hints) const;
+    // The world states of the bodies in `order` (an evaluation order of a set closed under
+    // dependencies) alone, into world (every body's slot; the others are left as they are).
+    void evaluate_bodies(std::span<const std::size_t> order, double t, std::span<State> world) const;
+    // Body i's world state from its own (own's rotation becomes the parent-frame one of a
+    // look_at body) and the world states of the bodies before it in order.
+    State world_state(std::size_t i, State& own, std::span<const State> world) const;
 
     std::string name_;
     LengthUnit length_unit_ = LengthUnit::m;

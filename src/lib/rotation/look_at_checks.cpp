@@ -119,7 +119,7 @@ void check_look_at(const LookAtFrame& frame, const std::function<AimGeometry(dou
     const auto coincide = first_below(grid, distance, distance_at, near);
     const auto parallel = first_below(grid, sine, sine_of, std::sin(1e-6));
     if (coincide && (!parallel || *coincide <= *parallel)) {
-        source.fail(key, "the target comes within " + number_text(near) + " (1e-9 of the scene's size) of the body at " +
+        source.fail(key, "the target comes within " + number_text(near) + " of the body (1e-9 of the largest distance from the origin in the range) at " +
                              where(*coincide) + ": there is no direction to aim at; keep the target away from the body");
     }
     if (parallel) {

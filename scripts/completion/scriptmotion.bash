@@ -40,7 +40,7 @@ _scriptmotion() {
             validate) options="--help" ;;
             diff) options="--abs --rel --columns --help" ;;
             info) options="--json --max-speed --max-accel --max-angular-speed --max-angular-accel --help" ;;
-            plot) options="-o --output --dt --view --scale-v --scale-a --from --to --help" ;;
+            plot) options="-o --output --body --dt --view --scale-v --scale-a --from --to --help" ;;
         esac
         COMPREPLY=($(compgen -W "$options" -- "$cur"))
         return

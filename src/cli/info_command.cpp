@@ -8,6 +8,7 @@
 #include <scriptmotion/motion/build_motion.hpp>
 #include <scriptmotion/sampling/summary.hpp>
 #include <scriptmotion/sampling/summary_json.hpp>
+#include <scriptmotion/scene/scene.hpp>
 #include <scriptmotion/spec/spec.hpp>
 
 #include <iostream>
@@ -18,6 +19,110 @@ namespace {
 
 std::string point(const Vec3& p) {
     return "[" + number_text(p.x) + ", " + number_text(p.y) + ", " + number_text(p.z) + "]";
+}
+
+// The report's lines from the path length on (those of one motion and of each scene body).
+void write_figures(std::ostream& out, const MotionSummary& s) {
+    auto line = [&](const char* what, const Extreme& e) {
+        out << what << number_text(e.value) << " at t = " << number_text(e.time) << ", position " << point(e.position)
+            << '\n';
+    };
+    out << "path length: " << number_text(s.path_length) << " (" << s.path_spans << " spans)\n"
+        << "timing: " << s.timing_spans << " spans x " << s.repeat << (s.repeat == 1 ? " cycle\n" : " cycles\n");
+    line("min speed: ", s.min_speed);
+    line("max speed: ", s.max_speed);
+    line("max acceleration: ", s.max_acceleration);
+    line("max angular speed: ", s.max_angular_speed);
+    line("max angular acceleration: ", s.max_angular_acceleration);
+    line("max curvature: ", s.max_curvature);
+}
+
+// Says on standard error where a --max-* limit is exceeded; 1 if one is, else 0. who leads
+// each message ("" for a motion, "body NAME: " for a scene's body).
+int check_limits(const InfoOptions& o, const MotionSummary& s, const std::string& who) {
+    const struct {
+        const char* name;
+        const char* option;
+        const Extreme& extreme;
+        const std::optional<double>& limit;
+    } limits[] = {{"speed", "--max-speed", s.max_speed, o.max_speed},
+                  {"acceleration", "--max-accel", s.max_acceleration, o.max_accel},
+                  {"angular speed", "--max-angular-speed", s.max_angular_speed, o.max_angular_speed},
+                  {"angular acceleration", "--max-angular-accel", s.max_angular_acceleration, o.max_angular_accel}};
+    int status = kExitOk;
+    for (const auto& l : limits) {
+        if (l.limit && l.extreme.value > *l.limit) {
+            std::cerr << "scriptmotion: limit exceeded: " << who << l.name << " " << number_text(l.extreme.value) << " > "
+                      << l.option << " " << number_text(*l.limit) << " at t = " << number_text(l.extreme.time)
+                      << ", position " << point(l.extreme.position) << '\n';
+            status = 1;
+        }
+    }
+    return status;
+}
+
+int run_motion_info(const InfoOptions& o, const Spec& spec, std::ostream& out) {
+    const Motion motion = build_motion(spec);
+    const MotionSummary s = [&] {
+        try {
+            return summarize(motion);
+        } catch (const SummaryTooLarge& e) {
+            spec.source.fail(e.key_path(), e.what());
+        }
+    }();
+    if (o.json) {
+        out << summary_json(motion.name(), s) << '\n';
+    } else {
+        out << "name: " << motion.name() << '\n'
+            << "length unit: " << length_unit_name(s.length_unit) << "\n"
+            << "time range: [" << number_text(s.start_time) << ", " << number_text(s.end_time) << "]\n";
+        write_figures(out, s);
+    }
+    out.flush();
+    return check_limits(o, s, "");
+}
+
+// A scene: a header, then each body's block (its world motion's figures).
+int run_scene_info(const InfoOptions& o, const SceneSpec& spec, std::ostream& out) {
+    const Scene scene = build_scene(spec);
+    scene.prepare();
+    std::vector<MotionSummary> summaries;
+    for (std::size_t i = 0; i < scene.size(); ++i) {
+        try {
+            summaries.push_back(summarize(scene, i));
+        } catch (const SummaryTooLarge& e) {
+            spec.source.fail(e.key_path(), e.what());
+        }
+    }
+    if (o.json) {
+        out << scene_summary_json(scene, summaries) << '\n';
+    } else {
+        std::string names;
+        for (const SceneBody& body : scene.bodies()) names += (names.empty() ? "" : ", ") + body.name;
+        out << "name: " << scene.name() << '\n'
+            << "bodies: " << scene.size() << " (" << names << ")\n"
+            << "length unit: " << length_unit_name(scene.length_unit()) << "\n"
+            << "time range: [" << number_text(scene.start_time()) << ", " << number_text(scene.end_time()) << "]\n";
+        for (std::size_t i = 0; i < scene.size(); ++i) {
+            const SceneBody& body = scene.body(i);
+            out << "\nbody: " << body.name << '\n'
+                << "parent: " << (body.parent ? scene.body(*body.parent).name : "none") << '\n' << "looks at: ";
+            if (!body.aim) {
+                out << "nothing\n";
+            } else if (body.aim->body) {
+                out << "body " << scene.body(*body.aim->body).name << '\n';
+            } else {
+                out << "point " << point(body.aim->point) << '\n';
+            }
+            write_figures(out, summaries[i]);
+        }
+    }
+    out.flush();
+    int status = kExitOk;
+    for (std::size_t i = 0; i < scene.size(); ++i) {
+        if (check_limits(o, summaries[i], "body " + scene.body(i).name + ": ") != kExitOk) status = 1;
+    }
+    return status;
 }
 
 }  // namespace
@@ -34,54 +139,9 @@ void setup_info(CLI::App& app, InfoOptions& o) {
 }
 
 int run_info(const InfoOptions& o, std::ostream& out) {
-    const Spec spec = load_spec_argument(o.spec);
-    const Motion motion = build_motion(spec);
-    const MotionSummary s = [&] {
-        try {
-            return summarize(motion);
-        } catch (const SummaryTooLarge& e) {
-            spec.source.fail(e.key_path(), e.what());
-        }
-    }();
-    const struct {
-        const char* name;
-        const char* option;
-        const Extreme& extreme;
-        const std::optional<double>& limit;
-    } limits[] = {{"speed", "--max-speed", s.max_speed, o.max_speed},
-                  {"acceleration", "--max-accel", s.max_acceleration, o.max_accel},
-                  {"angular speed", "--max-angular-speed", s.max_angular_speed, o.max_angular_speed},
-                  {"angular acceleration", "--max-angular-accel", s.max_angular_acceleration, o.max_angular_accel}};
-    if (o.json) {
-        out << summary_json(motion.name(), s) << '\n';
-    } else {
-        auto line = [&](const char* what, const Extreme& e) {
-            out << what << number_text(e.value) << " at t = " << number_text(e.time) << ", position " << point(e.position)
-                << '\n';
-        };
-        out << "name: " << motion.name() << '\n'
-            << "length unit: " << length_unit_name(s.length_unit) << "\n"
-            << "time range: [" << number_text(s.start_time) << ", " << number_text(s.end_time) << "]\n"
-            << "path length: " << number_text(s.path_length) << " (" << s.path_spans << " spans)\n"
-            << "timing: " << s.timing_spans << " spans x " << s.repeat << (s.repeat == 1 ? " cycle\n" : " cycles\n");
-        line("min speed: ", s.min_speed);
-        line("max speed: ", s.max_speed);
-        line("max acceleration: ", s.max_acceleration);
-        line("max angular speed: ", s.max_angular_speed);
-        line("max angular acceleration: ", s.max_angular_acceleration);
-        line("max curvature: ", s.max_curvature);
-    }
-    out.flush();
-    int status = kExitOk;
-    for (const auto& l : limits) {
-        if (l.limit && l.extreme.value > *l.limit) {
-            std::cerr << "scriptmotion: limit exceeded: " << l.name << " " << number_text(l.extreme.value) << " > "
-                      << l.option << " " << number_text(*l.limit) << " at t = " << number_text(l.extreme.time)
-                      << ", position " << point(l.extreme.position) << '\n';
-            status = 1;
-        }
-    }
-    return status;
+    const SceneSpec spec = load_scene_argument(o.spec);
+    if (!spec.scene) return run_motion_info(o, spec.bodies.front().motion, out);
+    return run_scene_info(o, spec, out);
 }
 
 }  // namespace scriptmotion::cli

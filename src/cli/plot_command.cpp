@@ -5,14 +5,37 @@
 #include "output_file.hpp"
 #include "spec_input.hpp"
 
+#include <scriptmotion/base/text_quote.hpp>
+#include <scriptmotion/motion/build_motion.hpp>
 #include <scriptmotion/output/svg_plot.hpp>
+#include <scriptmotion/scene/body_lookup.hpp>
+#include <scriptmotion/scene/scene.hpp>
+#include <scriptmotion/spec/spec.hpp>
 
+#include <optional>
 
 namespace scriptmotion::cli {
+namespace {
+
+// The scene's body that --body names, or a UsageError listing the bodies.
+std::size_t chosen_body(const Scene& scene, const PlotCommandOptions& o) {
+    const std::string list = " (the bodies are: " + body_names(scene) + ")";
+    if (!o.body) {
+        throw UsageError(quote_text(o.spec) + " is a scene of " + std::to_string(scene.size()) +
+                         " bodies: choose the one to draw with --body NAME" + list);
+    }
+    if (const auto i = scene.find(*o.body)) return *i;
+    std::string message = "--body " + quote_text(*o.body) + ": no such body in the scene";
+    if (const auto suggestion = closest_body(scene, *o.body)) message += ", did you mean '" + *suggestion + "'?";
+    throw UsageError(message + list);
+}
+
+}  // namespace
 
 void setup_plot(CLI::App& app, PlotCommandOptions& o) {
     app.add_option("SPEC", o.spec, "spec file (YAML), - for standard input")->required();
     app.add_option("-o,--output", o.output, "write the SVG to FILE (atomically) instead of standard output");
+    app.add_option("--body", o.body, "the body of a scene to draw (its world motion); required for a scene");
     add_number_option(app, "--dt", o.dt, kPositiveSeconds, "a ball every SECONDS (default: the window's duration / 24)");
     add_number_option(app, "--from", o.from, kAnyTime, "start of the window to draw");
     add_number_option(app, "--to", o.to, kAnyTime, "end of the window to draw");
@@ -24,7 +47,20 @@ void setup_plot(CLI::App& app, PlotCommandOptions& o) {
 }
 
 int run_plot(const PlotCommandOptions& o) {
-    const Motion motion = load_motion(o.spec);
+    const SceneSpec spec = load_scene_argument(o.spec);
+    std::optional<Motion> motion;
+    std::optional<Scene> scene;
+    PlotSubject subject;
+    if (!spec.scene) {
+        if (o.body) {
+            throw UsageError("--body " + quote_text(*o.body) + ": " + quote_text(o.spec) +
+                             " is a single-body spec, not a scene: leave --body out");
+        }
+        subject = plot_subject(motion.emplace(build_motion(spec.bodies.front().motion)));
+    } else {
+        scene.emplace(build_scene(spec));
+        subject = plot_subject(*scene, chosen_body(*scene, o));
+    }
     PlotOptions options;
     options.from = o.from;
     options.to = o.to;
@@ -36,9 +72,9 @@ int run_plot(const PlotCommandOptions& o) {
                                     : PlotView::automatic;
     options.scale_velocity = o.scale_v;
     options.scale_acceleration = o.scale_a;
-    plot_ball_times(motion, options);  // check the options before any file is made
+    plot_ball_times(subject, options);  // check the options before any file is made
     OutputFile output(o.output, {{o.spec, "spec"}});
-    write_svg_plot(output.stream(), motion, options);
+    write_svg_plot(output.stream(), subject, options);
     output.commit();
     return kExitOk;
 }

@@ -1,5 +1,6 @@
 #pragma once
-// `scriptmotion plot SPEC -o FILE.svg`: draw the motion as an SVG figure (output/svg_plot.hpp).
+// `scriptmotion plot SPEC -o FILE.svg`: draw the motion as an SVG figure (output/svg_plot.hpp);
+// for a scene, the world motion of the body --body names.
 
 #include <CLI/CLI.hpp>
 
@@ -10,6 +11,7 @@ namespace scriptmotion::cli {
 
 struct PlotCommandOptions {
     std::string spec;
+    std::optional<std::string> body;   ///< a scene's body to draw (required for a scene, refused otherwise)
     std::string output;                ///< FILE.svg, or - / empty for standard output
     std::optional<double> dt;          ///< time between balls; default (to - from) / 24
     std::optional<double> from, to;

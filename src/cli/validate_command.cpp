@@ -3,7 +3,12 @@
 #include "exit_codes.hpp"
 #include "spec_input.hpp"
 
+#include <scriptmotion/motion/build_motion.hpp>
+#include <scriptmotion/scene/scene.hpp>
+#include <scriptmotion/spec/spec.hpp>
+
 #include <iostream>
+#include <vector>
 
 namespace scriptmotion::cli {
 
@@ -12,8 +17,11 @@ void setup_validate(CLI::App& app, ValidateOptions& o) {
 }
 
 int run_validate(const ValidateOptions& o) {
-    const Motion motion = load_motion(o.spec);  // errors go to main, which prints them
-    for (const Diagnostic& warning : motion.warnings()) std::cerr << warning.format() << '\n';
+    // Errors go to main, which prints them; a scene's warnings name their bodies' key paths.
+    const SceneSpec spec = load_scene_argument(o.spec);
+    const std::vector<Diagnostic> warnings =
+        spec.scene ? build_scene(spec).warnings() : build_motion(spec.bodies.front().motion).warnings();
+    for (const Diagnostic& warning : warnings) std::cerr << warning.format() << '\n';
     return kExitOk;
 }
 

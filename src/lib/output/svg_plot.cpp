@@ -3,11 +3,14 @@
 #include <scriptmotion/base/units.hpp>
 #include <scriptmotion/output/svg_plot.hpp>
 #include <scriptmotion/sampling/sampling.hpp>
+#include <scriptmotion/scene/scene.hpp>
 
 #include <algorithm>
 #include <array>
 #include <charconv>
 #include <cmath>
+#include <memory>
+#include <stdexcept>
 #include <ostream>
 #include <string>
 #include <vector>
@@ -118,8 +121,8 @@ struct Window {
     double t0 = 0, t1 = 0;
 };
 
-Window window_of(const Motion& motion, const PlotOptions& o) {
-    const TimeWindow w = checked_window(motion, o.from, o.to);
+Window window_of(const PlotSubject& subject, const PlotOptions& o) {
+    const TimeWindow w = checked_window(subject.range, subject.range_name, o.from, o.to);
     return {w.t0, w.t1};
 }
 
@@ -187,8 +190,34 @@ const char* view_name(PlotView view) {
 
 }  // namespace
 
+PlotSubject plot_subject(const Motion& motion) {
+    return {motion.name(), motion.length_unit(), {motion.start_time(), motion.end_time()}, "the motion's",
+            [&motion](double t) { return motion.at(t); }};
+}
+
+PlotSubject plot_subject(const Scene& scene, std::size_t i) {
+    if (i >= scene.size()) throw std::invalid_argument("plot_subject: no body " + std::to_string(i));
+    // Room for every body's state, made once and shared by the subject's copies.
+    auto states = std::make_shared<std::vector<State>>(scene.size());
+    return {scene.name() + ", body " + scene.body(i).name, scene.length_unit(), scene.time_range(), "the scene's",
+            [&scene, states, i](double t) {
+                scene.at(t, *states);
+                return (*states)[i];
+            }};
+}
+
 std::vector<double> plot_ball_times(const Motion& motion, const PlotOptions& o) {
-    const Window w = window_of(motion, o);
+    return plot_ball_times(plot_subject(motion), o);
+}
+PlotView resolved_plot_view(const Motion& motion, const PlotOptions& o) {
+    return resolved_plot_view(plot_subject(motion), o);
+}
+void write_svg_plot(std::ostream& out, const Motion& motion, const PlotOptions& o) {
+    write_svg_plot(out, plot_subject(motion), o);
+}
+
+std::vector<double> plot_ball_times(const PlotSubject& subject, const PlotOptions& o) {
+    const Window w = window_of(subject, o);
     const double dt = o.dt.value_or((w.t1 - w.t0) / 24);
     if (o.dt && (!(dt > 0) || !std::isfinite(dt))) throw ArgumentError({parameter("dt"), " must be a positive number"});
     if (!(dt > 0)) return {w.t0};  // an empty window: one ball
@@ -205,11 +234,11 @@ std::vector<double> plot_ball_times(const Motion& motion, const PlotOptions& o) 
     return times;
 }
 
-PlotView resolved_plot_view(const Motion& motion, const PlotOptions& o) {
+PlotView resolved_plot_view(const PlotSubject& subject, const PlotOptions& o) {
     if (o.view != PlotView::automatic) return o.view;
     Vec3 lo{1e300, 1e300, 1e300}, hi{-1e300, -1e300, -1e300};
-    for (const double t : dense_times(window_of(motion, o))) {
-        const Vec3 p = motion.at(t).position;
+    for (const double t : dense_times(window_of(subject, o))) {
+        const Vec3 p = subject.at(t).position;
         lo = {std::min(lo.x, p.x), std::min(lo.y, p.y), std::min(lo.z, p.z)};
         hi = {std::max(hi.x, p.x), std::max(hi.y, p.y), std::max(hi.z, p.z)};
     }
@@ -220,20 +249,20 @@ PlotView resolved_plot_view(const Motion& motion, const PlotOptions& o) {
     return PlotView::yz;
 }
 
-void write_svg_plot(std::ostream& out, const Motion& motion, const PlotOptions& o) {
+void write_svg_plot(std::ostream& out, const PlotSubject& subject, const PlotOptions& o) {
     for (const double s : {o.scale_velocity, o.scale_acceleration})
         if (!(s >= 0) || !std::isfinite(s)) {
             throw ArgumentError({parameter("scale_velocity"), " and ", parameter("scale_acceleration"),
                                  " must be finite and not negative"});
         }
-    const Window w = window_of(motion, o);
-    const std::vector<double> balls = plot_ball_times(motion, o);
-    const PlotView view = resolved_plot_view(motion, o);
+    const Window w = window_of(subject, o);
+    const std::vector<double> balls = plot_ball_times(subject, o);
+    const PlotView view = resolved_plot_view(subject, o);
     const std::vector<double> dense = dense_times(w);
 
     std::vector<State> dense_states, ball_states;
-    for (const double t : dense) dense_states.push_back(motion.at(t));
-    for (const double t : balls) ball_states.push_back(motion.at(t));
+    for (const double t : dense) dense_states.push_back(subject.at(t));
+    for (const double t : balls) ball_states.push_back(subject.at(t));
 
     // The trajectory frame: equal scales on both axes, holding the path and the arrow tips.
     double u0 = 1e300, u1 = -1e300, v0 = 1e300, v1 = -1e300;
@@ -276,13 +305,13 @@ void write_svg_plot(std::ostream& out, const Motion& motion, const PlotOptions& 
     time.v0 = 0; time.v1 = top_value * 1.08;
 
     // Labels in the spec's length unit (units.length) and seconds.
-    const std::string unit(length_unit_name(motion.length_unit()));
+    const std::string unit(length_unit_name(subject.length_unit));
     const std::string label_u = std::string(view == PlotView::yz ? "y" : view == PlotView::iso ? "iso: (x - y) cos 30°" : "x") + " [" + unit + "]";
     const std::string label_v = std::string(view == PlotView::xy ? "y" : view == PlotView::iso ? "iso: z + (x + y) / 2" : "z") + " [" + unit + "]";
 
     out << "<svg xmlns=\"http://www.w3.org/2000/svg\" version=\"1.1\" width=\"" << fixed(kWidth, 0) << "\" height=\""
         << fixed(kHeight, 0) << "\" viewBox=\"0 0 " << fixed(kWidth, 0) << ' ' << fixed(kHeight, 0) << "\">\n";
-    out << "<title>scriptmotion plot: " << xml_escape(motion.name()) << "</title>\n";
+    out << "<title>scriptmotion plot: " << xml_escape(subject.name) << "</title>\n";
     out << "<defs>\n";
     for (const auto& [id, colour] : {std::array<const char*, 2>{"head-v", kVelocityColour}, std::array<const char*, 2>{"head-a", kAccelerationColour}}) {
         out << "<marker id=\"" << id << "\" viewBox=\"0 0 10 10\" refX=\"10\" refY=\"5\" markerWidth=\"7\" markerHeight=\"7\" "
@@ -290,7 +319,7 @@ void write_svg_plot(std::ostream& out, const Motion& motion, const PlotOptions& 
     }
     out << "</defs>\n<rect width=\"100%\" height=\"100%\" fill=\"#ffffff\"/>\n";
     out << "<text x=\"" << fixed(kWidth / 2) << "\" y=\"28\" text-anchor=\"middle\" font-family=\"sans-serif\" font-size=\"16\">"
-        << xml_escape(motion.name()) << ": view " << view_name(view) << ", t = " << xml_escape(number_text(w.t0)) << " .. "
+        << xml_escape(subject.name) << ": view " << view_name(view) << ", t = " << xml_escape(number_text(w.t0)) << " .. "
         << xml_escape(number_text(w.t1)) << " s, a ball every " << short_number(balls.size() > 1 ? balls[1] - balls[0] : 0)
         << " s</text>\n";
 

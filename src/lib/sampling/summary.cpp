@@ -1,10 +1,13 @@
 #include <scriptmotion/sampling/summary.hpp>
 
 #include <scriptmotion/base/number_format.hpp>
+#include <scriptmotion/scene/scene.hpp>
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
+#include <string>
 #include <vector>
 
 namespace scriptmotion {
@@ -117,17 +120,51 @@ private:
     std::vector<Entry> list_;
 };
 
+// What scan() samples, a motion's states: next() warm-started along the scan, at() alone.
+class MotionStates {
+public:
+    explicit MotionStates(const Motion& motion) : motion_(&motion) {}
+    State next(double t) { return motion_->at(t, hint_); }
+    State at(double t) const { return motion_->at(t); }
+
+private:
+    const Motion* motion_;
+    SampleHint hint_;
+};
+
+// The same for one body of a scene: its world state, every body evaluated (in order) into
+// room allocated once.
+class SceneBodyStates {
+public:
+    SceneBodyStates(const Scene& scene, std::size_t body)
+        : scene_(&scene), body_(body), states_(scene.size()), hints_(scene.size()) {}
+    State next(double t) {
+        scene_->at(t, states_, hints_);
+        return states_[body_];
+    }
+    State at(double t) {
+        scene_->at(t, states_);
+        return states_[body_];
+    }
+
+private:
+    const Scene* scene_;
+    std::size_t body_;
+    std::vector<State> states_;
+    std::vector<SampleHint> hints_;
+};
+
 // The extreme of each quantity over the grid: the samples, streamed in order (nothing per
 // sample is kept), then each sampled local extreme refined by golden-section search on the
 // bracket of its two neighbours, to `tolerance` in time or until the bracket cannot shrink.
-void scan(const Motion& motion, const Grid& grid, double tolerance, const std::vector<Quantity>& quantities) {
+template <class States>
+void scan(States states, const Grid& grid, double tolerance, const std::vector<Quantity>& quantities) {
     const std::size_t count = grid.count(), n = quantities.size();
     std::vector<Candidates> candidates(n, Candidates(count <= kRefineAll ? 0 : kKept));
     // Scores (sign * value) of samples i - 1, i and i + 1 of each quantity.
     std::vector<double> before(n), here(n), after(n);
-    SampleHint hint;
     const auto score = [&](std::vector<double>& out, std::size_t i) {
-        const State s = motion.at(grid.time(i), hint);
+        const State s = states.next(grid.time(i));
         for (std::size_t q = 0; q < n; ++q) out[q] = quantities[q].sign * quantities[q].f(s);
     };
     score(here, 0);
@@ -148,7 +185,7 @@ void scan(const Motion& motion, const Grid& grid, double tolerance, const std::v
         Extreme best;
         double best_score = -INFINITY;
         auto consider = [&](double t) {
-            const State s = motion.at(t);
+            const State s = states.at(t);
             const double value = quantity.f(s), signed_value = quantity.sign * value;
             if (signed_value > best_score) {
                 best_score = signed_value;
@@ -205,9 +242,27 @@ PiecewiseGrid rotation_grid(const Motion& motion, const QuaternionSpline& rotati
     return PiecewiseGrid(std::move(breaks), static_cast<std::size_t>(per));
 }
 
-}  // namespace
+// The quantities of a summary: those of the position, those of the rotation, and all of them
+// in the order they are scanned.
+std::vector<Quantity> linear_quantities(MotionSummary& summary) {
+    return {{speed, -1, &summary.min_speed},
+            {speed, +1, &summary.max_speed},
+            {acceleration, +1, &summary.max_acceleration},
+            {curvature, +1, &summary.max_curvature}};
+}
+std::vector<Quantity> angular_quantities(MotionSummary& summary) {
+    return {{angular_speed, +1, &summary.max_angular_speed},
+            {angular_acceleration, +1, &summary.max_angular_acceleration}};
+}
+std::vector<Quantity> all_quantities(MotionSummary& summary) {
+    std::vector<Quantity> all = linear_quantities(summary);
+    const std::vector<Quantity> angular = angular_quantities(summary);
+    all.insert(all.begin() + 3, angular.begin(), angular.end());
+    return all;
+}
 
-MotionSummary summarize(const Motion& motion) {
+// The figures of a motion that are not sampled: its range, path and timing.
+MotionSummary motion_figures(const Motion& motion) {
     MotionSummary summary;
     summary.start_time = motion.start_time();
     summary.end_time = motion.end_time();
@@ -216,15 +271,16 @@ MotionSummary summarize(const Motion& motion) {
     summary.path_spans = motion.arc_length().path().pieces.size();
     summary.timing_spans = motion.timing().curve().pieces.size();
     summary.repeat = motion.timing().repeat();
+    return summary;
+}
 
-    const std::vector<Quantity> linear{{speed, -1, &summary.min_speed},
-                                       {speed, +1, &summary.max_speed},
-                                       {acceleration, +1, &summary.max_acceleration},
-                                       {curvature, +1, &summary.max_curvature}};
-    const std::vector<Quantity> angular{{angular_speed, +1, &summary.max_angular_speed},
-                                        {angular_acceleration, +1, &summary.max_angular_acceleration}};
-    std::vector<Quantity> all = linear;
-    all.insert(all.begin() + 3, angular.begin(), angular.end());
+}  // namespace
+
+MotionSummary summarize(const Motion& motion) {
+    MotionSummary summary = motion_figures(motion);
+
+    const std::vector<Quantity> linear = linear_quantities(summary), angular = angular_quantities(summary);
+    const std::vector<Quantity> all = all_quantities(summary);
 
     const double spans = static_cast<double>(summary.timing_spans);
     const double every_cycle = std::max(kMinSamples, kSamplesPerPiece * spans * summary.repeat + 1);
@@ -232,18 +288,18 @@ MotionSummary summarize(const Motion& motion) {
     if (summary.repeat == 1 || every_cycle <= static_cast<double>(kRefineAll)) {
         // Every cycle sampled (one long timing is sampled less densely than 64 per piece).
         const auto count = static_cast<std::size_t>(std::min(every_cycle, kMaxSummarySamples));
-        scan(motion, EvenGrid(summary.start_time, summary.end_time, count), 1e-12 * range, all);
+        scan(MotionStates(motion), EvenGrid(summary.start_time, summary.end_time, count), 1e-12 * range, all);
     } else if (cycles_alike(motion)) {
         // One cycle shows every extreme, joints included (its start is the right limit at a joint,
         // its end the left limit): times are in the first cycle. rotation.through is not periodic.
         const Motion one = motion.first_cycle();
         const QuaternionSpline* rotation = motion.rotation().get<QuaternionSpline>();
         const auto count = static_cast<std::size_t>(std::min(std::max(kMinSamples, kSamplesPerPiece * spans + 1), kMaxSummarySamples));
-        scan(one, EvenGrid(one.start_time(), one.end_time(), count), 1e-12 * (one.end_time() - one.start_time()),
+        scan(MotionStates(one), EvenGrid(one.start_time(), one.end_time(), count), 1e-12 * (one.end_time() - one.start_time()),
              rotation ? linear : all);
-        if (rotation) scan(motion, rotation_grid(motion, *rotation), 1e-12 * range, angular);
+        if (rotation) scan(MotionStates(motion), rotation_grid(motion, *rotation), 1e-12 * range, angular);
     } else if (every_cycle <= kMaxSummarySamples) {
-        scan(motion, EvenGrid(summary.start_time, summary.end_time, static_cast<std::size_t>(every_cycle)),
+        scan(MotionStates(motion), EvenGrid(summary.start_time, summary.end_time, static_cast<std::size_t>(every_cycle)),
              1e-12 * range, all);
     } else {
         throw SummaryTooLarge("timing.repeat",
@@ -255,6 +311,54 @@ MotionSummary summarize(const Motion& motion) {
                                   " samples: make each cycle end where it started, or a whole number of laps on, "
                                   "or use fewer cycles");
     }
+    return summary;
+}
+
+MotionSummary summarize(const Scene& scene, std::size_t i) {
+    const SceneBody& body = scene.body(i);
+    const double t0 = scene.start_time(), t1 = scene.end_time();
+    // A body moved by nothing else over its own whole range is a motion alone: its figures
+    // are the motion's, found as summarize(motion) finds them (its cycles included).
+    if (!body.parent && !body.aim && body.motion.start_time() == t0 && body.motion.end_time() == t1) {
+        try {
+            return summarize(body.motion);
+        } catch (const SummaryTooLarge& e) {
+            throw SummaryTooLarge("bodies." + body.name + "." + e.key_path(), e.what());
+        }
+    }
+    MotionSummary summary = motion_figures(body.motion);
+    summary.start_time = t0;
+    summary.end_time = t1;
+    summary.length_unit = scene.length_unit();
+
+    // kSamplesPerPiece between the breakpoints of the body and of every body it depends on
+    // (more where there are few, fewer where there are very many), at most kMaxSummarySamples.
+    const auto max_breaks = static_cast<std::size_t>(kMaxSummarySamples) - 1;
+    std::optional<std::vector<double>> inner = scene.breakpoints(i, t0, t1, max_breaks);
+    if (!inner) {
+        std::string key = scene.body(i).name;
+        std::size_t most = 0;
+        for (const std::size_t k : scene.dependencies(i)) {
+            const auto some = scene.body(k).motion.breakpoints(t0, t1, max_breaks);
+            const std::size_t count = some ? some->size() : max_breaks + 1;
+            if (count > most) {
+                most = count;
+                key = scene.body(k).name;
+            }
+        }
+        throw SummaryTooLarge("bodies." + key + ".timing.repeat",
+                              "info would have to sample body '" + scene.body(i).name + "' between more than " +
+                                  number_text(kMaxSummarySamples) + " breakpoints (its own and those of the bodies " +
+                                  "it depends on): use fewer cycles");
+    }
+    std::vector<double> breaks{t0};
+    breaks.insert(breaks.end(), inner->begin(), inner->end());
+    breaks.push_back(t1);
+    const double pieces = static_cast<double>(breaks.size() - 1);
+    const double per = std::max({1.0, std::ceil(kMinSamples / pieces),
+                                 std::min(kSamplesPerPiece, std::floor(kMaxSummarySamples / pieces))});
+    scan(SceneBodyStates(scene, i), PiecewiseGrid(std::move(breaks), static_cast<std::size_t>(per)), 1e-12 * (t1 - t0),
+         all_quantities(summary));
     return summary;
 }
 

@@ -9,12 +9,17 @@
 // fault ("from", "to", "dt", "scale_velocity", "scale_acceleration"), for a window outside the
 // motion's time range, a window whose start is after its end, a spacing that is not positive,
 // a negative or non-finite arrow scale, or more than kMaxPlotBalls balls.
+//
+// A plot draws one body: a motion, or a scene's body in the world frame (PlotSubject).
 
 #include <scriptmotion/motion/motion.hpp>
+#include <scriptmotion/sampling/sampling.hpp>
 
 #include <cstddef>
+#include <functional>
 #include <iosfwd>
 #include <optional>
+#include <string>
 #include <vector>
 
 namespace scriptmotion {
@@ -39,14 +44,34 @@ struct PlotOptions {
     double scale_acceleration = 1.0 / 12;  ///< arrow length per unit of |a| [T^2] (the article's 1/12)
 };
 
+class Scene;
+
+/// What a plot draws: one body's states over a time range.
+struct PlotSubject {
+    std::string name;                         ///< in the title
+    LengthUnit length_unit = LengthUnit::m;   ///< the axes' unit
+    TimeWindow range;                         ///< where the window may lie
+    std::string range_name = "the motion's";  ///< the range in messages ("the scene's")
+    std::function<State(double)> at;          ///< the state at a time of range
+};
+
+/// A motion as a plot subject; it refers to motion, which must outlive it.
+PlotSubject plot_subject(const Motion& motion);
+/// Body i of a scene in the world frame, named "SCENE, body NAME", over the scene's range; it
+/// refers to scene, which must outlive it.
+PlotSubject plot_subject(const Scene& scene, std::size_t i);
+
 /// The times of the balls: from, from + dt, ... up to `to` (included when it falls on a step).
 /// Throws ArgumentError as write_svg_plot() does.
 std::vector<double> plot_ball_times(const Motion& motion, const PlotOptions& options);
+std::vector<double> plot_ball_times(const PlotSubject& subject, const PlotOptions& options);
 
 /// The projection actually used: options.view, or the plane chosen for PlotView::automatic.
 PlotView resolved_plot_view(const Motion& motion, const PlotOptions& options);
+PlotView resolved_plot_view(const PlotSubject& subject, const PlotOptions& options);
 
-/// Writes the SVG document of the motion to out.
+/// Writes the SVG document of the motion (or subject) to out.
 void write_svg_plot(std::ostream& out, const Motion& motion, const PlotOptions& options);
+void write_svg_plot(std::ostream& out, const PlotSubject& subject, const PlotOptions& options);
 
 }  // namespace scriptmotion

@@ -16,6 +16,13 @@
 // times given are in the first cycle; rotation.through, which does not repeat, is sampled
 // over the whole time range, 64 samples between its knots. Cycles that are not alike are all
 // sampled, up to kMaxSummarySamples; more is refused (SummaryTooLarge).
+//
+// A body of a scene is summarised from its world states (composed through its parents, aimed
+// by look_at) over the scene's time range: 64 samples between consecutive breakpoints of the
+// body and of every body it depends on (Scene::breakpoints), at least 4096 in all, at most
+// kMaxSummarySamples, refined as above. Its path and timing figures are its own motion's, and
+// its curvature is the world trajectory's, |v x a| / |v|^3. A body with no parent and no
+// look_at whose range is the scene's is summarised as its motion is.
 
 #include <scriptmotion/base/units.hpp>
 #include <scriptmotion/motion/motion.hpp>
@@ -26,6 +33,8 @@
 #include <utility>
 
 namespace scriptmotion {
+
+class Scene;
 
 /// An extreme value of a quantity and where it occurs.
 struct Extreme {
@@ -67,5 +76,10 @@ private:
 /// Summarises a motion (see the header comment for how the extremes are found). Throws
 /// SummaryTooLarge for a motion whose many cycles are not alike.
 MotionSummary summarize(const Motion& motion);
+
+/// Summarises body i of a scene (see the header comment). Throws SummaryTooLarge (its key path
+/// under "bodies.NAME", from the top of the spec) when the body and those it depends on have
+/// more than kMaxSummarySamples breakpoints in the range, or as summarize(Motion) does.
+MotionSummary summarize(const Scene& scene, std::size_t i);
 
 }  // namespace scriptmotion

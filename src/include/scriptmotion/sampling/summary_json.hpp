@@ -1,11 +1,14 @@
 #pragma once
-// A motion's summary as one JSON object (what `scriptmotion info --json` prints).
+// A motion's summary, or a scene's, as one JSON object (what `scriptmotion info --json` prints).
 
 #include <scriptmotion/sampling/summary.hpp>
 
+#include <span>
 #include <string>
 
 namespace scriptmotion {
+
+class Scene;
 
 /// {"name":..,"t0":..,"t1":..,"length_unit":"m","path_length":..,"path_spans":..,"timing_spans":..,"repeat":..,
 /// "min_speed":E,"max_speed":E,"max_acceleration":E,"max_angular_speed":E,
@@ -13,5 +16,11 @@ namespace scriptmotion {
 /// is {"value":..,"t":..,"position":[x,y,z]}. The name is quoted as the JSON writers quote it;
 /// numbers are shortest round trip (number_format.hpp).
 std::string summary_json(const std::string& name, const MotionSummary& summary);
+
+/// {"scriptmotion":1,"name":..,"t0":..,"t1":..,"length_unit":"m","bodies":[B,..]} on one line,
+/// the bodies in the file's order; B is summary_json(body name, bodies[i]) with, after the name,
+/// "parent":null|"NAME" and "look_at":null|{"body":"NAME"}|{"point":[x,y,z]}. Throws
+/// std::invalid_argument unless bodies.size() == scene.size().
+std::string scene_summary_json(const Scene& scene, std::span<const MotionSummary> bodies);
 
 }  // namespace scriptmotion

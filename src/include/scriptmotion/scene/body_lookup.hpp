@@ -1,0 +1,19 @@
+#pragma once
+// A body named on the command line (plot --body): the list of names and a "did you mean" for
+// messages about a name that is not there.
+
+#include <optional>
+#include <string>
+#include <string_view>
+
+namespace scriptmotion {
+
+class Scene;
+
+/// "table, slider, camera": the names of the scene's bodies in the file's order.
+std::string body_names(const Scene& scene);
+
+/// The name of the scene's body closest to name, when it is close enough to be a typo.
+std::optional<std::string> closest_body(const Scene& scene, std::string_view name);
+
+}  // namespace scriptmotion

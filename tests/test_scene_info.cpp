@@ -273,3 +273,26 @@ TEST_CASE("scene plot and validate: usage errors exit 2 and say what to do") {
     CHECK(located.err.find("bodies.slider.parent") != std::string::npos);
     CHECK(run_cli("info -", bad).status == 2);
 }
+
+TEST_CASE("scene info: a body that depends on too many breakpoints is refused at the cycles' key") {
+    // The slider rides a table going round 1e8 times: 5e8 breakpoints in the scene's range.
+    // The table alone is summarised from its first cycle, as a single-body spec would be.
+    const char* const spec = R"(scriptmotion: 1
+name: busy
+bodies:
+  table:
+    path: {through: [[1,0,0], [0,1,0], [-1,0,0], [0,-1,0]], closed: true}
+    timing: {constant_speed: {start: 0, duration: 1}, repeat: 100000000}
+  slider:
+    parent: table
+    keys: [{t: 0, p: [0,0,1]}, {t: 1e9, p: [1,0,1]}]
+)";
+    const Scene scene = build_scene(parse_scene(spec, "busy.yaml"));
+    CHECK(summarize(scene, 0).repeat == 100000000);
+    CHECK_THROWS_AS(summarize(scene, 1), SummaryTooLarge);
+    const CommandResult r = run_cli("info -", spec);
+    CHECK(r.status == 2);
+    CHECK(r.out.empty());
+    CHECK(r.err.rfind("<stdin>:6:", 0) == 0);
+    CHECK(r.err.find("error: bodies.table.timing.repeat: info would have to sample body 'slider'") != std::string::npos);
+}

@@ -91,7 +91,10 @@ int run_scene_info(const InfoOptions& o, const SceneSpec& spec, std::ostream& ou
         try {
             summaries.push_back(summarize(scene, i));
         } catch (const SummaryTooLarge& e) {
-            spec.source.fail(e.key_path(), e.what());
+            for (const BodySpec& body : spec.bodies) {
+                if (body.name == e.body()) body.motion.source.fail(e.key_path(), e.what());
+            }
+            throw;
         }
     }
     if (o.json) {

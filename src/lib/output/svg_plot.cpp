@@ -197,6 +197,7 @@ PlotSubject plot_subject(const Motion& motion) {
 
 PlotSubject plot_subject(const Scene& scene, std::size_t i) {
     if (i >= scene.size()) throw std::invalid_argument("plot_subject: no body " + std::to_string(i));
+    scene.prepare();
     // Room for every body's state, made once and shared by the subject's copies.
     auto states = std::make_shared<std::vector<State>>(scene.size());
     return {scene.name() + ", body " + scene.body(i).name, scene.length_unit(), scene.time_range(), "the scene's",

@@ -323,9 +323,10 @@ MotionSummary summarize(const Scene& scene, std::size_t i) {
         try {
             return summarize(body.motion);
         } catch (const SummaryTooLarge& e) {
-            throw SummaryTooLarge("bodies." + body.name + "." + e.key_path(), e.what());
+            throw SummaryTooLarge(e.key_path(), e.what(), body.name);
         }
     }
+    scene.prepare();  // so that the scan does not allocate per sample
     MotionSummary summary = motion_figures(body.motion);
     summary.start_time = t0;
     summary.end_time = t1;
@@ -346,10 +347,11 @@ MotionSummary summarize(const Scene& scene, std::size_t i) {
                 key = scene.body(k).name;
             }
         }
-        throw SummaryTooLarge("bodies." + key + ".timing.repeat",
+        throw SummaryTooLarge("timing.repeat",
                               "info would have to sample body '" + scene.body(i).name + "' between more than " +
                                   number_text(kMaxSummarySamples) + " breakpoints (its own and those of the bodies " +
-                                  "it depends on): use fewer cycles");
+                                  "it depends on): use fewer cycles",
+                              key);
     }
     std::vector<double> breaks{t0};
     breaks.insert(breaks.end(), inner->begin(), inner->end());

@@ -62,24 +62,27 @@ struct MotionSummary {
 inline constexpr double kMaxSummarySamples = 16777216;
 
 /// A motion that summarize() cannot summarise within kMaxSummarySamples; key_path() names the
-/// spec key that makes it so, for a located message.
+/// spec key that makes it so, for a located message: a key of the motion's spec, or, when
+/// body() is not empty, of that scene body's (BodySpec::motion).
 class SummaryTooLarge : public std::invalid_argument {
 public:
-    SummaryTooLarge(std::string key_path, const std::string& message)
-        : std::invalid_argument(message), key_path_(std::move(key_path)) {}
+    SummaryTooLarge(std::string key_path, const std::string& message, std::string body = {})
+        : std::invalid_argument(message), key_path_(std::move(key_path)), body_(std::move(body)) {}
     const std::string& key_path() const { return key_path_; }
+    const std::string& body() const { return body_; }
 
 private:
     std::string key_path_;
+    std::string body_;
 };
 
 /// Summarises a motion (see the header comment for how the extremes are found). Throws
 /// SummaryTooLarge for a motion whose many cycles are not alike.
 MotionSummary summarize(const Motion& motion);
 
-/// Summarises body i of a scene (see the header comment). Throws SummaryTooLarge (its key path
-/// under "bodies.NAME", from the top of the spec) when the body and those it depends on have
-/// more than kMaxSummarySamples breakpoints in the range, or as summarize(Motion) does.
+/// Summarises body i of a scene (see the header comment). Throws SummaryTooLarge, naming the
+/// body whose key it is, when the body and those it depends on have more than
+/// kMaxSummarySamples breakpoints in the range, or as summarize(Motion) does.
 MotionSummary summarize(const Scene& scene, std::size_t i);
 
 }  // namespace scriptmotion

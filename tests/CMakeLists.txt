@@ -29,6 +29,12 @@ if(SCRIPTMOTION_PYTHON)
     COMMAND ${SCRIPTMOTION_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/reference/check_golden.py ${PROJECT_SOURCE_DIR})
   add_test(NAME json_schema
     COMMAND ${SCRIPTMOTION_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/reference/check_schema.py ${PROJECT_SOURCE_DIR})
+  # Scenes: the composition and look_at formulas at 50 digits (tests/math/scene_math.md), and
+  # every scene example composed in Python from eval's per-body output (--frame parent).
+  add_test(NAME scene_math COMMAND ${SCRIPTMOTION_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/math/check_scene.py)
+  add_test(NAME scene_independent
+    COMMAND ${SCRIPTMOTION_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/scene_independent.py $<TARGET_FILE:scriptmotion_cli> ${PROJECT_SOURCE_DIR})
+  set_tests_properties(scene_independent PROPERTIES SKIP_RETURN_CODE 77)
 endif()
 
 # cmake --install, then a consumer project built with find_package(scriptmotion).

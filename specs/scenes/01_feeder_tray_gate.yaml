@@ -12,8 +12,11 @@
 # its acceleration picks up the tray's 50 Hz shake, whose peak, (2 pi 50)^2 * 1 mm ~ 1e5 mm/s^2
 # (10 g), dwarfs the gate's own.
 #
-# The gate lifts 8 mm along the tray's z (a guide rail) while its flap turns 60 degrees about
-# the tray's y (the hinge axis), to let a part through, and closes again by t = 1.
+# The gate lifts 8 mm along the tray's z while its flap turns 60 degrees about the tray's y (the
+# hinge axis), to let a part through, and comes down again by t = 1: its linkage swings it round
+# a small loop (up 2 mm behind its rest point, down 2 mm ahead of it), so the path never
+# reverses (a path that went straight up and back down would have a cusp at the top, which the
+# tool refuses). It starts and ends at rest (ease_in_out, and rotation keys at zero end rates).
 scriptmotion: 1
 name: feeder_tray_gate
 units: {length: mm}
@@ -35,8 +38,13 @@ bodies:
 
   gate:
     parent: tray               # everything below is in the tray's frame
-    keys:                      # up the rail and down again, at rest at both ends
-      - {t: 0, p: [120, 0, 10], axis: [0, 1, 0], angle_deg: 0}
-      - {t: 0.5, p: [120, 0, 18], axis: [0, 1, 0], angle_deg: -60}
-      - {t: 1, p: [120, 0, 10.5], axis: [0, 1, 0], angle_deg: 0}
-    # Orientations on every key make the gate's rotation.through (starting and ending at rest).
+    path:
+      through: [[120, 0, 10], [118, 0, 14], [120, 0, 18], [122, 0, 14]]
+      closed: true             # one lap of the loop, back to where it started
+    timing:
+      ease_in_out: {start: 0, duration: 1}
+    rotation:
+      through:                 # the flap, about the hinge (the tray's y)
+        - {t: 0, axis: [0, 1, 0], angle_deg: 0}
+        - {t: 0.5, axis: [0, 1, 0], angle_deg: -60}
+        - {t: 1, axis: [0, 1, 0], angle_deg: 0}

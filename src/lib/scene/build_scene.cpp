@@ -43,38 +43,55 @@ std::vector<Edge> edges(const SceneBody& body) {
 }
 
 // The evaluation order (each body after what it waits for), or a SpecError at the first body,
-// in the file's order, from which a chain of parents and targets comes back to itself.
+// in the file's order, from which a chain of parents and targets comes back to itself. A
+// depth-first search with its own stack: a chain of carried bodies may be as long as the file.
 std::vector<std::size_t> evaluation_order(const SceneSpec& spec, const std::vector<SceneBody>& bodies) {
     enum class Mark { none, open, done };
     std::vector<Mark> mark(bodies.size(), Mark::none);
     std::vector<std::size_t> order;
-    std::vector<std::pair<std::size_t, Edge>> chain;  // the open path, for the message
-    auto visit = [&](auto&& self, std::size_t i) -> void {
-        mark[i] = Mark::open;
-        for (const Edge& e : edges(bodies[i])) {
-            chain.push_back({i, e});
+    struct Visit {
+        std::size_t body;
+        std::vector<Edge> out;
+        std::size_t next = 0;
+    };
+    std::vector<Visit> stack;
+    std::vector<std::pair<std::size_t, Edge>> chain;  // the edges from stack[k] to stack[k + 1], for the message
+    for (std::size_t root = 0; root < bodies.size(); ++root) {
+        if (mark[root] != Mark::none) continue;
+        mark[root] = Mark::open;
+        stack.push_back({root, edges(bodies[root])});
+        while (!stack.empty()) {
+            Visit& visit = stack.back();
+            if (visit.next == visit.out.size()) {
+                mark[visit.body] = Mark::done;
+                order.push_back(visit.body);
+                stack.pop_back();
+                if (!chain.empty()) chain.pop_back();
+                continue;
+            }
+            const std::size_t from = visit.body;
+            const Edge e = visit.out[visit.next++];
             if (mark[e.to] == Mark::open) {
-                // The cycle runs from e.to's first appearance in the chain to here.
+                // The cycle runs from e.to's place in the chain to here.
+                chain.push_back({from, e});
                 std::size_t first = 0;
                 while (chain[first].first != e.to) ++first;
                 std::string text;
                 for (std::size_t k = first; k < chain.size(); ++k) {
-                    text += "'" + bodies[chain[k].first].name + "' " + chain[k].second.what + " ";
+                    text += (k == first ? "'" + bodies[chain[k].first].name + "' " : std::string(", which ")) +
+                            chain[k].second.what + " '" + bodies[chain[k].second.to].name + "'";
                 }
-                text += "'" + bodies[e.to].name + "'";
                 const auto& [start, edge] = chain[first];
                 spec.bodies[start].motion.source.fail(
                     edge.key, text + ": a body is evaluated after its parent and the body it looks at, so a chain of "
                                      "them may not come back to a body");
             }
-            if (mark[e.to] == Mark::none) self(self, e.to);
-            chain.pop_back();
+            if (mark[e.to] == Mark::none) {
+                chain.push_back({from, e});
+                mark[e.to] = Mark::open;
+                stack.push_back({e.to, edges(bodies[e.to])});
+            }
         }
-        mark[i] = Mark::done;
-        order.push_back(i);
-    };
-    for (std::size_t i = 0; i < bodies.size(); ++i) {
-        if (mark[i] == Mark::none) visit(visit, i);
     }
     return order;
 }
@@ -104,6 +121,10 @@ Scene build_scene(const SceneSpec& spec) {
             if (rotation.look_at_point) {
                 aim.point = *rotation.look_at_point;
             } else {
+                if (!spec.scene) {  // as build_motion says it: a single-body spec has no other body
+                    b.motion.source.fail("rotation.look_at.body", "a body to look at needs a scene: this spec has no 'bodies' "
+                                                                  "(give a 'point', or write the bodies under 'bodies')");
+                }
                 if (rotation.look_at_body == b.name) b.motion.source.fail("rotation.look_at.body", "a body cannot look at itself");
                 const std::size_t target = named_body(spec, b, "rotation.look_at.body", rotation.look_at_body);
                 const RotationSpec& other = spec.bodies[target].motion.rotation;
@@ -142,8 +163,8 @@ Scene build_scene(const SceneSpec& spec) {
     scene.t1_ = scene.bodies_[earliest].motion.end_time();
     if (!(scene.t1_ > scene.t0_)) {
         spec.bodies[latest].motion.source.fail(
-            "", "its time range " + range_text(scene.bodies_[latest].motion) + " does not overlap body '" +
-                    scene.bodies_[earliest].name + "''s " + range_text(scene.bodies_[earliest].motion) +
+            "", "its time range " + range_text(scene.bodies_[latest].motion) + " does not overlap the time range " +
+                    range_text(scene.bodies_[earliest].motion) + " of body '" + scene.bodies_[earliest].name + "'" +
                     ": a scene is evaluated where every body is defined (the intersection of their time ranges), "
                     "so the ranges must overlap by more than an instant");
     }

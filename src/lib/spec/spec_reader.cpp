@@ -625,8 +625,9 @@ SceneSpec parse_scene(const std::string& yaml_text, const std::string& file_name
 Spec parse_spec(const std::string& yaml_text, const std::string& file_name) {
     SceneSpec scene = parse_scene(yaml_text, file_name);
     if (scene.scene) {
-        scene.source.fail("bodies", "this spec is a scene of " + std::to_string(scene.bodies.size()) +
-                                        " bodies: read it as a scene (load_scene, build_scene)");
+        const std::size_t n = scene.bodies.size();
+        scene.source.fail("bodies", "this spec is a scene of " + std::to_string(n) + (n == 1 ? " body" : " bodies") +
+                                        ": read it as a scene (load_scene, build_scene)");
     }
     return std::move(scene.bodies.front().motion);
 }

@@ -69,7 +69,7 @@ bodies:
       look_at: {body: hand, forward: [0, 0, -1], up: [0, 0, 1]}
   eye:
     parent: arm
-    keys: [{t: 0, p: [0, 0, 0.3]}, {t: 4, p: [0.2, 0.1, 0.3]}]
+    keys: [{t: 0, p: [0, 0, 0.3]}, {t: 2, p: [0.1, 0.15, 0.35]}, {t: 4, p: [0.2, 0.1, 0.3]}]
     rotation:
       look_at: {point: [2, -3, 0], forward: [1, 0, 0], up: [0, 0, 1]}
 )";
@@ -81,9 +81,17 @@ struct Rates {
     Vec3 v, a, w, alpha;
 };
 
-// Central differences of body i's world position and (sign-aligned) quaternion at step h.
-Rates differences(const Scene& scene, std::size_t i, double t, double h) {
-    const State m = states_at(scene, t - h)[i], c = states_at(scene, t)[i], p = states_at(scene, t + h)[i];
+// Body i's world state at t, or its own (in its parent's frame).
+State state_of(const Scene& scene, std::size_t i, double t, bool own) {
+    std::vector<State> world(scene.size()), local(scene.size());
+    std::vector<SampleHint> hints(scene.size());
+    scene.at(t, world, local, hints);
+    return own ? local[i] : world[i];
+}
+
+// Central differences of body i's position and (sign-aligned) quaternion at step h.
+Rates differences(const Scene& scene, std::size_t i, double t, double h, bool own) {
+    const State m = state_of(scene, i, t - h, own), c = state_of(scene, i, t, own), p = state_of(scene, i, t + h, own);
     const Quat qc = c.orientation;
     const Quat qm = dot(m.orientation, qc) < 0 ? -m.orientation : m.orientation;
     const Quat qp = dot(p.orientation, qc) < 0 ? -p.orientation : p.orientation;
@@ -109,13 +117,13 @@ std::vector<double> smooth_times(const Scene& scene, std::size_t i, double margi
 
 // The FD errors of body i's v, a, omega, alpha at h and h/2 (summed over the times): they must
 // fall as h^2, so the ratio of the sums is 4 (checked within 10%).
-void check_falls_as_h2(const Scene& scene, const std::string& name) {
+void check_falls_as_h2(const Scene& scene, const std::string& name, bool own = false) {
     const std::size_t i = *scene.find(name);
     const double h = 4e-3;
     double e1[4] = {}, e2[4] = {}, size[4] = {};
     for (const double t : smooth_times(scene, i, 3 * h, 12)) {
-        const State s = states_at(scene, t)[i];
-        const Rates r1 = differences(scene, i, t, h), r2 = differences(scene, i, t, h / 2);
+        const State s = state_of(scene, i, t, own);
+        const Rates r1 = differences(scene, i, t, h, own), r2 = differences(scene, i, t, h / 2, own);
         const Vec3 exact[4] = {s.velocity, s.acceleration, s.angular_velocity, s.angular_acceleration};
         const Vec3 fd1[4] = {r1.v, r1.a, r1.w, r1.alpha}, fd2[4] = {r2.v, r2.a, r2.w, r2.alpha};
         for (int k = 0; k < 4; ++k) {
@@ -127,7 +135,7 @@ void check_falls_as_h2(const Scene& scene, const std::string& name) {
     const std::string what[4] = {"v", "a", "omega", "alpha"};
     for (int k = 0; k < 4; ++k) {
         const double ratio = e1[k] / e2[k];
-        MESSAGE(name << " " << what[k] << ": FD error (relative) h = " << h << ": " << e1[k] / size[k] << ", h/2: "
+        MESSAGE(name << std::string(own ? " (own)" : "") << " " << what[k] << ": FD error (relative) h = " << h << ": " << e1[k] / size[k] << ", h/2: "
                      << e2[k] / size[k] << ", ratio " << ratio);
         CHECK(ratio > 3.6);
         CHECK(ratio < 4.4);
@@ -150,6 +158,13 @@ TEST_CASE("scene: composed v, a, omega, alpha agree with finite differences, fal
     const Scene scene = scene_of(rig);
     REQUIRE(scene.size() == 5);
     for (const char* name : {"base", "arm", "hand", "camera", "eye"}) check_falls_as_h2(scene, name);
+}
+
+TEST_CASE("scene: the states in the parent's frame are rates of the own positions and quaternions (h^2)") {
+    // For the eye (look_at, carried by the arm) they come from relative(): omega_c = R^T (omega - omega_p)
+    // must be 2 q_c' q_c* in the arm's frame, and alpha_c its derivative.
+    const Scene scene = scene_of(rig);
+    for (const char* name : {"arm", "hand", "eye"}) check_falls_as_h2(scene, name, true);
 }
 
 TEST_CASE("scene: positions and quaternions compose as r_p + R rho and q_p q_c; relative inverts compose") {
@@ -219,7 +234,7 @@ rotation: {look_at: {point: [1, 1, 3], forward: [0, 1, 0], up: [0, 0, 1]}}
         worst = std::max(worst, angle_between(rotate(s.orientation, {0, 1, 0}), Vec3{1, 1, 3} - s.position));
     }
     CHECK(worst <= 1e-14);
-    // The same body in a scene of one gives the same bits.
+    // The same body in a scene of one (the scene aims it itself) gives the same bits.
     const Scene scene = build_scene(parse_scene(R"(scriptmotion: 1
 bodies:
   one:
@@ -229,9 +244,10 @@ bodies:
 )", "one.yaml"));
     for (const double t : {0.0, 0.7, 1.9, 3.3, 4.0}) {
         const State a = motion.at(t), b = states_at(scene, t)[0];
-        CHECK(norm(a.angular_velocity - b.angular_velocity) <= 1e-15 * std::max(1.0, norm(a.angular_velocity)));
-        CHECK(norm(a.angular_acceleration - b.angular_acceleration) <= 1e-14 * std::max(1.0, norm(a.angular_acceleration)));
-        CHECK(rotation_angle(a.orientation, b.orientation) <= 1e-15);
+        CHECK(a.position == b.position);
+        CHECK(a.orientation == b.orientation);
+        CHECK(a.angular_velocity == b.angular_velocity);
+        CHECK(a.angular_acceleration == b.angular_acceleration);
     }
     check_falls_as_h2(scene, "one");
 }

@@ -9,8 +9,9 @@
 # by the tray (`parent: tray`), so its path, timing and rotation below are in the tray's frame
 # and it shakes with the tray exactly: its world velocity is the tray's plus the tray's turn
 # (none here: the tray does not rotate) plus its own, v = v_tray + w_tray x d + R v_gate, and
-# its acceleration picks up the tray's 50 Hz shake, whose peak, (2 pi 50)^2 * 1 mm ~ 1e5 mm/s^2
-# (10 g), dwarfs the gate's own.
+# its acceleration picks up the tray's 50 Hz shake: the tray goes round its ellipse at a constant
+# 220 mm/s, so its acceleration is v^2 times the curvature, from 2e4 mm/s^2 on the flat sides to
+# 7.8e5 mm/s^2 (80 g) at the tight ends, which dwarfs the gate's own (at most 1.1e3 mm/s^2).
 #
 # The gate lifts 8 mm along the tray's z while its flap turns 60 degrees about the tray's y (the
 # hinge axis), to let a part through, and comes down again by t = 1: its linkage swings it round

@@ -4,7 +4,8 @@ for every body, its world state as `eval SCENE --body NAME` writes it is compose
 numpy, from its own state (`--frame parent`) and its parent's world state, and also down the
 whole chain of carriers from the own states alone; look_at bodies are checked for their aim;
 02_turntable_slider's closed forms (centripetal and Coriolis, in its comments) are checked
-against eval's world output. Every example must also validate against the JSON Schema.
+against eval's world output. Every example must also validate against the JSON Schema (checked
+first, also where the CLI cannot run the rest).
 
 Tolerance: a composed value may differ from eval's by 1e-12 of the largest magnitude in its
 column (and at least 1e-12 absolute): rounding of a handful of float64 products, ~1e-15 in
@@ -96,11 +97,15 @@ def aim_error(world, target, forward):
     return float(np.max(np.arctan2(np.linalg.norm(np.cross(f, d), axis=1), np.sum(f * d, axis=1))))
 
 
-def check_scene(cli, path, validator):
-    spec = yaml.safe_load(path.read_text())
-    for error in validator.iter_errors(spec):
-        FAILURES.append(f"{path.name}: rejected by the schema: {error.message}")
-    bodies = spec["bodies"]
+def check_schema(paths, validator):
+    for path in paths:
+        for error in validator.iter_errors(yaml.safe_load(path.read_text())):
+            FAILURES.append(f"{path.name}: rejected by the schema: {error.message}")
+    print(f"schema: {len(paths)} scene examples checked")
+
+
+def check_scene(cli, path):
+    bodies = yaml.safe_load(path.read_text())["bodies"]
     world, own = {}, {}
     for name in bodies:
         common = ["eval", str(path), "--body", name, "--samples", str(SAMPLES), "--format", "csv"]
@@ -158,14 +163,18 @@ def check_turntable(cli, path):
 
 def main():
     cli, root = sys.argv[1], Path(sys.argv[2])
+    scenes = sorted((root / "specs" / "scenes").glob("*.yaml"))
+    check_schema(scenes, Draft202012Validator(json.loads((root / "specs" / "scriptmotion.schema.json").read_text())))
     help_text = subprocess.run([cli, "eval", "--help"], capture_output=True, text=True).stdout
     if "--frame" not in help_text or "--body" not in help_text:
+        for f in FAILURES:
+            print("FAIL", f)
+        if FAILURES:
+            return 1
         print("scene_independent: skipped: this scriptmotion's eval has no --body/--frame yet")
         return 77
-    validator = Draft202012Validator(json.loads((root / "specs" / "scriptmotion.schema.json").read_text()))
-    scenes = sorted((root / "specs" / "scenes").glob("*.yaml"))
     for path in scenes:
-        check_scene(cli, path, validator)
+        check_scene(cli, path)
     check_turntable(cli, root / "specs" / "scenes" / "02_turntable_slider.yaml")
     for f in FAILURES:
         print("FAIL", f)

@@ -22,6 +22,7 @@ _scriptmotion() {
         --up) COMPREPLY=($(compgen -W "y z" -- "$cur")); return ;;
         --velocity) COMPREPLY=($(compgen -W "exact step" -- "$cur")); return ;;
         --outside) COMPREPLY=($(compgen -W "error clamp" -- "$cur")); return ;;
+        --frame) COMPREPLY=($(compgen -W "world parent" -- "$cur")); return ;;
         --length-unit) COMPREPLY=($(compgen -W "m cm mm in ft" -- "$cur")); return ;;
         --columns)
             local columns="t px py pz vx vy vz ax ay az qw qx qy qz wx wy wz alphax alphay alphaz s u speed"
@@ -30,13 +31,13 @@ _scriptmotion() {
             compopt -o nospace 2>/dev/null
             return ;;
         -o|--output|--times) COMPREPLY=($(compgen -f -- "$cur")); return ;;
-        --dt|--rate|--samples|--at|--from|--to|--step|--precision|--max-samples|--abs|--rel|--tolerance|--mesh-size|--scale-v|--scale-a)
+        --dt|--rate|--samples|--at|--from|--to|--step|--body|--precision|--max-samples|--abs|--rel|--tolerance|--mesh-size|--scale-v|--scale-a)
             return ;;
     esac
     if [[ "$cur" == -* ]]; then
         local options
         case "$command" in
-            eval) options="--dt --rate --samples --at --times --from --to --format --columns --precision --body-frame --length-unit --velocity --step --outside -o --output --max-samples --interpolation --tolerance --mesh-size --no-mesh --path-line --up --help" ;;
+            eval) options="--dt --rate --samples --at --times --from --to --format --columns --precision --body-frame --body --frame --length-unit --velocity --step --outside -o --output --max-samples --interpolation --tolerance --mesh-size --no-mesh --path-line --up --help" ;;
             validate) options="--help" ;;
             diff) options="--abs --rel --columns --help" ;;
             info) options="--json --max-speed --max-accel --max-angular-speed --max-angular-accel --help" ;;

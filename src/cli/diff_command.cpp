@@ -60,8 +60,11 @@ int run_diff(const DiffOptions& o) {
     const auto time_at = [&](std::size_t row) {
         return comparison.time_column ? number_text(a.at(row, *comparison.time_column)) : std::string("-");
     };
+    // A scene's outputs: the row's body after its number (the rows' bodies match).
+    const bool bodies = comparison.bodies;
     std::vector<std::vector<std::string>> table = {
         {"column", "max_abs_diff", "row", "t", "A", "B", "max_rel_diff", "beyond"}};
+    if (bodies) table.front().insert(table.front().begin() + 3, "body");
     std::size_t beyond = 0, failing = 0;
     const ColumnDifference* first = nullptr;
     for (const ColumnDifference& d : comparison.columns) {
@@ -70,6 +73,7 @@ int run_diff(const DiffOptions& o) {
                          located ? std::to_string(d.row + 1) : "-", located ? time_at(d.row) : "-",
                          located ? number_text(d.a) : "-", located ? number_text(d.b) : "-",
                          number_text(d.max_rel), std::to_string(d.beyond)});
+        if (bodies) table.back().insert(table.back().begin() + 3, located ? a.body(d.row) : "-");
         if (d.beyond > 0) {
             beyond += d.beyond;
             ++failing;
@@ -87,6 +91,7 @@ int run_diff(const DiffOptions& o) {
     out << "differ: " << beyond << " of " << values << " values beyond tolerance, in " << failing
         << (failing == 1 ? " column" : " columns") << "; the first at row " << first->first_beyond + 1;
     if (comparison.time_column) out << ", t = " << time_at(first->first_beyond);
+    if (bodies) out << ", body " << a.body(first->first_beyond);
     out << " (" << column_name(first->column) << ")\n";
     return kExitDiffer;
 }

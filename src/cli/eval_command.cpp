@@ -1,98 +1,37 @@
 #include "eval_command.hpp"
 
+#include "eval_scene.hpp"
+#include "eval_support.hpp"
 #include "exit_codes.hpp"
 #include "option_checks.hpp"
 #include "output_file.hpp"
 #include "spec_input.hpp"
 
-#include <scriptmotion/base/text_quote.hpp>
 #include <scriptmotion/base/units.hpp>
+#include <scriptmotion/motion/build_motion.hpp>
 #include <scriptmotion/motion/motion.hpp>
 #include <scriptmotion/output/formats.hpp>
 #include <scriptmotion/output/gltf.hpp>
 #include <scriptmotion/output/writers.hpp>
 #include <scriptmotion/sampling/sampling.hpp>
+#include <scriptmotion/scene/scene.hpp>
+#include <scriptmotion/spec/spec.hpp>
 
 #include <algorithm>
-#include <cerrno>
-#include <charconv>
-#include <cmath>
-#include <cstring>
-#include <fstream>
 #include <iostream>
-#include <sys/stat.h>
-#include <unistd.h>
 
 namespace scriptmotion::cli {
 namespace {
 
-// The unknown-format error, raised where the writer is made (after the checks before it).
-[[noreturn]] void unknown_format(const std::string& name) {
-    throw UsageError("--format: unknown format " + quote_text(name) + " (expected " + output_format_names(", ", " or ") +
-                     ")");
-}
-
-OutsideRange outside_range(const EvalOptions& o) { return o.outside == "clamp" ? OutsideRange::clamp : OutsideRange::error; }
-
-std::vector<double> parse_time_list(const std::string& list, const Motion& motion, OutsideRange outside) {
-    std::vector<double> times;
-    std::size_t begin = 0;
-    while (begin <= list.size()) {
-        const std::size_t end = std::min(list.find(',', begin), list.size());
-        const std::string item = list.substr(begin, end - begin);
-        const auto t = parse_time(item);
-        if (!t) {
-            throw UsageError("--at item " + std::to_string(times.size() + 1) + ": " + quote_text(item) + " is not a number");
-        }
-        times.push_back(time_in_range(motion, *t, outside, "at"));
-        begin = end + 1;
-    }
-    return times;
-}
-
-// The window [t0, t1] of cli.md: --from/--to, by default the motion's whole time range.
-DocumentInfo window(const EvalOptions& o, const Motion& motion) {
-    DocumentInfo info;
-    info.name = motion.name();
-    const TimeWindow w = checked_window(motion, o.from, o.to, outside_range(o));
-    info.t0 = w.t0;
-    info.t1 = w.t1;
-    return info;
-}
-
-SampleTimes sample_times(const EvalOptions& o, const Motion& motion, const DocumentInfo& info) {
-    const double t0 = info.t0, t1 = info.t1;
-    if (!o.at.empty()) return SampleTimes::listed(parse_time_list(o.at, motion, outside_range(o)));
-    if (o.samples) {  // 2 <= N <= 1e15 (option_checks.hpp)
-        if (static_cast<double>(*o.samples) > o.max_samples) {
-            throw UsageError("--samples " + std::to_string(*o.samples) + " is above the limit of " +
-                             number_text(o.max_samples) + " (raise it with --max-samples)");
-        }
-        return SampleTimes::evenly(t0, t1, *o.samples);
-    }
-    const double dt = o.dt ? *o.dt : 1 / *o.rate;  // positive and finite (option_checks.hpp)
-    const char* name = o.dt ? "--dt" : "--rate";
-    const double count = SampleTimes::count_every(t0, t1, dt);  // infinite for a dt too tiny to count
-    if (!(count <= o.max_samples)) {
-        throw UsageError(std::string(name) + " asks for " +
-                         (std::isfinite(count) ? number_text(count) : "more than " + number_text(kMaxCount)) +
-                         " samples, above the limit of " + number_text(o.max_samples) +
-                         " (raise it with --max-samples)");
-    }
-    return SampleTimes::every(t0, t1, dt);
-}
-
-// The step of --velocity step: --step, else the sampling step (the caller has checked that
-// there is one), checked against the motion's time range; nullopt for --velocity exact.
+// The step of --velocity step (step_of), checked against the motion's time range.
 std::optional<double> velocity_step(const EvalOptions& o, const Motion& motion) {
-    if (o.velocity != "step") return std::nullopt;
-    const double h = o.step ? *o.step : o.dt ? *o.dt : 1 / *o.rate;
+    const std::optional<double> h = step_of(o);
+    if (!h) return std::nullopt;
     try {
-        motion.check_step(h);
+        motion.check_step(*h);
     } catch (const ArgumentError& e) {
         if (o.step) throw;
-        const std::string name = o.dt ? "--dt" : "1/--rate";
-        throw UsageError(e.message([&](std::string_view) { return "the step " + name; }));
+        throw UsageError(e.message([&](std::string_view) { return implicit_step_name(o); }));
     }
     return h;
 }
@@ -133,37 +72,61 @@ void report_gltf(const EvalOptions& o, const GltfReport& r) {
     }
 }
 
-// The --times input, checked before anything is written: a folder opens, but cannot be read.
-void check_times_input(const std::string& path, const std::string& name) {
-    struct stat info {};
-    const int status = path == "-" ? ::fstat(STDIN_FILENO, &info) : ::stat(path.c_str(), &info);
-    if (status == 0 && S_ISDIR(info.st_mode)) throw IoFailure(name + ": cannot read: is a directory");
-}
-
-// Co-process mode: answer each line as it arrives and flush, so a driver can wait for it.
-// The header (CSV/TSV) or document opening (JSON) is flushed before the first line is read.
-void answer_times(std::istream& in, const std::string& name, const Motion& motion, const OutputFormat& format,
-                  Writer& writer, OutputFile& out, OutsideRange outside, std::optional<double> step) {
-    Sampler sampler(motion, step);
-    std::string line;
-    writer.flush();
-    for (std::size_t number = 1; std::getline(in, line); ++number) {
-        if (!line.empty() && line.back() == '\r') line.pop_back();
-        const std::size_t first = line.find_first_not_of(" \t");
-        if (first == std::string::npos) continue;
-        // FILE:LINE:COL of the time, its first character (columns count bytes, as for specs).
-        const std::string where = name + ":" + std::to_string(number) + ":" + std::to_string(first + 1);
-        const auto t = parse_time(line);
-        if (!t) {
-            const std::size_t last = line.find_last_not_of(" \t");
-            throw UsageError(where + ": " + quote_text(std::string_view(line).substr(first, last + 1 - first)) +
-                             " is not a number");
-        }
-        writer.write(sampler.next(time_in_range(motion, *t, outside, where + ": t")));
-        if (format.streams) writer.flush();
-        out.check();
+// eval of a single-body spec, as before scenes: its bytes stay as they were.
+int eval_motion(const EvalOptions& o, const Motion& motion) {
+    const WriterOptions writer_options = text_writer_options(o, motion.length_unit());
+    const OutputFormat* const output_format = chosen_format(o);
+    const std::string format = chosen_format_name(o, output_format);
+    const TimeCheck in_range = [&](double t, const std::string& name) {
+        return time_in_range(motion, t, outside_range(o), name);
+    };
+    DocumentInfo info;
+    info.name = motion.name();
+    const TimeWindow window = checked_window(motion, o.from, o.to, outside_range(o));
+    info.t0 = window.t0;
+    info.t1 = window.t1;
+    const bool gltf = output_format != nullptr && output_format->keyframes;  // an unknown format is not glTF
+    check_format_options(o, gltf, format);
+    const std::optional<double> step = velocity_step(o, motion);
+    GltfWriter* gltf_writer = nullptr;
+    const auto open_writer = [&](std::ostream& out, std::optional<std::size_t> rows) -> std::unique_ptr<Writer> {
+        check_writer_format(o, output_format, format, rows);
+        const GltfOptions keyframe_options = gltf ? gltf_options(o, format) : GltfOptions{};
+        auto writer = output_format->make(out, {motion, writer_options, keyframe_options, info, rows});
+        gltf_writer = dynamic_cast<GltfWriter*>(writer.get());
+        return writer;
+    };
+    if (!o.times.empty()) {
+        TimesInput input(o.times);
+        OutputFile output(o.output, {{o.spec, "spec"}, {o.times, "--times file"}});
+        auto writer = open_writer(output.stream(), std::nullopt);
+        Sampler sampler(motion, step);
+        answer_times(input, in_range, *output_format, *writer, output,
+                     [&](double t) { writer->write(sampler.next(t)); });
+        writer->finish();
+        output.commit();
+        if (gltf_writer) report_gltf(o, gltf_writer->report());
+        return kExitOk;
     }
-    if (in.bad()) throw IoFailure(name + ": cannot read");
+    if (o.tolerance) {  // the keys are planned, with their values, before the file opens
+        const GltfOptions options = gltf_options(o, format);
+        const GltfKeys keys = gltf_keys_within(motion, info.t0, info.t1, *o.tolerance, options.interpolation,
+                                               static_cast<std::size_t>(std::clamp(o.max_samples, 2.0, double(kMaxGltfKeys))));
+        OutputFile output(o.output, {{o.spec, "spec"}});
+        write_gltf(output.stream(), motion, keys, options, info);
+        output.commit();
+        report_gltf(o, keys.report);
+        return kExitOk;
+    }
+    const SampleTimes times = sample_times(o, window, in_range);
+    if (gltf) check_gltf_key_count(times.size());
+    OutputFile output(o.output, {{o.spec, "spec"}});
+    auto writer = open_writer(output.stream(), times.size());
+    Sampler(motion, step).run(times, *writer);
+    writer->finish();
+    output.commit();
+    if (gltf_writer) report_gltf(o, gltf_writer->report());
+    return kExitOk;
 }
 
 }  // namespace
@@ -190,6 +153,11 @@ void setup_eval(CLI::App& app, EvalOptions& o) {
     app.add_option("--columns", o.columns, "comma-separated columns to write, in order");
     add_number_option(app, "--precision", o.precision, kPrecision, "N significant digits instead of shortest round trip");
     app.add_flag("--body-frame", o.body_frame, "angular velocity and acceleration in the body frame");
+    app.add_option("--body", o.body, "a scene: only this body's state, as one body's output (no body column)");
+    app.add_option("--frame", o.frame,
+                   "a scene: world (default: every body's world state) or parent (each body's state in its "
+                   "parent's frame)")
+        ->check(one_of({"world", "parent"}));
     app.add_option("--velocity", o.velocity,
                    "exact (v(t) and omega(t), default) or step (the mean velocity and the constant angular "
                    "velocity over each step [t, t + H])")
@@ -219,87 +187,12 @@ void setup_eval(CLI::App& app, EvalOptions& o) {
 }
 
 int run_eval(const EvalOptions& o) {
-    if (!o.dt && !o.rate && !o.samples && o.at.empty() && o.times.empty() && !o.tolerance) {
-        throw UsageError("give one of --dt, --rate, --samples, --at, --times");
-    }
-    if (o.times == "-" && o.spec == "-") throw UsageError("SPEC and --times cannot both be standard input");
-    if (o.step && o.velocity != "step") throw UsageError("--step applies to --velocity step only");
-    if (o.velocity == "step" && !o.step && !o.dt && !o.rate && !o.tolerance) {  // glTF refuses it below
-        throw UsageError("--velocity step needs --step H with --samples, --at and --times "
-                         "(there is no sampling step to take H from)");
-    }
-    const Motion motion = load_motion(o.spec);
-
-    WriterOptions writer_options;
-    if (!o.columns.empty()) writer_options.columns = parse_columns(o.columns);
-    writer_options.precision = o.precision;
-    writer_options.body_frame = o.body_frame;
-    if (!o.length_unit.empty()) writer_options.lengths = LengthConversion(motion.length_unit(), *find_length_unit(o.length_unit));
-    const OutputFormat* const output_format =
-        o.format.empty() ? &output_format_of_path(o.output) : find_output_format(o.format);
-    const std::string format = o.format.empty() ? std::string(output_format->name) : o.format;
-    const DocumentInfo info = window(o, motion);
-    const bool gltf = output_format != nullptr && output_format->keyframes;  // an unknown format is not glTF
-    if (!gltf && (o.tolerance || o.mesh_size || o.no_mesh || o.path_line || o.interpolation != "cubic" || o.up != "y")) {
-        throw UsageError("--tolerance, --interpolation, --mesh-size, --no-mesh, --path-line and --up apply to "
-                         "--format gltf and glb only");
-    }
-    if (gltf && o.velocity == "step") {
-        throw UsageError("--velocity step does not apply to --format " + format +
-                         " (its tangents are the exact derivatives)");
-    }
-    const std::optional<double> step = velocity_step(o, motion);
-    GltfWriter* gltf_writer = nullptr;
-    const auto open_writer = [&](std::ostream& out, std::optional<std::size_t> rows) -> std::unique_ptr<Writer> {
-        if (output_format == nullptr) unknown_format(o.format);
-        const GltfOptions keyframe_options = gltf ? gltf_options(o, format) : GltfOptions{};
-        if (!gltf && output_format->binary && o.precision != 0) {
-            throw UsageError("--precision does not apply to --format " + format + " (it stores the doubles themselves)");
-        }
-        if (output_format->needs_rows && !rows) {
-            throw UsageError("--format " + format + " needs the number of rows before the first, so not --times: "
-                             "give --dt, --rate, --samples or --at, or write csv, tsv or jsonl");
-        }
-        auto writer = output_format->make(out, {motion, writer_options, keyframe_options, info, rows});
-        gltf_writer = dynamic_cast<GltfWriter*>(writer.get());
-        return writer;
-    };
-    if (!o.times.empty()) {
-        std::ifstream file;
-        if (o.times != "-") {
-            file.open(o.times);
-            if (!file) throw IoFailure(o.times + ": cannot open: " + std::strerror(errno));
-        }
-        const std::string name = o.times == "-" ? "<stdin>" : o.times;
-        check_times_input(o.times, name);
-        std::istream& in = o.times == "-" ? std::cin : file;
-        OutputFile output(o.output, {{o.spec, "spec"}, {o.times, "--times file"}});
-        auto writer = open_writer(output.stream(), std::nullopt);
-        answer_times(in, name, motion, *output_format, *writer, output, outside_range(o), step);
-        writer->finish();
-        output.commit();
-        if (gltf_writer) report_gltf(o, gltf_writer->report());
-        return kExitOk;
-    }
-    if (o.tolerance) {  // the keys are planned, with their values, before the file opens
-        const GltfOptions options = gltf_options(o, format);
-        const GltfKeys keys = gltf_keys_within(motion, info.t0, info.t1, *o.tolerance, options.interpolation,
-                                               static_cast<std::size_t>(std::clamp(o.max_samples, 2.0, double(kMaxGltfKeys))));
-        OutputFile output(o.output, {{o.spec, "spec"}});
-        write_gltf(output.stream(), motion, keys, options, info);
-        output.commit();
-        report_gltf(o, keys.report);
-        return kExitOk;
-    }
-    const SampleTimes times = sample_times(o, motion, info);
-    if (gltf) check_gltf_key_count(times.size());
-    OutputFile output(o.output, {{o.spec, "spec"}});
-    auto writer = open_writer(output.stream(), times.size());
-    Sampler(motion, step).run(times, *writer);
-    writer->finish();
-    output.commit();
-    if (gltf_writer) report_gltf(o, gltf_writer->report());
-    return kExitOk;
+    check_sampling_options(o);
+    const SceneSpec spec = load_scene_argument(o.spec);
+    if (spec.scene) return eval_scene(o, build_scene(spec));
+    if (!o.body.empty()) throw UsageError("--body applies to a scene (a spec with 'bodies')");
+    if (!o.frame.empty()) throw UsageError("--frame applies to a scene (a spec with 'bodies')");
+    return eval_motion(o, build_motion(spec.bodies.front().motion));
 }
 
 }  // namespace scriptmotion::cli

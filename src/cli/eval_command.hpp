@@ -22,6 +22,8 @@ struct EvalOptions {
     std::optional<double> step;      ///< the step of --velocity step (default --dt, 1/--rate)
     std::string outside = "error";   ///< a time outside the motion's range: error or clamp
     std::string length_unit;   ///< convert lengths on output to this unit (m, cm, mm, in, ft); empty: the spec's
+    std::string body;          ///< a scene: only this body (scriptmotion(1) SCENES); empty: every body
+    std::string frame;         ///< a scene: world or parent; empty: world (refused for one body when given)
     double max_samples = 1e8;  ///< refuse larger requests (they would run for hours)
     // glTF and GLB only (cli.md "glTF")
     std::optional<double> tolerance;    ///< choose the keys adaptively instead of a sampling option

@@ -21,7 +21,7 @@ class HeaderReader {
 public:
     explicit HeaderReader(std::string_view text) : text_(text) {}
     [[noreturn]] static void refuse(const std::string& what) {
-        throw NpyFormatError(what + " (eval writes one '<f8' field per column)");
+        throw NpyFormatError(what + " (eval writes one '<f8' field per column, after a scene's '<Un' body)");
     }
     void skip_space() {
         while (at_ < text_.size() && (text_[at_] == ' ' || text_[at_] == '\n')) ++at_;
@@ -84,6 +84,7 @@ NpyColumns read_npy(std::string_view text) {
     HeaderReader header(text.substr(preamble, header_length));
     std::size_t rows = 0;
     bool have_descr = false, have_shape = false;
+    std::size_t body_chars = 0, body_offset = 0;  // a scene's body field: its width, its place in a row
     header.expect("{");
     while (!header.take("}")) {
         const std::string_view key = header.quoted();
@@ -94,7 +95,24 @@ NpyColumns read_npy(std::string_view text) {
                 header.expect("(");
                 const std::string name(header.quoted());
                 header.expect(",");
-                if (header.quoted() != "<f8") header.refuse("field " + quote_text(name) + " is not '<f8'");
+                const std::string_view type = header.quoted();
+                if (name == kBodyColumn) {
+                    if (table.body_column) header.refuse("field 'body' twice");
+                    std::size_t width = 0;
+                    const auto [end, error] = std::from_chars(type.data() + std::min<std::size_t>(2, type.size()),
+                                                              type.data() + type.size(), width);
+                    if (type.substr(0, 2) != "<U" || error != std::errc() || end != type.data() + type.size() ||
+                        width == 0 || width > 1024) {
+                        header.refuse("field 'body' is not '<Un' (n from 1 to 1024)");
+                    }
+                    table.body_column = true;
+                    body_chars = width;
+                    body_offset = table.columns.size() * sizeof(double);
+                    header.expect(")");
+                    header.take(",");
+                    continue;
+                }
+                if (type != "<f8") header.refuse("field " + quote_text(name) + " is not '<f8'");
                 header.expect(")");
                 const auto column = find_column(name);
                 if (!column) header.refuse("unknown column " + quote_text(name));
@@ -123,13 +141,37 @@ NpyColumns read_npy(std::string_view text) {
 
     static_assert(std::endian::native == std::endian::little, "'<f8' values are read as the machine's doubles");
     const std::string_view data = text.substr(preamble + header_length);
-    const std::size_t row_bytes = table.columns.size() * sizeof(double);
+    const std::size_t body_bytes = 4 * body_chars;
+    const std::size_t row_bytes = table.columns.size() * sizeof(double) + body_bytes;
     if (rows > data.size() / row_bytes || data.size() != rows * row_bytes) {
         refuse(std::to_string(data.size()) + " bytes of data for " + std::to_string(rows) + " rows of " +
              std::to_string(row_bytes) + " bytes");
     }
     table.values.resize(rows * table.columns.size());
-    std::memcpy(table.values.data(), data.data(), data.size());
+    if (!table.body_column) {
+        std::memcpy(table.values.data(), data.data(), data.size());
+        return table;
+    }
+    // Rows of doubles with the body's characters at body_offset: copied around them.
+    const std::size_t before = body_offset, after = row_bytes - body_offset - body_bytes;
+    table.bodies.reserve(rows);
+    for (std::size_t row = 0; row < rows; ++row) {
+        const char* at = data.data() + row * row_bytes;
+        char* values = reinterpret_cast<char*>(table.values.data() + row * table.columns.size());
+        std::memcpy(values, at, before);
+        std::memcpy(values + before, at + before + body_bytes, after);
+        std::string name;
+        for (std::size_t i = 0; i < body_chars; ++i) {
+            const std::uint32_t c = little_endian(std::string_view(at + before + 4 * i, 4));
+            if (c == 0) break;  // numpy pads a shorter string with zeros
+            if (c > 0x7f) {
+                throw NpyFormatError("row " + std::to_string(row + 1) + ": the body's name is not ASCII");
+            }
+            name += static_cast<char>(c);
+        }
+        if (name.empty()) throw NpyFormatError("row " + std::to_string(row + 1) + ": the body's name is empty");
+        table.bodies.push_back(std::move(name));
+    }
     return table;
 }
 

@@ -20,6 +20,7 @@
 #include <iterator>
 #include <limits>
 #include <sstream>
+#include <unordered_map>
 
 namespace scriptmotion {
 namespace {
@@ -52,6 +53,21 @@ private:
 
 bool blank(std::string_view line) { return line.find_first_not_of(" \t") == std::string_view::npos; }
 
+// Appends each row's body to a table, each distinct name stored once.
+class BodyIndex {
+public:
+    explicit BodyIndex(OutputTable& table) : table_(table) {}
+    void add(std::string_view name) {
+        const auto [it, added] = index_.try_emplace(std::string(name), static_cast<std::uint32_t>(table_.body_names.size()));
+        if (added) table_.body_names.emplace_back(name);
+        table_.row_bodies.push_back(it->second);
+    }
+
+private:
+    OutputTable& table_;
+    std::unordered_map<std::string, std::uint32_t> index_;
+};
+
 // ---- CSV and TSV -------------------------------------------------------------------------
 
 void parse_delimited(std::string_view text, OutputTable& table) {
@@ -67,9 +83,18 @@ void parse_delimited(std::string_view text, OutputTable& table) {
     const char separator = line.find('\t') != std::string_view::npos ? '\t' : ',';
     table.format = separator == '\t' ? TableFormat::tsv : TableFormat::csv;
     std::array<bool, kColumnCount> seen{};
-    for (std::size_t begin = 0;;) {
+    std::size_t body_field = 0;  // the header cell of a scene's body column, when table.body_column
+    for (std::size_t begin = 0, field = 0;; ++field) {
         const std::size_t end = std::min(line.find(separator, begin), line.size());
         const std::string_view name = line.substr(begin, end - begin);
+        if (name == kBodyColumn) {
+            if (table.body_column) throw fail(begin, "column 'body' is given twice in the header");
+            table.body_column = true;
+            body_field = field;
+            if (end == line.size()) break;
+            begin = end + 1;
+            continue;
+        }
         const auto column = find_column(name);
         if (!column) {
             throw fail(begin, "unknown column " + quote_text(name) + " in the header (columns: " + column_names(", ") + ")");
@@ -80,7 +105,9 @@ void parse_delimited(std::string_view text, OutputTable& table) {
         if (end == line.size()) break;
         begin = end + 1;
     }
-    const std::size_t width = table.columns.size();
+    if (table.columns.empty()) throw fail(0, "no column in the header but 'body'");
+    const std::size_t width = table.columns.size() + (table.body_column ? 1 : 0);
+    BodyIndex bodies(table);
     while (lines.next(line)) {
         if (blank(line)) continue;
         std::size_t field = 0;
@@ -90,11 +117,18 @@ void parse_delimited(std::string_view text, OutputTable& table) {
                 throw fail(begin, "more values than the " + std::to_string(width) + " columns of the header");
             }
             const std::string_view item = line.substr(begin, end - begin);
+            if (table.body_column && field == body_field) {
+                if (item.empty()) throw fail(begin, "body: an empty name");
+                bodies.add(item);
+                if (end == line.size()) break;
+                begin = end + 1;
+                continue;
+            }
+            const Column column = table.columns[field - (table.body_column && field > body_field ? 1 : 0)];
             double value = 0;
             const auto result = std::from_chars(item.data(), item.data() + item.size(), value);
             if (item.empty() || result.ec != std::errc() || result.ptr != item.data() + item.size()) {
-                throw fail(begin, std::string(column_name(table.columns[field])) + ": " + quote_text(item) +
-                                      " is not a number");
+                throw fail(begin, std::string(column_name(column)) + ": " + quote_text(item) + " is not a number");
             }
             table.values.push_back(value);
             if (end == line.size()) break;
@@ -133,12 +167,14 @@ std::string sample_keys() {
     return keys;
 }
 
+constexpr const char* kBodyNotString = "'body' must be a string (the name of the row's body)";
+
 // Builds the table from SAX events, with no DOM: memory stays at 8 bytes per number. In a
 // document the samples are the objects of the top-level "samples" array; in JSON Lines each
 // line is one sample object.
 class SampleHandler final : public nlohmann::json_sax<nlohmann::json> {
 public:
-    SampleHandler(OutputTable& table, bool document) : table_(table), document_(document) {
+    SampleHandler(OutputTable& table, bool document) : table_(table), document_(document), bodies_(table) {
         slot_.fill(-1);
         sample_depth_ = document ? 3 : 1;
     }
@@ -153,7 +189,10 @@ public:
     bool number_integer(number_integer_t v) override { return value(static_cast<double>(v), nullptr); }
     bool number_unsigned(number_unsigned_t v) override { return value(static_cast<double>(v), nullptr); }
     bool number_float(number_float_t v, const string_t&) override { return value(v, nullptr); }
-    bool string(string_t&) override { return value(0, "a string"); }
+    bool string(string_t& text) override {
+        if (body_key_ && !skipping() && depth_ == sample_depth_ && in_sample()) return assign_body(text);
+        return value(0, "a string");
+    }
     bool binary(binary_t&) override { return value(0, "binary data"); }
 
     bool start_object(std::size_t) override {
@@ -165,6 +204,7 @@ public:
             sample_open_ = true;
             std::fill(filled_.begin(), filled_.end(), false);
             filled_count_ = 0;
+            body_filled_ = false;
             return enter();
         }
         return fail("a sample holds only numbers and arrays of numbers");
@@ -183,6 +223,7 @@ public:
             return enter();
         }
         if (depth_ == sample_depth_ && in_sample()) {
+            if (body_key_) return fail(kBodyNotString);
             if (key_.size == 0) return fail("'" + key_name_ + "' must be a number");
             component_ = 0;
             return enter();
@@ -203,6 +244,8 @@ public:
             return true;
         }
         if (skipping() || depth_ != sample_depth_) return true;
+        body_key_ = name == kBodyColumn;
+        if (body_key_) return true;
         const auto meaning = sample_key(name);
         if (!meaning) return fail("unknown key " + quote_text(name) + " (keys: " + sample_keys() + ", or a column name: " +
                                   column_names(", ") + ")");
@@ -246,6 +289,7 @@ private:
         if (skipping()) return true;
         if (depth_ == 0) return fail("not a JSON object");
         if (document_ && depth_ == 2) return fail("\"samples\" must hold objects");
+        if (body_key_ && depth_ == sample_depth_) return fail(kBodyNotString);
         if (wrong_type != nullptr && !std::isnan(v)) {  // null reads as NaN; anything else is not a number
             return fail("'" + key_name_ + "' must be " + (key_.size == 0 ? "a number" : "an array of numbers") +
                         ", not " + wrong_type);
@@ -279,13 +323,26 @@ private:
         return true;
     }
 
+    // A scene's "body":"NAME": the first sample says whether every sample has one.
+    bool assign_body(const std::string& name) {
+        if (samples_ == 1 && !table_.body_column) table_.body_column = true;
+        if (!table_.body_column) return fail("'body' is not in the first sample");
+        if (body_filled_) return fail("'body' is given twice");
+        if (name.empty()) return fail("'body' is an empty name");
+        body_filled_ = true;
+        body_ = name;
+        return true;
+    }
+
     bool end_sample() {
         if (table_.columns.empty()) return fail("a sample with no values");
+        if (table_.body_column && !body_filled_) return fail("'body' is missing");
         if (filled_count_ != table_.columns.size()) {
             for (std::size_t k = 0; k < filled_.size(); ++k)
                 if (!filled_[k]) return fail(std::string("'") + column_name(table_.columns[k]) + "' is missing");
         }
         table_.values.insert(table_.values.end(), row_.begin(), row_.end());
+        if (table_.body_column) bodies_.add(body_);
         sample_open_ = false;
         return true;
     }
@@ -305,6 +362,10 @@ private:
     std::vector<double> row_;
     std::vector<bool> filled_;
     std::size_t filled_count_ = 0;
+    bool body_key_ = false;     // the current key is a scene's "body"
+    bool body_filled_ = false;  // this sample's body is given
+    std::string body_;
+    BodyIndex bodies_;
     std::string error_;
 };
 
@@ -382,6 +443,9 @@ OutputTable parse_output_table(std::string_view text, const std::string& source_
             table.format = TableFormat::npy;
             table.columns = std::move(npy.columns);
             table.values = std::move(npy.values);
+            table.body_column = npy.body_column;
+            BodyIndex bodies(table);
+            for (const std::string& name : npy.bodies) bodies.add(name);
         } catch (const NpyFormatError& e) {
             throw OutputTableError(source_name + ": npy: " + e.what());
         }
@@ -460,11 +524,24 @@ Comparison compare_tables(const OutputTable& a, const OutputTable& b, const Tole
             }
         }
     }
+    if (a.body_column != b.body_column) {
+        throw not_comparable("different columns: body only in " + (a.body_column ? na : nb) +
+                             " (a scene's output and one body's)");
+    }
     if (a.rows() != b.rows()) {
         throw not_comparable("different row counts: " + na + " has " + std::to_string(a.rows()) + " rows, " + nb +
                                  " has " + std::to_string(b.rows()));
     }
     result.rows = a.rows();
+    if (a.body_column) {
+        result.bodies = true;
+        for (std::size_t row = 0; row < result.rows; ++row) {
+            if (a.body(row) != b.body(row)) {
+                throw not_comparable("different bodies: row " + std::to_string(row + 1) + " is body " +
+                                     quote_text(a.body(row)) + " in " + na + ", " + quote_text(b.body(row)) + " in " + nb);
+            }
+        }
+    }
     const auto ta = a.find(Column::t), tb = b.find(Column::t);
     if (ta && tb) {
         result.time_column = ta;

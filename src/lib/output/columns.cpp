@@ -68,6 +68,10 @@ std::vector<Column> parse_columns(const std::string& list) {
         const std::size_t end = std::min(list.find(',', begin), list.size());
         const std::string name = list.substr(begin, end - begin);
         const auto column = find_column(name);
+        if (!column && name == kBodyColumn) {
+            throw ArgumentError({parameter("columns"), ": 'body' is not chosen: a scene's output has it first whenever it "
+                                                       "holds several bodies; list the numeric columns only"});
+        }
         if (!column) {
             throw ArgumentError({parameter("columns"), ": unknown column " + quote_text(name) + " (columns: " +
                                                            column_names(", ") + ")"});

@@ -6,11 +6,21 @@
 
 #include <scriptmotion/base/number_format.hpp>
 
+#include <cstddef>
 #include <cstring>
 #include <ostream>
+#include <stdexcept>
+#include <string>
 #include <vector>
 
 namespace scriptmotion {
+
+/// Throws std::invalid_argument unless body < bodies (Writer::write(state, body)).
+inline void check_body_index(std::size_t body, std::size_t bodies) {
+    if (body >= bodies) {
+        throw std::invalid_argument("writer: body " + std::to_string(body) + " of " + std::to_string(bodies) + " bodies");
+    }
+}
 
 /// The values of the chosen columns of a state, in column order.
 class RowFormatter {

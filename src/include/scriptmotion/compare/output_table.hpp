@@ -7,11 +7,14 @@
 // anything else is CSV, or TSV when the header line holds a tab. Column names are those of
 // cli.md; in JSON the arrays "p", "v", "a", "w", "alpha" (x, y, z) and "q" (w, x, y, z) stand
 // for their components. Numbers are read exactly (a JSON null or a CSV "nan" reads as NaN).
+// A scene's output has a `body` column (CSV/TSV header cell, JSON key, npy '<Un' field) naming
+// each row's body: it is read as text, kept apart from the numeric columns.
 // Lines may end with "\r\n"; blank lines are skipped. Memory is proportional to the input.
 
 #include <scriptmotion/output/columns.hpp>
 
 #include <cstddef>
+#include <cstdint>
 #include <iosfwd>
 #include <optional>
 #include <stdexcept>
@@ -48,9 +51,14 @@ struct OutputTable {
     TableFormat format = TableFormat::csv;
     std::vector<Column> columns;     ///< in the order of the file (JSON arrays expanded in place)
     std::vector<double> values;      ///< row after row, columns.size() values each
+    bool body_column = false;        ///< a scene's output: every row names its body
+    std::vector<std::string> body_names;  ///< the body column's distinct names, in order of first appearance
+    std::vector<std::uint32_t> row_bodies; ///< per row, an index into body_names (with body_column)
 
     std::size_t rows() const { return columns.empty() ? 0 : values.size() / columns.size(); }
     double at(std::size_t row, std::size_t column) const { return values[row * columns.size() + column]; }
+    /// The body named in `row` (body_column only).
+    const std::string& body(std::size_t row) const { return body_names[row_bodies[row]]; }
     /// The index of `column`, if the table has it.
     std::optional<std::size_t> find(Column column) const;
 };
@@ -92,6 +100,7 @@ struct Comparison {
     std::vector<ColumnDifference> columns;  ///< in the order of the first table
     std::size_t rows = 0;
     std::optional<std::size_t> time_column; ///< the first table's t, when both have one (their times match)
+    bool bodies = false;                     ///< both have a body column (their rows' bodies match)
 
     /// True when every value of every compared column is within tolerance.
     bool agree() const;
@@ -99,8 +108,9 @@ struct Comparison {
 
 /// Compares a and b column by column; `only` (empty: all) restricts which columns. Columns are
 /// matched by name, so their order may differ. Throws NotComparableError when a and b do not have
-/// the same columns (or lack one of `only`), the same number of rows, or, when both have t, the
-/// same times within tolerance.
+/// the same columns (or lack one of `only`; the body column is one of them whatever `only`),
+/// the same number of rows, the same body in each row, or, when both have t, the same times
+/// within tolerance.
 /// Messages name the tables by their `source`. A table with no columns (a JSON document with no
 /// samples) and one with no rows are comparable.
 Comparison compare_tables(const OutputTable& a, const OutputTable& b, const Tolerance& tolerance,

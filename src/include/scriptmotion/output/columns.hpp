@@ -21,6 +21,10 @@ enum class Column {
 /// How many columns there are.
 inline constexpr std::size_t kColumnCount = static_cast<std::size_t>(Column::speed) + 1;
 
+/// The name of the column of a scene's output that names each row's body (scriptmotion(1)
+/// SCENES). It is not a Column: it holds text, and is written whenever a scene's bodies are.
+inline constexpr std::string_view kBodyColumn = "body";
+
 /// Components written as one JSON array under `key`: the columns first, first + 1, ...,
 /// first + size - 1 (x, y, z; or w, x, y, z for "q").
 struct ColumnGroup {
@@ -49,8 +53,8 @@ std::optional<Column> find_column(std::string_view name);
 std::string column_names(std::string_view separator);
 /// t through alphaz, in the order of cli.md.
 std::vector<Column> default_columns();
-/// "t,px,speed" -> columns. Throws ArgumentError (base/error.hpp) "columns: unknown column ..."
-/// or "columns: column 'px' is given twice".
+/// "t,px,speed" -> columns. Throws ArgumentError (base/error.hpp) "columns: unknown column ...",
+/// "columns: column 'px' is given twice", or for "body", that it is not chosen.
 std::vector<Column> parse_columns(const std::string& list);
 
 }  // namespace scriptmotion

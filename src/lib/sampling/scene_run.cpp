@@ -1,0 +1,30 @@
+#include <scriptmotion/sampling/scene_run.hpp>
+
+#include <stdexcept>
+#include <string>
+
+namespace scriptmotion {
+
+SceneRun::SceneRun(const Scene& scene, SceneFrame frame, std::optional<double> step, std::optional<std::size_t> only)
+    : sampler_(scene, frame, step), states_(scene.size()), only_(only) {
+    if (only_ && *only_ >= scene.size()) {
+        throw std::invalid_argument("SceneRun: body " + std::to_string(*only_) + " of a scene of " +
+                                    std::to_string(scene.size()) + " bodies");
+    }
+    scene.prepare();
+}
+
+void SceneRun::next(double t, SceneSink& sink) {
+    sampler_.next(t, states_);
+    if (only_) {
+        sink.write(states_[*only_], *only_);
+        return;
+    }
+    for (std::size_t i = 0; i < states_.size(); ++i) sink.write(states_[i], i);
+}
+
+void SceneRun::run(const SampleTimes& times, SceneSink& sink) {
+    for (std::size_t k = 0; k < times.size(); ++k) next(times[k], sink);
+}
+
+}  // namespace scriptmotion

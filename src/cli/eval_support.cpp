@@ -36,10 +36,10 @@ std::vector<double> parse_time_list(const std::string& list, const TimeCheck& in
     return times;
 }
 
-// " samples" for one body; for a scene's bodies, what the limit counts: the rows.
-std::string counted(double count, std::size_t rows_per_time) {
-    if (rows_per_time == 1) return " samples";
-    return " samples x " + std::to_string(rows_per_time) + " bodies = " + number_text(count * double(rows_per_time)) + " rows";
+// For a scene's bodies, what the limit counts: " x 4 bodies = 40 rows" (nothing for one body).
+std::string rows_counted(double count, std::size_t rows_per_time) {
+    if (rows_per_time == 1) return "";
+    return " x " + std::to_string(rows_per_time) + " bodies = " + number_text(count * double(rows_per_time)) + " rows";
 }
 
 // The --times input, checked before anything is written: a folder opens, but cannot be read.
@@ -59,8 +59,7 @@ SampleTimes sample_times(const EvalOptions& o, TimeWindow window, const TimeChec
     if (!o.at.empty()) return SampleTimes::listed(parse_time_list(o.at, in_range));
     if (o.samples) {  // 2 <= N <= 1e15 (option_checks.hpp)
         if (static_cast<double>(*o.samples) * per_time > o.max_samples) {
-            throw UsageError("--samples " + std::to_string(*o.samples) +
-                             (rows_per_time == 1 ? "" : " gives" + counted(double(*o.samples), rows_per_time) + ",") +
+            throw UsageError("--samples " + std::to_string(*o.samples) + rows_counted(double(*o.samples), rows_per_time) +
                              " is above the limit of " + number_text(o.max_samples) + " (raise it with --max-samples)");
         }
         return SampleTimes::evenly(t0, t1, *o.samples);
@@ -70,7 +69,7 @@ SampleTimes sample_times(const EvalOptions& o, TimeWindow window, const TimeChec
     const double count = SampleTimes::count_every(t0, t1, dt);  // infinite for a dt too tiny to count
     if (!(count * per_time <= o.max_samples)) {
         throw UsageError(std::string(name) + " asks for " +
-                         (std::isfinite(count) ? number_text(count) + counted(count, rows_per_time)
+                         (std::isfinite(count) ? number_text(count) + " samples" + rows_counted(count, rows_per_time)
                                                : "more than " + number_text(kMaxCount) + " samples") +
                          ", above the limit of " + number_text(o.max_samples) + " (raise it with --max-samples)");
     }

@@ -19,7 +19,7 @@ namespace scriptmotion {
 
 /// What a format's writer may need; each format reads the part that applies to it.
 struct WriterContext {
-    const Motion& motion;
+    const Motion& motion;       ///< formats with keyframes (a scene's text output passes any body's: they read none)
     const WriterOptions& text;  ///< columns, precision, body frame (formats without keyframes)
     const GltfOptions& gltf;    ///< formats with keyframes
     const DocumentInfo& info;

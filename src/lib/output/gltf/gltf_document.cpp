@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdint>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -52,8 +53,10 @@ ordered_json box_mesh(Buffer& buffer, double size, int material) {
     return {{"name", "body"}, {"primitives", ordered_json::array({primitive})}};
 }
 
-// Points along the whole path C(u), `per_piece` segments per polynomial piece, in metres.
-std::vector<Vec3> path_points(const Motion& motion, int per_piece, const LengthConversion& to_metres) {
+}  // namespace
+
+std::vector<Vec3> path_points(const Motion& motion, int per_piece) {
+    const LengthConversion to_metres(motion.length_unit(), LengthUnit::m);
     std::vector<Vec3> points;
     const auto& pieces = motion.arc_length().path().pieces;
     for (std::size_t j = 0; j < pieces.size(); ++j) {
@@ -65,7 +68,6 @@ std::vector<Vec3> path_points(const Motion& motion, int per_piece, const LengthC
     return points;
 }
 
-// The box's longest edge: the one asked for, else 5% of the bounding-box diagonal of `outline`.
 double box_size(double mesh_size, const std::vector<Vec3>& outline) {
     if (mesh_size > 0) return mesh_size;
     Vec3 lo = outline.front(), hi = outline.front();
@@ -76,6 +78,8 @@ double box_size(double mesh_size, const std::vector<Vec3>& outline) {
     const double size = 0.05 * norm(hi - lo);
     return size > 0 && std::isfinite(size) ? size : 1;
 }
+
+namespace {
 
 ordered_json material(const char* name, const std::array<double, 4>& color, double roughness) {
     return {{"name", name},
@@ -120,6 +124,7 @@ struct Parts {
     Buffer& buffer;
     ordered_json materials = ordered_json::array(), meshes = ordered_json::array(), nodes = ordered_json::array();
     ordered_json channels = ordered_json::array(), samplers = ordered_json::array();
+    std::optional<std::size_t> box_mesh{}, path_material{};  // shared by every node and line
 };
 
 // One animated body: the accessors of its keys (after a hold key at t = 0 when the first key
@@ -136,9 +141,12 @@ int add_body(Parts& parts, const std::string& name, const std::vector<GltfKey>& 
     const int rotation = sampler_output(parts.buffer, keys, true, interpolation, hold);
     ordered_json body{{"name", name}};
     if (box) {
-        parts.materials.push_back(material("body", {1, 1, 1, 1}, 0.6));
-        parts.meshes.push_back(box_mesh(parts.buffer, *box, static_cast<int>(parts.materials.size()) - 1));
-        body["mesh"] = parts.meshes.size() - 1;
+        if (!parts.box_mesh) {
+            parts.materials.push_back(material("body", {1, 1, 1, 1}, 0.6));
+            parts.meshes.push_back(box_mesh(parts.buffer, *box, static_cast<int>(parts.materials.size()) - 1));
+            parts.box_mesh = parts.meshes.size() - 1;
+        }
+        body["mesh"] = *parts.box_mesh;
     }
     // The pose at the first key, for viewers that show the scene without playing it.
     body["translation"] = widened(keys.front().translation);
@@ -159,8 +167,11 @@ int add_path_line(Parts& parts, const std::string& name, const std::vector<Vec3>
     for (const Vec3& p : outline)
         for (double c : {p.x, p.y, p.z}) points.push_back(static_cast<float>(c));
     const int position = parts.buffer.add_floats(points, "VEC3", 3, kArrayBuffer, true);
-    parts.materials.push_back(material("path", {1, 0.75, 0.1, 1}, 1));
-    ordered_json primitive{{"attributes", {{"POSITION", position}}}, {"mode", kLineStrip}, {"material", parts.materials.size() - 1}};
+    if (!parts.path_material) {
+        parts.materials.push_back(material("path", {1, 0.75, 0.1, 1}, 1));
+        parts.path_material = parts.materials.size() - 1;
+    }
+    ordered_json primitive{{"attributes", {{"POSITION", position}}}, {"mode", kLineStrip}, {"material", *parts.path_material}};
     parts.meshes.push_back({{"name", "path"}, {"primitives", ordered_json::array({primitive})}});
     parts.nodes.push_back({{"name", name}, {"mesh", parts.meshes.size() - 1}});
     return static_cast<int>(parts.nodes.size()) - 1;
@@ -168,16 +179,25 @@ int add_path_line(Parts& parts, const std::string& name, const std::vector<Vec3>
 
 }  // namespace
 
-ordered_json gltf_document(const Motion& motion, const GltfKeys& keys, const GltfOptions& options,
+ordered_json gltf_document(std::span<const AnimatedNode> nodes, std::span<const PathLine> lines,
+                           std::optional<double> box, const GltfOptions& options, double time_offset,
                            const DocumentInfo& info, Buffer& buffer) {
-    // glTF's unit is the metre: the keys are already (make_key), the path and the box are made so here.
-    const LengthConversion to_metres(motion.length_unit(), LengthUnit::m);
     Parts parts{buffer};
-    const std::vector<Vec3> outline = path_points(motion, options.path_line ? 32 : 8, to_metres);
-    std::optional<double> box;
-    if (options.mesh) box = box_size(to_metres(options.mesh_size), outline);
-    ordered_json roots = ordered_json::array({add_body(parts, info.name, keys.keys, options.interpolation, box)});
-    if (options.path_line) roots.push_back(add_path_line(parts, info.name + " path", outline));
+    ordered_json roots = ordered_json::array();
+    std::vector<ordered_json> children(nodes.size(), ordered_json::array());
+    for (const AnimatedNode& node : nodes) {
+        const int index = add_body(parts, node.name, *node.keys, options.interpolation, box);
+        if (node.parent) children[*node.parent].push_back(index);
+        else roots.push_back(index);
+    }
+    for (const PathLine& line : lines) {
+        const int index = add_path_line(parts, line.name, line.points);
+        if (line.parent) children[*line.parent].push_back(index);
+        else roots.push_back(index);
+    }
+    for (std::size_t i = 0; i < nodes.size(); ++i) {
+        if (!children[i].empty()) parts.nodes[i]["children"] = children[i];
+    }
     if (options.z_up) {
         // -90 degrees about x: the spec's +z becomes glTF's +y, its +y becomes -z.
         const double h = std::sqrt(0.5);
@@ -186,7 +206,7 @@ ordered_json gltf_document(const Motion& motion, const GltfKeys& keys, const Glt
     }
 
     ordered_json animation{{"name", info.name}, {"channels", parts.channels}, {"samplers", parts.samplers}};
-    if (keys.report.time_offset != 0) animation["extras"] = {{"time_offset", keys.report.time_offset}};
+    if (time_offset != 0) animation["extras"] = {{"time_offset", time_offset}};
 
     ordered_json doc{{"asset", {{"version", "2.0"}, {"generator", std::string("scriptmotion ") + kVersion}}},
                      {"scene", 0},
@@ -200,6 +220,19 @@ ordered_json gltf_document(const Motion& motion, const GltfKeys& keys, const Glt
     doc["accessors"] = buffer.accessors();
     doc["bufferViews"] = buffer.views();
     return doc;
+}
+
+ordered_json gltf_document(const Motion& motion, const GltfKeys& keys, const GltfOptions& options,
+                           const DocumentInfo& info, Buffer& buffer) {
+    // glTF's unit is the metre: the keys are already (make_key), the path and the box are made so here.
+    const LengthConversion to_metres(motion.length_unit(), LengthUnit::m);
+    std::vector<Vec3> outline = path_points(motion, options.path_line ? 32 : 8);
+    std::optional<double> box;
+    if (options.mesh) box = box_size(to_metres(options.mesh_size), outline);
+    const AnimatedNode node{info.name, &keys.keys, std::nullopt};
+    std::vector<PathLine> lines;
+    if (options.path_line) lines.push_back({info.name + " path", std::move(outline), std::nullopt});
+    return gltf_document(std::span(&node, 1), lines, box, options, keys.report.time_offset, info, buffer);
 }
 
 }  // namespace scriptmotion::gltf

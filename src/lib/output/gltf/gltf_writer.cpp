@@ -23,21 +23,7 @@ public:
     GltfWriterImpl(std::ostream& out, const Motion& motion, const GltfOptions& options, const DocumentInfo& info)
         : out_(out), motion_(motion), options_(options), info_(info) {}
 
-    void write(const State& state) override {
-        if (times_.empty()) report_.time_offset = state.time < 0 ? state.time : 0;
-        const double t = gltf::float_time(state.time - report_.time_offset);
-        if (!std::isfinite(t)) {
-            throw ArgumentError({"glTF stores times as float32, which holds at most 3.4e38: t = " +
-                                        number_text(state.time) + " exceeds it; choose larger time units"});
-        }
-        if (!times_.empty() && !(t > times_.back())) {
-            throw ArgumentError({"glTF stores times as float32, in which t = " + number_text(state.time) +
-                                        " is not after the sample before it (" +
-                                        number_text(report_.time_offset + times_.back()) + "): sample less densely"});
-        }
-        check_gltf_key_count(times_.size() + 1);
-        times_.push_back(t);
-    }
+    void write(const State& state) override { gltf::append_key_time(times_, report_.time_offset, state.time); }
     void flush() override { out_.flush(); }
     void finish() override {
         const GltfKeys keys = gltf::keys_at(motion_, times_, report_.time_offset, options_.interpolation);

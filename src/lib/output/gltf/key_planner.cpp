@@ -7,6 +7,7 @@
 #include <scriptmotion/rotation/rotation.hpp>
 
 #include <algorithm>
+#include <memory>
 #include <cmath>
 #include <optional>
 #include <stdexcept>
@@ -24,14 +25,14 @@ namespace {
 class KeyChain {
 public:
     /// Key times are motion times less time_offset.
-    KeyChain(const Motion& motion, GltfInterpolation interpolation, double time_offset)
-        : motion_(&motion), interpolation_(interpolation), time_offset_(time_offset),
-          to_metres_(motion.length_unit(), LengthUnit::m), from_metres_(LengthUnit::m, motion.length_unit()) {
+    KeyChain(const KeySource& source, GltfInterpolation interpolation, double time_offset)
+        : check_(source.cursor()), interpolation_(interpolation), time_offset_(time_offset),
+          to_metres_(source.length_unit(), LengthUnit::m), from_metres_(LengthUnit::m, source.length_unit()) {
         result_.report.time_offset = time_offset;
     }
 
     /// The key at (float32) key time `time` following the last key, and the errors of its
-    /// interval at 1/4, 1/2 and 3/4 (none for the first key). `state` is the motion at
+    /// interval at 1/4, 1/2 and 3/4 (none for the first key). `state` is the source's at
     /// time_offset + time.
     GltfKey candidate(double time, const State& state, IntervalError& error);
     /// Appends a key returned by candidate(), with the errors candidate() found for it.
@@ -58,11 +59,10 @@ public:
     }
 
 private:
-    const Motion* motion_;
+    std::unique_ptr<KeySource::Cursor> check_;  // the checks' own warm start
     GltfInterpolation interpolation_;
     double time_offset_;
-    LengthConversion to_metres_, from_metres_;  // the keys are in metres, errors in the motion's unit
-    SampleHint check_hint_;
+    LengthConversion to_metres_, from_metres_;  // the keys are in metres, errors in the source's unit
     GltfKeys result_;
     IntervalError worst_;
 };
@@ -78,7 +78,7 @@ GltfKey KeyChain::candidate(double time, const State& state, IntervalError& erro
     GltfKey plus = make_key(state, false, to_metres_), minus = make_key(state, true, to_metres_);
     plus.time = minus.time = time;
     State checks[3];
-    for (int i = 0; i < 3; ++i) checks[i] = motion_->at(time_offset_ + a.time + (time - a.time) * (i + 1) / 4, check_hint_);
+    for (int i = 0; i < 3; ++i) checks[i] = check_->at(time_offset_ + a.time + (time - a.time) * (i + 1) / 4);
     bool flip;
     if (interpolation_ == GltfInterpolation::cubic) {
         const double mid = a.time + (time - a.time) / 2;
@@ -103,22 +103,60 @@ GltfKey KeyChain::candidate(double time, const State& state, IntervalError& erro
 
 }  // namespace
 
-GltfKeys keys_at(const Motion& motion, const std::vector<double>& key_times, double time_offset,
+// A motion's cursor: Motion::at warm-started from its own hint.
+class MotionCursor final : public KeySource::Cursor {
+public:
+    explicit MotionCursor(const Motion& motion) : motion_(&motion) {}
+    State at(double t) override { return motion_->at(t, hint_); }
+
+private:
+    const Motion* motion_;
+    SampleHint hint_;
+};
+
+std::unique_ptr<KeySource::Cursor> MotionSource::cursor() const { return std::make_unique<MotionCursor>(*motion_); }
+
+GltfKeys keys_at(const KeySource& source, const std::vector<double>& key_times, double time_offset,
                  GltfInterpolation interpolation) {
-    KeyChain chain(motion, interpolation, time_offset);
-    SampleHint hint;
+    KeyChain chain(source, interpolation, time_offset);
+    const auto keys = source.cursor();
     for (double t : key_times) {
         IntervalError error;
-        const GltfKey key = chain.candidate(t, motion.at(time_offset + t, hint), error);
+        const GltfKey key = chain.candidate(t, keys->at(time_offset + t), error);
         chain.accept(key, error);
     }
     return chain.take();
 }
 
+GltfKeys keys_at(const Motion& motion, const std::vector<double>& key_times, double time_offset,
+                 GltfInterpolation interpolation) {
+    return keys_at(MotionSource(motion), key_times, time_offset, interpolation);
+}
+
 std::vector<double> breakpoints(const Motion& motion, double t0, double t1, std::size_t max_count) {
-    std::optional<std::vector<double>> out = motion.breakpoints(t0, t1, max_count);
+    return breakpoints(MotionSource(motion), t0, t1, max_count);
+}
+
+void append_key_time(std::vector<double>& key_times, double& offset, double time) {
+    if (key_times.empty()) offset = time < 0 ? time : 0;
+    const double t = float_time(time - offset);
+    if (!std::isfinite(t)) {
+        throw ArgumentError({"glTF stores times as float32, which holds at most 3.4e38: t = " + number_text(time) +
+                             " exceeds it; choose larger time units"});
+    }
+    if (!key_times.empty() && !(t > key_times.back())) {
+        throw ArgumentError({"glTF stores times as float32, in which t = " + number_text(time) +
+                             " is not after the sample before it (" + number_text(offset + key_times.back()) +
+                             "): sample less densely"});
+    }
+    check_gltf_key_count(key_times.size() + 1);
+    key_times.push_back(t);
+}
+
+std::vector<double> breakpoints(const KeySource& source, double t0, double t1, std::size_t max_count) {
+    std::optional<std::vector<double>> out = source.breakpoints(t0, t1, max_count);
     if (!out) {
-        throw ArgumentError({"the motion has more than " + std::to_string(max_count) +
+        throw ArgumentError({source.what() + " has more than " + std::to_string(max_count) +
                                  " breakpoints in the window, each a key (raise ",
                              parameter("max_keys"), ", up to glTF's limit of " + std::to_string(kMaxGltfKeys) +
                                  " keys, or shorten the window with ",
@@ -141,13 +179,21 @@ void check_gltf_key_count(std::size_t keys) {
 
 GltfKeys gltf_keys_within(const Motion& motion, double t0, double t1, double tolerance,
                           GltfInterpolation interpolation, std::size_t max_keys) {
-    using namespace gltf;
+    return gltf::keys_within(gltf::MotionSource(motion), t0, t1, tolerance, interpolation, max_keys);
+}
+
+}  // namespace scriptmotion
+
+namespace scriptmotion::gltf {
+
+GltfKeys keys_within(const KeySource& source, double t0, double t1, double tolerance, GltfInterpolation interpolation,
+                     std::size_t max_keys) {
     if (!(tolerance > 0) || !std::isfinite(tolerance)) throw ArgumentError({"the tolerance must be a positive number"});
     // glTF times are not negative: a window starting before 0 is shifted to start at 0, as the
     // writer does (GltfReport::time_offset).
     const double offset = t0 < 0 ? t0 : 0;
     std::vector<double> fixed{t0};
-    for (double t : breakpoints(motion, t0, t1, max_keys)) fixed.push_back(t);
+    for (double t : breakpoints(source, t0, t1, max_keys)) fixed.push_back(t);
     fixed.push_back(t1);
     for (double& t : fixed) t = float_time(t - offset);
     fixed.erase(std::unique(fixed.begin(), fixed.end()), fixed.end());
@@ -160,13 +206,11 @@ GltfKeys gltf_keys_within(const Motion& motion, double t0, double t1, double tol
                                   std::to_string(max_keys) + " keys (raise the tolerance, or ",
                               parameter("max_keys"), " up to glTF's limit of " + std::to_string(kMaxGltfKeys) + " keys)"});
     };
-    // Float32 rounding of the stored values alone gives errors of about 2^-24 |r| and 2^-23 rad,
-    // which more keys cannot reduce: an interval is not split for errors within 4 times that.
-    const double position_floor = std::ldexp(1.0, -22), rotation_floor = std::ldexp(1.0, -21);
-    KeyChain chain(motion, interpolation, offset);
-    SampleHint hint;
+    const double position_floor = kPositionFloor, rotation_floor = kRotationFloor;
+    KeyChain chain(source, interpolation, offset);
+    const auto at = source.cursor();
     IntervalError error;
-    const GltfKey first = chain.candidate(fixed[0], motion.at(offset + fixed[0], hint), error);
+    const GltfKey first = chain.candidate(fixed[0], at->at(offset + fixed[0]), error);
     chain.accept(first, error);
     struct Pending {
         double time;
@@ -174,7 +218,7 @@ GltfKeys gltf_keys_within(const Motion& motion, double t0, double t1, double tol
     };
     std::vector<Pending> pending;
     for (std::size_t i = 1; i < fixed.size(); ++i) {
-        pending.push_back({fixed[i], motion.at(offset + fixed[i], hint)});
+        pending.push_back({fixed[i], at->at(offset + fixed[i])});
         while (!pending.empty()) {
             const Pending& right = pending.back();
             const GltfKey key = chain.candidate(right.time, right.state, error);
@@ -187,7 +231,7 @@ GltfKeys gltf_keys_within(const Motion& motion, double t0, double t1, double tol
                 chain.accept(key, error);
                 pending.pop_back();
             } else {
-                pending.push_back({mid, motion.at(offset + mid, hint)});
+                pending.push_back({mid, at->at(offset + mid)});
             }
             if (chain.keys().size() + pending.size() > max_keys) throw too_many();
         }
@@ -195,4 +239,4 @@ GltfKeys gltf_keys_within(const Motion& motion, double t0, double t1, double tol
     return chain.take();
 }
 
-}  // namespace scriptmotion
+}  // namespace scriptmotion::gltf

@@ -1,0 +1,211 @@
+// The keys of a scene's glTF nodes (output/gltf_scene.hpp): each node planned on what its
+// channels follow, then every body's world curve composed as a viewer composes the nodes'
+// interpolated transforms and measured against the exact world state, the local tolerances
+// of a chain halved while its body's world error is over the tolerance.
+
+#include "output/gltf/key_planner.hpp"
+#include "output/gltf/scene_sources.hpp"
+#include "output/gltf/viewer_curve.hpp"
+
+#include <scriptmotion/base/error.hpp>
+#include <scriptmotion/base/number_format.hpp>
+#include <scriptmotion/output/gltf_scene.hpp>
+#include <scriptmotion/rotation/rotation.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <memory>
+#include <string>
+
+namespace scriptmotion {
+namespace {
+
+using gltf::IntervalError;
+
+// Every body in the hierarchy (node i carries body i), or one body alone as a root node.
+std::vector<GltfSceneNode> layout(const Scene& scene, const GltfSceneSelection& selection) {
+    std::vector<GltfSceneNode> nodes;
+    if (selection.body) {
+        if (*selection.body >= scene.size()) throw ArgumentError({"the scene has no body " + std::to_string(*selection.body)});
+        GltfSceneNode node;
+        node.body = *selection.body;
+        node.channels = selection.frame == SceneFrame::parent ? GltfChannels::parent : GltfChannels::world;
+        nodes.push_back(node);
+        return nodes;
+    }
+    for (std::size_t i = 0; i < scene.size(); ++i) {
+        const SceneBody& body = scene.body(i);
+        GltfSceneNode node;
+        node.body = i;
+        // A look_at body's rotation is aimed in the world: it is a root node with its world motion.
+        if (body.aim) node.channels = GltfChannels::world;
+        else node.parent = body.parent;
+        nodes.push_back(node);
+    }
+    return nodes;
+}
+
+// The node and its ancestors, the node first.
+std::vector<std::size_t> chain_of(const std::vector<GltfSceneNode>& nodes, std::size_t n) {
+    std::vector<std::size_t> chain{n};
+    while (nodes[chain.back()].parent) chain.push_back(*nodes[chain.back()].parent);
+    return chain;
+}
+
+// The viewer's pose of one node at t (clamped into its keys' span), in metres.
+struct Pose {
+    Vec3 position;
+    Quat orientation;
+};
+Pose viewer_pose(const std::vector<GltfKey>& keys, double t, GltfInterpolation interpolation) {
+    auto it = std::upper_bound(keys.begin(), keys.end(), t, [](double v, const GltfKey& k) { return v < k.time; });
+    std::size_t k = it == keys.begin() ? 0 : static_cast<std::size_t>(it - keys.begin()) - 1;
+    k = std::min(k, keys.size() - 2);
+    return {gltf::viewer_translation(keys[k], keys[k + 1], t, interpolation),
+            gltf::viewer_rotation(keys[k], keys[k + 1], t, interpolation)};
+}
+
+// Measures node n's world curve as a viewer composes its chain, against the exact states.
+class WorldMeter {
+public:
+    WorldMeter(const Scene& scene, GltfInterpolation interpolation, double time_offset)
+        : scene_(&scene), interpolation_(interpolation), time_offset_(time_offset),
+          from_metres_(LengthUnit::m, scene.length_unit()), to_metres_(scene.length_unit(), LengthUnit::m),
+          world_(scene.size()), own_(scene.size()), hints_(scene.size()) {}
+
+    IntervalError measure(const std::vector<GltfSceneNode>& nodes, std::size_t n) {
+        const std::vector<std::size_t> chain = chain_of(nodes, n);
+        times_.clear();
+        for (std::size_t c : chain)
+            for (const GltfKey& key : nodes[c].keys.keys) times_.push_back(key.time);
+        std::sort(times_.begin(), times_.end());
+        times_.erase(std::unique(times_.begin(), times_.end()), times_.end());
+        IntervalError worst;
+        for (std::size_t k = 0; k + 1 < times_.size(); ++k) {
+            for (int i = 1; i <= 3; ++i) {
+                const double t = times_[k] + (times_[k + 1] - times_[k]) * i / 4;
+                scene_->at(time_offset_ + t, world_, own_, hints_);
+                const GltfSceneNode& node = nodes[n];
+                const State& exact = node.channels == GltfChannels::parent ? own_[node.body] : world_[node.body];
+                Pose pose{{0, 0, 0}, Quat{}};
+                for (auto c = chain.rbegin(); c != chain.rend(); ++c) {  // from the root down
+                    const Pose local = viewer_pose(nodes[*c].keys.keys, t, interpolation_);
+                    pose = {pose.position + rotate(pose.orientation, local.position), pose.orientation * local.orientation};
+                }
+                IntervalError e;
+                e.position = from_metres_(norm(gltf::converted(to_metres_, exact.position) - pose.position));
+                e.rotation = rotation_angle(exact.orientation, normalized(pose.orientation));
+                e.position_time = e.rotation_time = time_offset_ + t;
+                worst.merge(e);
+            }
+        }
+        return worst;
+    }
+
+private:
+    const Scene* scene_;
+    GltfInterpolation interpolation_;
+    double time_offset_;
+    LengthConversion from_metres_, to_metres_;
+    std::vector<State> world_, own_;
+    std::vector<SampleHint> hints_;
+    std::vector<double> times_;
+};
+
+void measure_all(const Scene& scene, GltfSceneKeys& out, GltfInterpolation interpolation, double time_offset) {
+    WorldMeter meter(scene, interpolation, time_offset);
+    for (std::size_t n = 0; n < out.nodes.size(); ++n) {
+        const IntervalError e = meter.measure(out.nodes, n);
+        GltfReport& r = out.nodes[n].world;
+        r = out.nodes[n].keys.report;
+        r.position_error = e.position;
+        r.position_error_time = e.position_time;
+        r.rotation_error = e.rotation;
+        r.rotation_error_time = e.rotation_time;
+    }
+}
+
+std::size_t key_count(const GltfSceneKeys& keys) {
+    std::size_t total = 0;
+    for (const GltfSceneNode& node : keys.nodes) total += node.keys.keys.size();
+    return total;
+}
+
+// The largest |translation| of a node's keys, in the scene's length unit.
+double reach(const GltfSceneNode& node, const LengthConversion& from_metres) {
+    double r = 0;
+    for (const GltfKey& key : node.keys.keys)
+        r = std::max(r, norm(Vec3{key.translation[0], key.translation[1], key.translation[2]}));
+    return from_metres(r);
+}
+
+}  // namespace
+
+GltfSceneKeys gltf_scene_keys_at(const Scene& scene, const SampleTimes& times, GltfInterpolation interpolation,
+                                 const GltfSceneSelection& selection) {
+    check_gltf_key_count(times.size());
+    std::vector<double> key_times;
+    key_times.reserve(times.size());
+    double offset = 0;
+    for (std::size_t k = 0; k < times.size(); ++k) gltf::append_key_time(key_times, offset, times[k]);
+    if (key_times.size() < 2) throw ArgumentError({"glTF animation needs at least two sample times"});
+    GltfSceneKeys out;
+    out.nodes = layout(scene, selection);
+    out.local_tolerance.assign(out.nodes.size(), 0);
+    for (GltfSceneNode& node : out.nodes) {
+        const auto source = gltf::node_source(scene, node.body, node.channels);
+        node.keys = gltf::keys_at(*source, key_times, offset, interpolation);
+    }
+    measure_all(scene, out, interpolation, offset);
+    return out;
+}
+
+GltfSceneKeys gltf_scene_keys_within(const Scene& scene, double t0, double t1, double tolerance,
+                                     GltfInterpolation interpolation, std::size_t max_keys,
+                                     const GltfSceneSelection& selection) {
+    if (!(tolerance > 0) || !std::isfinite(tolerance)) throw ArgumentError({"the tolerance must be a positive number"});
+    GltfSceneKeys out;
+    out.nodes = layout(scene, selection);
+    const std::size_t n = out.nodes.size();
+    std::vector<std::unique_ptr<gltf::KeySource>> sources;
+    for (const GltfSceneNode& node : out.nodes) sources.push_back(gltf::node_source(scene, node.body, node.channels));
+    const auto too_many = [&] {
+        return ArgumentError({parameter("tolerance"), " " + number_text(tolerance) + " needs more than " +
+                                  std::to_string(max_keys) + " keys in all the scene's nodes (raise the tolerance, or ",
+                              parameter("max_keys"), " up to glTF's limit of " + std::to_string(kMaxGltfKeys) + " keys)"});
+    };
+    const auto plan = [&](std::size_t i) {
+        out.nodes[i].keys = gltf::keys_within(*sources[i], t0, t1, out.local_tolerance[i], interpolation, max_keys);
+    };
+    out.local_tolerance.assign(n, tolerance);
+    for (std::size_t i = 0; i < n; ++i) plan(i);
+    const double offset = out.nodes.front().keys.report.time_offset;
+    const LengthConversion from_metres(LengthUnit::m, scene.length_unit());
+    constexpr int kMaxRounds = 30;  // a chain's tolerances end at most 2^-30 of the tolerance
+    for (;;) {
+        if (key_count(out) > max_keys) throw too_many();
+        measure_all(scene, out, interpolation, offset);
+        std::vector<double> tightened = out.local_tolerance;
+        for (std::size_t i = 0; i < n; ++i) {
+            const std::vector<std::size_t> chain = chain_of(out.nodes, i);
+            double scale = 0;
+            for (std::size_t c : chain) scale += reach(out.nodes[c], from_metres);
+            // Float32 rounding of every node's values in the chain, which more keys cannot reduce.
+            const GltfReport& w = out.nodes[i].world;
+            const bool within = w.position_error <= std::max(tolerance, gltf::kPositionFloor * scale) &&
+                                w.rotation_error <= std::max(tolerance, gltf::kRotationFloor * double(chain.size()));
+            if (within) continue;
+            for (std::size_t c : chain) tightened[c] = std::min(tightened[c], out.local_tolerance[c] / 2);
+        }
+        if (tightened == out.local_tolerance || out.rounds == kMaxRounds) break;
+        ++out.rounds;
+        for (std::size_t i = 0; i < n; ++i) {
+            if (tightened[i] == out.local_tolerance[i]) continue;
+            out.local_tolerance[i] = tightened[i];
+            plan(i);
+        }
+    }
+    return out;
+}
+
+}  // namespace scriptmotion

@@ -23,6 +23,8 @@ struct EvalOptions {
     std::string outside = "error";   ///< a time outside the motion's range: error or clamp
     std::string length_unit;   ///< convert lengths on output to this unit (m, cm, mm, in, ft); empty: the spec's
     double max_samples = 1e8;  ///< refuse larger requests (they would run for hours)
+    std::string body;   ///< scenes: --body NAME, that body alone; empty: every body
+    std::string frame;  ///< scenes: --frame world (default) or parent
     // glTF and GLB only (cli.md "glTF")
     std::optional<double> tolerance;    ///< choose the keys adaptively instead of a sampling option
     std::optional<double> mesh_size;    ///< longest edge of the body's box

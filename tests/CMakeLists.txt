@@ -64,6 +64,12 @@ if(SCRIPTMOTION_NODE_MODULES)
             -DMODULES=${SCRIPTMOTION_NODE_MODULES} -DSOURCE=${PROJECT_SOURCE_DIR}
             -DWORK=${CMAKE_CURRENT_BINARY_DIR}/gltf_validator
             -P ${CMAKE_CURRENT_SOURCE_DIR}/gltf/validate_examples.cmake)
+  # The same for scenes: specs/scenes and tests/gltf/scene_rig.yaml (gltf/validate_scenes.cmake).
+  add_test(NAME gltf_validator_scenes
+    COMMAND ${CMAKE_COMMAND} -DCLI=$<TARGET_FILE:scriptmotion_cli> -DNODE=${SCRIPTMOTION_NODE}
+            -DMODULES=${SCRIPTMOTION_NODE_MODULES} -DSOURCE=${PROJECT_SOURCE_DIR}
+            -DWORK=${CMAKE_CURRENT_BINARY_DIR}/gltf_validator_scenes
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/gltf/validate_scenes.cmake)
 endif()
 
 # `scriptmotion plot`: the figures of the four article examples are valid XML (xmllint, Debian

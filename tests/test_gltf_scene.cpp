@@ -37,29 +37,10 @@ Scene scene_of(const std::string& yaml, const std::string& name = "scene.yaml") 
     return build_scene(parse_scene(yaml, name));
 }
 
-// A dolly carrying a turning boom, a camera on the boom aimed at a point (look_at with a
-// parent: a root node with its world motion) and a lens on the camera (a child of a look_at node).
-const char* const kCameraCrane = R"(scriptmotion: 1
-name: camera_crane
-bodies:
-  dolly:
-    path: {bspline: {points: [[0,0,0], [1,0.5,0], [2,-0.5,0], [3,0,0]]}}
-    timing: {ease_in_out: {start: 0, duration: 3}}
-  boom:
-    parent: dolly
-    keys: [{t: 0, p: [0,0,1]}, {t: 1.5, p: [0.2,0.1,1.2]}, {t: 3, p: [0.5,0,1.1]}]
-    rotation:
-      through: [{t: 0, axis: [0,0,1], angle_deg: 0}, {t: 1.5, axis: [0,0,1], angle_deg: 90},
-                {t: 3, axis: [0,0,1], angle_deg: 200}]
-  camera:
-    parent: boom
-    keys: [{t: 0, p: [1.5,0,0.3]}, {t: 3, p: [1.8,0,0.2]}]
-    rotation:
-      look_at: {point: [0,0,0], forward: [1,0,0], up: [0,0,1]}
-  lens:
-    parent: camera
-    keys: [{t: 0, p: [0.2,0,0]}, {t: 3, p: [0.3,0,0.05]}]
-)";
+// tests/gltf/scene_crane.yaml: a dolly carrying a turning boom, a camera on the boom aimed at a
+// point (look_at with a parent: a root node with its world motion) and a lens on the camera (a
+// child of a look_at node).
+fs::path crane_path() { return fs::path(SCRIPTMOTION_SOURCE_DIR) / "tests" / "gltf" / "scene_crane.yaml"; }
 
 // A hub turning unevenly and a tip carried 8 m out on it: the tip's world error is about 8
 // times the hub's rotation error, so local keys for the tolerance alone do not keep it.
@@ -336,7 +317,7 @@ TEST_CASE("gltf scene: one node per body, named after it, the hierarchy as paren
     CHECK(keys.nodes[2].channels == GltfChannels::world);
 
     SUBCASE("a look_at body with a parent is a root; a body it carries stays its child") {
-        const Scene crane = scene_of(kCameraCrane);
+        const Scene crane = build_scene(load_scene(crane_path().string()));
         const Player c = read_asset(written(crane, gltf_scene_keys_at(crane, SampleTimes::every(0, 3, 0.25),
                                                                      GltfInterpolation::cubic)));
         CHECK(c.nodes[static_cast<std::size_t>(c.find("boom"))].parent == c.find("dolly"));
@@ -403,8 +384,8 @@ TEST_CASE("gltf scene: a child's channels are its own motion, a look_at body's i
 }
 
 TEST_CASE("gltf scene: played back, the composed hierarchy follows Scene::at, and the library measures what a viewer sees") {
-    for (const char* yaml : {"rig", kCameraCrane}) {
-        const Scene scene = std::string(yaml) == "rig" ? build_scene(load_scene(rig_path().string())) : scene_of(yaml);
+    for (const fs::path& file : {rig_path(), crane_path()}) {
+        const Scene scene = build_scene(load_scene(file.string()));
         INFO(scene.name());
         for (const GltfInterpolation interpolation : {GltfInterpolation::cubic, GltfInterpolation::linear}) {
             const GltfSceneKeys keys =
@@ -428,8 +409,11 @@ TEST_CASE("gltf scene: played back, the composed hierarchy follows Scene::at, an
 }
 
 TEST_CASE("gltf scene: --tolerance keeps every body's world curve within TOL, tightening the chain's local keys") {
-    for (const char* yaml : {"rig", kCameraCrane, kLongArm}) {
-        const Scene scene = std::string(yaml) == "rig" ? build_scene(load_scene(rig_path().string())) : scene_of(yaml);
+    for (const char* yaml : {"rig", "crane", kLongArm}) {
+        const std::string which = yaml;
+        const Scene scene = which == "rig"     ? build_scene(load_scene(rig_path().string()))
+                            : which == "crane" ? build_scene(load_scene(crane_path().string()))
+                                               : scene_of(yaml);
         INFO(scene.name());
         for (const double tolerance : {1e-3, 1e-5}) {
             INFO(tolerance);

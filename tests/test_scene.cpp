@@ -369,8 +369,8 @@ TEST_CASE("scene rules: look_at degenerate over the range is refused with the ti
     // The camera runs along x through the origin at t = 1, where the target is.
     const std::string through = "    keys: [{t: 0, p: [-1, 0, 0]}, {t: 2, p: [1, 0, 0]}]\n";
     const std::string hit = scene_error(head + "  cam:\n" + through + "    rotation: {look_at: {point: [0, 0, 0]}}\n");
-    CHECK(hit.rfind("scene.yaml:5:25: error: bodies.cam.rotation.look_at: the target comes within 1e-09 (1e-9 of the "
-                    "scene's size) of the body at t = ", 0) == 0);
+    CHECK(hit.rfind("scene.yaml:5:25: error: bodies.cam.rotation.look_at: the target comes within 1e-09 of the body "
+                    "(1e-9 of the largest distance from the origin in the range) at t = ", 0) == 0);
     CHECK(hit.find(": there is no direction to aim at; keep the target away from the body") != std::string::npos);
     CHECK(std::abs(time_in_message(hit) - 1) < 1e-8);
     // The same with a body target: the subject stands where the camera passes at t = 1.5.

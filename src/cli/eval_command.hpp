@@ -25,8 +25,6 @@ struct EvalOptions {
     std::string body;          ///< a scene: only this body (scriptmotion(1) SCENES); empty: every body
     std::string frame;         ///< a scene: world or parent; empty: world (refused for one body when given)
     double max_samples = 1e8;  ///< refuse larger requests (they would run for hours)
-    std::string body;   ///< scenes: --body NAME, that body alone; empty: every body
-    std::string frame;  ///< scenes: --frame world (default) or parent
     // glTF and GLB only (cli.md "glTF")
     std::optional<double> tolerance;    ///< choose the keys adaptively instead of a sampling option
     std::optional<double> mesh_size;    ///< longest edge of the body's box

@@ -6,10 +6,13 @@
 // for bit. The GIL is released while sampling and writing.
 
 #include <scriptmotion/base/number_format.hpp>
+#include <scriptmotion/base/text_quote.hpp>
 #include <scriptmotion/base/units.hpp>
 #include <scriptmotion/scriptmotion.hpp>
 #include <scriptmotion/output/gltf.hpp>
+#include <scriptmotion/sampling/scene_sampling.hpp>
 #include <scriptmotion/sampling/summary_json.hpp>
+#include <scriptmotion/scene/scene.hpp>
 
 #include <nanobind/nanobind.h>
 #include <nanobind/ndarray.h>
@@ -149,9 +152,41 @@ std::optional<double> step_of(const std::string& velocity, std::optional<double>
     return step ? step : dt;
 }
 
+// The columns of a Samples being filled, row by row (the CLI's --body-frame applied here).
+class Columns {
+public:
+    Columns(std::size_t n, bool body_frame)
+        : n_(n), body_frame_(body_frame), t_(n), p_(3 * n), v_(3 * n), a_(3 * n), q_(4 * n), w_(3 * n),
+          alpha_(3 * n), s_(n), u_(n) {}
+    void put_row(std::size_t k, const State& state) {
+        const BodyFrameRates rates =  // as the CLI's --body-frame
+            body_frame_ ? body_frame_rates(state) : BodyFrameRates{state.angular_velocity, state.angular_acceleration};
+        t_.data()[k] = state.time;
+        put(p_.data() + 3 * k, state.position);
+        put(v_.data() + 3 * k, state.velocity);
+        put(a_.data() + 3 * k, state.acceleration);
+        put(q_.data() + 4 * k, state.orientation);
+        put(w_.data() + 3 * k, rates.angular_velocity);
+        put(alpha_.data() + 3 * k, rates.angular_acceleration);
+        s_.data()[k] = state.distance;
+        u_.data()[k] = state.path_parameter;
+    }
+    Samples release() {
+        const std::size_t n = n_;
+        return {t_.release({n}),        p_.release({n, 3}), v_.release({n, 3}),     a_.release({n, 3}),
+                q_.release({n, 4}),     w_.release({n, 3}), alpha_.release({n, 3}), s_.release({n}),
+                u_.release({n}),        body_frame_};
+    }
+
+private:
+    std::size_t n_;
+    bool body_frame_;
+    Buffer t_, p_, v_, a_, q_, w_, alpha_, s_, u_;
+};
+
 Samples sample(const Motion& motion, const double* times, std::size_t n, bool body_frame,
                std::optional<double> step) {
-    Buffer t(n), p(3 * n), v(3 * n), a(3 * n), q(4 * n), w(3 * n), alpha(3 * n), s(n), u(n);
+    Columns columns(n, body_frame);
     {
         nb::gil_scoped_release released;
         for (std::size_t k = 0; k < n; ++k) {
@@ -165,27 +200,10 @@ Samples sample(const Motion& motion, const double* times, std::size_t n, bool bo
         for (std::size_t first = 0; first < n; first += kBlock) {
             const std::size_t count = std::min(kBlock, n - first);
             sampler.sample({times + first, count}, {block, count});
-            for (std::size_t i = 0; i < count; ++i) {
-                const State& state = block[i];
-                const std::size_t k = first + i;
-                const BodyFrameRates rates =  // as the CLI's --body-frame
-                    body_frame ? body_frame_rates(state)
-                               : BodyFrameRates{state.angular_velocity, state.angular_acceleration};
-                t.data()[k] = state.time;
-                put(p.data() + 3 * k, state.position);
-                put(v.data() + 3 * k, state.velocity);
-                put(a.data() + 3 * k, state.acceleration);
-                put(q.data() + 4 * k, state.orientation);
-                put(w.data() + 3 * k, rates.angular_velocity);
-                put(alpha.data() + 3 * k, rates.angular_acceleration);
-                s.data()[k] = state.distance;
-                u.data()[k] = state.path_parameter;
-            }
+            for (std::size_t i = 0; i < count; ++i) columns.put_row(first + i, block[i]);
         }
     }
-    return {t.release({n}),        p.release({n, 3}),     v.release({n, 3}), a.release({n, 3}),
-            q.release({n, 4}),     w.release({n, 3}),     alpha.release({n, 3}), s.release({n}),
-            u.release({n}),        body_frame};
+    return columns.release();
 }
 
 Samples sample_times(const Motion& motion, const SampleTimes& plan, bool body_frame, std::optional<double> step) {
@@ -213,14 +231,114 @@ Samples sample_dt(const Motion& motion, double dt, std::optional<double> start, 
     return sample_times(motion, times, body_frame, step_of(velocity, step, dt));
 }
 
-Samples sample_count(const Motion& motion, long long n, std::optional<double> start, std::optional<double> end,
-                     bool body_frame, const std::string& velocity, std::optional<double> step) {
+// The count of `eval --samples N`, checked.
+std::size_t sample_count_of(long long n) {
     if (n < 2 || static_cast<double>(n) > kMaxSamples) {
         throw std::invalid_argument("n = " + std::to_string(n) + " must be between 2 and " + number_text(kMaxSamples));
     }
+    return static_cast<std::size_t>(n);
+}
+
+Samples sample_count(const Motion& motion, long long n, std::optional<double> start, std::optional<double> end,
+                     bool body_frame, const std::string& velocity, std::optional<double> step) {
+    const std::size_t count = sample_count_of(n);
     const TimeWindow w = checked_window(motion, start, end);
-    return sample_times(motion, SampleTimes::evenly(w.t0, w.t1, static_cast<std::size_t>(n)), body_frame,
+    return sample_times(motion, SampleTimes::evenly(w.t0, w.t1, count), body_frame,
                         step_of(velocity, step, std::nullopt));
+}
+
+// A loaded scene and what its load warned about; each body's key paths are kept for the
+// located errors of Scene.motion(name).summary().
+struct PyScene {
+    Scene scene;
+    std::vector<std::string> warnings;
+    std::vector<SourceMap> sources;  // body i's motion's
+};
+
+PyScene make_scene(const SceneSpec& spec) {
+    PyScene s{build_scene(spec), {}, {}};
+    for (const Diagnostic& d : s.scene.warnings()) s.warnings.push_back(d.format());
+    for (const BodySpec& body : spec.bodies) s.sources.push_back(body.motion.source);
+    return s;
+}
+
+std::string body_names(const Scene& scene) {
+    std::string names;
+    for (const SceneBody& body : scene.bodies()) names += (names.empty() ? "" : ", ") + body.name;
+    return names;
+}
+
+std::size_t body_index(const Scene& scene, const std::string& name) {
+    if (const auto i = scene.find(name)) return *i;
+    throw std::invalid_argument("no body " + quote_text(name) + " in the scene (bodies: " + body_names(scene) + ")");
+}
+
+// sample()'s body: a name, or none for a scene of one body.
+std::size_t chosen_body(const Scene& scene, const std::optional<std::string>& name) {
+    if (name) return body_index(scene, *name);
+    if (scene.size() == 1) return 0;
+    throw std::invalid_argument("the scene has " + std::to_string(scene.size()) + " bodies: give body=NAME (bodies: " +
+                                body_names(scene) + ")");
+}
+
+SceneFrame frame_of(const std::string& frame) {
+    if (frame == "world") return SceneFrame::world;
+    if (frame == "parent") return SceneFrame::parent;
+    throw std::invalid_argument("frame must be 'world' or 'parent'");
+}
+
+// Body `body`'s states at `times` as `eval SCENE --body NAME` gives them: the scene sampled in
+// order (every body, as the CLI's SceneRun does), that body's state kept.
+Samples sample_scene(const Scene& scene, std::size_t body, SceneFrame frame, const double* times, std::size_t n,
+                     bool body_frame, std::optional<double> step) {
+    Columns columns(n, body_frame);
+    {
+        nb::gil_scoped_release released;
+        const TimeWindow range = scene.time_range();
+        for (std::size_t k = 0; k < n; ++k) {
+            if (!(times[k] >= range.t0 && times[k] <= range.t1)) {  // throws, saying why, unless at an end
+                time_in_range(range, "the scene's", times[k], OutsideRange::error, "times[" + std::to_string(k) + "]");
+            }
+        }
+        SceneSampler sampler(scene, frame, step);
+        std::vector<State> states(scene.size());
+        for (std::size_t k = 0; k < n; ++k) {
+            sampler.next(times[k], states);
+            columns.put_row(k, states[body]);
+        }
+    }
+    return columns.release();
+}
+
+Samples sample_scene_times(const Scene& scene, std::size_t body, SceneFrame frame, const SampleTimes& plan,
+                           bool body_frame, std::optional<double> step) {
+    std::vector<double> times(plan.size());
+    for (std::size_t k = 0; k < times.size(); ++k) times[k] = plan[k];
+    return sample_scene(scene, body, frame, times.data(), times.size(), body_frame, step);
+}
+
+TimeWindow scene_window(const Scene& scene, std::optional<double> start, std::optional<double> end) {
+    return checked_window(scene.time_range(), "the scene's", start, end);
+}
+
+// Every body's state at t, by name in the file's order (Scene::at: no sign continuity).
+nb::dict scene_at(const Scene& scene, double t, SceneFrame frame) {
+    t = time_in_range(scene.time_range(), "the scene's", t, OutsideRange::error, "t");
+    std::vector<State> world(scene.size()), own(scene.size());
+    {
+        nb::gil_scoped_release released;
+        if (frame == SceneFrame::world) {
+            scene.at(t, world);
+        } else {
+            std::vector<SampleHint> hints(scene.size());
+            scene.at(t, world, own, hints);
+        }
+    }
+    nb::dict states;
+    for (std::size_t i = 0; i < scene.size(); ++i) {
+        states[nb::cast(scene.body(i).name)] = nb::cast(frame == SceneFrame::world ? world[i] : own[i]);
+    }
+    return states;
 }
 
 // The rows as `scriptmotion eval --format csv` writes them (the values already in the frame
@@ -463,6 +581,108 @@ NB_MODULE(_scriptmotion, m) {
             "Writes a glTF 2.0 asset as `eval --format gltf` (or glb: binary, or a path ending in .glb) does, "
             "keys every dt or chosen for a tolerance; returns what --verbose reports.");
 
+    nb::class_<PyScene>(m, "Scene",
+                        "An immutable scene: several bodies, bodies carried by bodies (parent) and bodies "
+                        "aimed at points or bodies (rotation.look_at), each with its exact composed state.")
+        .def_prop_ro("name", [](const PyScene& p) { return p.scene.name(); })
+        .def_prop_ro("start_time", [](const PyScene& p) { return p.scene.start_time(); },
+                     "the latest of the bodies' start times: the scene's range is the intersection of theirs")
+        .def_prop_ro("end_time", [](const PyScene& p) { return p.scene.end_time(); },
+                     "the earliest of the bodies' end times")
+        .def_prop_ro(
+            "length_unit", [](const PyScene& p) { return std::string(length_unit_name(p.scene.length_unit())); },
+            "the spec's units.length: every length the scene returns is in it")
+        .def_prop_ro(
+            "bodies",
+            [](const PyScene& p) {
+                std::vector<std::string> names;
+                for (const SceneBody& body : p.scene.bodies()) names.push_back(body.name);
+                return names;
+            },
+            "the bodies' names, in the file's order")
+        .def_ro("warnings", &PyScene::warnings, "the load's warnings (every body's), as the CLI prints them")
+        .def(
+            "parent",
+            [](const PyScene& p, const std::string& name) -> std::optional<std::string> {
+                const SceneBody& body = p.scene.body(body_index(p.scene, name));
+                if (!body.parent) return std::nullopt;
+                return p.scene.body(*body.parent).name;
+            },
+            "name"_a, "The name of the body that carries body `name`, or None (the world).")
+        .def(
+            "motion",
+            [](const PyScene& p, const std::string& name) {
+                const std::size_t i = body_index(p.scene, name);
+                PyMotion m{p.scene.body(i).motion, {}, p.sources[i]};
+                for (const Diagnostic& d : m.motion.warnings()) m.warnings.push_back(d.format());
+                return m;
+            },
+            "name"_a,
+            "Body `name`'s own motion: in its parent's frame (the world's for a body without one), over its own "
+            "time range. For a look_at body its rotation is the identity: the scene aims it (use sample()).")
+        .def(
+            "prepare", [](const PyScene& p) { p.scene.prepare(); }, nb::call_guard<nb::gil_scoped_release>(),
+            "Builds now what sampling would build on first use, for every body.")
+        .def(
+            "at", [](const PyScene& p, double t, const std::string& frame) { return scene_at(p.scene, t, frame_of(frame)); },
+            "t"_a, nb::kw_only(), "frame"_a = "world",
+            "Every body's state at t, {name: State} in the file's order; frame='parent': each in its parent's "
+            "frame. q with w >= 0 is not guaranteed: sample() makes signs continuous.")
+        .def(
+            "breakpoints",
+            [](const PyScene& p, const std::string& name, std::optional<double> t0, std::optional<double> t1) {
+                const std::vector<double> b = p.scene.breakpoints(
+                    body_index(p.scene, name), t0.value_or(p.scene.start_time()), t1.value_or(p.scene.end_time()));
+                return small_array(b.data(), b.size());
+            },
+            "name"_a, "t0"_a = nb::none(), "t1"_a = nb::none(),
+            "The times in (t0, t1) where body `name`'s world state is not smooth: its own and those of the "
+            "bodies it depends on (parents, look_at target), sorted.")
+        .def(
+            "sample",
+            [](const PyScene& p, nb::handle times, std::optional<std::string> body, const std::string& frame,
+               bool body_frame, const std::string& velocity, std::optional<double> step) {
+                const Times array = as_times(times);
+                return sample_scene(p.scene, chosen_body(p.scene, body), frame_of(frame), array.data(),
+                                    array.shape(0), body_frame, step_of(velocity, step, std::nullopt));
+            },
+            "times"_a, nb::kw_only(), "body"_a = nb::none(), "frame"_a = "world", "body_frame"_a = false,
+            "velocity"_a = "exact", "step"_a = nb::none(),
+            "Body `body`'s states at `times` (sign-continuous q), as `eval SCENE --body NAME --times` gives "
+            "them; frame='parent' (--frame parent): in its parent's frame; body may be left out in a scene of "
+            "one body.")
+        .def(
+            "sample_dt",
+            [](const PyScene& p, double dt, std::optional<std::string> body, std::optional<double> start,
+               std::optional<double> end, const std::string& frame, bool body_frame, const std::string& velocity,
+               std::optional<double> step) {
+                const std::size_t i = chosen_body(p.scene, body);
+                const SceneFrame f = frame_of(frame);
+                const SampleTimes times = every_dt(scene_window(p.scene, start, end), dt);
+                return sample_scene_times(p.scene, i, f, times, body_frame, step_of(velocity, step, dt));
+            },
+            "dt"_a, nb::kw_only(), "body"_a = nb::none(), "start"_a = nb::none(), "end"_a = nb::none(),
+            "frame"_a = "world", "body_frame"_a = false, "velocity"_a = "exact", "step"_a = nb::none(),
+            "The times of `eval SCENE --body NAME --dt DT` (start/end: --from/--to).")
+        .def(
+            "sample_count",
+            [](const PyScene& p, long long n, std::optional<std::string> body, std::optional<double> start,
+               std::optional<double> end, const std::string& frame, bool body_frame, const std::string& velocity,
+               std::optional<double> step) {
+                const std::size_t i = chosen_body(p.scene, body);
+                const SceneFrame f = frame_of(frame);
+                const std::size_t count = sample_count_of(n);
+                const TimeWindow w = scene_window(p.scene, start, end);
+                return sample_scene_times(p.scene, i, f, SampleTimes::evenly(w.t0, w.t1, count), body_frame,
+                                          step_of(velocity, step, std::nullopt));
+            },
+            "n"_a, nb::kw_only(), "body"_a = nb::none(), "start"_a = nb::none(), "end"_a = nb::none(),
+            "frame"_a = "world", "body_frame"_a = false, "velocity"_a = "exact", "step"_a = nb::none(),
+            "The times of `eval SCENE --body NAME --samples N`.")
+        .def("__repr__", [](const PyScene& p) {
+            return "Scene(name=" + quote_text(p.scene.name()) + ", bodies=[" + body_names(p.scene) + "])";
+        });
+
     m.def(
         "_time_states",
         [](const PyMotion& p, nb::handle times) {
@@ -470,6 +690,14 @@ NB_MODULE(_scriptmotion, m) {
             return time_states(p.motion, array.data(), array.shape(0));
         },
         "motion"_a, "times"_a, "For scripts/bench-python: seconds for these states in C++ alone (fresh, warm).");
+    m.def(
+        "_load_scene", [](const std::string& path) { return make_scene(load_scene(path)); }, "path"_a);
+    m.def(
+        "_loads_scene",
+        [](nb::bytes text, const std::string& name) {
+            return make_scene(parse_scene(std::string(text.c_str(), text.size()), name));
+        },
+        "text"_a, "name"_a);
     m.def(
         "_load", [](const std::string& path) { return make_motion(load_spec(path)); }, "path"_a);
     m.def(

@@ -93,6 +93,45 @@ class Motion:
                    path_line: bool = False, up: str = "y", max_keys: int = ...) -> dict[str, float]:
         """glTF 2.0 as `eval --format gltf|glb --dt DT` or `--tolerance TOL` writes it."""
 
+class Scene:
+    """An immutable scene: several bodies, bodies carried by bodies (parent) and bodies aimed at
+    points or bodies (rotation.look_at), each with its exact composed state. Bodies are named;
+    an unknown name raises ValueError."""
+    @property
+    def name(self) -> str: ...
+    @property
+    def start_time(self) -> float:
+        """The latest of the bodies' start times (the range is the intersection of theirs)."""
+    @property
+    def end_time(self) -> float: ...
+    @property
+    def length_unit(self) -> str: ...
+    @property
+    def bodies(self) -> list[str]:
+        """The bodies' names, in the file's order."""
+    @property
+    def warnings(self) -> list[str]: ...
+    def parent(self, name: str) -> Optional[str]:
+        """The body that carries body `name`, or None (the world)."""
+    def motion(self, name: str) -> Motion:
+        """Body `name`'s own motion, in its parent's frame, over its own time range; for a
+        look_at body its rotation is the identity (the scene aims it)."""
+    def prepare(self) -> None: ...
+    def at(self, t: float, *, frame: str = "world") -> dict[str, State]:
+        """Every body's state at t by name, in the world frame or (frame="parent") its parent's."""
+    def breakpoints(self, name: str, t0: Optional[float] = None, t1: Optional[float] = None) -> Float64Array: ...
+    def sample(self, times: TimesLike, *, body: Optional[str] = None, frame: str = "world",
+               body_frame: bool = False, velocity: str = "exact", step: Optional[float] = None) -> Samples:
+        """Body `body`'s states as `eval SCENE --body NAME [--frame parent] --times` gives them."""
+    def sample_dt(self, dt: float, *, body: Optional[str] = None, start: Optional[float] = None,
+                  end: Optional[float] = None, frame: str = "world", body_frame: bool = False,
+                  velocity: str = "exact", step: Optional[float] = None) -> Samples: ...
+    def sample_count(self, n: int, *, body: Optional[str] = None, start: Optional[float] = None,
+                     end: Optional[float] = None, frame: str = "world", body_frame: bool = False,
+                     velocity: str = "exact", step: Optional[float] = None) -> Samples: ...
+
 def _time_states(motion: Motion, times: TimesLike) -> tuple[float, float]: ...
 def _load(path: str) -> Motion: ...
 def _loads(text: bytes, name: str) -> Motion: ...
+def _load_scene(path: str) -> Scene: ...
+def _loads_scene(text: bytes, name: str) -> Scene: ...

@@ -3,7 +3,8 @@
 //
 // Values are the library's own: sample() runs the CLI's Sampler (sign-continuous quaternions)
 // over the times, so the arrays equal what `scriptmotion eval` prints for the same times, bit
-// for bit. The GIL is released while sampling and writing.
+// for bit; Scene.sample() runs the CLI's SceneSampler (every body, one kept), as `eval SCENE
+// --body NAME` does. The GIL is released while sampling and writing.
 
 #include <scriptmotion/base/number_format.hpp>
 #include <scriptmotion/base/text_quote.hpp>

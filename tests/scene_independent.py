@@ -12,6 +12,12 @@ column (and at least 1e-12 absolute): rounding of a handful of float64 products,
 practice, while a missing or wrong term (a Coriolis factor, a transposed rotation) is of the
 order of the value itself.
 
+The golden files tests/golden/scenes/<example>.csv (every body, a leading body column, as
+scripts/update-golden writes them) are checked the same way: each carried body's golden world
+rows are composed again here from its parent's golden world rows and its own state
+(`--frame parent` at the same times), the aims and 02's closed forms are checked on the golden
+rows, and a body without a parent must equal its own motion.
+
 Until the CLI has `eval --body` and `--frame`, the script says so and exits 77 (ctest: skipped).
 
 Usage: scene_independent.py SCRIPTMOTION SOURCE_DIR
@@ -40,9 +46,10 @@ def run(cli, args):
     return r.stdout
 
 
-def read_states(text):
-    """CSV of eval -> dict of arrays: t (n), p v a w alpha (n x 3), q (n x 4, w x y z)."""
-    rows = list(csv.DictReader(io.StringIO(text)))
+def read_states(text, body=None):
+    """CSV of eval -> dict of arrays: t (n), p v a w alpha (n x 3), q (n x 4, w x y z); with
+    `body`, the rows of that body of a CSV with a body column."""
+    rows = [r for r in csv.DictReader(io.StringIO(text)) if body is None or r["body"] == body]
     col = lambda *names: np.array([[float(r[n]) for n in names] for r in rows])
     return dict(t=col("t")[:, 0], p=col("px", "py", "pz"), v=col("vx", "vy", "vz"), a=col("ax", "ay", "az"),
                 q=col("qw", "qx", "qy", "qz"), w=col("wx", "wy", "wz"), alpha=col("alphax", "alphay", "alphaz"))
@@ -135,6 +142,33 @@ def check_scene(cli, path):
             FAILURES.append(f"{path.name} {name}: aim error {error:.3g} rad")
 
 
+def check_golden(cli, root, path):
+    """The golden file of a scene example, its numbers checked as above."""
+    golden = root / "tests" / "golden" / "scenes" / (path.stem + ".csv")
+    if not golden.exists():
+        FAILURES.append(f"missing {golden}: run scripts/update-golden")
+        return
+    text = golden.read_text()
+    bodies = yaml.safe_load(path.read_text())["bodies"]
+    world = {name: read_states(text, name) for name in bodies}
+    times = ",".join(repr(float(t)) for t in world[next(iter(bodies))]["t"])
+    worst = 0.0
+    for name, body in bodies.items():
+        own = read_states(run(cli, ["eval", str(path), "--body", name, "--frame", "parent", "--at", times, "--format", "csv"]))
+        parent = body.get("parent")
+        expected = compose(world[parent], own) if parent else own
+        worst = max(worst, compare(f"golden {golden.name} {name}", expected, world[name]))
+        look = (body.get("rotation") or {}).get("look_at")
+        if look:
+            target = world[look["body"]]["p"] if "body" in look else np.asarray(look["point"], float)
+            error = aim_error(world[name], target, look.get("forward", [1, 0, 0]))
+            if error > 1e-13:
+                FAILURES.append(f"golden {golden.name} {name}: aim error {error:.3g} rad")
+    print(f"golden {golden.name}: {len(bodies)} bodies x {len(world[next(iter(bodies))]['t'])} rows composed again: "
+          f"worst {worst:.3g} (of the column's size)")
+    return world
+
+
 def check_turntable(cli, path):
     """02's closed forms, at the times of its comments and over the range."""
     W, c = math.pi / 2, 0.1
@@ -147,7 +181,15 @@ def check_turntable(cli, path):
     if error > 1e-9:
         FAILURES.append(f"{path.name}: slider's acceleration at t = 1, 2.5 is off its closed form by {error:.3g}")
     over = ["--samples", str(SAMPLES), "--format", "csv"]
-    table, pin, slider = (read_states(run(cli, ["eval", str(path), "--body", b] + over)) for b in ("table", "pin", "slider"))
+    states = {b: read_states(run(cli, ["eval", str(path), "--body", b] + over)) for b in ("table", "pin", "slider")}
+    check_turntable_rows(path.name, states)
+
+
+def check_turntable_rows(label, states):
+    """02's closed forms over whatever rows `states` (body -> states) holds."""
+    W, c = math.pi / 2, 0.1
+    z = np.array([0.0, 0.0, 1.0])
+    table, pin, slider = states["table"], states["pin"], states["slider"]
     d = pin["p"] - table["p"]
     radial = d - np.outer(d @ z, z)
     centripetal = float(np.max(np.abs(pin["a"] + W * W * radial)))
@@ -155,10 +197,10 @@ def check_turntable(cli, path):
     carried = rotate(table["q"], np.tile([c, 0.0, 0.0], (len(ds), 1)))
     coriolis = float(np.max(np.abs(slider["a"] - (-W * W * (ds - np.outer(ds @ z, z)) + 2 * np.cross(W * z, carried)))))
     rate = float(np.max(np.abs(table["w"] - W * z)))
-    print(f"{path.name}: table |omega - W z| <= {rate:.3g} rad/s; pin a = -W^2 r to {centripetal:.3g}; "
+    print(f"{label}: table |omega - W z| <= {rate:.3g} rad/s; pin a = -W^2 r to {centripetal:.3g}; "
           f"slider a = -W^2 r + 2 w x v to {coriolis:.3g} m/s^2 (|2 w x v| = {2 * W * c:.6g})")
     if max(centripetal, coriolis) > 1e-9 or rate > 1e-9:
-        FAILURES.append(f"{path.name}: closed forms off by {max(centripetal, coriolis):.3g} (rate {rate:.3g})")
+        FAILURES.append(f"{label}: closed forms off by {max(centripetal, coriolis):.3g} (rate {rate:.3g})")
 
 
 def main():
@@ -175,6 +217,9 @@ def main():
         return 77
     for path in scenes:
         check_scene(cli, path)
+        golden = check_golden(cli, root, path)
+        if golden and path.stem == "02_turntable_slider":
+            check_turntable_rows("golden " + path.stem + ".csv", golden)
     check_turntable(cli, root / "specs" / "scenes" / "02_turntable_slider.yaml")
     for f in FAILURES:
         print("FAIL", f)

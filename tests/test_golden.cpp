@@ -14,21 +14,24 @@
 using namespace scriptmotion::test;
 namespace fs = std::filesystem;
 
-TEST_CASE("golden: every example reproduces its golden file exactly") {
+namespace {
+
+// Every example of specs/FOLDER reproduces tests/golden/SUBFOLDER/<example>.csv.
+void check_golden_files(const std::string& folder, const fs::path& golden_folder, std::size_t at_least) {
     const fs::path root(SCRIPTMOTION_SOURCE_DIR);
     std::string options = read_file(root / "tests" / "golden" / "options.txt");
     options.erase(options.find_last_not_of("\n") + 1);
     std::vector<fs::path> specs;
-    for (const auto& entry : fs::directory_iterator(root / "specs" / "examples")) {
+    for (const auto& entry : fs::directory_iterator(root / "specs" / folder)) {
         if (entry.path().extension() == ".yaml") specs.push_back(entry.path());
     }
     std::sort(specs.begin(), specs.end());
-    REQUIRE(specs.size() >= 4);
+    REQUIRE(specs.size() >= at_least);
     for (const fs::path& spec : specs) {
-        const fs::path golden = root / "tests" / "golden" / (spec.stem().string() + ".csv");
+        const fs::path golden = golden_folder / (spec.stem().string() + ".csv");
         INFO(spec.filename().string());
         REQUIRE_MESSAGE(fs::exists(golden), "missing " << golden.string() << ": run scripts/update-golden "
-                                                       << "specs/examples/" << spec.filename().string()
+                                                       << "specs/" << folder << "/" << spec.filename().string()
                                                        << " and check the numbers it prints");
         const fs::path output = temp_dir("golden") / "out.csv";
         const CommandResult e = run_cli("eval '" + spec.string() + "' " + options + " -o '" + output.string() + "'");
@@ -38,6 +41,17 @@ TEST_CASE("golden: every example reproduces its golden file exactly") {
         CHECK_MESSAGE(d.status == 0, d.out << d.err);
         fs::remove_all(output.parent_path());
     }
+}
+
+}  // namespace
+
+TEST_CASE("golden: every example reproduces its golden file exactly") {
+    check_golden_files("examples", fs::path(SCRIPTMOTION_SOURCE_DIR) / "tests" / "golden", 4);
+}
+
+// Their numbers are checked independently by tests/scene_independent.py (composed again in numpy).
+TEST_CASE("golden: every scene example reproduces its golden file (every body, a body column)") {
+    check_golden_files("scenes", fs::path(SCRIPTMOTION_SOURCE_DIR) / "tests" / "golden" / "scenes", 3);
 }
 
 TEST_CASE("golden: one example in every other format reproduces its golden file") {

@@ -24,7 +24,9 @@ def test_spec_error_is_the_cli_message(spec):
     with pytest.raises(ValueError) as caught:
         with warnings.catch_warnings():
             warnings.simplefilter("ignore", scriptmotion.SpecWarning)
-            scriptmotion.load(spec)
+            # A scene is read by load_scene (load refuses it with "read it as a scene").
+            is_scene = b"bodies" in spec.read_bytes()
+            (scriptmotion.load_scene if is_scene else scriptmotion.load)(spec)
     error = caught.value
     if cli.returncode == 3:  # unreadable (e.g. bad encoding is 2; 3 is a file problem)
         return

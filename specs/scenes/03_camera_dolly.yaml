@@ -12,7 +12,7 @@
 # differences of the aim); the dolly's own rotation (follow_path) turns the boom but not the aim.
 #
 # The scene checks the aim over the whole shot when it is built: the subject never comes
-# within 1e-9 of the scene's size of the camera, and the direction to it never within 1e-6 rad
+# within 1e-9 times the largest distance from the origin of the camera, and the direction to it never within 1e-6 rad
 # of straight up or down (nor within 5 degrees, which would be a warning).
 scriptmotion: 1
 name: camera_dolly

@@ -36,22 +36,6 @@ std::optional<double> velocity_step(const EvalOptions& o, const Motion& motion) 
     return h;
 }
 
-// The glTF writer's options, checked; text-only options are refused.
-GltfOptions gltf_options(const EvalOptions& o, const std::string& format) {
-    if (!o.columns.empty() || o.precision != 0 || o.body_frame) {
-        throw UsageError("--columns, --precision and --body-frame do not apply to --format " + format);
-    }
-    if (!o.length_unit.empty()) throw UsageError("--length-unit does not apply to --format " + format + " (glTF is always in metres)");
-    GltfOptions g;
-    g.binary = format == "glb";
-    g.interpolation = o.interpolation == "linear" ? GltfInterpolation::linear : GltfInterpolation::cubic;
-    g.mesh = !o.no_mesh;
-    if (o.mesh_size) g.mesh_size = *o.mesh_size;
-    g.path_line = o.path_line;
-    g.z_up = o.up == "z";
-    return g;
-}
-
 // What --verbose prints about a glTF file, and the warning when --tolerance was not reached
 // (float32 resolution, or intervals too short to split in float32).
 void report_gltf(const EvalOptions& o, const GltfReport& r) {

@@ -4,6 +4,7 @@
 #include "eval_support.hpp"
 #include "exit_codes.hpp"
 #include "output_file.hpp"
+#include "spec_input.hpp"
 
 #include <scriptmotion/base/error.hpp>
 #include <scriptmotion/base/text_quote.hpp>
@@ -20,43 +21,10 @@
 namespace scriptmotion::cli {
 namespace {
 
-// Levenshtein distance (the library's spec/edit_distance is private to it).
-std::size_t edit_distance(const std::string& a, const std::string& b) {
-    std::vector<std::size_t> row(b.size() + 1);
-    std::iota(row.begin(), row.end(), std::size_t{0});
-    for (std::size_t i = 1; i <= a.size(); ++i) {
-        std::size_t diagonal = row[0];
-        row[0] = i;
-        for (std::size_t j = 1; j <= b.size(); ++j) {
-            const std::size_t substitute = diagonal + (a[i - 1] == b[j - 1] ? 0 : 1);
-            diagonal = row[j];
-            row[j] = std::min({row[j] + 1, row[j - 1] + 1, substitute});
-        }
-    }
-    return row[b.size()];
-}
-
-// The index of --body's body; an unknown name is refused with the bodies' names and, when one
-// is a likely typo of it (the rule of the spec's unknown keys), that one.
+// The index of --body's body, if one is asked for.
 std::optional<std::size_t> chosen_body(const EvalOptions& o, const Scene& scene) {
     if (o.body.empty()) return std::nullopt;
-    if (const auto i = scene.find(o.body)) return i;
-    std::string names;
-    const SceneBody* best = nullptr;
-    std::size_t best_distance = 0;
-    const std::size_t limit = std::max<std::size_t>(1, std::min<std::size_t>(3, o.body.size() / 3 + 1));
-    for (const SceneBody& body : scene.bodies()) {
-        names += (names.empty() ? "" : ", ") + body.name;
-        const std::size_t gap = std::max(o.body.size(), body.name.size()) - std::min(o.body.size(), body.name.size());
-        if (gap > limit) continue;  // the distance is at least the gap: a long name costs no long table
-        const std::size_t d = edit_distance(o.body, body.name);
-        if (d <= limit && (best == nullptr || d < best_distance)) {
-            best = &body;
-            best_distance = d;
-        }
-    }
-    throw UsageError("--body: no body " + quote_text(o.body) + " in the scene (bodies: " + names + ")" +
-                     (best != nullptr ? ", did you mean '" + best->name + "'?" : ""));
+    return body_argument(scene, o.body);
 }
 
 // The sampling loop, its step (--velocity step) checked against the scene's time range.

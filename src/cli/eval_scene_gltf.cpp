@@ -1,6 +1,8 @@
 #include "eval_scene_gltf.hpp"
 
+#include "eval_support.hpp"
 #include "exit_codes.hpp"
+#include "spec_input.hpp"
 #include "output_file.hpp"
 
 #include <scriptmotion/base/number_format.hpp>
@@ -14,22 +16,6 @@
 namespace scriptmotion::cli {
 namespace {
 
-// The glTF writer's options, checked as eval checks them for one body.
-GltfOptions scene_gltf_options(const EvalOptions& o, const std::string& format) {
-    if (!o.columns.empty() || o.precision != 0 || o.body_frame) {
-        throw UsageError("--columns, --precision and --body-frame do not apply to --format " + format);
-    }
-    if (!o.length_unit.empty()) throw UsageError("--length-unit does not apply to --format " + format + " (glTF is always in metres)");
-    GltfOptions g;
-    g.binary = format == "glb";
-    g.interpolation = o.interpolation == "linear" ? GltfInterpolation::linear : GltfInterpolation::cubic;
-    g.mesh = !o.no_mesh;
-    if (o.mesh_size) g.mesh_size = *o.mesh_size;
-    g.path_line = o.path_line;
-    g.z_up = o.up == "z";
-    return g;
-}
-
 // --body and --frame: every body in the hierarchy, or one alone.
 GltfSceneSelection selection(const EvalOptions& o, const Scene& scene) {
     GltfSceneSelection s;
@@ -41,12 +27,7 @@ GltfSceneSelection selection(const EvalOptions& o, const Scene& scene) {
         }
         return s;
     }
-    s.body = scene.find(o.body);
-    if (!s.body) {
-        std::string names;
-        for (const SceneBody& body : scene.bodies()) names += (names.empty() ? "" : ", ") + body.name;
-        throw UsageError("--body: the scene has no body " + quote_text(o.body) + " (its bodies: " + names + ")");
-    }
+    s.body = body_argument(scene, o.body);
     return s;
 }
 
@@ -84,7 +65,7 @@ void report_scene_gltf(const EvalOptions& o, const Scene& scene, const GltfScene
 
 int eval_scene_gltf(const EvalOptions& o, const Scene& scene, TimeWindow window, const SampleTimes* times) {
     const std::string format = o.format.empty() ? std::string(output_format_of_path(o.output).name) : o.format;
-    const GltfOptions options = scene_gltf_options(o, format);
+    const GltfOptions options = gltf_options(o, format);
     const GltfSceneSelection chosen = selection(o, scene);
     // The keys are planned, with their values, before the file opens.
     const GltfSceneKeys keys =

@@ -86,6 +86,22 @@ std::string implicit_step_name(const EvalOptions& o) {
     return o.dt ? "the step --dt" : "the step 1/--rate";
 }
 
+// The glTF writer's options, checked; text-only options are refused.
+GltfOptions gltf_options(const EvalOptions& o, const std::string& format) {
+    if (!o.columns.empty() || o.precision != 0 || o.body_frame) {
+        throw UsageError("--columns, --precision and --body-frame do not apply to --format " + format);
+    }
+    if (!o.length_unit.empty()) throw UsageError("--length-unit does not apply to --format " + format + " (glTF is always in metres)");
+    GltfOptions g;
+    g.binary = format == "glb";
+    g.interpolation = o.interpolation == "linear" ? GltfInterpolation::linear : GltfInterpolation::cubic;
+    g.mesh = !o.no_mesh;
+    if (o.mesh_size) g.mesh_size = *o.mesh_size;
+    g.path_line = o.path_line;
+    g.z_up = o.up == "z";
+    return g;
+}
+
 WriterOptions text_writer_options(const EvalOptions& o, LengthUnit unit) {
     WriterOptions w;
     if (!o.columns.empty()) w.columns = parse_columns(o.columns);

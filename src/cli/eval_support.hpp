@@ -7,6 +7,7 @@
 #include "output_file.hpp"
 
 #include <scriptmotion/output/formats.hpp>
+#include <scriptmotion/output/gltf.hpp>
 #include <scriptmotion/output/writers.hpp>
 #include <scriptmotion/sampling/sampling.hpp>
 
@@ -38,6 +39,10 @@ std::optional<double> step_of(const EvalOptions& options);
 /// The name of the step when it comes from the sampling option: "the step --dt" (for messages
 /// that refuse it), or empty when --step gave it.
 std::string implicit_step_name(const EvalOptions& options);
+
+/// The glTF writer's options, checked: the text formats' options are refused with --format
+/// gltf or glb (format_name).
+GltfOptions gltf_options(const EvalOptions& options, const std::string& format_name);
 
 /// The writer options of the text formats: columns, precision, body frame, lengths from unit.
 WriterOptions text_writer_options(const EvalOptions& options, LengthUnit unit);

@@ -24,10 +24,7 @@ std::size_t chosen_body(const Scene& scene, const PlotCommandOptions& o) {
         throw UsageError(quote_text(o.spec) + " is a scene of " + std::to_string(scene.size()) +
                          " bodies: choose the one to draw with --body NAME" + list);
     }
-    if (const auto i = scene.find(*o.body)) return *i;
-    std::string message = "--body " + quote_text(*o.body) + ": no such body in the scene";
-    if (const auto suggestion = closest_body(scene, *o.body)) message += ", did you mean '" + *suggestion + "'?";
-    throw UsageError(message + list);
+    return body_argument(scene, *o.body);
 }
 
 }  // namespace

@@ -2,6 +2,10 @@
 
 #include <scriptmotion/motion/build_motion.hpp>
 #include <scriptmotion/spec/spec.hpp>
+#include <scriptmotion/base/text_quote.hpp>
+#include <scriptmotion/scene/body_lookup.hpp>
+
+#include "exit_codes.hpp"
 
 #include <charconv>
 #include <cmath>
@@ -17,6 +21,13 @@ Motion load_motion(const std::string& path) { return build_motion(load_spec_argu
 
 SceneSpec load_scene_argument(const std::string& path) {
     return path == "-" ? read_scene(std::cin, "<stdin>") : load_scene(path);
+}
+
+std::size_t body_argument(const Scene& scene, const std::string& name) {
+    if (const auto i = scene.find(name)) return *i;
+    const auto suggestion = closest_body(scene, name);
+    throw UsageError("--body: no body " + quote_text(name) + " in the scene (bodies: " + body_names(scene) + ")" +
+                     (suggestion ? ", did you mean '" + *suggestion + "'?" : ""));
 }
 
 std::optional<double> parse_time(const std::string& text) {

@@ -132,24 +132,26 @@ private:
     SampleHint hint_;
 };
 
-// The same for one body of a scene: its world state, every body evaluated (in order) into
-// room allocated once.
+// The same for one body of a scene: its world state, the bodies it depends on evaluated (in
+// order) into room allocated once.
 class SceneBodyStates {
 public:
     SceneBodyStates(const Scene& scene, std::size_t body)
-        : scene_(&scene), body_(body), states_(scene.size()), hints_(scene.size()) {}
+        : scene_(&scene), body_(body), order_(scene.evaluation_order(body)), states_(scene.size()),
+          hints_(scene.size()) {}
     State next(double t) {
-        scene_->at(t, states_, hints_);
+        scene_->at_only(order_, t, states_, hints_);
         return states_[body_];
     }
     State at(double t) {
-        scene_->at(t, states_);
+        scene_->at_only(order_, t, states_);
         return states_[body_];
     }
 
 private:
     const Scene* scene_;
     std::size_t body_;
+    std::vector<std::size_t> order_;
     std::vector<State> states_;
     std::vector<SampleHint> hints_;
 };

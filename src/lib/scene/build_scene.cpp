@@ -186,11 +186,7 @@ Scene build_scene(const SceneSpec& spec) {
     for (std::size_t i = 0; i < scene.bodies_.size(); ++i) {
         const SceneBody& body = scene.bodies_[i];
         if (!body.aim) continue;
-        std::vector<std::size_t> needed = scene.dependencies(i);
-        std::vector<std::size_t> order;  // needed, in evaluation order
-        for (const std::size_t k : scene.order_) {
-            if (std::find(needed.begin(), needed.end(), k) != needed.end()) order.push_back(k);
-        }
+        const std::vector<std::size_t> order = scene.evaluation_order(i);
         const auto breakpoints = scene.breakpoints(i, scene.t0_, scene.t1_, 16384);
         // Past the first 16 aims, fewer samples each: a scene of hundreds of aimed bodies is
         // still checked in seconds.
@@ -198,7 +194,7 @@ Scene build_scene(const SceneSpec& spec) {
         check_look_at(
             body.aim->frame,
             [&](double t) {
-                scene.evaluate_bodies(order, t, world);
+                scene.at_only(order, t, world);
                 const Vec3 target = body.aim->body ? world[*body.aim->body].position : body.aim->point;
                 return AimGeometry{world[i].position, target};
             },

@@ -46,12 +46,27 @@ void Scene::evaluate(double t, std::span<State> world, std::span<State> own, Sam
     }
 }
 
-void Scene::evaluate_bodies(std::span<const std::size_t> order, double t, std::span<State> world) const {
+void Scene::at_only(std::span<const std::size_t> order, double t, std::span<State> world,
+                    std::span<SampleHint> hints) const {
+    if (world.size() != bodies_.size() || !(hints.empty() || hints.size() == bodies_.size())) {
+        throw std::invalid_argument("Scene::at_only: " + std::to_string(bodies_.size()) + " bodies but room for " +
+                                    std::to_string(world.size()) + " states and " + std::to_string(hints.size()) +
+                                    " hints");
+    }
     t = std::clamp(t, t0_, t1_);
     for (const std::size_t i : order) {
-        State local = bodies_[i].motion.at(t);
+        State local = hints.empty() ? bodies_[i].motion.at(t) : bodies_[i].motion.at(t, hints[i]);
         world[i] = world_state(i, local, world);
     }
+}
+
+std::vector<std::size_t> Scene::evaluation_order(std::size_t i) const {
+    const std::vector<std::size_t> needed = dependencies(i);
+    std::vector<std::size_t> out;
+    for (const std::size_t k : order_) {
+        if (std::find(needed.begin(), needed.end(), k) != needed.end()) out.push_back(k);
+    }
+    return out;
 }
 
 State Scene::world_state(std::size_t i, State& own, std::span<const State> world) const {

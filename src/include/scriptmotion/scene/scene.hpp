@@ -84,6 +84,14 @@ public:
     std::optional<std::vector<double>> breakpoints(std::size_t i, double t0, double t1, std::size_t max_count) const;
     /// The bodies body i's world state depends on, i first, then in no set order.
     std::vector<std::size_t> dependencies(std::size_t i) const;
+    /// dependencies(i) in the order at() evaluates them (i last): what at_only() takes.
+    std::vector<std::size_t> evaluation_order(std::size_t i) const;
+    /// The world states of the bodies in `order` alone (an evaluation_order(i): a set closed
+    /// under dependencies, in at()'s order) into their slots of world, warm-started from their
+    /// hints (hints may be empty: no warm start); the other slots are left as they are. The same
+    /// bits as at() for those bodies, at a cost that grows with order.size(), not size().
+    void at_only(std::span<const std::size_t> order, double t, std::span<State> world,
+                 std::span<SampleHint> hints = {}) const;
 
     /// prepare() of every body's motion: at() then never allocates.
     void prepare() const;
@@ -94,9 +102,6 @@ private:
     friend Scene build_scene(const SceneSpec& spec);
     // at(): own may be world itself (then only the world states are written); hints may be null.
     void evaluate(double t, std::span<State> world, std::span<State> own, SampleHint* hints) const;
-    // The world states of the bodies in `order` (an evaluation order of a set closed under
-    // dependencies) alone, into world (every body's slot; the others are left as they are).
-    void evaluate_bodies(std::span<const std::size_t> order, double t, std::span<State> world) const;
     // Body i's world state from its own (own's rotation becomes the parent-frame one of a
     // look_at body) and the world states of the bodies before it in order.
     State world_state(std::size_t i, State& own, std::span<const State> world) const;

@@ -54,7 +54,8 @@ if(SCRIPTMOTION_BULLET_FOUND)
   set_tests_properties(install_consumer bullet_example PROPERTIES RESOURCE_LOCK cmake_install_of_the_build)
 endif()
 
-add_test(NAME bash_completion COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/completion_test.sh ${PROJECT_SOURCE_DIR})
+add_test(NAME bash_completion COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/completion_test.sh ${PROJECT_SOURCE_DIR}
+         $<TARGET_FILE:scriptmotion_cli>)
 
 add_test(NAME man_pages COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/man_test.sh $<TARGET_FILE:scriptmotion_cli> ${PROJECT_SOURCE_DIR})
 

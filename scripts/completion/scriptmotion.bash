@@ -1,4 +1,4 @@
-# bash completion for scriptmotion: commands, options, formats, columns and spec files.
+# bash completion for scriptmotion: commands, options, formats, columns (and groups) and spec files.
 # Installed as share/bash-completion/completions/scriptmotion; or: source this file.
 
 _scriptmotion() {
@@ -25,7 +25,7 @@ _scriptmotion() {
         --frame) COMPREPLY=($(compgen -W "world parent" -- "$cur")); return ;;
         --length-unit) COMPREPLY=($(compgen -W "m cm mm in ft" -- "$cur")); return ;;
         --columns)
-            local columns="t px py pz vx vy vz ax ay az qw qx qy qz wx wy wz alphax alphay alphaz s u speed"
+            local columns="t px py pz vx vy vz ax ay az qw qx qy qz wx wy wz alphax alphay alphaz s u speed p v a q w alpha"
             local prefix="${cur%"${cur##*,}"}"
             COMPREPLY=($(compgen -P "$prefix" -W "$columns" -- "${cur##*,}"))
             compopt -o nospace 2>/dev/null
@@ -37,7 +37,7 @@ _scriptmotion() {
     if [[ "$cur" == -* ]]; then
         local options
         case "$command" in
-            eval) options="--dt --rate --samples --at --times --from --to --format --columns --precision --body-frame --body --frame --length-unit --velocity --step --outside -o --output --max-samples --interpolation --tolerance --mesh-size --no-mesh --path-line --up --help" ;;
+            eval) options="--dt --rate --samples --at --times --from --to --format --columns --precision --body-frame --body --frame --length-unit --velocity --step --outside -o --output --max-samples --interpolation --tolerance --mesh-size --no-mesh --path-line --up --verbose --help" ;;
             validate) options="--help" ;;
             diff) options="--abs --rel --columns --help" ;;
             info) options="--json --max-speed --max-accel --max-angular-speed --max-angular-accel --help" ;;

@@ -73,6 +73,13 @@ TEST_CASE("ArgumentError: the library's checks name their parameters, and user t
     CHECK(unknown.message(upper).rfind("<COLUMNS>: unknown column 'columns{columns}' (columns: t, px,", 0) == 0);
     const auto twice = argument_error([] { parse_columns("px,t,px"); });
     CHECK(twice.message(upper) == "<COLUMNS>: column 'px' is given twice");
+    const auto group_twice = argument_error([] { parse_columns("qx,q"); });
+    CHECK(group_twice.message(upper) == "<COLUMNS>: column 'qx' is given twice");
+    const auto typo = argument_error([] { parse_columns("t,alpah"); });
+    CHECK(parameters_of(typo) == std::vector<std::string>{"columns"});
+    CHECK(typo.message(upper) == "<COLUMNS>: unknown column 'alpah' (columns: " + column_names(", ") +
+                                     "; groups: p, v, a, q, w, alpha), did you mean 'alpha'?");
+    CHECK(argument_error([] { parse_columns("t,,px"); }).message(upper).find("did you mean") == std::string::npos);
 
     PlotOptions plot;
     plot.dt = -1;
@@ -96,7 +103,8 @@ TEST_CASE("ArgumentError: the CLI writes each parameter as its flag, texts as be
         {"eval - --dt 0.1 --from 1.5 --to 0.5", "--from 1.5 is after --to 0.5"},
         {"eval - --dt 0.1 --to 3", "--to = 3 is outside the motion's time range [0, 2]"},
         {"eval - --at 0,3", "--at = 3 is outside the motion's time range [0, 2]"},
-        {"eval - --dt 0.1 --columns t,q", "--columns: unknown column 'q' (columns: " + column_names(", ") + ")"},
+        {"eval - --dt 0.1 --columns t,speeed",
+         "--columns: unknown column 'speeed' (columns: " + column_names(", ") + "; groups: p, v, a, q, w, alpha), did you mean 'speed'?"},
         {"plot - --dt 1e-6", "--dt 1e-06 gives 2000001 balls, above the limit of 10000"},
         {"plot - --from 1 --to 0.5", "--from 1 is after --to 0.5"},
     };

@@ -1,4 +1,4 @@
-// Writers (cli.md "Columns", "JSON and JSON Lines"): every format read back by a real parser
+// Writers (scriptmotion(1) COLUMNS, JSON AND JSON LINES): every format read back by a real parser
 // (nlohmann for JSON and JSON Lines, the library's own reader for CSV and TSV) gives exactly
 // the numbers of the CSV; key layout under --columns; -0, non-finite values, precision;
 // byte-identical output from run to run.
@@ -75,7 +75,7 @@ void check_sample(const ordered_json& sample, const OutputTable& csv, std::size_
     for (auto it = sample.begin(); it != sample.end(); ++it, ++position) {
         REQUIRE(position < groups.size());
         const Group& group = groups[position];
-        CHECK(it.key() == group.key);  // the order of cli.md
+        CHECK(it.key() == group.key);  // the order of scriptmotion(1) COLUMNS
         if (group.columns.size() == 1) {
             REQUIRE(it.value().is_number());
             CHECK(it.value().get<double>() == csv_value(csv, row, group.columns[0]));
@@ -207,6 +207,21 @@ TEST_CASE("writers: --columns in json keeps whole groups as arrays and parts as 
         CHECK(back.columns.size() == asked.size());
         for (const Column column : asked) CHECK(back.find(column));
     }
+}
+
+TEST_CASE("writers: --columns takes group names, each standing for its components in order") {
+    std::vector<Column> all_but_t = default_columns();
+    all_but_t.erase(all_but_t.begin());
+    CHECK(parse_columns("p,v,a,q,w,alpha") == all_but_t);
+    CHECK(parse_columns("speed,q,t") == std::vector<Column>{Column::speed, Column::qw, Column::qx, Column::qy, Column::qz, Column::t});
+    const ScratchDir scratch("writers-column-groups");
+    const auto spec = spec_file(scratch);
+    const CommandResult grouped = run_cli("eval " + quoted(spec) + " --samples 3 --columns t,q,alpha,speed");
+    const CommandResult spelled =
+        run_cli("eval " + quoted(spec) + " --samples 3 --columns t,qw,qx,qy,qz,alphax,alphay,alphaz,speed");
+    REQUIRE(grouped.status == 0);
+    CHECK(grouped.out.rfind("t,qw,qx,qy,qz,alphax,alphay,alphaz,speed\n", 0) == 0);
+    CHECK(grouped.out == spelled.out);
 }
 
 TEST_CASE("writers: --precision applies to every number, in every format") {

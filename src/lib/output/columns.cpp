@@ -3,6 +3,8 @@
 #include <scriptmotion/base/error.hpp>
 #include <scriptmotion/base/text_quote.hpp>
 
+#include "spec/edit_distance.hpp"
+
 #include <algorithm>
 #include <array>
 
@@ -24,6 +26,13 @@ constexpr std::array<ColumnGroup, 6> kGroups = {{
 }};
 
 std::size_t index_of(Column column) { return static_cast<std::size_t>(column); }
+
+// "p, v, a, q, w, alpha".
+std::string group_names() {
+    std::string names;
+    for (const ColumnGroup& group : kGroups) names.append(names.empty() ? "" : ", ").append(group.key);
+    return names;
+}
 
 }  // namespace
 
@@ -67,19 +76,29 @@ std::vector<Column> parse_columns(const std::string& list) {
     while (true) {
         const std::size_t end = std::min(list.find(',', begin), list.size());
         const std::string name = list.substr(begin, end - begin);
-        const auto column = find_column(name);
-        if (!column && name == kBodyColumn) {
+        std::vector<Column> named;
+        if (const auto column = find_column(name)) named.push_back(*column);
+        for (const ColumnGroup& group : kGroups)
+            if (name == group.key)
+                for (std::size_t k = 0; k < group.size; ++k) named.push_back(group.component(k));
+        if (named.empty() && name == kBodyColumn) {
             throw ArgumentError({parameter("columns"), ": 'body' is not chosen: a scene's output has it first whenever it "
                                                        "holds several bodies; list the numeric columns only"});
         }
-        if (!column) {
+        if (named.empty()) {
+            std::vector<std::string> candidates(kNames.begin(), kNames.end());
+            for (const ColumnGroup& group : kGroups) candidates.emplace_back(group.key);
+            const auto suggestion = name.empty() ? std::nullopt : closest_name(name, candidates);
             throw ArgumentError({parameter("columns"), ": unknown column " + quote_text(name) + " (columns: " +
-                                                           column_names(", ") + ")"});
+                                                           column_names(", ") + "; groups: " + group_names() + ")" +
+                                                           (suggestion ? ", did you mean '" + *suggestion + "'?" : "")});
         }
-        if (std::find(columns.begin(), columns.end(), *column) != columns.end()) {
-            throw ArgumentError({parameter("columns"), ": column '" + name + "' is given twice"});
+        for (const Column column : named) {
+            if (std::find(columns.begin(), columns.end(), column) != columns.end()) {
+                throw ArgumentError({parameter("columns"), ": column '" + std::string(column_name(column)) + "' is given twice"});
+            }
+            columns.push_back(column);
         }
-        columns.push_back(*column);
         if (end == list.size()) break;
         begin = end + 1;
     }

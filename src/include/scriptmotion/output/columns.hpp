@@ -1,5 +1,5 @@
 #pragma once
-// The column schema (cli.md "Columns"): the columns eval writes, their names, and the vector
+// The column schema (scriptmotion(1) COLUMNS): the columns eval writes, their names, and the vector
 // groups that JSON writes as one array ("p" for px, py, pz). Every writer and the reader of
 // eval's outputs (compare/output_table.hpp) take names and groups from here.
 
@@ -12,7 +12,7 @@
 
 namespace scriptmotion {
 
-/// One output column, in the order of cli.md.
+/// One output column, in the order of scriptmotion(1) COLUMNS.
 enum class Column {
     t, px, py, pz, vx, vy, vz, ax, ay, az, qw, qx, qy, qz, wx, wy, wz, alphax, alphay, alphaz,
     s, u, speed,
@@ -51,10 +51,12 @@ const char* column_name(Column column);
 std::optional<Column> find_column(std::string_view name);
 /// Every column name in order, joined by `separator`: "t, px, ..., speed" for ", ".
 std::string column_names(std::string_view separator);
-/// t through alphaz, in the order of cli.md.
+/// t through alphaz, eval's default.
 std::vector<Column> default_columns();
-/// "t,px,speed" -> columns. Throws ArgumentError (base/error.hpp) "columns: unknown column ...",
-/// "columns: column 'px' is given twice", or for "body", that it is not chosen.
+/// "t,p,speed" -> columns, a group name ("p", "q", ...) standing for its components in order.
+/// Throws ArgumentError (base/error.hpp) "columns: unknown column ..." (with a "did you mean"
+/// when a name is close), "columns: column 'px' is given twice", or for "body", that it is not
+/// chosen.
 std::vector<Column> parse_columns(const std::string& list);
 
 }  // namespace scriptmotion

@@ -137,6 +137,24 @@ Slip run(const Motion& motion, double h, Velocity velocity) {
     return slip;
 }
 
+// `text` as a JSON string, quotes included: " and \ escaped, control characters as \u00XX.
+std::string json_string(const std::string& text) {
+    std::string json = "\"";
+    for (const char c : text) {
+        if (c == '"' || c == '\\') {
+            json += '\\';
+            json += c;
+        } else if (static_cast<unsigned char>(c) < 0x20) {
+            char escape[8];
+            std::snprintf(escape, sizeof escape, "\\u%04x", static_cast<unsigned>(static_cast<unsigned char>(c)));
+            json += escape;
+        } else {
+            json += c;
+        }
+    }
+    return json + "\"";
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -162,9 +180,9 @@ int main(int argc, char** argv) {
             std::snprintf(buffer, sizeof buffer, "%s\"%s\": %s", sep, names[k], slips[k].on_tray ? "true" : "false");
             on += buffer;
         }
-        std::printf("{\"engine\": \"bullet %d (%s)\", \"spec\": \"%s\", \"h\": %g, \"max_slip_mm\": {%s}, "
+        std::printf("{\"engine\": \"bullet %d (%s)\", \"spec\": %s, \"h\": %g, \"max_slip_mm\": {%s}, "
                     "\"final_slip_mm\": {%s}, \"on_tray\": {%s}}\n",
-                    btGetVersion(), sizeof(btScalar) == 8 ? "double" : "float", argv[1], h, max.c_str(), final.c_str(),
+                    btGetVersion(), sizeof(btScalar) == 8 ? "double" : "float", json_string(argv[1]).c_str(), h, max.c_str(), final.c_str(),
                     on.c_str());
     } catch (const std::exception& e) {
         std::fprintf(stderr, "tray_box: %s\n", e.what());

@@ -20,20 +20,11 @@ using namespace scriptmotion::test;
 
 namespace {
 
-const char* const kSpec = R"(scriptmotion: 1
-name: diff_probe
-path:
-  bspline:
-    points: [[0,0,0], [1,2,0], [3,3,1], [4,1,2]]
-timing:
-  constant_speed: {start: 0, duration: 2}
-)";
-
 std::string quoted(const std::filesystem::path& path) { return std::string("'").append(path.string()).append("'"); }
 
 // The test's scratch folder, with spec.yaml in it.
 std::filesystem::path folder(const ScratchDir& scratch) {
-    write_file(scratch / "spec.yaml", kSpec);
+    write_file(scratch / "spec.yaml", kConstantSpeedSpec);
     return scratch.path;
 }
 

@@ -16,6 +16,7 @@
 #include <filesystem>
 #include <limits>
 #include <random>
+#include <string_view>
 
 using namespace scriptmotion;
 using namespace scriptmotion::test;
@@ -185,13 +186,8 @@ TEST_CASE("units: info and plot name the spec's length unit") {
 }
 
 TEST_CASE("units: a spec with units is read; a missing length is metres") {
-    const std::string path = R"(
-path:
-  bspline:
-    points: [[0,0,0], [1,2,0], [3,3,1], [4,1,2]]
-timing:
-  constant_speed: {start: 0, duration: 2}
-)";
+    // kConstantSpeedSpec after its first line "scriptmotion: 1": the units go between.
+    const std::string path = std::string(kConstantSpeedSpec).substr(std::string_view("scriptmotion: 1").size());
     CHECK(motion_from_yaml("scriptmotion: 1\nunits: {length: ft}" + path).length_unit() == LengthUnit::ft);
     CHECK(motion_from_yaml("scriptmotion: 1\nunits: {length: 'in'}" + path).length_unit() == LengthUnit::in);
     CHECK(motion_from_yaml("scriptmotion: 1\nunits: {}" + path).length_unit() == LengthUnit::m);

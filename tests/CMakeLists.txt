@@ -59,24 +59,22 @@ add_test(NAME bash_completion COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/completio
 
 add_test(NAME man_pages COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/man_test.sh $<TARGET_FILE:scriptmotion_cli> ${PROJECT_SOURCE_DIR})
 
-# glTF and GLB output of every example checked by the Khronos glTF-Validator: no error and no
-# warning (tests/gltf/validate_examples.cmake). scripts/test installs the validator pinned by
-# tests/gltf/package-lock.json with npm ci and passes its node_modules; without it the test is
-# not defined.
+# glTF and GLB output of every example (gltf_validator) and every scene (gltf_validator_scenes)
+# checked by the Khronos glTF-Validator: no error and no warning (tests/gltf/validate_specs.cmake).
+# scripts/test installs the validator pinned by tests/gltf/package-lock.json with npm ci and
+# passes its node_modules; without it the tests are not defined.
 set(SCRIPTMOTION_NODE_MODULES "" CACHE PATH "node_modules holding npm's gltf-validator, for the glTF validation test")
 if(SCRIPTMOTION_NODE_MODULES)
   find_program(SCRIPTMOTION_NODE node REQUIRED)
-  add_test(NAME gltf_validator
-    COMMAND ${CMAKE_COMMAND} -DCLI=$<TARGET_FILE:scriptmotion_cli> -DNODE=${SCRIPTMOTION_NODE}
-            -DMODULES=${SCRIPTMOTION_NODE_MODULES} -DSOURCE=${PROJECT_SOURCE_DIR}
-            -DWORK=${CMAKE_CURRENT_BINARY_DIR}/gltf_validator
-            -P ${CMAKE_CURRENT_SOURCE_DIR}/gltf/validate_examples.cmake)
-  # The same for scenes: specs/scenes and tests/gltf/scene_rig.yaml (gltf/validate_scenes.cmake).
-  add_test(NAME gltf_validator_scenes
-    COMMAND ${CMAKE_COMMAND} -DCLI=$<TARGET_FILE:scriptmotion_cli> -DNODE=${SCRIPTMOTION_NODE}
-            -DMODULES=${SCRIPTMOTION_NODE_MODULES} -DSOURCE=${PROJECT_SOURCE_DIR}
-            -DWORK=${CMAKE_CURRENT_BINARY_DIR}/gltf_validator_scenes
-            -P ${CMAKE_CURRENT_SOURCE_DIR}/gltf/validate_scenes.cmake)
+  function(add_gltf_validator_test name suite)
+    add_test(NAME ${name}
+      COMMAND ${CMAKE_COMMAND} -DSUITE=${suite} -DCLI=$<TARGET_FILE:scriptmotion_cli> -DNODE=${SCRIPTMOTION_NODE}
+              -DMODULES=${SCRIPTMOTION_NODE_MODULES} -DSOURCE=${PROJECT_SOURCE_DIR}
+              -DWORK=${CMAKE_CURRENT_BINARY_DIR}/${name}
+              -P ${CMAKE_CURRENT_SOURCE_DIR}/gltf/validate_specs.cmake)
+  endfunction()
+  add_gltf_validator_test(gltf_validator examples)
+  add_gltf_validator_test(gltf_validator_scenes scenes)
 endif()
 
 # `scriptmotion plot`: the figures of the four article examples are valid XML (xmllint, Debian

@@ -1,4 +1,4 @@
-# A camera crane for the glTF tests and the glTF-Validator (tests/gltf/validate_scenes.cmake):
+# A camera crane for the glTF tests and the glTF-Validator (tests/gltf/validate_specs.cmake):
 # a dolly carrying a turning boom, a camera on the boom aimed at a point (look_at with a parent:
 # a root node with its world motion) and a lens on the camera (a child of a look_at node).
 scriptmotion: 1

@@ -1,5 +1,5 @@
 # The turntable rig of issue 19, for the glTF tests and the glTF-Validator (tests/gltf/
-# validate_scenes.cmake): a slider carried by a turning table (a child node with its own
+# validate_specs.cmake): a slider carried by a turning table (a child node with its own
 # motion), a camera aimed at the slider (a root node with its world motion).
 scriptmotion: 1
 name: turntable_rig

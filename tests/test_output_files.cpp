@@ -67,6 +67,7 @@ struct Launch {
     std::optional<rlim_t> file_size_limit;
     std::optional<mode_t> umask;
     std::optional<uid_t> user;          ///< run as this user (and group of the same number); root only
+    fs::path program;                   ///< the tool to run; empty: SCRIPTMOTION_CLI
 };
 
 // One run of the tool; its standard output and error are captured in a scratch folder of its own.
@@ -75,7 +76,7 @@ public:
     explicit Tool(const Args& args, const Launch& launch = {})
         : capture_("output-files-capture-" + std::to_string(counter_++)) {
         write_file(capture_ / "in", "");
-        std::vector<std::string> strings = {SCRIPTMOTION_CLI};
+        std::vector<std::string> strings = {launch.program.empty() ? std::string(SCRIPTMOTION_CLI) : launch.program.string()};
         strings.insert(strings.end(), args.begin(), args.end());
         std::vector<std::string> environment;
         for (char** e = environ; *e; ++e) {
@@ -523,15 +524,44 @@ struct OldTarget {
     std::string old = "the old contents\n";
 };
 
+// Whether `user` may access `path` as `mode` asks (access(2)), the folders above it included:
+// asked by a child that has become that user.
+bool user_may(uid_t user, const fs::path& path, int mode) {
+    const pid_t pid = ::fork();
+    REQUIRE(pid >= 0);
+    if (pid == 0) {
+        if (::setgroups(0, nullptr) != 0 || ::setgid(user) != 0 || ::setuid(user) != 0) ::_exit(2);
+        ::_exit(::access(path.c_str(), mode) == 0 ? 0 : 1);
+    }
+    int raw = 0;
+    REQUIRE(::waitpid(pid, &raw, 0) == pid);
+    return WIFEXITED(raw) && WEXITSTATUS(raw) == 0;
+}
+
 }  // namespace
 
 TEST_CASE("output files: a file that may not be written is not replaced, as with a shell's >") {
     const SpecFolder folder("output-read-only");
     const fs::path out = folder.dir / "out.csv";
     Launch launch;
-    if (::geteuid() == 0) {  // root may write anything: run as nobody, in a folder nobody may write
+    // Root may write anything: the tool runs as nobody, in a folder nobody may write. The build's
+    // tool may lie in a folder nobody cannot enter (a clone in a 0700 folder): nobody runs a copy
+    // in the scratch folder (the library is linked in statically; the rest is in system folders).
+    const ScratchDir tool_copy("output-read-only-tool");
+    if (::geteuid() == 0) {
         launch.user = 65534;
+        launch.program = tool_copy / "scriptmotion";
+        fs::copy_file(SCRIPTMOTION_CLI, launch.program);
+        REQUIRE(::chmod(tool_copy.path.c_str(), 0755) == 0);
+        REQUIRE(::chmod(launch.program.c_str(), 0755) == 0);
         REQUIRE(::chmod(folder.dir.path.c_str(), 0777) == 0);
+        REQUIRE(::chmod(folder.spec().c_str(), 0644) == 0);
+        if (!user_may(*launch.user, launch.program, X_OK) || !user_may(*launch.user, folder.spec(), R_OK) ||
+            !user_may(*launch.user, folder.dir.path, W_OK | X_OK)) {
+            MESSAGE("skipped: run as root, the case runs the tool as nobody (uid 65534), who cannot reach the "
+                    "temporary folder " << fs::temp_directory_path() << "; set TMPDIR to a folder every user may enter");
+            return;
+        }
     }
     for (const mode_t mode : {0444, 0644}) {
         CAPTURE(mode);

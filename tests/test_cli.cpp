@@ -95,7 +95,7 @@ TEST_CASE("cli: a spec on standard input is named <stdin>") {
     CHECK(bad.err == "<stdin>:1:15: error: scriptmotion: expected the format version, the integer 1, found '2'\n");
 }
 
-TEST_CASE("cli: eval samples per cli.md: --dt includes t1 within 1e-9 dt, --samples ends exactly") {
+TEST_CASE("cli: eval samples per scriptmotion(1): --dt includes t1 within 1e-9 dt, --samples ends exactly") {
     const std::string spec = example("03_advanced_constant_speed.yaml");  // time range [1, 7]
     const auto dt = csv_numbers(run_cli("eval " + spec + " --dt 0.1 --columns t").out);
     REQUIRE(dt.size() == 61);

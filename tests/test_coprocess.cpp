@@ -1,4 +1,4 @@
-// `eval --times -` as a co-process (cli.md): a real child process, driven through pipes, gets
+// `eval --times -` as a co-process (scriptmotion(1) CO-PROCESS MODE): a real child process, driven through pipes, gets
 // one time, answers it, and only then gets the next. Each read has a timeout, so output held
 // back until end of input makes the test fail instead of hang.
 

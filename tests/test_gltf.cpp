@@ -1,4 +1,4 @@
-// glTF and GLB output (cli.md "glTF", math.md section 4): files written by the command line are
+// glTF and GLB output (scriptmotion(1) "glTF options"): files written by the command line are
 // read back (nlohmann for the JSON, a base64 decoder and a GLB chunk reader of our own), the
 // viewer's curve is evaluated with an independent implementation of the glTF 2.0 formulas
 // (Appendix C: cubic Hermite with tangents scaled by the key interval, then normalised for

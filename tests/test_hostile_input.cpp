@@ -1,4 +1,4 @@
-// Hostile input: none of it may crash, hang, or cost memory out of proportion (cli.md).
+// Hostile input: none of it may crash, hang, or cost memory out of proportion (scriptmotion(1) LIMITS).
 // Each case must end with exit status 2 or 3 and a one-line message.
 
 #include "test_support.hpp"

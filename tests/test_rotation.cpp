@@ -828,7 +828,7 @@ TEST_CASE("rotation: golden file of example 10 (follow_path) agrees with the fra
         const Vec3 tangent = unit(v);
         worst_frame = std::max({worst_frame, norm(rotate(q, forward) - tangent),
                                 norm(rotate(q, body_up) - unit(up - tangent * dot(up, tangent)))});
-        // math.md 3.5: omega = [v x a + (u.v)(u.(v x a)) v / |u x v|^2] / |v|^2, from the linear columns only.
+        // The follow_path rates: omega = [v x a + (u.v)(u.(v x a)) v / |u x v|^2] / |v|^2, from the linear columns only.
         const Vec3 va = cross(v, a), uv = cross(up, v);
         const Vec3 expected = (va + v * (dot(up, v) * dot(up, va) / dot(uv, uv))) / dot(v, v);
         worst_omega = std::max(worst_omega, norm(w - expected) / std::max(1.0, norm(expected)));

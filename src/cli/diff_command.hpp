@@ -1,5 +1,5 @@
 #pragma once
-// `scriptmotion diff A B`: compare two outputs of eval column by column (cli.md).
+// `scriptmotion diff A B`: compare two outputs of eval column by column (scriptmotion(1) diff).
 
 #include <CLI/CLI.hpp>
 

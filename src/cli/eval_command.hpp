@@ -1,5 +1,5 @@
 #pragma once
-// `scriptmotion eval SPEC`: sample Y(t) and write it (cli.md).
+// `scriptmotion eval SPEC`: sample Y(t) and write it (scriptmotion(1) eval).
 
 #include <CLI/CLI.hpp>
 
@@ -25,7 +25,7 @@ struct EvalOptions {
     std::string body;          ///< a scene: only this body (scriptmotion(1) SCENES); empty: every body
     std::string frame;         ///< a scene: world or parent; empty: world (refused for one body when given)
     double max_samples = 1e8;  ///< refuse larger requests (they would run for hours)
-    // glTF and GLB only (cli.md "glTF")
+    // glTF and GLB only (scriptmotion(1) "glTF options")
     std::optional<double> tolerance;    ///< choose the keys adaptively instead of a sampling option
     std::optional<double> mesh_size;    ///< longest edge of the body's box
     bool no_mesh = false, path_line = false, verbose = false;

@@ -1,5 +1,5 @@
 #pragma once
-// Exit statuses (cli.md) and the failures the commands map to them.
+// Exit statuses (scriptmotion(1) EXIT STATUS) and the failures the commands map to them.
 
 #include <stdexcept>
 

@@ -1,5 +1,6 @@
 #pragma once
-// Where the CLI turns what the commands throw into a message and an exit status (cli.md), and
+// Where the CLI turns what the commands throw into a message and an exit status (scriptmotion(1)
+// EXIT STATUS), and
 // names the library's parameters as its own flags.
 
 #include <iosfwd>

@@ -1,5 +1,5 @@
 // scriptmotion: the command line over the library. Parses options, runs one command and
-// maps failures to exit statuses (cli.md): 2 for bad usage or a bad spec, 3 for I/O.
+// maps failures to exit statuses (scriptmotion(1) EXIT STATUS): 2 for bad usage or a bad spec, 3 for I/O.
 #include "diff_command.hpp"
 #include "eval_command.hpp"
 #include "exit_codes.hpp"

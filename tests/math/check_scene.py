@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Numeric check of tests/math/scene_math.md: the composed state of a body carried by another
 (compose), its inverse (relative), a grandchild, and the look_at rates (T = d/|d| fed to the
-follow_path frame of math.md 3.5 with speed 1), at 50 digits with mpmath, independent of the
+follow_path frame of src/lib/rotation/follow_path.cpp with speed 1), at 50 digits with mpmath, independent of the
 C++ code.
 
 Every input state (a parent's or a child's r, v, a, q, omega, alpha) comes from smooth test
@@ -151,7 +151,7 @@ def fd_state(position, orientation, t, h):
     return dict(v=v, a=a, w=w, alpha=al)
 
 
-# --- the formulas under test (scene_math.md; composition.hpp, look_at.cpp, math.md 3.5) ---------
+# --- the formulas under test (scene_math.md; composition.hpp, look_at.cpp, follow_path.cpp) ---
 def compose(p, c):
     d = rot(p["q"], c["r"])
     carried = rot(p["q"], c["v"])   # R v_c
@@ -186,7 +186,7 @@ def aim_derivatives(d, d1, d2):
 
 
 def follow_rates(u, T, K, K1):
-    """math.md 3.5: Omega and Omega' of the frame [T, u x T/sigma, T x e2] per unit of T's parameter."""
+    """follow_path.cpp: Omega and Omega' of the frame [T, u x T/sigma, T x e2] per unit of T's parameter."""
     uxt = cross(u, T)
     s2 = dot(uxt, uxt)
     tk = cross(T, K)
@@ -298,7 +298,7 @@ def look_at_checks(rng):
     if worst_t > mp.mpf("1e-30"):
         FAILURES.append(f"T', T'': {mp.nstr(worst_t, 3)}")
     print(f"look_at: aim error |R(q) forward x T|: worst {mp.nstr(worst_aim, 3)}")
-    report("look_at: Omega, Omega' of math.md 3.5 with T = d/|d| (not an arc-length tangent), 3 axis sets x 3 times",
+    report("look_at: Omega, Omega' of follow_path.cpp with T = d/|d| (not an arc-length tangent), 3 axis sets x 3 times",
            worst)
 
 

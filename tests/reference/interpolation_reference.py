@@ -2,7 +2,7 @@
 """Independent reference values for tests/test_interpolation.cpp, computed with scipy.
 
 Each case is a spec (written here, numbers as shortest round-trip repr) and the values the
-definitions of spec-format.md give for it, computed without any of scriptmotion's code:
+definitions of scriptmotion-spec(5) give for it, computed without any of scriptmotion's code:
 
   path.through      scipy.interpolate.CubicSpline(u, p, bc_type='natural' | 'periodic') per
                     coordinate, u from the parameterization rule of the spec

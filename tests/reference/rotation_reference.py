@@ -10,7 +10,7 @@ Cases, each a spec (numbers as shortest round-trip repr) and samples of q, omega
               alpha are 4th-order finite differences of it at h = 1e-12 (omega = 2 q' q*,
               alpha = 2 vec(q'' q* + q' q'*)): no closed form is used.
   follow_*    rotation.follow_path on check_follow.py's random motion (seed 5), parameters
-              rounded to doubles: q from the frame [T, e2, e3] of math.md 3.5 and omega,
+              rounded to doubles: q from the frame [T, e2, e3] of follow_path and omega,
               alpha from its closed form at 50 digits (verified there against finite
               differences of R(t) to 1e-26).
 
@@ -53,7 +53,7 @@ def vec_text(v):
 
 
 def kks_q(knots, q0, steps, t):
-    """q(t) = q_0 prod_i exp(omega_i Btilde_i(t)) at mpmath precision (math.md 3.1)."""
+    """q(t) = q_0 prod_i exp(omega_i Btilde_i(t)) at mpmath precision."""
     span = find_span(knots, P, t)
     N = ders_basis(knots, P, span, t, 0)[0]          # N_{span-3+j}, j = 0..3
     n = len(steps)

@@ -1,3 +1,13 @@
+// The arc length's method (curve/arclength.hpp). Each polynomial piece is split into panels
+// until the Chebyshev interpolant of the speed |C'| on a panel has a tail below 1e-15 of its
+// magnitude; the panel stores the Chebyshev series of the antiderivative. Each panel's s range
+// is cut into segments, on each of which a polynomial in s is fitted to roots of the panel's
+// series found to double-double precision (Newton's method in double, kept inside a bracket by
+// bisection, then one Newton step in double-double) and verified against such roots between its
+// nodes to be within rounding of U; a segment is halved until it is. locate() then costs one
+// polynomial (Estrin's scheme) and no root finding. Where no fit is good enough the polynomial
+// is the start of Newton's method instead.
+
 #include <scriptmotion/curve/arclength.hpp>
 
 #include "curve/arclength_layout.hpp"

@@ -9,8 +9,8 @@
 
 namespace scriptmotion {
 
-/// Checks degree, control point count and knot vector of a B-spline spec (spec-format.md,
-/// "Degrees" and "Knots") and returns the knots, defaulting to clamped uniform ones.
+/// Checks degree, control point count and knot vector of a B-spline spec (scriptmotion-spec(5)
+/// PATH) and returns the knots, defaulting to clamped uniform ones.
 std::vector<double> checked_knots(int degree, std::size_t point_count, const std::vector<double>& knots,
                                   const std::string& key, const SourceMap& source, Diagnostics& warnings);
 

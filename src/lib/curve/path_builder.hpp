@@ -13,7 +13,7 @@
 
 namespace scriptmotion {
 
-/// |dC/dx| on a piece of the path: its extremes, exact (math.md 2.3), in long double so that
+/// |dC/dx| on a piece of the path: its extremes, exact (curve/polynomial.hpp), in long double so that
 /// their squares and cubes neither overflow nor underflow.
 struct PieceSpeeds {
     long double smallest = 0, largest = 0;
@@ -40,7 +40,8 @@ CheckedPath build_through_path(const std::vector<Vec3>& points, Parameterization
                                const std::string& key, const std::function<std::string(std::size_t)>& point_key,
                                const SourceMap& source, Diagnostics& warnings);
 
-/// Cusps, near cusps and stops of the path: exact minimum of |C'| on every piece (math.md 2.3).
+/// Cusps, near cusps and stops of the path: exact minimum of |C'| on every piece
+/// (scriptmotion-spec(5) PATH).
 /// Pieces of zero length are removed (with a warning). `key` names the list of points in
 /// messages, e.g. "path.bspline.points". Returns the extremes of |dC/dx| on each piece kept,
 /// the same as path_piece_speeds(path) afterwards.

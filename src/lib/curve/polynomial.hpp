@@ -1,6 +1,6 @@
 #pragma once
 // Dense polynomials of small degree for build-time checks: exact extrema of |C'|^2 and t'(v)
-// on a piece (math.md 2.3, generalised to any degree). Roots are isolated by recursion on the
+// on a piece, of any degree. Roots are isolated by recursion on the
 // derivative (between consecutive critical points a polynomial is monotone) and then bisected
 // to full precision, so none is missed, unlike sampling.
 

@@ -83,7 +83,7 @@ template <int D, bool CurvatureDerivative>
     frame.tangent = d1 * (n * r2);  // 1/n = n/n^2
     frame.curvature = (d2 - d1 * g) * r2;
     if constexpr (CurvatureDerivative) {
-        // dK/ds = C'''U'^3 + 3C''U'U'' + C'U''' (math.md 1.1) in the piece's own x, with
+        // dK/ds = C'''U'^3 + 3C''U'U'' + C'U''' in the piece's own x, with
         // n = |C'|: [C''' - 3g C'' + T (4g^2 n^2 - |C''|^2 - C'.C''') / n] / n^3.
         const Vec3 d3 = vec(jet.d3);
         frame.curvature_derivative =

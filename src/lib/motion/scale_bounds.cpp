@@ -31,7 +31,7 @@ std::array<Real, 4> derivative_bounds(const std::array<Real, kMaxDegree + 1>& c,
 }
 
 // The largest |p^(d)(x)| on [0, 1] for d = 0 .. 3: at an end or a root of p^(d+1), found
-// exactly (math.md 2.3's way), in long double. Infinite when a coefficient is not finite.
+// exactly (curve/polynomial.hpp), in long double. Infinite when a coefficient is not finite.
 std::array<Real, 4> largest_derivatives(Polynomial p) {
     std::array<Real, 4> out{};
     bool finite = true;
@@ -85,7 +85,7 @@ TimingRates timing_rates(const PolynomialPiece<2>& piece) {
 // the largest |dK/ds| = |C''' - 3g C'' + T (4g^2 |C'|^2 - |C''|^2 - C'.C''') / |C'|| / |C'|^3
 // with |g| = |C'.C''| / |C'|^2 <= |C''| / |C'| (motion.cpp), per piece with
 // |C'| >= max(min |C'|, 1e-12 max |C'|): nearer a stop of the parameterisation than that the
-// piece is straight (math.md 2.1), where K is 0.
+// piece is straight, where K is 0.
 struct PathBends {
     Real curvature = 0, curvature_derivative = 0;
 };
@@ -110,7 +110,7 @@ PathBends path_bends(const PiecewisePolynomial<3>& path, const std::vector<Piece
 }
 
 // How near the tangent may come to the up direction where the follow_path frame is defined
-// (check_follow_path refuses 1e-6 rad): the roll terms of math.md 3.5 go as 1/sin of it.
+// (check_follow_path refuses 1e-6 rad): the roll terms of its rates (follow_path.cpp) go as 1/sin of it.
 constexpr Real kSmallestSine = 1e-6L;
 
 }  // namespace
@@ -163,7 +163,7 @@ void check_motion_rates(const PiecewisePolynomial<3>& path, const std::vector<Pi
                                       (large ? "larger" : "smaller") + " length units");
         }
     }
-    // math.md 3.5 with |u.T| <= 1, |u.(T x K)| <= |K| sigma and sigma >= kSmallestSine:
+    // The rates of follow_path.cpp with |u.T| <= 1, |u.(T x K)| <= |K| sigma and sigma >= kSmallestSine:
     // |Omega| <= k (1 + 1/sigma), |Omega'| <= K' + (2k^2 + K')/sigma + 2k^2/sigma^2.
     const Real k = bends.curvature, dk = bends.curvature_derivative, sigma = kSmallestSine;
     const Real omega = k * (1 + 1 / sigma), omega_derivative = dk + (2 * k * k + dk) / sigma + 2 * k * k / (sigma * sigma);

@@ -36,11 +36,12 @@ FollowPathFrame::FollowPathFrame(const Vec3& forward, const Vec3& up) : FollowPa
 FollowPathFrame::FollowPathFrame(const Vec3& forward, const Vec3& up, const Vec3& body_up)
     : forward_(unit(forward)), up_(unit(up)) {
     const Vec3 w = unit(body_up);
-    body_up_ = unit(w - forward_ * dot(w, forward_));  // spec-format.md: b = normalise(w - (w.f) f)
+    body_up_ = unit(w - forward_ * dot(w, forward_));  // scriptmotion-spec(5) ROTATION: b = normalise(w - (w.f) f)
     body_inverse_ = conjugate(from_columns(forward_, cross(body_up_, forward_), body_up_));
 }
 
-// math.md 3.5 (verified by check_follow.py): the world frame [T, e2, e3] with e2 = u x T / sigma,
+// The rates (checked by tests/test_rotation.cpp against tests/reference/rotation_reference.py,
+// 50 digits): the world frame [T, e2, e3] with e2 = u x T / sigma,
 // e3 = T x e2 = U, sigma = |u x T|, turns per unit arc length at
 //   Omega  = T x K + rho T,                 rho  = (u.T)(u.(T x K)) / sigma^2,
 //   Omega' = T x K' + rho' T + rho K,       rho' = [(u.K)(u.(T x K)) + (u.T)(u.(T x K'))] / sigma^2

@@ -32,7 +32,7 @@ Polynomial scaled(Polynomial p, double k) {
 }
 
 // The x in [0, 1] where the tangent of the piece is within theta of +-up: where
-// P(x) = |up x C'(x)|^2 - sin^2(theta) |C'(x)|^2 <= 0 (math.md 3.5, with 2.3's exact root isolation).
+// P(x) = |up x C'(x)|^2 - sin^2(theta) |C'(x)|^2 <= 0 (roots isolated exactly: curve/polynomial.hpp).
 std::vector<Range> near_up(const PolynomialPiece<3>& piece, const Vec3& up, double sin2) {
     Polynomial d[3];
     for (int i = 0; i < 3; ++i) d[i] = coordinate(piece, i).derivative();

@@ -96,7 +96,7 @@ struct Newton {
     int iterations = 0;
 };
 
-constexpr double kTolerance = 1e-13;  // max |F_k| [rad] (math.md 3.3)
+constexpr double kTolerance = 1e-13;  // max |F_k| [rad]
 
 // What is left of the work limit, in key iterations (one Newton iteration on m keys costs m).
 struct WorkLeft {
@@ -104,7 +104,7 @@ struct WorkLeft {
     bool exhausted = false;
 };
 
-// Newton with backtracking on max |F| (math.md 3.3), then up to two polishing steps.
+// Newton with backtracking on max |F|, then up to two polishing steps.
 Newton newton(const KeyEquations& equations, std::vector<Vec3> x, int max_iterations, double tolerance, WorkLeft& work) {
     const std::size_t m = equations.size();
     std::vector<Vec3> f(m), trial_f(m), step(m), trial(m), rhs(m);
@@ -189,7 +189,7 @@ KeyEquations::KeyEquations(const std::vector<double>& times, const std::vector<Q
     knots_.assign(4, times.front());
     for (std::size_t k = 1; k < m; ++k) knots_.push_back(times[k]);
     knots_.insert(knots_.end(), 4, times.back());
-    // math.md 3.3: omega(T_0) = (6 / h_1) q_0 omega_1 q_0*, so omega_1 = (h_1 / 6) p_0* W_0 p_0; likewise at the end.
+    // omega(T_0) = (6 / h_1) q_0 omega_1 q_0*, so omega_1 = (h_1 / 6) p_0* W_0 p_0; likewise at the end.
     first_step_ = rotate(conjugate(keys.front()), start_angular_velocity) * ((times[1] - times[0]) / 6);
     last_step_ = rotate(conjugate(keys.back()), end_angular_velocity) * ((times[m] - times[m - 1]) / 6);
 
@@ -342,7 +342,7 @@ bool solve_block_tridiagonal(const std::vector<std::array<Mat3, 3>>& blocks, con
 RotationFit fit_rotation_keys(const std::vector<double>& times, const std::vector<Quat>& keys,
                               const Vec3& start_angular_velocity, const Vec3& end_angular_velocity,
                               double max_key_iterations) {
-    // Unit keys, each on the hemisphere of the one before: every key step the short way round (math.md 3.4).
+    // Unit keys, each on the hemisphere of the one before: every key step the short way round.
     std::vector<Quat> aligned;
     for (const Quat& key : keys) {
         Quat q = normalized(key);
@@ -351,14 +351,14 @@ RotationFit fit_rotation_keys(const std::vector<double>& times, const std::vecto
     }
     const KeyEquations equations(times, aligned, start_angular_velocity, end_angular_velocity);
     RotationFit fit;
-    // Plain Newton first (math.md 3.3 recommends ~30 iterations), then continuation.
+    // Plain Newton first (30 iterations), then continuation.
     WorkLeft work{max_key_iterations};
     Newton result = newton(equations, equations.initial_guess(), 30, kTolerance, work);
     fit.iterations = result.iterations;
     auto solved = [&] { return result.residual < kTolerance; };
     if (!solved()) {
         fit.continuation = true;
-        // math.md 3.3: scale every key-to-key rotation by lambda = 0 .. 1 (lambda = 0: all keys
+        // Continuation: scale every key-to-key rotation by lambda = 0 .. 1 (lambda = 0: all keys
         // equal, x = 0 nearly solves it), warm-starting each solve from the last.
         auto rotations = [&](const std::vector<double>& at) {
             return [&, at](double lambda) {

@@ -1,5 +1,5 @@
 #pragma once
-// The local key equations of math.md 3.3 for a KKS curve through key orientations, with their
+// The local key equations for a KKS curve through key orientations, with their
 // analytic block-tridiagonal Jacobian. fit_rotation_keys() (rotation.hpp) solves them; this
 // header exists so that the tests can check the Jacobian against finite differences.
 
@@ -39,7 +39,7 @@ public:
     void residual(const std::vector<Vec3>& x, std::vector<Vec3>& f) const;
     /// dF_k/dx_j for j = k-1, k, k+1 (blocks[k][j - k + 1]; blocks outside the range are zero).
     void jacobian(const std::vector<Vec3>& x, std::vector<std::array<Mat3, 3>>& blocks) const;
-    /// The slerp-polyline guess at the Greville abscissae (math.md 3.3).
+    /// The slerp-polyline guess at the Greville abscissae.
     std::vector<Vec3> initial_guess() const;
     /// The curve for the unknowns x.
     QuaternionSpline spline(const std::vector<Vec3>& x) const;

@@ -38,7 +38,7 @@ QuaternionSpline::QuaternionSpline(std::vector<double> knots, const Quat& start,
     for (const Vec3& step : steps_) controls_.push_back(normalized(controls_.back() * quat_exp(step)));
 }
 
-// math.md 3.2: with P_i = q_{r-3} A_{r-2} ... A_i and w_i = P_i omega_i P_i*,
+// Kim, Kim & Shin's closed forms: with P_i = q_{r-3} A_{r-2} ... A_i and w_i = P_i omega_i P_i*,
 // omega = sum 2 Btilde_i' w_i, alpha = sum 2 Btilde_i'' w_i + sum_{j<i} (2 Btilde_j')(2 Btilde_i') w_j x w_i.
 RotationState QuaternionSpline::at(double t, bool left) const {
     t = std::clamp(t, begin(), end());

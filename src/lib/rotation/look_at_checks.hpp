@@ -1,6 +1,6 @@
 #pragma once
-// The build-time check of a look_at rotation over a whole time range (spec-format.md /
-// scriptmotion-spec(5) "look_at"): a target at the body's position, or an aim parallel to up,
+// The build-time check of a look_at rotation over a whole time range (scriptmotion-spec(5)
+// ROTATION, look_at): a target at the body's position, or an aim parallel to up,
 // leaves the frame undefined and is refused with the first time it happens.
 
 #include <scriptmotion/base/error.hpp>

@@ -4,7 +4,7 @@
 
 namespace scriptmotion {
 
-// Half-angle convention of Kim, Kim & Shin (math.md 3): exp(v) turns by 2|v|.
+// Half-angle convention of Kim, Kim & Shin: exp(v) turns by 2|v|.
 Quat quat_exp(const Vec3& v) {
     const double angle = norm(v);
     if (angle == 0) return {};

@@ -38,7 +38,7 @@ Quat unit_quaternion(const Quat& q, const std::string& key, const SourceMap& sou
     return scaled * (1 / norm(scaled));
 }
 
-// A key orientation as a unit quaternion: q normalised, or axis + angle (spec-format.md).
+// A key orientation as a unit quaternion: q normalised, or axis + angle (scriptmotion-spec(5) ROTATION).
 Quat key_orientation(const OrientationSpec& o, const std::string& key, const SourceMap& source) {
     if (o.q) return unit_quaternion(*o.q, key + ".q", source);
     const Vec3 axis = o.axis.value_or(Vec3{});
@@ -108,7 +108,7 @@ QuaternionSpline through(const std::vector<Key>& keys, const std::string& list_k
         times.push_back(keys[i].t);
         orientations.push_back(keys[i].q);
         if (i == 0) continue;
-        const double step = rotation_angle(keys[i - 1].q, keys[i].q);  // the short way round (math.md 3.4)
+        const double step = rotation_angle(keys[i - 1].q, keys[i].q);  // the short way round
         if (step > 170 * kDegree) {
             warnings.push_back(source.diagnose(
                 Severity::warning, keys[i].path,

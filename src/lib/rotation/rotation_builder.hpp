@@ -1,6 +1,6 @@
 #pragma once
 // The rotation step of build_motion(): the `rotation` section (or the orientations of `keys`)
-// checked against spec-format.md and turned into the curve that Motion::at() evaluates.
+// checked against scriptmotion-spec(5) ROTATION and turned into the curve that Motion::at() evaluates.
 
 #include <scriptmotion/base/error.hpp>
 #include <scriptmotion/curve/arclength.hpp>
@@ -12,7 +12,7 @@
 
 namespace scriptmotion {
 
-/// Checks the rotation rules of spec-format.md and builds the rotation, one case per form. The linear motion is
+/// Checks the rotation rules of scriptmotion-spec(5) ROTATION and builds the rotation, one case per form. The linear motion is
 /// needed for the time range (through) and for the tangent along the travelled path
 /// (follow_path). Orientations on every key of `keys` define rotation.through at the key times
 /// (the keys part of build_motion has already rejected partial or doubled orientations).
@@ -23,7 +23,7 @@ Rotation build_rotation(const Spec& spec, const ArcLength& arc_length, const Tim
 /// The aim frame of rotation.look_at: forward and up checked as follow_path's. Throws SpecError.
 LookAtFrame look_at_frame(const RotationSpec& rotation, const SourceMap& source);
 
-/// follow_path's exact check (math.md 3.5): over the part of the path travelled in the time
+/// follow_path's exact check (scriptmotion-spec(5) ROTATION): over the part of the path travelled in the time
 /// range, the first time the tangent comes within 1e-6 rad of +-up is an error and within 5
 /// degrees a warning. The set where it does is found per piece from the roots of the
 /// polynomial |up x C'|^2 - sin^2(theta) |C'|^2, and the first time the body reaches it from

@@ -1,4 +1,4 @@
-// YamlTree -> Spec: the shape and types of spec-format.md, every key path's position recorded
+// YamlTree -> Spec: the shape and types of scriptmotion-spec(5), every key path's position recorded
 // in the SourceMap. Rules about values (counts, monotonicity, ranges) belong to build_motion.
 
 #include <scriptmotion/base/number_format.hpp>

@@ -2,7 +2,7 @@
 // A parsed YAML document as a flat tree of nodes with their positions, independent of the
 // YAML library (spec_yaml.cpp fills it; spec_reader.cpp walks it). Aliases stay references
 // to their anchored node, so an alias bomb costs memory only in proportion to its text;
-// the expanded size is bounded when the tree is built (spec-format.md, "Precise rules").
+// the expanded size is bounded when the tree is built (scriptmotion-spec(5) YAML RULES).
 
 #include <scriptmotion/base/error.hpp>
 

@@ -122,7 +122,7 @@ void check_time_scale(const PiecewisePolynomial<2>& curve, const PieceNames& nam
     }
 }
 
-// The article's "physically meaningful" rule, exactly per piece: min t'(v) > 0 (math.md 2.2),
+// The article's "physically meaningful" rule, exactly per piece: min t'(v) > 0 (scriptmotion-spec(5) TIMING),
 // and s(v) within [0, length] (1e-9 x length of slack) unless the path is closed; the extremes
 // of s and of ds/dv are found exactly as the roots of their derivatives.
 void check_velocity_curve(const PiecewisePolynomial<2>& curve, double length, bool closed_path,

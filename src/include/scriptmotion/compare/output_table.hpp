@@ -1,11 +1,11 @@
 #pragma once
-// Outputs of `scriptmotion eval` read back, and compared column by column (cli.md
-// "scriptmotion diff"): what `diff` does, for a program that keeps its own golden trajectories.
+// Outputs of `scriptmotion eval` read back, and compared column by column (scriptmotion(1)
+// diff): what `diff` does, for a program that keeps its own golden trajectories.
 //
 // The format is told from the content: a first non-blank character `{` is JSON (a document
 // whose first key is one of "scriptmotion", "name", "t0", "t1", "samples") or else JSON Lines;
 // anything else is CSV, or TSV when the header line holds a tab. Column names are those of
-// cli.md; in JSON the arrays "p", "v", "a", "w", "alpha" (x, y, z) and "q" (w, x, y, z) stand
+// scriptmotion(1) COLUMNS; in JSON the arrays "p", "v", "a", "w", "alpha" (x, y, z) and "q" (w, x, y, z) stand
 // for their components. Numbers are read exactly (a JSON null or a CSV "nan" reads as NaN).
 // A scene's output has a `body` column (CSV/TSV header cell, JSON key, npy '<Un' field) naming
 // each row's body: it is read as text, kept apart from the numeric columns.

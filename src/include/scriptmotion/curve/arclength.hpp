@@ -1,22 +1,13 @@
 #pragma once
 // Arc length S(u) of a 3-D piecewise polynomial path and its inverse U(s).
 //
-// S is integrated once, at build time, on adaptive panels: each polynomial piece is split
-// until the Chebyshev interpolant of the speed |C'| on a panel has a tail below 1e-15 of its
-// magnitude, and the panel stores the Chebyshev series of the antiderivative (the article's
-// eq. 1.4.16, corrected per the errata: the integral runs per segment in the local variable).
-// U(s) = S^-1(s) is the root of S(u) = s (article 1.4.22; errata 1.4.31: dU/ds = 1 / |C'(U(s))|).
-// Each panel's s range is cut into segments, on each of which a polynomial in s is fitted to
-// roots of the panel's series found to double-double precision (Newton's method in double, kept
-// inside a bracket by bisection, then one Newton step in double-double) and verified against
-// such roots between its nodes to be within rounding of U; a segment is halved until it is.
-// locate() then costs one polynomial (Estrin's scheme) and no root finding. Where no fit is
-// good enough the polynomial is the start of Newton's method instead. The roots are those of
-// the series that at() evaluates, so S(U(s)) = s to rounding for the S the library reports.
-// The fits cost nearly all of the set-up, so a panel's are built on its first lookup (safe
-// from any number of threads: the built fits are the same bits whoever builds them), or all
-// at once by prepare(). Sequential lookups pass an ArcLengthHint, so that the segment is found
-// without a search.
+// S is integrated once, at build time, to 1e-15 of its magnitude (the article's eq. 1.4.16, as
+// corrected in its errata: per segment, in the local variable). U(s) = S^-1(s) (article 1.4.22;
+// dU/ds = 1 / |C'(U(s))|) is evaluated from fits verified to be within rounding of the roots of
+// S(u) = s, so S(U(s)) = s to rounding for the S the library reports. The fits cost nearly all
+// of the set-up, so a panel's are built on its first lookup (safe from any number of threads:
+// the built fits are the same bits whoever builds them), or all at once by prepare().
+// Sequential lookups pass an ArcLengthHint, so that the segment is found without a search.
 
 #include <scriptmotion/curve/piecewise.hpp>
 

@@ -1,23 +1,19 @@
 #pragma once
 // The scripted motion function Y(t) = {r, v, a, q, omega, alpha} of one body.
 //
-// build_motion() (build_motion.hpp) checks every rule of the spec (spec-format.md) and precomputes all that
-// sampling needs; the result is immutable. Motion::at() never fails: a time outside
-// [start_time(), end_time()] is clamped. The inverse arc length's fits are built per panel on
-// the first lookup there (thread-safe, the same bits in any order); after prepare(), which
-// builds them all at once on every core, at() never allocates either: a simulator calls it at
-// start-up. Where a quantity jumps (the acceleration at a
-// knot of a degree-2 path, say) at() returns the limit from the right, except at end_time()
-// where it returns the limit from the left.
+// build_motion() (build_motion.hpp) checks every rule of the spec (scriptmotion-spec(5)) and
+// precomputes all that sampling needs; the result is immutable. Motion::at() never fails: a
+// time outside [start_time(), end_time()] is clamped. After prepare(), which builds the inverse
+// arc length's fits on every core (else each is built on first use, thread-safely, the same
+// bits in any order), at() never allocates: a simulator calls it at start-up. Where a quantity
+// jumps (the acceleration at a knot of a degree-2 path, say) at() returns the limit from the
+// right, except at end_time() where it returns the limit from the left. at() returns q with
+// either sign; Sampler (sampling.hpp) makes the sign continuous.
 //
-// Linear motion: r = C(U(S(t))) (article eq. 1.4.10), v = T S', a = T S'' + K S'^2 (the
-// Frenet form of eq. 1.4.12, math.md 1.1), T the unit tangent, K = dT/ds the curvature vector.
-//
-// Rotation (rotation.hpp; w, x, y, z, world frame, q' = omega q / 2): fixed; through, the C2
-// KKS curve through key orientations; or follow_path, the frame of math.md 3.5, whose
-// omega = Omega(s) S' and alpha = Omega'(s) S'^2 + Omega(s) S'' need dK/ds, so C''' of the
-// path: with a cubic path alpha is continuous between the path's knots and may jump at them.
-// at() returns q with either sign; Sampler (sampling.hpp) makes the sign continuous.
+// r = C(U(S(t))) (the article's eq. 1.4.10), v = T S', a = T S'' + K S'^2, T the unit tangent,
+// K = dT/ds the curvature vector. The rotation (rotation.hpp; w, x, y, z, world frame,
+// q' = omega q / 2) is fixed, through key orientations, or follow_path, whose alpha needs C'''
+// of the path: with a cubic path it is continuous between the path's knots and may jump at them.
 
 #include <scriptmotion/base/error.hpp>
 #include <scriptmotion/base/math.hpp>

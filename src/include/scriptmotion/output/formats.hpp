@@ -1,5 +1,5 @@
 #pragma once
-// The output formats of eval, one row each (cli.md "Output formats"): the name given to
+// The output formats of eval, one row each (scriptmotion(1) eval, --format): the name given to
 // --format, the extensions of -o that choose it, how its writer is made, and which options
 // apply. The CLI's help, its extension rule, its messages and its dispatch come from here;
 // tests/test_formats.cpp checks the man page's table and the completion script against it.

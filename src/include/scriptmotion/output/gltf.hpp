@@ -1,5 +1,5 @@
 #pragma once
-// glTF 2.0 and GLB output (cli.md "glTF"; math.md section 4): one animated node carrying a box,
+// glTF 2.0 and GLB output (scriptmotion(1) "glTF options"): one animated node carrying a box,
 // its keys at given times or chosen for a tolerance.
 
 #include <scriptmotion/output/writers.hpp>
@@ -15,7 +15,7 @@ namespace scriptmotion {
 /// How a glTF animation sampler interpolates between keys.
 enum class GltfInterpolation { cubic, linear };
 
-/// How to write a glTF 2.0 asset (cli.md "glTF").
+/// How to write a glTF 2.0 asset (scriptmotion(1) "glTF options").
 struct GltfOptions {
     bool binary = false;      ///< GLB container; else one .gltf with its buffer as a base64 data URI
     GltfInterpolation interpolation = GltfInterpolation::cubic;
@@ -67,7 +67,7 @@ inline constexpr std::size_t kMaxGltfKeys = 2097152;
 /// Throws ArgumentError, saying why, when a glTF file of `keys` keys is over kMaxGltfKeys.
 void check_gltf_key_count(std::size_t keys);
 
-/// glTF 2.0 (cli.md "glTF"): one scene, a node named after the spec carrying a box, one animation
+/// glTF 2.0: one scene, a node named after the spec carrying a box, one animation
 /// with a translation and a rotation channel. Keys are at the written states' times rounded to
 /// float32 (glTF stores float32 seconds), where the motion is evaluated again; CUBICSPLINE
 /// tangents are the exact v and dq/dt per second (the viewer multiplies them by the key

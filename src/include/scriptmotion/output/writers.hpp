@@ -1,5 +1,5 @@
 #pragma once
-// Writers of sampled states (cli.md "Columns"). A writer takes a std::ostream& and formats
+// Writers of sampled states (scriptmotion(1) COLUMNS). A writer takes a std::ostream& and formats
 // into a large block buffer, so that output is streamed with no allocation per sample;
 // numbers are shortest round trip (std::to_chars) unless a precision is asked for.
 

@@ -1,5 +1,5 @@
 #pragma once
-// The follow-path frame (rotation.follow_path, math.md 3.5). FollowPathFrame::at() returns a
+// The follow-path frame (rotation.follow_path, scriptmotion-spec(5) ROTATION). FollowPathFrame::at() returns a
 // valid (if arbitrary in roll) frame even where the tangent is parallel to up, which
 // build_motion() rejects beforehand over the part of the path that is travelled.
 
@@ -9,9 +9,9 @@
 
 namespace scriptmotion {
 
-/// The follow-path frame of spec-format.md: the orientation that maps the body's `forward`
+/// The follow-path frame of scriptmotion-spec(5) ROTATION: the orientation that maps the body's `forward`
 /// axis to the path's unit tangent T and its up axis b = normalise(up - (up.f) f) to
-/// U = normalise(up - (up.T) T), with the angular rates of math.md 3.5.
+/// U = normalise(up - (up.T) T), with the angular rates in closed form.
 class FollowPathFrame {
 public:
     FollowPathFrame() = default;
@@ -23,7 +23,7 @@ public:
 
     /// The frame at a point of the path with unit tangent T, curvature vector K = dT/ds and its
     /// derivative dK/ds, travelled at ds/dt = speed with d2s/dt2 = acceleration:
-    /// omega = Omega(s) S', alpha = Omega'(s) S'^2 + Omega(s) S'' (math.md 3.5).
+    /// omega = Omega(s) S', alpha = Omega'(s) S'^2 + Omega(s) S''.
     RotationState at(const Vec3& tangent, const Vec3& curvature, const Vec3& curvature_derivative, double speed,
                      double acceleration) const;
 

@@ -13,8 +13,8 @@ namespace scriptmotion {
 
 /// The cumulative cubic B-spline quaternion curve of Kim, Kim & Shin (SIGGRAPH 1995), C2 at
 /// simple knots: q(t) = q_0 prod_{i=1..n} exp(omega_i Btilde_i(t)), Btilde_i = sum_{j>=i} N_{j,3}
-/// (math.md 3.1). The steps omega_i are free 3-vectors (a step turns by 2|omega_i|, which may
-/// exceed 360 degrees). omega and alpha are the closed forms of math.md 3.2.
+/// (Kim, Kim & Shin). The steps omega_i are free 3-vectors (a step turns by 2|omega_i|, which may
+/// exceed 360 degrees). omega and alpha are in closed form.
 class QuaternionSpline {
 public:
     QuaternionSpline() = default;
@@ -56,11 +56,11 @@ struct RotationFit {
 /// solves (one costs about 2.5 us a key, so about 8 s in all); a fit that needs more fails.
 inline constexpr double kMaxKeyIterations = 3e6;
 
-/// The C2 KKS curve through keys[k] at times[k] (math.md 3.3): clamped knots
+/// The C2 KKS curve through keys[k] at times[k]: clamped knots
 /// [T_0 x4, T_1 .. T_{m-1}, T_m x4], q_0 = key 0, omega_1 and omega_n from the world-frame end
 /// angular velocities, and omega_2..omega_{n-1} solved by Newton on the local key equations
 /// (block-tridiagonal analytic Jacobian, backtracking), falling back to continuation over the
-/// key-to-key rotations. Keys are taken the short way round (math.md 3.4). Preconditions: at
+/// key-to-key rotations. Keys are taken the short way round. Preconditions: at
 /// least 2 keys, times strictly increasing, no zero key. Never throws for lack of convergence:
 /// check RotationFit::converged (and work_limit). max_key_iterations bounds the work.
 RotationFit fit_rotation_keys(const std::vector<double>& times, const std::vector<Quat>& keys,

@@ -3,8 +3,8 @@
 // its up axis as close to the world's `up` as it can. It is the follow_path frame
 // (follow_path.hpp) with the unit direction to the target, T = d / |d|, d = target - position,
 // in place of the path's tangent, and time in place of arc length: its rates come from dT/dt
-// and d2T/dt2, so from the body's and the target's velocities and accelerations (math.md
-// style derivation in tests/math/scene_math.md).
+// and d2T/dt2, so from the body's and the target's velocities and accelerations (derivation
+// in tests/math/scene_math.md).
 
 #include <scriptmotion/base/math.hpp>
 #include <scriptmotion/rotation/follow_path.hpp>

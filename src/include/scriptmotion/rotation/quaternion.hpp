@@ -1,5 +1,5 @@
 #pragma once
-// Quaternion helpers (../shared/design/math.md section 3).
+// Quaternion helpers: w, x, y, z, Hamilton product, exp(v) turning by 2|v| (Kim, Kim & Shin).
 //
 // Conventions, for the whole library: quaternions are w, x, y, z with the Hamilton product; a
 // body vector x is seen in the world as q x q*; angular velocity and acceleration are in the

@@ -1,5 +1,5 @@
 #pragma once
-// Which times to sample (cli.md "Sample times") and the loop that samples a motion in order,
+// Which times to sample (scriptmotion(1) eval, NUMBERS AND SAMPLING RULES) and the loop that samples a motion in order,
 // warm-starting every sample from the one before and keeping the quaternion's sign continuous.
 
 #include <scriptmotion/motion/motion.hpp>
@@ -99,7 +99,7 @@ double time_in_range(const Motion& motion, double t, OutsideRange outside, const
 /// changed, and Motion::at clamps a time within end_tolerance() past an end to that end.
 void check_in_time_range(const Motion& motion, double t, const std::string& name);
 
-/// The window of cli.md: from/to, by default the motion's whole time range, each taken by
+/// The window of scriptmotion(1) eval: from/to, by default the motion's whole time range, each taken by
 /// time_in_range (naming the parameters "from" and "to"). Throws ArgumentError when from is
 /// after to (as given: with OutsideRange::clamp, from = 6, to = 5 past an end at 4 is refused too).
 TimeWindow checked_window(const Motion& motion, std::optional<double> from, std::optional<double> to,

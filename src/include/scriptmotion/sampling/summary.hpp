@@ -3,26 +3,18 @@
 // range, path length, spans, and the extremes of speed, acceleration, angular speed and
 // angular acceleration, each with the time where it occurs.
 //
-// The extremes are found by sampling (at least 64 samples per timing piece and 4096 in all)
-// and then refining every sampled local extreme by golden-section search on its bracket, to
-// 1e-12 of the duration in time: for a smooth quantity that is far below 1e-9 relative in
-// value. Where a quantity jumps (at a knot) the extreme is its one-sided limit there.
+// The extremes are sampled (at least 64 samples per timing piece and 4096 in all) and each
+// sampled local extreme is refined by golden-section search to 1e-12 of the duration in time
+// (past 65536 samples, the 1024 best of each quantity). Where a quantity jumps (at a knot) the
+// extreme is its one-sided limit there. At most kMaxSummarySamples samples are taken: a
+// repeated timing whose cycles are alike is sampled over its first cycle alone when the whole
+// would take more than 65536 (the times given are then in the first cycle); beyond the bound
+// the summary is refused (SummaryTooLarge).
 //
-// The cost is bounded: at most kMaxSummarySamples samples, and past 65536 samples only the
-// 1024 best sampled local extremes of each quantity are refined. A repeated timing is sampled
-// cycle by cycle while that takes at most 65536 samples; beyond, when its cycles are alike
-// (each returns to the start of an open path, or goes a whole number of laps round a closed
-// one), the first cycle alone is sampled (its start and end are the joints' two sides), so the
-// times given are in the first cycle; rotation.through, which does not repeat, is sampled
-// over the whole time range, 64 samples between its knots. Cycles that are not alike are all
-// sampled, up to kMaxSummarySamples; more is refused (SummaryTooLarge).
-//
-// A body of a scene is summarised from its world states (composed through its parents, aimed
-// by look_at) over the scene's time range: 64 samples between consecutive breakpoints of the
-// body and of every body it depends on (Scene::breakpoints), at least 4096 in all, at most
-// kMaxSummarySamples, refined as above. Its path and timing figures are its own motion's, and
-// its curvature is the world trajectory's, |v x a| / |v|^3. A body with no parent and no
-// look_at whose range is the scene's is summarised as its motion is.
+// A body of a scene is summarised from its world states over the scene's time range, 64
+// samples between consecutive breakpoints of it and of the bodies it depends on
+// (Scene::breakpoints). Its path and timing figures are its own motion's; its curvature is the
+// world trajectory's, |v x a| / |v|^3.
 
 #include <scriptmotion/base/units.hpp>
 #include <scriptmotion/motion/motion.hpp>

@@ -1,5 +1,5 @@
 #pragma once
-// The raw spec: a plain mirror of the YAML document (../shared/design/spec-format.md), with
+// The raw spec: a plain mirror of the YAML document (scriptmotion-spec(5)), with
 // no rule checked beyond types and shape. load_spec() fills it from YAML and records where
 // each key path stands in the file; build_motion() (motion.hpp) checks every other rule.
 // A Spec may also be filled in by code; key paths without a recorded location are then

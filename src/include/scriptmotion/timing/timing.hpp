@@ -6,7 +6,7 @@
 // build_motion). S(t) = s(v(t)), where v(t) solves t(v) = t by Newton's method kept inside
 // the piece (bisection fallback), and the derivatives follow analytically:
 // S' = s'/t' (1.4.37), S'' = (s''t' - s't'')/t'^3 (1.4.38),
-// S''' = (s'''t' - s't''')/t'^4 - 3 t''(s''t' - s't'')/t'^5 (math.md 1.1).
+// S''' = (s'''t' - s't''')/t'^4 - 3 t''(s''t' - s't'')/t'^5.
 // A repeated timing runs its curve `repeat` times back to back, each cycle advancing s by
 // the cycle's net distance.
 

@@ -1,5 +1,5 @@
 #pragma once
-// The JSON document of a glTF asset (cli.md "glTF"): scene, nodes, meshes, materials, the
+// The JSON document of a glTF asset (scriptmotion(1) "glTF options"): scene, nodes, meshes, materials, the
 // animation and the accessors over the binary buffer.
 
 #include "output/gltf/gltf_buffer.hpp"

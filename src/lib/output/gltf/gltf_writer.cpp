@@ -1,4 +1,4 @@
-// glTF 2.0 and GLB output (cli.md "glTF"; math.md section 4). The asset is assembled once, after
+// glTF 2.0 and GLB output (scriptmotion(1) "glTF options"). The asset is assembled once, after
 // the last key: accessors need their min and max, and CUBICSPLINE keys need the next key's time.
 
 #include "output/gltf/gltf_buffer.hpp"

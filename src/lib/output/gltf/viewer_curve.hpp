@@ -1,5 +1,5 @@
 #pragma once
-// glTF animation keys and the curve a viewer makes of them (math.md section 4; glTF 2.0
+// glTF animation keys and the curve a viewer makes of them (glTF 2.0
 // Specification.adoc, "Animation sampler interpolation" and Appendix C "Cubic Spline
 // Interpolation"). Times and values are float32, as the file stores them; quaternions are
 // x, y, z, w in keys, as in glTF, and w, x, y, z everywhere else.

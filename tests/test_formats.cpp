@@ -128,10 +128,12 @@ TEST_CASE("formats: every format eval's output reader tells apart is a registry 
     }
 }
 
-TEST_CASE("formats: the bash completion lists the registry's formats and the schema's columns") {
+TEST_CASE("formats: the bash completion lists the registry's formats and the schema's columns and groups") {
     const std::string script = source_file("scripts/completion/scriptmotion.bash");
     CHECK(words(captured(script, R"re(--format\)\s+COMPREPLY=\(\$\(compgen -W "([^"]*)")re")) == registry_names());
-    CHECK(words(captured(script, R"re(local columns="([^"]*)")re")) == words(column_names(" ")));
+    std::string groups;
+    for (const ColumnGroup& group : column_groups()) groups.append(" ").append(group.key);
+    CHECK(words(captured(script, R"re(local columns="([^"]*)")re")) == words(column_names(" ") + groups));
     CHECK(words(captured(script, R"re(--length-unit\)\s+COMPREPLY=\(\$\(compgen -W "([^"]*)")re")) ==
           words(length_unit_names(" ", " ")));
 }

@@ -128,13 +128,13 @@ timing: {)") + form + ": {start: 3600, duration: 0.01}}\n");
         const double length = motion.path_length(), effective = motion.end_time() - motion.start_time();
         REQUIRE(effective != 0.01);  // the case in point
         // scriptmotion-spec(5) TIMING: end = fl(start + duration), D = end - start, and the
-        // constant speed is L / D (not L / duration: they differ by 2.2e-9 of L / D here).
+        // constant speed is L / D (not L / duration: they differ by 2.2e-11 of L / D here).
         CHECK(motion.end_time() == 3600.0 + 0.01);
         if (std::string(form) == "constant_speed") {
             TimingHint at_middle;
             const double speed = motion.timing().at(3600.005, at_middle).speed;
             CHECK(std::abs(speed - length / effective) <= 1e-15 * length / effective);
-            CHECK(std::abs(speed - length / 0.01) > 1e-10 * length / effective);
+            CHECK(std::abs(speed - length / 0.01) > 1e-11 * length / effective);
         }
         const double h = 0x1p-10;    // about D / 10
         double worst = 0;

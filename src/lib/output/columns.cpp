@@ -86,8 +86,9 @@ std::vector<Column> parse_columns(const std::string& list) {
                                                        "holds several bodies; list the numeric columns only"});
         }
         if (named.empty()) {
-            std::vector<std::string> candidates(kNames.begin(), kNames.end());
+            std::vector<std::string> candidates;  // groups first: a short typo is more likely one of them
             for (const ColumnGroup& group : kGroups) candidates.emplace_back(group.key);
+            candidates.insert(candidates.end(), kNames.begin(), kNames.end());
             const auto suggestion = name.empty() ? std::nullopt : closest_name(name, candidates);
             throw ArgumentError({parameter("columns"), ": unknown column " + quote_text(name) + " (columns: " +
                                                            column_names(", ") + "; groups: " + group_names() + ")" +

@@ -182,8 +182,8 @@ int main(int argc, char** argv) {
         }
         std::printf("{\"engine\": \"bullet %d (%s)\", \"spec\": %s, \"h\": %g, \"max_slip_mm\": {%s}, "
                     "\"final_slip_mm\": {%s}, \"on_tray\": {%s}}\n",
-                    btGetVersion(), sizeof(btScalar) == 8 ? "double" : "float", json_string(argv[1]).c_str(), h, max.c_str(), final.c_str(),
-                    on.c_str());
+                    btGetVersion(), sizeof(btScalar) == 8 ? "double" : "float", json_string(argv[1]).c_str(), h,
+                    max.c_str(), final.c_str(), on.c_str());
     } catch (const std::exception& e) {
         std::fprintf(stderr, "tray_box: %s\n", e.what());
         return 1;

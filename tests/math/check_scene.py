@@ -1,8 +1,8 @@
 #!/usr/bin/env python3
 """Numeric check of tests/math/scene_math.md: the composed state of a body carried by another
 (compose), its inverse (relative), a grandchild, and the look_at rates (T = d/|d| fed to the
-follow_path frame of src/lib/rotation/follow_path.cpp with speed 1), at 50 digits with mpmath, independent of the
-C++ code.
+follow_path frame of src/lib/rotation/follow_path.cpp with speed 1), at 50 digits with mpmath,
+independent of the C++ code.
 
 Every input state (a parent's or a child's r, v, a, q, omega, alpha) comes from smooth test
 functions differentiated by mpmath's mp.diff (exact to about 40 digits here), never from the

@@ -4,6 +4,7 @@
 #include "option_checks.hpp"
 
 #include <scriptmotion/base/number_format.hpp>
+#include <scriptmotion/base/text_quote.hpp>
 #include <scriptmotion/compare/output_table.hpp>
 
 #include <array>
@@ -73,7 +74,7 @@ int run_diff(const DiffOptions& o) {
                          located ? std::to_string(d.row + 1) : "-", located ? time_at(d.row) : "-",
                          located ? number_text(d.a) : "-", located ? number_text(d.b) : "-",
                          number_text(d.max_rel), std::to_string(d.beyond)});
-        if (bodies) table.back().insert(table.back().begin() + 3, located ? a.body(d.row) : "-");
+        if (bodies) table.back().insert(table.back().begin() + 3, located ? escape_text(a.body(d.row)) : "-");
         if (d.beyond > 0) {
             beyond += d.beyond;
             ++failing;
@@ -91,7 +92,7 @@ int run_diff(const DiffOptions& o) {
     out << "differ: " << beyond << " of " << values << " values beyond tolerance, in " << failing
         << (failing == 1 ? " column" : " columns") << "; the first at row " << first->first_beyond + 1;
     if (comparison.time_column) out << ", t = " << time_at(first->first_beyond);
-    if (bodies) out << ", body " << a.body(first->first_beyond);
+    if (bodies) out << ", body " << quote_text(a.body(first->first_beyond));
     out << " (" << column_name(first->column) << ")\n";
     return kExitDiffer;
 }

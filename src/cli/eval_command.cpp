@@ -137,7 +137,7 @@ void setup_eval(CLI::App& app, EvalOptions& o) {
     app.add_option("--columns", o.columns, "comma-separated columns to write, in order");
     add_number_option(app, "--precision", o.precision, kPrecision, "N significant digits instead of shortest round trip");
     app.add_flag("--body-frame", o.body_frame, "angular velocity and acceleration in the body frame");
-    app.add_option("--body", o.body, "a scene: only this body's state, as one body's output (no body column)");
+    app.add_option("--body", o.body, "a scene: only this body's state, as one body's output (no body column)")->check(non_empty_name());
     app.add_option("--frame", o.frame,
                    "a scene: world (default: every body's world state) or parent (each body's state in its "
                    "parent's frame)")

@@ -31,6 +31,11 @@ CLI::Validator one_of(std::vector<std::string> choices) {
         braces + "}");
 }
 
+CLI::Validator non_empty_name() {
+    return CLI::Validator([](std::string& value) { return value.empty() ? std::string("an empty name names no body") : std::string(); },
+                          "NAME");
+}
+
 CLI::Option* add_number_option(CLI::App& app, const std::string& name, const NumberRule& rule,
                                std::function<void(double)> store, const std::string& description) {
     CLI::Option* option = app.add_option_function<std::string>(

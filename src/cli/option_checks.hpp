@@ -44,6 +44,9 @@ inline constexpr NumberRule kPrecision{"an integer from 1 to 17", 1, false, 17, 
 /// --view: 'x\ty' is not one of auto, xy, xz, yz, iso.
 CLI::Validator one_of(std::vector<std::string> choices);
 
+/// A CLI11 check that a name (--body) is not empty: an empty name names no body.
+CLI::Validator non_empty_name();
+
 /// text as a value of `option` (surrounding spaces and a leading '+' allowed). Throws
 /// CLI::ValidationError "OPTION 'TEXT': expected ..." unless it is a number the rule allows.
 double checked_number(const std::string& option, const std::string& text, const NumberRule& rule);

@@ -32,7 +32,7 @@ std::size_t chosen_body(const Scene& scene, const PlotCommandOptions& o) {
 void setup_plot(CLI::App& app, PlotCommandOptions& o) {
     app.add_option("SPEC", o.spec, "spec file (YAML), - for standard input")->required();
     app.add_option("-o,--output", o.output, "write the SVG to FILE (atomically) instead of standard output");
-    app.add_option("--body", o.body, "the body of a scene to draw (its world motion); required for a scene");
+    app.add_option("--body", o.body, "the body of a scene to draw (its world motion); required for a scene")->check(non_empty_name());
     add_number_option(app, "--dt", o.dt, kPositiveSeconds, "a ball every SECONDS (default: the window's duration / 24)");
     add_number_option(app, "--from", o.from, kAnyTime, "start of the window to draw");
     add_number_option(app, "--to", o.to, kAnyTime, "end of the window to draw");

@@ -24,10 +24,11 @@ SceneSpec load_scene_argument(const std::string& path) {
 }
 
 std::size_t body_argument(const Scene& scene, const std::string& name) {
+    if (name.empty()) throw UsageError("--body: an empty name (give the name of one of the scene's bodies: " + body_names(scene) + ")");
     if (const auto i = scene.find(name)) return *i;
     const auto suggestion = closest_body(scene, name);
     throw UsageError("--body: no body " + quote_text(name) + " in the scene (bodies: " + body_names(scene) + ")" +
-                     (suggestion ? ", did you mean '" + *suggestion + "'?" : ""));
+                     (suggestion ? ", did you mean " + quote_text(*suggestion) + "?" : ""));
 }
 
 std::optional<double> parse_time(const std::string& text) {

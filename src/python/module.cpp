@@ -8,6 +8,7 @@
 
 #include <scriptmotion/base/number_format.hpp>
 #include <scriptmotion/base/text_quote.hpp>
+#include <scriptmotion/scene/body_lookup.hpp>
 #include <scriptmotion/base/units.hpp>
 #include <scriptmotion/scriptmotion.hpp>
 #include <scriptmotion/output/gltf.hpp>
@@ -261,12 +262,6 @@ PyScene make_scene(const SceneSpec& spec) {
     for (const Diagnostic& d : s.scene.warnings()) s.warnings.push_back(d.format());
     for (const BodySpec& body : spec.bodies) s.sources.push_back(body.motion.source);
     return s;
-}
-
-std::string body_names(const Scene& scene) {
-    std::string names;
-    for (const SceneBody& body : scene.bodies()) names += (names.empty() ? "" : ", ") + body.name;
-    return names;
 }
 
 std::size_t body_index(const Scene& scene, const std::string& name) {

@@ -80,4 +80,11 @@ std::string quote_text(std::string_view text, char quote, std::size_t limit) {
     return out;
 }
 
+std::string quote_list(const std::vector<std::string>& names, std::size_t shown) {
+    std::string out;
+    for (std::size_t i = 0; i < names.size() && i < shown; ++i) out += (i == 0 ? "" : ", ") + quote_text(names[i]);
+    if (names.size() > shown) out += ", ... and " + std::to_string(names.size() - shown) + " more";
+    return out;
+}
+
 }  // namespace scriptmotion

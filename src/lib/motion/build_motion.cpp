@@ -112,15 +112,20 @@ Motion build_motion(const Spec& spec) {
             case TimingSpec::Form::ease_in_out: timing_key = "timing.ease_in_out.duration"; break;
         }
     }
-    check_motion_rates(motion.arc_length_.path(), speeds, motion.timing_, spec.rotation.form == RotationSpec::Form::follow_path,
+    motion.acceleration_bound_ = check_motion_rates(motion.arc_length_.path(), speeds, motion.timing_, spec.rotation.form == RotationSpec::Form::follow_path,
                        path_key, timing_key, source);
     motion.rotation_ = build_rotation(spec, motion.arc_length_, motion.timing_, motion.closed_path_, motion.warnings_);
     if (const LookAtPoint* aim = motion.rotation_.get<LookAtPoint>()) {
         const double t0 = motion.start_time(), t1 = motion.end_time();
         const auto breakpoints = motion.breakpoints(t0, t1, 16384);
         check_look_at(
-            aim->frame, [&](double t) { return AimGeometry{motion.at(t).position, aim->target}; }, t0, t1,
-            breakpoints ? std::span<const double>(*breakpoints) : std::span<const double>(), 4096, source, "rotation.look_at",
+            aim->frame,
+            [&](double t) {
+                const State s = motion.at(t);
+                return AimGeometry{s.position, aim->target, -s.velocity, -s.acceleration};
+            },
+            t0, t1, breakpoints ? std::span<const double>(*breakpoints) : std::span<const double>(), 4096,
+            motion.acceleration_bound(), source, "rotation.look_at",
             motion.warnings_);
     }
     return motion;

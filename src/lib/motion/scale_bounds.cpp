@@ -115,7 +115,7 @@ constexpr Real kSmallestSine = 1e-6L;
 
 }  // namespace
 
-void check_motion_rates(const PiecewisePolynomial<3>& path, const std::vector<PieceSpeeds>& speeds, const Timing& timing,
+double check_motion_rates(const PiecewisePolynomial<3>& path, const std::vector<PieceSpeeds>& speeds, const Timing& timing,
                         bool follow_path, const std::string& path_key, const std::string& timing_key,
                         const SourceMap& source) {
     TimingRates most;
@@ -151,7 +151,9 @@ void check_motion_rates(const PiecewisePolynomial<3>& path, const std::vector<Pi
         source.fail(timing_key, "the jerk S''' could reach " + magnitude_text(most.jerk) +
                                     " length units per time unit cubed" + squared + units);
     }
-    if (!follow_path) return;
+    // Rounded up so that the double still bounds the long double sum.
+    const double acceleration = std::nextafter(static_cast<double>(most.acceleration + centripetal), HUGE_VAL);
+    if (!follow_path) return acceleration;
     for (const PieceSpeeds& piece : speeds) {
         // dK/ds takes 1/|C'|^3 (motion.cpp), which stays a normal double within these bounds.
         const bool large = !(piece.largest <= kLargestFollowPathSpeed);
@@ -177,6 +179,7 @@ void check_motion_rates(const PiecewisePolynomial<3>& path, const std::vector<Pi
         source.fail(timing_key, "the follow_path frame's angular " + rate +
                                     squared + "; choose smaller time units or widen the path's bends");
     }
+    return acceleration;
 }
 
 }  // namespace scriptmotion

@@ -19,7 +19,9 @@ namespace scriptmotion {
 /// acceleration; and with follow_path the path's |dC/dx| within [1e-100, 1e100]. An error at
 /// timing_key (the timing: "timing.through", "keys", ...) or path_key for what exceeds them.
 /// speeds: the extremes of |dC/dx| on each piece (CheckedPath::speeds, path_piece_speeds).
-void check_motion_rates(const PiecewisePolynomial<3>& path, const std::vector<PieceSpeeds>& speeds, const Timing& timing,
+/// Returns the bound on |a(t)| over the whole motion (S'' with the centripetal term), which the
+/// look_at check uses to prove clearance between its samples.
+double check_motion_rates(const PiecewisePolynomial<3>& path, const std::vector<PieceSpeeds>& speeds, const Timing& timing,
                         bool follow_path, const std::string& path_key, const std::string& timing_key,
                         const SourceMap& source);
 

@@ -7,6 +7,7 @@
 #include "spec/edit_distance.hpp"
 
 #include <scriptmotion/base/number_format.hpp>
+#include <scriptmotion/base/text_quote.hpp>
 
 #include <algorithm>
 #include <string>
@@ -21,11 +22,9 @@ std::size_t named_body(const SceneSpec& scene, const BodySpec& body, const std::
         if (scene.bodies[i].name == name) return i;
         names.push_back(scene.bodies[i].name);
     }
-    std::string message = "unknown body '" + name + "'";
-    if (auto suggestion = closest_name(name, names)) message += ", did you mean '" + *suggestion + "'?";
-    std::string list;
-    for (const auto& n : names) list += (list.empty() ? "" : ", ") + n;
-    body.motion.source.fail(key, message + " (the bodies are: " + list + ")");
+    std::string message = "unknown body " + quote_text(name);
+    if (auto suggestion = closest_name(name, names)) message += ", did you mean " + quote_text(*suggestion) + "?";
+    body.motion.source.fail(key, message + " (the bodies are: " + quote_list(names) + ")");
 }
 
 // What body i waits for: its parent, then the body it looks at.
@@ -76,11 +75,13 @@ std::vector<std::size_t> evaluation_order(const SceneSpec& spec, const std::vect
                 chain.push_back({from, e});
                 std::size_t first = 0;
                 while (chain[first].first != e.to) ++first;
+                // A long cycle shows its first links and how many more there are.
                 std::string text;
-                for (std::size_t k = first; k < chain.size(); ++k) {
-                    text += (k == first ? "'" + bodies[chain[k].first].name + "' " : std::string(", which ")) +
-                            chain[k].second.what + " '" + bodies[chain[k].second.to].name + "'";
+                for (std::size_t k = first; k < chain.size() && k < first + kListLimit; ++k) {
+                    text += (k == first ? quote_text(bodies[chain[k].first].name) + " " : std::string(", which ")) +
+                            chain[k].second.what + " " + quote_text(bodies[chain[k].second.to].name);
                 }
+                if (chain.size() - first > kListLimit) text += ", ... and " + std::to_string(chain.size() - first - kListLimit) + " more links";
                 const auto& [start, edge] = chain[first];
                 spec.bodies[start].motion.source.fail(
                     edge.key, text + ": a body is evaluated after its parent and the body it looks at, so a chain of "
@@ -94,6 +95,16 @@ std::vector<std::size_t> evaluation_order(const SceneSpec& spec, const std::vect
         }
     }
     return order;
+}
+
+// Whether a built body's spec (aimed: its rotation left to the scene) builds the motion `own`
+// builds: equal values (0 and -0 taken as equal).
+bool same_motion(const Spec& built, const Spec& own, bool built_aimed) {
+    const RotationSpec rotation = built_aimed ? RotationSpec{} : built.rotation;
+    return built.length_unit == own.length_unit && built.path == own.path && built.timing == own.timing &&
+           built.keys == own.keys && built.keys_parameterization == own.keys_parameterization &&
+           built.keys_start_speed == own.keys_start_speed && built.keys_end_speed == own.keys_end_speed &&
+           rotation == own.rotation;
 }
 
 std::string range_text(const Motion& m) { return "[" + number_text(m.start_time()) + ", " + number_text(m.end_time()) + "]"; }
@@ -134,7 +145,7 @@ Scene build_scene(const SceneSpec& spec) {
                 const RotationSpec& other = spec.bodies[target].motion.rotation;
                 if (other.form == RotationSpec::Form::look_at && other.look_at_body == b.name) {
                     b.motion.source.fail("rotation.look_at.body",
-                                         "'" + b.name + "' looks at '" + rotation.look_at_body + "', whose rotation looks back at it: "
+                                         quote_text(b.name) + " looks at " + quote_text(rotation.look_at_body) + ", whose rotation looks back at it: "
                                          "aim one of them at a point or give it another rotation");
                 }
                 aim.body = target;
@@ -152,17 +163,23 @@ Scene build_scene(const SceneSpec& spec) {
                 "more than the " + std::to_string(kMaxSceneDependencies) + " a body may depend on");
         }
     }
-    // Each body's own motion; a look_at body's rotation is the scene's to compute.
+    // Each body's own motion; a look_at body's rotation is the scene's to compute. Bodies with
+    // the same path, timing and rotation (a YAML alias, equal text) share the first one's built
+    // motion, unless building it warned: the warnings name the body they were found in.
+    std::vector<std::size_t> built;  // bodies whose motion was built, without warnings
     for (std::size_t i = 0; i < spec.bodies.size(); ++i) {
-        const BodySpec& b = spec.bodies[i];
-        if (scene.bodies_[i].aim) {
-            Spec own = b.motion;
-            own.rotation = RotationSpec{};
-            scene.bodies_[i].motion = build_motion(own);
-        } else {
-            scene.bodies_[i].motion = build_motion(b.motion);
+        Spec own = spec.bodies[i].motion;
+        if (scene.bodies_[i].aim) own.rotation = RotationSpec{};
+        const auto same = std::find_if(built.begin(), built.end(), [&](std::size_t k) {
+            return same_motion(spec.bodies[k].motion, own, scene.bodies_[k].aim.has_value());
+        });
+        if (same != built.end()) {
+            scene.bodies_[i].motion = scene.bodies_[*same].motion;  // the path's tables are shared by copies
+            continue;
         }
+        scene.bodies_[i].motion = build_motion(own);
         const auto& w = scene.bodies_[i].motion.warnings();
+        if (w.empty()) built.push_back(i);
         scene.warnings_.insert(scene.warnings_.end(), w.begin(), w.end());
     }
     // The time range: where every body is defined.
@@ -176,9 +193,22 @@ Scene build_scene(const SceneSpec& spec) {
     if (!(scene.t1_ > scene.t0_)) {
         spec.bodies[latest].motion.source.fail(
             "", "its time range " + range_text(scene.bodies_[latest].motion) + " does not overlap the time range " +
-                    range_text(scene.bodies_[earliest].motion) + " of body '" + scene.bodies_[earliest].name + "'" +
+                    range_text(scene.bodies_[earliest].motion) + " of body " + quote_text(scene.bodies_[earliest].name) +
                     ": a scene is evaluated where every body is defined (the intersection of their time ranges), "
                     "so the ranges must overlap by more than an instant");
+    }
+    // A bound on each body's world |a| where its chain carries it without turning it (parents
+    // with no rotation or a fixed one): its own bound plus its parents'. None under a turning
+    // parent: the look_at check then estimates it.
+    std::vector<std::optional<double>> acceleration(scene.bodies_.size());
+    for (const std::size_t i : scene.order_) {
+        const SceneBody& body = scene.bodies_[i];
+        acceleration[i] = body.motion.acceleration_bound();
+        if (!body.parent) continue;
+        const auto form = spec.bodies[*body.parent].motion.rotation.form;
+        const bool turning = form != RotationSpec::Form::none && form != RotationSpec::Form::fixed;
+        if (turning || !acceleration[*body.parent]) acceleration[i].reset();
+        else *acceleration[i] += *acceleration[*body.parent];
     }
     // Every aim, over the whole range; each evaluation computes only the bodies the aim needs.
     std::vector<State> world(scene.bodies_.size());
@@ -191,15 +221,20 @@ Scene build_scene(const SceneSpec& spec) {
         // Past the first 16 aims, fewer samples each: a scene of hundreds of aimed bodies is
         // still checked in seconds.
         const std::size_t samples = ++aims <= 16 ? 4096 : 512;
+        std::optional<double> bound = acceleration[i];
+        if (bound && body.aim->body) bound = acceleration[*body.aim->body] ? std::optional(*bound + *acceleration[*body.aim->body]) : std::nullopt;
         check_look_at(
             body.aim->frame,
             [&](double t) {
                 scene.at_only(order, t, world);
-                const Vec3 target = body.aim->body ? world[*body.aim->body].position : body.aim->point;
-                return AimGeometry{world[i].position, target};
+                const State& self = world[i];
+                if (!body.aim->body) return AimGeometry{self.position, body.aim->point, -self.velocity, -self.acceleration};
+                const State& target = world[*body.aim->body];
+                return AimGeometry{self.position, target.position, target.velocity - self.velocity,
+                                   target.acceleration - self.acceleration};
             },
             scene.t0_, scene.t1_, breakpoints ? std::span<const double>(*breakpoints) : std::span<const double>(),
-            samples, spec.bodies[i].motion.source, "rotation.look_at", scene.warnings_);
+            samples, bound, spec.bodies[i].motion.source, "rotation.look_at", scene.warnings_);
     }
     return scene;
 }

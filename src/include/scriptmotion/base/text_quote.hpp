@@ -6,6 +6,7 @@
 #include <cstddef>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace scriptmotion {
 
@@ -23,5 +24,12 @@ std::string escape_text(std::string_view text, std::size_t limit = kQuoteLimit, 
 /// text escaped and between `quote` characters (none when quote = 0); when it had to be cut,
 /// followed by its full length: 'abc...' (10485760 bytes).
 std::string quote_text(std::string_view text, char quote = '\'', std::size_t limit = kQuoteLimit);
+
+/// How many names a list in a message shows before it says how many more there are.
+inline constexpr std::size_t kListLimit = 10;
+
+/// "'a', 'b', 'c'": each name through quote_text, the first `shown` of them, then
+/// "... and 990 more" for the rest.
+std::string quote_list(const std::vector<std::string>& names, std::size_t shown = kListLimit);
 
 }  // namespace scriptmotion

@@ -129,6 +129,9 @@ public:
     /// The same, or nullopt as soon as there are more than max_count (a repeat of 1e9 cycles is
     /// refused at once, from the count of one cycle).
     std::optional<std::vector<double>> breakpoints(double t0, double t1, std::size_t max_count) const;
+    /// A bound on |a(t)| over the whole time range, from the path's and timing's polynomial
+    /// pieces (scriptmotion-spec(5) NUMERIC RANGE) [L/T^2].
+    double acceleration_bound() const { return acceleration_bound_; }
 
 private:
     friend Motion build_motion(const Spec& spec);
@@ -144,6 +147,7 @@ private:
     Timing timing_;
     Rotation rotation_;
     bool closed_path_ = false;  // s is taken modulo the path length
+    double acceleration_bound_ = 0;
     double cycle_advance_modulo_ = 0;  // closed path: the timing's cycle advance modulo the length, exact
     std::vector<Diagnostic> warnings_;
 };

@@ -10,7 +10,8 @@ namespace scriptmotion {
 
 class Scene;
 
-/// "table, slider, camera": the names of the scene's bodies in the file's order.
+/// "'table', 'slider', 'camera'": the names of the scene's bodies in the file's order, quoted
+/// and cut as quote_list does.
 std::string body_names(const Scene& scene);
 
 /// The name of the scene's body closest to name, when it is close enough to be a typo.

@@ -34,6 +34,7 @@ struct PathSpec {
     std::vector<double> knots;            ///< bspline: empty means clamped with uniform interior knots
     bool closed = false;                  ///< periodic loop
     Parameterization parameterization = Parameterization::centripetal;  ///< through only
+    bool operator==(const PathSpec&) const = default;  ///< equal in every field
 };
 
 /// `timing`: the velocity spline V(v) -> (t, s).
@@ -49,6 +50,7 @@ struct TimingSpec {
     double start = 0;                             ///< constant_speed / ease_in_out: start time [T]
     double duration = 0;                          ///< constant_speed / ease_in_out: duration [T]
     int repeat = 1;                               ///< number of back-to-back cycles
+    bool operator==(const TimingSpec&) const = default;  ///< equal in every field
 };
 
 /// A key orientation, given either as a quaternion or as axis + angle.
@@ -56,12 +58,14 @@ struct OrientationSpec {
     std::optional<Quat> q;           ///< w, x, y, z (not necessarily normalised)
     std::optional<Vec3> axis;        ///< rotation axis (not necessarily normalised)
     std::optional<double> angle_deg; ///< rotation angle about axis [degrees]
+    bool operator==(const OrientationSpec&) const = default;  ///< equal in every field
 };
 
 /// One entry of `rotation.through`.
 struct RotationKeySpec {
     double t = 0;                 ///< key time [T]
     OrientationSpec orientation;
+    bool operator==(const RotationKeySpec&) const = default;  ///< equal in every field
 };
 
 /// `rotation`: the orientation q(t).
@@ -77,6 +81,7 @@ struct RotationSpec {
     std::optional<Vec3> look_at_point;           ///< look_at: a fixed target in the world frame [L]
     std::string look_at_body;                    ///< look_at: the target body of a scene (when no point)
     std::optional<Vec3> body_up;                 ///< look_at: the body axis kept closest to up (default: see look_at_frame)
+    bool operator==(const RotationSpec&) const = default;  ///< equal in every field
 };
 
 /// One entry of `keys`.
@@ -84,6 +89,7 @@ struct KeySpec {
     double t = 0;                              ///< key time [T]
     Vec3 p;                                    ///< key position [L]
     std::optional<OrientationSpec> orientation;
+    bool operator==(const KeySpec&) const = default;  ///< equal in every field
 };
 
 /// A whole spec, version 1.

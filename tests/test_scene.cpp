@@ -316,14 +316,14 @@ TEST_CASE("scene rules: unknown, self and cyclic references are refused with FIL
     const std::string head = "scriptmotion: 1\nbodies:\n";
     const std::string motion = "    keys: [{t: 0, p: [0, 0, 0]}, {t: 1, p: [1, 0, 0]}]\n";
     CHECK(scene_error(head + "  table:\n" + motion + "  slider:\n    parent: tabel\n" + motion) ==
-          "scene.yaml:6:13: error: bodies.slider.parent: unknown body 'tabel', did you mean 'table'? (the bodies are: table, slider)");
+          "scene.yaml:6:13: error: bodies.slider.parent: unknown body 'tabel', did you mean 'table'? (the bodies are: 'table', 'slider')");
     CHECK(scene_error(head + "  table:\n    parent: table\n" + motion) ==
           "scene.yaml:4:13: error: bodies.table.parent: a body cannot be its own parent");
     CHECK(scene_error(head + "  cam:\n" + motion + "    rotation: {look_at: {body: cam}}\n") ==
           "scene.yaml:5:32: error: bodies.cam.rotation.look_at.body: a body cannot look at itself");
     CHECK(scene_error(head + "  cam:\n" + motion + "    rotation: {look_at: {body: subjekt}}\n  subject:\n" + motion) ==
           "scene.yaml:5:32: error: bodies.cam.rotation.look_at.body: unknown body 'subjekt', did you mean 'subject'? (the "
-          "bodies are: cam, subject)");
+          "bodies are: 'cam', 'subject')");
     // Mutual look_at.
     CHECK(scene_error(head + "  a:\n" + motion + "    rotation: {look_at: {body: b}}\n  b:\n" +
                       "    keys: [{t: 0, p: [0, 1, 0]}, {t: 1, p: [1, 1, 0]}]\n    rotation: {look_at: {body: a}}\n") ==

@@ -311,10 +311,10 @@ TEST_CASE("scene cli: refusals exit 2 and write no output file") {
     };
     const std::vector<Case> cases = {
         {"'" + f.spec + "' --dt 1 --body slidr",
-         "scriptmotion: error: --body: no body 'slidr' in the scene (bodies: table, slider, camera, lamp), did you mean "
+         "scriptmotion: error: --body: no body 'slidr' in the scene (bodies: 'table', 'slider', 'camera', 'lamp'), did you mean "
          "'slider'?\n"},
         {"'" + f.spec + "' --dt 1 --body gantry",
-         "scriptmotion: error: --body: no body 'gantry' in the scene (bodies: table, slider, camera, lamp)\n"},
+         "scriptmotion: error: --body: no body 'gantry' in the scene (bodies: 'table', 'slider', 'camera', 'lamp')\n"},
         {"'" + one + "' --dt 1 --body scripted_body",
          "scriptmotion: error: --body applies to a scene (a spec with 'bodies')\n"},
         {"'" + one + "' --dt 1 --frame world", "scriptmotion: error: --frame applies to a scene (a spec with 'bodies')\n"},

@@ -241,14 +241,14 @@ TEST_CASE("scene plot and validate: usage errors exit 2 and say what to do") {
     CHECK(none.status == 2);
     CHECK(none.out.empty());
     CHECK(none.err.rfind("scriptmotion: error: ", 0) == 0);
-    CHECK(none.err.find("--body NAME (the bodies are: table, slider, camera, lamp)") != std::string::npos);
+    CHECK(none.err.find("--body NAME (the bodies are: 'table', 'slider', 'camera', 'lamp')") != std::string::npos);
 
     const CommandResult typo = run_cli("plot - --body slidr", kRig);
     CHECK(typo.status == 2);
     CHECK(typo.out.empty());
     CHECK(typo.err.find("--body: no body 'slidr' in the scene (bodies: ") != std::string::npos);
     CHECK(typo.err.find("did you mean 'slider'?") != std::string::npos);
-    CHECK(typo.err.find("(bodies: table, slider, camera, lamp)") != std::string::npos);
+    CHECK(typo.err.find("(bodies: 'table', 'slider', 'camera', 'lamp')") != std::string::npos);
     const CommandResult far = run_cli("plot - --body zzzzzzzz", kRig);
     CHECK(far.status == 2);
     CHECK(far.err.find("did you mean") == std::string::npos);

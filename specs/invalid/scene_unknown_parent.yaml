@@ -1,4 +1,4 @@
-# expect: 8:13: error: bodies.slider.parent: unknown body 'tabel', did you mean 'table'? (the bodies are: table, slider)
+# expect: 8:13: error: bodies.slider.parent: unknown body 'tabel', did you mean 'table'? (the bodies are: 'table', 'slider')
 # A body's parent must name a body of the scene (here a typo).
 scriptmotion: 1
 bodies:

@@ -247,7 +247,7 @@ def test_bad_arguments_raise_value_error(rig):
                  lambda: rig.sample_count(3, body="table", end=5)):
         with pytest.raises(ValueError):
             call()
-    with pytest.raises(ValueError, match=r"no body 'nobody' in the scene \(bodies: table, slider, probe, camera\)"):
+    with pytest.raises(ValueError, match=r"no body 'nobody' in the scene \(bodies: 'table', 'slider', 'probe', 'camera'\)"):
         rig.motion("nobody")
     with pytest.raises(ValueError, match=r"times\[0\] = -0.5 is outside the scene's time range \[0, 4\]"):
         rig.sample([-0.5], body="camera")

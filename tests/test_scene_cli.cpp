@@ -354,7 +354,7 @@ TEST_CASE("scene cli: diff compares scene outputs body by body in every format")
     write_file(f.scratch / "changed.csv", changed);
     const CommandResult differ = run_cli("diff '" + f.path("a.npy") + "' '" + f.path("changed.csv") + "'");
     CHECK(differ.status == 1);
-    CHECK(differ.out.find("differ: 1 of 640 values beyond tolerance, in 1 column; the first at row 7, t = 1, body camera "
+    CHECK(differ.out.find("differ: 1 of 640 values beyond tolerance, in 1 column; the first at row 7, t = 1, body 'camera' "
                           "(px)") != std::string::npos);
     // Two rows' bodies swapped: not comparable, the row and both names said.
     std::swap(lines[1], lines[2]);

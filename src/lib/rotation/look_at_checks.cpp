@@ -160,27 +160,30 @@ void check_look_at(const LookAtFrame& frame, const std::function<AimGeometry(dou
         }
     }
     if (acceleration_bound && !std::isfinite(*acceleration_bound)) acceleration_bound.reset();
+    const std::string undecided = " (it halved the interval to its limit without deciding): the approach is within "
+                                  "rounding of the limit; keep the target farther away there";
     auto where = [&](double t) {
         const AimGeometry g = geometry(t);
         return "t = " + number_text(t) + " (body at " + vector_text(g.position) + ", target at " + vector_text(g.target) + ")";
     };
-    auto undecided = [&](const Found& f, const std::string& what) {
-        if (!f.undecided) return;
-        source.fail(key, "the check could not prove that " + what + " between samples near " + where(f.t) +
-                             " (it halved the interval to its limit without deciding): the approach is within "
-                             "rounding of the limit; keep the target farther away there");
-    };
     const Vec3& up = frame.up();
     const double near = 1e-9 * size;
     const auto coincide = first_below(grid, geometry, distance_quantity(), near, acceleration_bound);
-    if (coincide) undecided(*coincide, "the target stays farther than " + number_text(near) + " from the body");
     const auto parallel = first_below(grid, geometry, sine_quantity(up), std::sin(1e-6), acceleration_bound);
-    if (parallel) undecided(*parallel, "the aim stays more than 1e-6 rad from the up direction " + vector_text(up));
+    // The earlier of the two is refused (near a coincidence the angle to up is undecidable).
     if (coincide && (!parallel || coincide->t <= parallel->t)) {
+        if (coincide->undecided) {
+            source.fail(key, "the check could not prove that the target stays farther than " + number_text(near) +
+                                 " from the body between samples near " + where(coincide->t) + undecided);
+        }
         source.fail(key, "the target comes within " + number_text(near) + " of the body (1e-9 of the largest distance from the origin in the range) at " +
                              where(coincide->t) + ": there is no direction to aim at; keep the target away from the body");
     }
     if (parallel) {
+        if (parallel->undecided) {
+            source.fail(key, "the check could not prove that the direction to the target stays more than 1e-6 rad from "
+                             "the up direction " + vector_text(up) + " between samples near " + where(parallel->t) + undecided);
+        }
         source.fail(key, "the direction to the target comes within 1e-6 rad of the up direction " + vector_text(up) +
                              " (or its opposite) at " + where(parallel->t) +
                              ": the look_at frame is undefined where the aim is parallel to up; choose another 'up' "

@@ -7,6 +7,7 @@
 #include <scriptmotion/version.hpp>
 
 #include "spec/edit_distance.hpp"
+#include "spec/numeric_range.hpp"
 #include "spec/yaml_core_schema.hpp"
 #include "spec/yaml_tree.hpp"
 
@@ -435,7 +436,15 @@ RotationSpec SpecReader::rotation(std::uint32_t index) {
         spec.form = RotationSpec::Form::look_at;
         const Mapping lm = mapping(*l, "rotation.look_at", {"point", "body", "forward", "up", "body_up"});
         exactly_one(lm, {"point", "body"}, true);
-        if (auto v = lm.get("point")) spec.look_at_point = vec3(*v, "rotation.look_at.point");
+        if (auto v = lm.get("point")) {
+            spec.look_at_point = vec3(*v, "rotation.look_at.point");
+            const Vec3& p = *spec.look_at_point;
+            if (!(std::max({std::abs(p.x), std::abs(p.y), std::abs(p.z)}) <= kLargestCoordinate)) {
+                fail("rotation.look_at.point", "the point is farther than 1e150 length units from the origin, beyond what "
+                                               "the aim's rates hold in a double (they square the distance to the "
+                                               "target); choose larger units");
+            }
+        }
         if (auto v = lm.get("body")) {
             spec.look_at_body = text(*v, "rotation.look_at.body");
             if (spec.look_at_body.empty()) fail("rotation.look_at.body", "expected the name of a body, found an empty name");

@@ -168,16 +168,21 @@ Scene build_scene(const SceneSpec& spec) {
     // motion, unless building it warned: the warnings name the body they were found in.
     std::vector<std::size_t> built;  // bodies whose motion was built, without warnings
     for (std::size_t i = 0; i < spec.bodies.size(); ++i) {
-        Spec own = spec.bodies[i].motion;
-        if (scene.bodies_[i].aim) own.rotation = RotationSpec{};
+        const Spec* own = &spec.bodies[i].motion;
+        Spec unaimed;  // a copy only for aimed bodies: a spec holds its source map
+        if (scene.bodies_[i].aim) {
+            unaimed = *own;
+            unaimed.rotation = RotationSpec{};
+            own = &unaimed;
+        }
         const auto same = std::find_if(built.begin(), built.end(), [&](std::size_t k) {
-            return same_motion(spec.bodies[k].motion, own, scene.bodies_[k].aim.has_value());
+            return same_motion(spec.bodies[k].motion, *own, scene.bodies_[k].aim.has_value());
         });
         if (same != built.end()) {
             scene.bodies_[i].motion = scene.bodies_[*same].motion;  // the path's tables are shared by copies
             continue;
         }
-        scene.bodies_[i].motion = build_motion(own);
+        scene.bodies_[i].motion = build_motion(*own);
         const auto& w = scene.bodies_[i].motion.warnings();
         if (w.empty()) built.push_back(i);
         scene.warnings_.insert(scene.warnings_.end(), w.begin(), w.end());

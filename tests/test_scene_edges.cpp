@@ -244,3 +244,16 @@ TEST_CASE("no NaN or inf in any output of the example scenes (every body, every 
     }
     CHECK(checked >= 3);
 }
+
+TEST_CASE("diff: body names read from its input files are escaped and cut in its report") {
+    ScratchDir dir("diff-names");
+    const std::string name = "x\x1b[31my\xe2\x80\xae" + std::string(200, 'z');
+    write_file(dir / "a.csv", "body,t,px\n" + name + ",0,1\n" + name + ",1,2\n");
+    write_file(dir / "b.csv", "body,t,px\n" + name + ",0,1\n" + name + ",1,3\n");
+    const CommandResult r = run_cli_in(dir.path, "diff a.csv b.csv");
+    CHECK(r.status == 1);
+    CHECK(r.out.find('\x1b') == std::string::npos);
+    CHECK(r.out.find("\xe2\x80\xae") == std::string::npos);
+    CHECK(r.out.find("body 'x\\x1b[31my\\u202ez") != std::string::npos);
+    CHECK(r.out.find(std::string(100, 'z')) == std::string::npos);  // cut to 80 characters
+}

@@ -155,7 +155,7 @@ SpecReader::Mapping SpecReader::mapping(std::uint32_t index, const std::string& 
             fail_at_key(message + " (expected one of: " + list + ")");
         }
         if (m.has(name)) {
-            fail_at_key("duplicate key '" + name + "' (first given at line " +
+            fail_at_key("duplicate key " + quote_text(name) + " (first given at line " +
                         std::to_string(source_.find(child_path(path, name)).line) + ")");
         }
         const std::string value_path = child_path(path, name);
@@ -547,7 +547,7 @@ std::vector<BodySpec> SpecReader::bodies(std::uint32_t index, const SceneSpec& s
         }
         for (const BodySpec& b : out) {
             if (b.name == name) {
-                fail_at_key("duplicate body '" + name + "' (first given at line " +
+                fail_at_key("duplicate body " + quote_text(name) + " (first given at line " +
                             std::to_string(source_.find("bodies." + name).line) + ")");
             }
         }

@@ -23,17 +23,6 @@ using namespace scriptmotion::test;
 
 namespace {
 
-Scene scene_of(const std::string& yaml) { return build_scene(parse_scene(yaml, "scene.yaml")); }
-
-std::string scene_error(const std::string& yaml) {
-    try {
-        scene_of(yaml);
-    } catch (const SpecError& e) {
-        return e.what();
-    }
-    return "";
-}
-
 std::vector<State> states_at(const Scene& scene, double t) {
     std::vector<State> out(scene.size());
     scene.at(t, out);
@@ -155,7 +144,7 @@ double angle_between(const Vec3& a, const Vec3& b) { return std::atan2(norm(cros
 }  // namespace
 
 TEST_CASE("scene: composed v, a, omega, alpha agree with finite differences, falling as h^2") {
-    const Scene scene = scene_of(rig);
+    const Scene scene = scene_from_yaml(rig);
     REQUIRE(scene.size() == 5);
     for (const char* name : {"base", "arm", "hand", "camera", "eye"}) check_falls_as_h2(scene, name);
 }
@@ -163,12 +152,12 @@ TEST_CASE("scene: composed v, a, omega, alpha agree with finite differences, fal
 TEST_CASE("scene: the states in the parent's frame are rates of the own positions and quaternions (h^2)") {
     // For the eye (look_at, carried by the arm) they come from relative(): omega_c = R^T (omega - omega_p)
     // must be 2 q_c' q_c* in the arm's frame, and alpha_c its derivative.
-    const Scene scene = scene_of(rig);
+    const Scene scene = scene_from_yaml(rig);
     for (const char* name : {"arm", "hand", "eye"}) check_falls_as_h2(scene, name, true);
 }
 
 TEST_CASE("scene: positions and quaternions compose as r_p + R rho and q_p q_c; relative inverts compose") {
-    const Scene scene = scene_of(rig);
+    const Scene scene = scene_from_yaml(rig);
     std::vector<State> world(scene.size()), own(scene.size());
     std::vector<SampleHint> hints(scene.size());
     const std::size_t base = *scene.find("base"), arm = *scene.find("arm"), hand = *scene.find("hand");
@@ -201,7 +190,7 @@ TEST_CASE("scene: positions and quaternions compose as r_p + R rho and q_p q_c; 
 }
 
 TEST_CASE("scene: look_at aims forward at the target within 1e-14 rad at every sample") {
-    const Scene scene = scene_of(rig);
+    const Scene scene = scene_from_yaml(rig);
     const std::size_t camera = *scene.find("camera"), eye = *scene.find("eye"), hand = *scene.find("hand");
     const Vec3 camera_forward{0, 0, -1}, eye_forward{1, 0, 0}, point{2, -3, 0};
     double worst = 0, worst_up = 0;
@@ -276,7 +265,7 @@ bodies:
 )";
 
 TEST_CASE("scene: turntable closed forms: centripetal a = -w^2 r, Coriolis 2 w x v") {
-    const Scene scene = scene_of(turntable);
+    const Scene scene = scene_from_yaml(turntable);
     const std::size_t table = *scene.find("table"), pin = *scene.find("pin"), slider = *scene.find("slider");
     const double W = std::numbers::pi / 2, c = 0.1;
     const Vec3 axis{0, 0, 1};
@@ -315,31 +304,31 @@ TEST_CASE("scene: turntable closed forms: centripetal a = -w^2 r, Coriolis 2 w x
 TEST_CASE("scene rules: unknown, self and cyclic references are refused with FILE:LINE:COL") {
     const std::string head = "scriptmotion: 1\nbodies:\n";
     const std::string motion = "    keys: [{t: 0, p: [0, 0, 0]}, {t: 1, p: [1, 0, 0]}]\n";
-    CHECK(scene_error(head + "  table:\n" + motion + "  slider:\n    parent: tabel\n" + motion) ==
+    CHECK(scene_build_error(head + "  table:\n" + motion + "  slider:\n    parent: tabel\n" + motion) ==
           "scene.yaml:6:13: error: bodies.slider.parent: unknown body 'tabel', did you mean 'table'? (the bodies are: 'table', 'slider')");
-    CHECK(scene_error(head + "  table:\n    parent: table\n" + motion) ==
+    CHECK(scene_build_error(head + "  table:\n    parent: table\n" + motion) ==
           "scene.yaml:4:13: error: bodies.table.parent: a body cannot be its own parent");
-    CHECK(scene_error(head + "  cam:\n" + motion + "    rotation: {look_at: {body: cam}}\n") ==
+    CHECK(scene_build_error(head + "  cam:\n" + motion + "    rotation: {look_at: {body: cam}}\n") ==
           "scene.yaml:5:32: error: bodies.cam.rotation.look_at.body: a body cannot look at itself");
-    CHECK(scene_error(head + "  cam:\n" + motion + "    rotation: {look_at: {body: subjekt}}\n  subject:\n" + motion) ==
+    CHECK(scene_build_error(head + "  cam:\n" + motion + "    rotation: {look_at: {body: subjekt}}\n  subject:\n" + motion) ==
           "scene.yaml:5:32: error: bodies.cam.rotation.look_at.body: unknown body 'subjekt', did you mean 'subject'? (the "
           "bodies are: 'cam', 'subject')");
     // Mutual look_at.
-    CHECK(scene_error(head + "  a:\n" + motion + "    rotation: {look_at: {body: b}}\n  b:\n" +
+    CHECK(scene_build_error(head + "  a:\n" + motion + "    rotation: {look_at: {body: b}}\n  b:\n" +
                       "    keys: [{t: 0, p: [0, 1, 0]}, {t: 1, p: [1, 1, 0]}]\n    rotation: {look_at: {body: a}}\n") ==
           "scene.yaml:5:32: error: bodies.a.rotation.look_at.body: 'a' looks at 'b', whose rotation looks back at it: aim one "
           "of them at a point or give it another rotation");
     // A carried by B, B looks at C, C carried by A.
-    CHECK(scene_error(head + "  A:\n    parent: B\n" + motion + "  B:\n" + motion + "    rotation: {look_at: {body: C}}\n" +
+    CHECK(scene_build_error(head + "  A:\n    parent: B\n" + motion + "  B:\n" + motion + "    rotation: {look_at: {body: C}}\n" +
                       "  C:\n    parent: A\n" + motion) ==
           "scene.yaml:4:13: error: bodies.A.parent: 'A' is carried by 'B', which looks at 'C', which is carried by 'A': a body is "
           "evaluated after its parent and the body it looks at, so a chain of them may not come back to a body");
     // Two bodies carrying each other.
-    CHECK(scene_error(head + "  A:\n    parent: B\n" + motion + "  B:\n    parent: A\n" + motion) ==
+    CHECK(scene_build_error(head + "  A:\n    parent: B\n" + motion + "  B:\n    parent: A\n" + motion) ==
           "scene.yaml:4:13: error: bodies.A.parent: 'A' is carried by 'B', which is carried by 'A': a body is evaluated after "
           "its parent and the body it looks at, so a chain of them may not come back to a body");
     // A body to look at in a single-body spec.
-    CHECK(scene_error("scriptmotion: 1\n" + std::string("keys: [{t: 0, p: [0, 0, 0]}, {t: 1, p: [1, 0, 0]}]\n") +
+    CHECK(scene_build_error("scriptmotion: 1\n" + std::string("keys: [{t: 0, p: [0, 0, 0]}, {t: 1, p: [1, 0, 0]}]\n") +
                       "rotation: {look_at: {body: other}}\n") ==
           "scene.yaml:3:28: error: rotation.look_at.body: a body to look at needs a scene: this spec has no 'bodies' (give a "
           "'point', or write the bodies under 'bodies')");
@@ -348,18 +337,18 @@ TEST_CASE("scene rules: unknown, self and cyclic references are refused with FIL
 TEST_CASE("scene rules: names, empty bodies, time ranges") {
     const std::string head = "scriptmotion: 1\nbodies:\n";
     const std::string motion = "    keys: [{t: 0, p: [0, 0, 0]}, {t: 1, p: [1, 0, 0]}]\n";
-    CHECK(scene_error(head + "  \"a b\":\n" + motion) ==
+    CHECK(scene_build_error(head + "  \"a b\":\n" + motion) ==
           "scene.yaml:3:3: error: bodies: the body name 'a b' is not a valid name: use 1 to 64 letters, digits, '_', '-' or "
           "'.' (it is a column value in eval's outputs)");
-    CHECK(scene_error("scriptmotion: 1\nbodies: {}\n") == "scene.yaml:2:9: error: bodies: expected at least one body");
-    CHECK(scene_error(head + "  a:\n" + motion + "  b:\n    keys: [{t: 2, p: [0, 0, 0]}, {t: 3, p: [1, 0, 0]}]\n") ==
+    CHECK(scene_build_error("scriptmotion: 1\nbodies: {}\n") == "scene.yaml:2:9: error: bodies: expected at least one body");
+    CHECK(scene_build_error(head + "  a:\n" + motion + "  b:\n    keys: [{t: 2, p: [0, 0, 0]}, {t: 3, p: [1, 0, 0]}]\n") ==
           "scene.yaml:6:5: error: bodies.b: its time range [2, 3] does not overlap the time range [0, 1] of body 'a': a scene is evaluated "
           "where every body is defined (the intersection of their time ranges), so the ranges must overlap by more than an "
           "instant");
     // Ranges that touch at an instant are refused too; overlapping ones give the intersection.
-    CHECK(scene_error(head + "  a:\n" + motion + "  b:\n    keys: [{t: 1, p: [0, 0, 0]}, {t: 3, p: [1, 0, 0]}]\n").find(
+    CHECK(scene_build_error(head + "  a:\n" + motion + "  b:\n    keys: [{t: 1, p: [0, 0, 0]}, {t: 3, p: [1, 0, 0]}]\n").find(
               "bodies.b: its time range [1, 3] does not overlap") != std::string::npos);
-    const Scene s = scene_of(head + "  a:\n" + motion + "  b:\n    keys: [{t: 0.5, p: [0, 0, 0]}, {t: 3, p: [1, 0, 0]}]\n");
+    const Scene s = scene_from_yaml(head + "  a:\n" + motion + "  b:\n    keys: [{t: 0.5, p: [0, 0, 0]}, {t: 3, p: [1, 0, 0]}]\n");
     CHECK(s.start_time() == 0.5);
     CHECK(s.end_time() == 1);
 }
@@ -368,25 +357,25 @@ TEST_CASE("scene rules: look_at degenerate over the range is refused with the ti
     const std::string head = "scriptmotion: 1\nbodies:\n";
     // The camera runs along x through the origin at t = 1, where the target is.
     const std::string through = "    keys: [{t: 0, p: [-1, 0, 0]}, {t: 2, p: [1, 0, 0]}]\n";
-    const std::string hit = scene_error(head + "  cam:\n" + through + "    rotation: {look_at: {point: [0, 0, 0]}}\n");
+    const std::string hit = scene_build_error(head + "  cam:\n" + through + "    rotation: {look_at: {point: [0, 0, 0]}}\n");
     CHECK(hit.rfind("scene.yaml:5:25: error: bodies.cam.rotation.look_at: the target comes within 1e-09 of the body "
                     "(1e-9 of the largest distance from the origin in the range) at t = ", 0) == 0);
     CHECK(hit.find(": there is no direction to aim at; keep the target away from the body") != std::string::npos);
     CHECK(std::abs(time_in_message(hit) - 1) < 1e-8);
     // The same with a body target: the subject stands where the camera passes at t = 1.5.
-    const std::string hit_body = scene_error(head + "  cam:\n" + through + "    rotation: {look_at: {body: subject}}\n" +
+    const std::string hit_body = scene_build_error(head + "  cam:\n" + through + "    rotation: {look_at: {body: subject}}\n" +
                                              "  subject:\n    keys: [{t: 0, p: [1, 0, 0]}, {t: 2, p: [0, 0, 0]}]\n");
     CHECK(hit_body.rfind("scene.yaml:5:25: error: bodies.cam.rotation.look_at: the target comes within", 0) == 0);
     CHECK(std::abs(time_in_message(hit_body) - 4.0 / 3) < 1e-8);
     // Straight below the target at t = 1: the aim is parallel to up.
-    const std::string up = scene_error(head + "  cam:\n" + through + "    rotation: {look_at: {point: [0, 0, 1]}}\n");
+    const std::string up = scene_build_error(head + "  cam:\n" + through + "    rotation: {look_at: {point: [0, 0, 1]}}\n");
     CHECK(up.rfind("scene.yaml:5:25: error: bodies.cam.rotation.look_at: the direction to the target comes within 1e-6 "
                    "rad of the up direction [0, 0, 1] (or its opposite) at t = ", 0) == 0);
     CHECK(up.find(": the look_at frame is undefined where the aim is parallel to up; choose another 'up' or keep the target "
                   "off that direction") != std::string::npos);
     CHECK(std::abs(time_in_message(up) - 1) < 2e-6);
     // Passing 0.05 beside the point below it: within atan(0.05) = 2.9 degrees of up, a warning.
-    const Scene near = scene_of(head + "  cam:\n    keys: [{t: 0, p: [-1, 0.05, 0]}, {t: 2, p: [1, 0.05, 0]}]\n" +
+    const Scene near = scene_from_yaml(head + "  cam:\n    keys: [{t: 0, p: [-1, 0.05, 0]}, {t: 2, p: [1, 0.05, 0]}]\n" +
                                 "    rotation: {look_at: {point: [0, 0, 1]}}\n");
     REQUIRE(near.warnings().size() == 1);
     const std::string warning = near.warnings()[0].format();
@@ -399,7 +388,7 @@ TEST_CASE("scene rules: look_at degenerate over the range is refused with the ti
     const double px = -1 + t_first, horizontal = std::hypot(px, 0.05);
     CHECK(std::abs(horizontal / std::hypot(horizontal, 1.0) - sine) < 1e-9);
     // Forward parallel to up is fine for look_at (body_up defaults to +y); body_up along forward is not.
-    CHECK(scene_error(head + "  cam:\n" + through + "    rotation: {look_at: {point: [0, 3, 0], forward: [0, 0, -1], "
+    CHECK(scene_build_error(head + "  cam:\n" + through + "    rotation: {look_at: {point: [0, 3, 0], forward: [0, 0, -1], "
                       "up: [0, 0, 1], body_up: [0, 0, 2]}}\n") ==
           "scene.yaml:5:89: error: bodies.cam.rotation.look_at.body_up: the body's up axis [0, 0, 2] is parallel to forward "
           "[0, 0, -1]");

@@ -21,17 +21,6 @@ using namespace scriptmotion::test;
 
 namespace {
 
-Scene scene_of(const std::string& yaml) { return build_scene(parse_scene(yaml, "scene.yaml")); }
-
-std::string scene_error(const std::string& yaml) {
-    try {
-        scene_of(yaml);
-    } catch (const SpecError& e) {
-        return e.what();
-    }
-    return "";
-}
-
 // The time in "... at t = T (body at ...": where the check says it happens.
 double reported_time(const std::string& message) {
     const auto at = message.find(" at t = ");
@@ -71,12 +60,12 @@ double distance_at(const Scene& scene, std::size_t a, std::size_t b, double t) {
 }  // namespace
 
 TEST_CASE("look_at check: a pass through the target between samples, behind decoy dips, is refused with its time") {
-    const std::string message = scene_error(hidden_approach("    rotation: {look_at: {body: probe}}\n"));
+    const std::string message = scene_build_error(hidden_approach("    rotation: {look_at: {body: probe}}\n"));
     CAPTURE(message);
     CHECK(message.rfind("scene.yaml:6:25: error: bodies.camera.rotation.look_at: the target comes within ", 0) == 0);
     // The same bodies without the aim: at the reported time the probe is within the threshold
     // (1e-9 of the scene's size, about 12) of the camera; the decoys stay 8e-4 away or more.
-    const Scene plain = scene_of(hidden_approach(""));
+    const Scene plain = scene_from_yaml(hidden_approach(""));
     const double t = reported_time(message);
     CHECK(t > 3.6);
     CHECK(t < 3.75);
@@ -94,13 +83,13 @@ TEST_CASE("look_at check: the aim parallel to up between samples is refused with
                              "    rotation: {look_at: {body: bird, up: [0, 0, 1]}}\n"
                              "  bird:\n"
                              "    keys: [{t: 0, p: [-100, 1e-9, 1]}, {t: 4, p: [30, 1e-9, 1]}]\n";
-    const std::string message = scene_error(yaml);
+    const std::string message = scene_build_error(yaml);
     CHECK(message.find("bodies.camera.rotation.look_at: the direction to the target comes within 1e-6 rad of the up "
                        "direction [0, 0, 1]") != std::string::npos);
     // Independently: at the reported time the direction is within 1e-6 rad of up.
     std::string plain = yaml;
     plain.erase(plain.find("    rotation:"), plain.find("  bird:") - plain.find("    rotation:"));
-    const Scene s = scene_of(plain);
+    const Scene s = scene_from_yaml(plain);
     std::vector<State> world(s.size());
     s.at(reported_time(message), world);
     const Vec3 d = world[1].position - world[0].position;
@@ -109,13 +98,13 @@ TEST_CASE("look_at check: the aim parallel to up between samples is refused with
 
 TEST_CASE("look_at check: a clear scene passes; a target 1e200 away is no 'inf' in any message") {
     // A subject that comes as near as 1e-3 (well above the threshold) is proven clear.
-    CHECK(scene_error("scriptmotion: 1\nbodies:\n  cam:\n    keys: [{t: 0, p: [0, 0, 0]}, {t: 1, p: [1, 0, 0]}]\n"
+    CHECK(scene_build_error("scriptmotion: 1\nbodies:\n  cam:\n    keys: [{t: 0, p: [0, 0, 0]}, {t: 1, p: [1, 0, 0]}]\n"
                       "    rotation: {look_at: {body: subject}}\n"
                       "  subject:\n    keys: [{t: 0, p: [0.5, 1e-3, -1]}, {t: 1, p: [0.5, 1e-3, 1]}]\n") == "");
     // A point 1e200 away: refused at the point, saying "farther than", with no inf or nan.
     for (const std::string point : {"[1e200, 0, 0]", "[1e200, 1e200, 1e200]", "[1e300, -1e300, 0]"}) {
         CAPTURE(point);
-        const std::string text = scene_error("scriptmotion: 1\nkeys: [{t: 0, p: [0, 0, 0]}, {t: 1, p: [1, 0, 0]}]\n"
+        const std::string text = scene_build_error("scriptmotion: 1\nkeys: [{t: 0, p: [0, 0, 0]}, {t: 1, p: [1, 0, 0]}]\n"
                                              "rotation: {look_at: {point: " + point + "}}\n");
         CHECK(text.rfind("scene.yaml:3:29: error: rotation.look_at.point: the point is farther than 1e150 length units", 0) == 0);
         CHECK(text.find("inf") == std::string::npos);
@@ -133,16 +122,16 @@ TEST_CASE("look_at check: a clear scene passes; a target 1e200 away is no 'inf' 
 TEST_CASE("scene names in messages: escaped, cut to 80 characters, lists cut with a count") {
     const std::string motion = "    keys: [{t: 0, p: [0, 0, 0]}, {t: 1, p: [1, 0, 0]}]\n";
     // ESC and U+202E in an unknown parent and an unknown look_at.body.
-    const std::string esc = scene_error("scriptmotion: 1\nbodies:\n  a:\n    parent: \"x\\e[31my\"\n" + motion);
+    const std::string esc = scene_build_error("scriptmotion: 1\nbodies:\n  a:\n    parent: \"x\\e[31my\"\n" + motion);
     CHECK(esc.find('\x1b') == std::string::npos);
     CHECK(esc.find("unknown body 'x\\x1b[31my'") != std::string::npos);
-    const std::string rlo = scene_error("scriptmotion: 1\nbodies:\n  a:\n" + motion +
+    const std::string rlo = scene_build_error("scriptmotion: 1\nbodies:\n  a:\n" + motion +
                                         "    rotation: {look_at: {body: \"ab\\u202Ecd\"}}\n");
     CHECK(rlo.find("\xe2\x80\xae") == std::string::npos);
     CHECK(rlo.find("unknown body 'ab\\u202ecd'") != std::string::npos);
     // A 1 MiB name gives a short message with the name's length.
     const std::string huge(1 << 20, 'n');
-    const std::string big = scene_error("scriptmotion: 1\nbodies:\n  a:\n    parent: " + huge + "\n" + motion);
+    const std::string big = scene_build_error("scriptmotion: 1\nbodies:\n  a:\n    parent: " + huge + "\n" + motion);
     CHECK(big.find("(1048576 bytes)") != std::string::npos);
     CHECK(big.size() < 400);
     // 1000 bodies with 64-character names: the list shows 10 and counts the rest.
@@ -152,7 +141,7 @@ TEST_CASE("scene names in messages: escaped, cut to 80 characters, lists cut wit
         name += std::string(64 - name.size(), 'x');
         yaml += "  " + name + ":\n" + (i == 999 ? "    parent: nobody\n" : "") + motion;
     }
-    const std::string many = scene_error(yaml);
+    const std::string many = scene_build_error(yaml);
     CHECK(many.find(", ... and 990 more)") != std::string::npos);
     CHECK(many.size() < 1200);
     CHECK(quote_list({"a", "b\n"}) == "'a', 'b\\n'");
@@ -167,11 +156,11 @@ TEST_CASE("scene limits: 1000 bodies, 64 dependencies (scriptmotion-spec(5) SCEN
         }
         return yaml;
     };
-    CHECK(scene_error(bodies(1000, false)) == "");
-    CHECK(scene_error(bodies(1001, false)) ==
+    CHECK(scene_build_error(bodies(1000, false)) == "");
+    CHECK(scene_build_error(bodies(1001, false)) ==
           "scene.yaml:3:3: error: bodies: 1001 bodies are more than the 1000 a scene may have");
-    CHECK(scene_error(bodies(65, true)) == "");
-    const std::string deep = scene_error(bodies(66, true));
+    CHECK(scene_build_error(bodies(65, true)) == "");
+    const std::string deep = scene_build_error(bodies(66, true));
     CHECK(deep.find("bodies.b65.parent: the body depends on 65 others") != std::string::npos);
     CHECK(deep.find("more than the 64 a body may depend on") != std::string::npos);
 }
@@ -184,7 +173,7 @@ TEST_CASE("shared motions: aliased bodies build one motion and give the same sta
     }
     keys += "]";
     const std::string aliased = "scriptmotion: 1\nbodies:\n  a: &m\n    keys: " + keys + "\n  b: *m\n  c:\n    parent: a\n    keys: " + keys + "\n";
-    const Scene shared = scene_of(aliased);
+    const Scene shared = scene_from_yaml(aliased);
     const Motion apart = motion_from_yaml("scriptmotion: 1\nkeys: " + keys + "\n");
     std::vector<State> world(shared.size());
     for (int k = 0; k <= 990; ++k) {

@@ -4,6 +4,7 @@
 
 #include <scriptmotion/motion/build_motion.hpp>
 #include <scriptmotion/motion/motion.hpp>
+#include <scriptmotion/scene/scene.hpp>
 #include <scriptmotion/spec/spec.hpp>
 
 #include <cmath>
@@ -99,6 +100,19 @@ timing:
 /// build_motion(parse_spec(yaml)).
 inline Motion motion_from_yaml(const std::string& yaml, const std::string& name = "test.yaml") {
     return build_motion(parse_spec(yaml, name));
+}
+
+/// The scene of an inline YAML text, named "scene.yaml" in messages.
+inline Scene scene_from_yaml(const std::string& yaml) { return build_scene(parse_scene(yaml, "scene.yaml")); }
+
+/// The SpecError scene_from_yaml(yaml) throws, or "" when the scene builds.
+inline std::string scene_build_error(const std::string& yaml) {
+    try {
+        scene_from_yaml(yaml);
+    } catch (const SpecError& e) {
+        return e.what();
+    }
+    return "";
 }
 
 /// What a run of the command-line tool gave.

@@ -33,22 +33,24 @@ def base_body(name="base"):
             f"    rotation: {{{rotation_keys(1)}}}\n")
 
 
+def carried(name, parent, points, turns):
+    """A body with a `through` path, ease_in_out timing and a rotation through 3 keys."""
+    return (f"  {name}:\n"
+            + (f"    parent: {parent}\n" if parent else "")
+            + f"    path: {{through: {points}}}\n"
+            "    timing: {ease_in_out: {start: 0, duration: 4}}\n"
+            f"    rotation: {{{rotation_keys(turns)}}}\n")
+
+
 def carrier(i, parent):
     a = 2 * math.pi * i / 97
     x, y = round(3 * math.cos(a), 6), round(3 * math.sin(a), 6)
-    return (f"  carrier_{i}:\n"
-            f"    parent: {parent}\n"
-            f"    path: {{through: [[{x}, {y}, 0.1], [{x + 0.2}, {y + 0.1}, 0.2], [{x + 0.3}, {y - 0.1}, 0.1]]}}\n"
-            "    timing: {ease_in_out: {start: 0, duration: 4}}\n"
-            f"    rotation: {{{rotation_keys(1 + i % 2)}}}\n")
+    return carried(f"carrier_{i}", parent, f"[[{x}, {y}, 0.1], [{round(x + 0.2, 6)}, {round(y + 0.1, 6)}, 0.2], [{round(x + 0.3, 6)}, {round(y - 0.1, 6)}, 0.1]]",
+                   1 + i % 2)
 
 
 def link(i, parent):
-    return (f"  link_{i}:\n"
-            + (f"    parent: {parent}\n" if parent else "")
-            + "    path: {through: [[0.5, 0, 0], [0.6, 0.1, 0.05], [0.7, 0, 0.1]]}\n"
-            "    timing: {ease_in_out: {start: 0, duration: 4}}\n"
-            f"    rotation: {{{rotation_keys(1)}}}\n")
+    return carried(f"link_{i}", parent, "[[0.5, 0, 0], [0.6, 0.1, 0.05], [0.7, 0, 0.1]]", 1)
 
 
 def camera(i, target):

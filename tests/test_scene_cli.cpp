@@ -311,10 +311,10 @@ TEST_CASE("scene cli: refusals exit 2 and write no output file") {
     };
     const std::vector<Case> cases = {
         {"'" + f.spec + "' --dt 1 --body slidr",
-         "scriptmotion: error: --body: no body 'slidr' in the scene (bodies: table, slider, camera, lamp), did you mean "
+         "scriptmotion: error: --body: no body 'slidr' in the scene (bodies: 'table', 'slider', 'camera', 'lamp'), did you mean "
          "'slider'?\n"},
         {"'" + f.spec + "' --dt 1 --body gantry",
-         "scriptmotion: error: --body: no body 'gantry' in the scene (bodies: table, slider, camera, lamp)\n"},
+         "scriptmotion: error: --body: no body 'gantry' in the scene (bodies: 'table', 'slider', 'camera', 'lamp')\n"},
         {"'" + one + "' --dt 1 --body scripted_body",
          "scriptmotion: error: --body applies to a scene (a spec with 'bodies')\n"},
         {"'" + one + "' --dt 1 --frame world", "scriptmotion: error: --frame applies to a scene (a spec with 'bodies')\n"},
@@ -354,7 +354,7 @@ TEST_CASE("scene cli: diff compares scene outputs body by body in every format")
     write_file(f.scratch / "changed.csv", changed);
     const CommandResult differ = run_cli("diff '" + f.path("a.npy") + "' '" + f.path("changed.csv") + "'");
     CHECK(differ.status == 1);
-    CHECK(differ.out.find("differ: 1 of 640 values beyond tolerance, in 1 column; the first at row 7, t = 1, body camera "
+    CHECK(differ.out.find("differ: 1 of 640 values beyond tolerance, in 1 column; the first at row 7, t = 1, body 'camera' "
                           "(px)") != std::string::npos);
     // Two rows' bodies swapped: not comparable, the row and both names said.
     std::swap(lines[1], lines[2]);

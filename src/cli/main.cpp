@@ -3,6 +3,7 @@
 #include "diff_command.hpp"
 #include "eval_command.hpp"
 #include "exit_codes.hpp"
+#include "plan_command.hpp"
 #include "plot_command.hpp"
 #include "info_command.hpp"
 #include "library_errors.hpp"
@@ -34,6 +35,8 @@ int run_command(int argc, char** argv) {
     setup_diff(*app.add_subcommand("diff", "compare two outputs of eval column by column"), diff);
     PlotCommandOptions plot;
     setup_plot(*app.add_subcommand("plot", "draw the motion as an SVG figure"), plot);
+    PlanOptions plan;
+    setup_plan(*app.add_subcommand("plan", "write a timing.fastest spec with its solved timing as a velocity spline"), plan);
 
     try {
         app.parse(argc, argv);
@@ -58,6 +61,7 @@ int run_command(int argc, char** argv) {
         if (app.got_subcommand("diff")) return run_diff(diff);
         if (app.got_subcommand("info")) return run_info(info, std::cout);
         if (app.got_subcommand("plot")) return run_plot(plot);
+        if (app.got_subcommand("plan")) return run_plan(plan);
     } catch (...) {
         return report_failure(std::cerr);
     }

@@ -3,6 +3,7 @@
 
 #include "curve/path_builder.hpp"
 #include "motion/scale_bounds.hpp"
+#include "timing/fastest_timing.hpp"
 #include "timing/timing_builder.hpp"
 
 #include <scriptmotion/base/number_format.hpp>
@@ -97,8 +98,11 @@ Motion build_motion(const Spec& spec) {
         motion.closed_path_ = spec.path->closed;
         motion.arc_length_ = ArcLength(path.path);
         speeds = std::move(path.speeds);
-        motion.timing_ = build_timing(*spec.timing, motion.arc_length_.length(), spec.path->closed, source,
-                                      motion.warnings_);
+        const bool fastest = spec.timing->form == TimingSpec::Form::fastest;  // solved into a bspline timing
+        motion.timing_ = build_timing(fastest ? solve_fastest(*spec.timing, motion.arc_length_, spec.path->closed,
+                                                              spec.rotation, source).timing
+                                              : *spec.timing,
+                                      motion.arc_length_.length(), spec.path->closed, source, motion.warnings_);
         motion.cycle_advance_modulo_ = std::fmod(motion.timing_.cycle_advance(), motion.arc_length_.length());
     }
     // The rates the motion can reach, before anything samples it (NUMERIC RANGE).
@@ -110,6 +114,7 @@ Motion build_motion(const Spec& spec) {
             case TimingSpec::Form::through: timing_key = "timing.through"; break;
             case TimingSpec::Form::constant_speed: timing_key = "timing.constant_speed.duration"; break;
             case TimingSpec::Form::ease_in_out: timing_key = "timing.ease_in_out.duration"; break;
+            case TimingSpec::Form::fastest: timing_key = "timing.fastest"; break;
         }
     }
     check_motion_rates(motion.arc_length_.path(), speeds, motion.timing_, spec.rotation.form == RotationSpec::Form::follow_path,

@@ -118,6 +118,7 @@ private:
 
     PathSpec path(std::uint32_t index);
     TimingSpec timing(std::uint32_t index);
+    FastestSpec fastest(std::uint32_t index);
     void bspline_common(const Mapping& m, int& degree, std::vector<double>& knots);
     OrientationSpec orientation(const Mapping& m);
     std::vector<KeySpec> keys(std::uint32_t index);
@@ -315,14 +316,14 @@ PathSpec SpecReader::path(std::uint32_t index) {
 }
 
 TimingSpec SpecReader::timing(std::uint32_t index) {
-    const Mapping m = mapping(index, "timing", {"bspline", "through", "constant_speed", "ease_in_out", "distance",
-                                                "start_speed", "end_speed", "repeat"});
+    const Mapping m = mapping(index, "timing", {"bspline", "through", "constant_speed", "ease_in_out", "fastest",
+                                                "distance", "start_speed", "end_speed", "repeat"});
     TimingSpec spec;
-    exactly_one(m, {"bspline", "through", "constant_speed", "ease_in_out"}, true);
+    exactly_one(m, {"bspline", "through", "constant_speed", "ease_in_out", "fastest"}, true);
     if (auto r = m.get("repeat")) spec.repeat = integer(*r, "timing.repeat", 1, 1000000000);
-    const bool whole_path = m.has("constant_speed") || m.has("ease_in_out");
+    const bool whole_path = m.has("constant_speed") || m.has("ease_in_out") || m.has("fastest");
     if (auto d = m.get("distance")) {
-        if (whole_path) fail("timing.distance", "'distance' is not allowed with constant_speed or ease_in_out: they always cover the whole path");
+        if (whole_path) fail("timing.distance", "'distance' is not allowed with constant_speed, ease_in_out or fastest: they always cover the whole path");
         const YamlNode& n = at(*d, "timing.distance");
         if (n.kind == Kind::scalar && n.value == "fraction") {
             spec.distance_fraction = true;
@@ -352,6 +353,9 @@ TimingSpec SpecReader::timing(std::uint32_t index) {
         for (std::size_t i = 0; i < items.size(); ++i) {
             spec.points.push_back(numbers<2>(items[i], item_path("timing.through", i), "a (t, s) key [t, s]"));
         }
+    } else if (auto f = m.get("fastest")) {
+        spec.form = TimingSpec::Form::fastest;
+        spec.fastest = fastest(*f);
     } else {
         const bool constant = m.has("constant_speed");
         const std::string key = constant ? "timing.constant_speed" : "timing.ease_in_out";
@@ -362,6 +366,33 @@ TimingSpec SpecReader::timing(std::uint32_t index) {
         if (!duration) fail(key, "missing key 'duration' (the time the motion takes, > 0)");
         spec.duration = number(*duration, key + ".duration");
     }
+    return spec;
+}
+
+FastestSpec SpecReader::fastest(std::uint32_t index) {
+    const std::string key = "timing.fastest";
+    const Mapping m = mapping(index, key, {"start", "max_speed", "max_acceleration", "max_jerk", "axis_speed",
+                                           "axis_acceleration", "max_angular_speed", "max_angular_acceleration",
+                                           "start_speed", "end_speed"});
+    FastestSpec spec;
+    const auto value = [&](const char* name) -> std::optional<double> {
+        if (auto v = m.get(name)) return number(*v, child_path(key, name));
+        return std::nullopt;
+    };
+    const auto axes = [&](const char* name) -> std::optional<std::array<double, 3>> {
+        if (auto v = m.get(name)) return numbers<3>(*v, child_path(key, name), "one limit per world axis [x, y, z]");
+        return std::nullopt;
+    };
+    spec.start = value("start").value_or(0);
+    spec.max_speed = value("max_speed");
+    spec.max_acceleration = value("max_acceleration");
+    spec.max_jerk = value("max_jerk");
+    spec.axis_speed = axes("axis_speed");
+    spec.axis_acceleration = axes("axis_acceleration");
+    spec.max_angular_speed = value("max_angular_speed");
+    spec.max_angular_acceleration = value("max_angular_acceleration");
+    spec.start_speed = value("start_speed").value_or(0);
+    spec.end_speed = value("end_speed").value_or(0);
     return spec;
 }
 

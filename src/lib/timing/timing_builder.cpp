@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <cmath>
 #include <optional>
+#include <stdexcept>
 
 namespace scriptmotion {
 namespace {
@@ -322,6 +323,8 @@ Timing build_timing(const TimingSpec& spec, double length, bool closed_path, con
             check_duration(spec.start, spec.duration, names.key + ".duration", source);
             curve = single_piece(spec.start, spec.duration, {0, 0, 3 * length, -2 * length}, length);  // L (3x^2 - 2x^3)
             break;
+        case TimingSpec::Form::fastest:  // build_motion solves it into a bspline timing first (fastest_timing.hpp)
+            throw std::logic_error("build_timing: timing.fastest must be solved by solve_fastest first");
     }
     check_velocity_curve(curve, length, closed_path, names, source, warnings);
     if (spec.repeat > 1) check_repeat(curve, length, closed_path, source, warnings);

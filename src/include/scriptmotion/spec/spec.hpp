@@ -36,9 +36,24 @@ struct PathSpec {
     Parameterization parameterization = Parameterization::centripetal;  ///< through only
 };
 
+/// `timing.fastest`: the limits whose fastest timing is solved for (scriptmotion-spec(5) TIMING).
+/// An absent limit is not imposed; every given one must be positive and finite.
+struct FastestSpec {
+    double start = 0;                              ///< start time [T]
+    std::optional<double> max_speed;               ///< |v| [L/T]
+    std::optional<double> max_acceleration;        ///< |a|, tangential and centripetal [L/T^2]
+    std::optional<double> max_jerk;                ///< |da/dt| [L/T^3]
+    std::optional<std::array<double, 3>> axis_speed;         ///< |v_i| per world axis [L/T]
+    std::optional<std::array<double, 3>> axis_acceleration;  ///< |a_i| per world axis [L/T^2]
+    std::optional<double> max_angular_speed;         ///< |omega| [rad/T]
+    std::optional<double> max_angular_acceleration;  ///< |alpha| [rad/T^2]
+    double start_speed = 0;                        ///< ds/dt at the start [L/T]
+    double end_speed = 0;                          ///< ds/dt at the end [L/T]
+};
+
 /// `timing`: the velocity spline V(v) -> (t, s).
 struct TimingSpec {
-    enum class Form { bspline, through, constant_speed, ease_in_out };
+    enum class Form { bspline, through, constant_speed, ease_in_out, fastest };
     Form form = Form::bspline;
     int degree = 3;                               ///< bspline: polynomial degree
     std::vector<std::array<double, 2>> points;    ///< bspline: (t, s) control points; through: (t, s) keys
@@ -49,6 +64,7 @@ struct TimingSpec {
     double start = 0;                             ///< constant_speed / ease_in_out: start time [T]
     double duration = 0;                          ///< constant_speed / ease_in_out: duration [T]
     int repeat = 1;                               ///< number of back-to-back cycles
+    FastestSpec fastest;                          ///< fastest: the limits
 };
 
 /// A key orientation, given either as a quaternion or as axis + angle.

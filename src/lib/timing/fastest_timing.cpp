@@ -1,0 +1,258 @@
+#include "timing/fastest_timing.hpp"
+#include "timing/fastest_certificate.hpp"
+#include "timing/fastest_double_s.hpp"
+#include "timing/fastest_limits.hpp"
+#include "timing/timing_builder.hpp"
+#include "curve/path_builder.hpp"
+
+#include <scriptmotion/base/number_format.hpp>
+
+#include <algorithm>
+#include <cmath>
+
+namespace scriptmotion {
+namespace {
+
+const std::string kKey = "timing.fastest";
+
+// The limits of the spec, each positive and finite, at least one speed limit.
+FastestLimits checked_limits(const FastestSpec& f, const SourceMap& source) {
+    FastestLimits limits;
+    const auto positive = [&](const std::optional<double>& v, const char* name, double& out) {
+        if (!v) return;
+        if (!(*v > 0) || !std::isfinite(*v)) {
+            source.fail(kKey + "." + name, "expected a positive, finite limit, found " + number_text(*v));
+        }
+        out = *v;
+    };
+    const auto axes = [&](const std::optional<std::array<double, 3>>& v, const char* name, std::array<double, 3>& out) {
+        if (!v) return;
+        for (int i = 0; i < 3; ++i) {
+            if (!((*v)[i] > 0) || !std::isfinite((*v)[i])) {
+                source.fail(kKey + "." + name + "[" + std::to_string(i) + "]",
+                            "expected a positive, finite limit, found " + number_text((*v)[i]) +
+                                " (an axis without a limit takes a large one, e.g. 1e30)");
+            }
+        }
+        out = *v;
+    };
+    positive(f.max_speed, "max_speed", limits.max_speed);
+    positive(f.max_acceleration, "max_acceleration", limits.max_acceleration);
+    positive(f.max_jerk, "max_jerk", limits.max_jerk);
+    axes(f.axis_speed, "axis_speed", limits.axis_speed);
+    axes(f.axis_acceleration, "axis_acceleration", limits.axis_acceleration);
+    if (!f.max_speed && !f.axis_speed) {
+        source.fail(kKey, "expected a speed limit, 'max_speed' or 'axis_speed' (without one the fastest timing has "
+                          "no finite speed)");
+    }
+    for (const char* name : {"start_speed", "end_speed"}) {
+        const double v = std::string(name) == "start_speed" ? f.start_speed : f.end_speed;
+        if (!(v >= 0)) source.fail(kKey + "." + name, "expected a speed >= 0 along the path, found " + number_text(v));
+    }
+    limits.start_speed = f.start_speed;
+    limits.end_speed = f.end_speed;
+    if (f.max_angular_speed || f.max_angular_acceleration) {
+        source.fail(kKey + (f.max_angular_speed ? ".max_angular_speed" : ".max_angular_acceleration"),
+                    "angular limits are not supported yet by timing.fastest (scriptmotion-spec(5) TIMING): remove "
+                    "the key");
+    }
+    return limits;
+}
+
+// The number of grid intervals: enough for a 1e-3-relative discretisation on each path piece.
+std::size_t grid_size(const ArcLength& arc_length) {
+    return std::max<std::size_t>(4000, 40 * arc_length.path().pieces.size());
+}
+
+// s(t) piecewise quadratic on the grid as a cubic B-spline in v = t, double knots at the grid
+// times (s'' may jump there, s' may not): on [t_j, t_j + h_j] the Bezier points are s_j,
+// s_j + v_j h_j / 3, s_{j+1} - v_{j+1} h_j / 3, s_{j+1}, of which the B-spline keeps all but the
+// joints (which its double knots put back exactly: the piece is C1 by construction); t's
+// control points are the Greville abscissae, so t is linear in v on every piece.
+TimingSpec quadratic_timing(double start, const std::vector<double>& s, const std::vector<double>& v,
+                            const std::vector<double>& h) {
+    TimingSpec out;
+    out.form = TimingSpec::Form::bspline;
+    out.degree = 3;
+    const std::size_t n = h.size();
+    std::vector<double> t(n + 1, start);
+    for (std::size_t j = 0; j < n; ++j) t[j + 1] = t[j] + h[j];
+    out.knots = {t[0], t[0], t[0], t[0]};
+    out.points.push_back({t[0], s[0]});
+    for (std::size_t j = 0; j < n; ++j) {
+        const double hj = t[j + 1] - t[j];
+        out.points.push_back({t[j] + hj / 3, s[j] + v[j] * h[j] / 3});
+        out.points.push_back({t[j + 1] - hj / 3, s[j + 1] - v[j + 1] * h[j] / 3});
+        const int copies = j + 1 == n ? 4 : 2;
+        for (int c = 0; c < copies; ++c) out.knots.push_back(t[j + 1]);
+    }
+    out.points.push_back({t[n], s[n]});
+    return out;
+}
+
+// Constant-jerk phases as a cubic B-spline in v = t with triple knots: its control points are
+// each phase's Bezier points (s'' continuous to rounding, s''' jumping at the knots).
+TimingSpec cubic_timing(double start, double length, double v0, const std::vector<JerkPhase>& phases) {
+    TimingSpec out;
+    out.form = TimingSpec::Form::bspline;
+    out.degree = 3;
+    double t = start, s = 0, v = v0, a = 0;
+    out.knots = {t, t, t, t};
+    out.points.push_back({t, 0});
+    for (std::size_t k = 0; k < phases.size(); ++k) {
+        const double h = phases[k].duration, j = phases[k].jerk;
+        const double t1 = k + 1 == phases.size() ? start + [&] {
+            double sum = 0;
+            for (const JerkPhase& p : phases) sum += p.duration;
+            return sum;
+        }() : t + h;
+        const double s1 = k + 1 == phases.size() ? length : s + v * h + a * h * h / 2 + j * h * h * h / 6;
+        const double span = t1 - t;
+        out.points.push_back({t + span / 3, s + v * h / 3});
+        out.points.push_back({t1 - span / 3, s + 2 * v * h / 3 + a * h * h / 6});
+        out.points.push_back({t1, s1});
+        const int copies = k + 1 == phases.size() ? 4 : 3;
+        for (int c = 0; c < copies; ++c) out.knots.push_back(t1);
+        v += a * h + j * h * h / 2;
+        a += j * h;
+        s = s1;
+        t = t1;
+    }
+    return out;
+}
+
+// Every t of a bspline timing moved to start + lambda (t - start).
+void stretch(TimingSpec& timing, double start, double lambda) {
+    for (auto& p : timing.points) p[0] = start + (p[0] - start) * lambda;
+    for (double& k : timing.knots) k = start + (k - start) * lambda;
+}
+
+std::string location(double s, double length) {
+    return "at s = " + number_text(s) + " of the path's " + number_text(length);
+}
+
+}  // namespace
+
+FastestPlan solve_fastest(const TimingSpec& spec, const ArcLength& arc_length, bool closed_path,
+                          const RotationSpec& rotation, const SourceMap& source) {
+    (void)closed_path;
+    if (spec.repeat != 1) {
+        source.fail("timing.repeat", "repeat is not allowed with timing.fastest (it solves one motion from start to end)");
+    }
+    if (rotation.form == RotationSpec::Form::through) {
+        source.fail("rotation.through", "rotation keys at absolute times cannot be combined with timing.fastest, whose "
+                                        "duration is solved for: use follow_path, look_at or fixed, or a timing with "
+                                        "a known duration");
+    }
+    FastestLimits limits = checked_limits(spec.fastest, source);
+    const double length = arc_length.length(), start = spec.fastest.start;
+    const std::size_t n = grid_size(arc_length);
+    std::vector<PathGeometry> grid(n + 1);
+    std::vector<double> s(n + 1);
+    ArcLengthHint hint;
+    bool straight = arc_length.path().pieces.size() == 1;
+    for (std::size_t j = 0; j <= n; ++j) {
+        s[j] = j == n ? length : length * static_cast<double>(j) / static_cast<double>(n);
+        grid[j] = path_geometry(arc_length, s[j], hint);
+        const auto& k = grid[j].curvature;
+        straight = straight && std::sqrt(k[0] * k[0] + k[1] * k[1] + k[2] * k[2]) * length <= 1e-12;
+    }
+    for (const bool at_start : {true, false}) {
+        const double v = at_start ? limits.start_speed : limits.end_speed, bound = speed_bound(limits, grid[at_start ? 0 : n]);
+        if (v > bound) {
+            source.fail(kKey + (at_start ? ".start_speed" : ".end_speed"),
+                        "the speed " + number_text(v) + " is above the speed limit " + number_text(bound) +
+                            " of max_speed and axis_speed " + (at_start ? "at the start" : "at the end") + " of the path");
+        }
+    }
+
+    FastestPlan plan;
+    const bool rest_to_rest = limits.start_speed == 0 && limits.end_speed == 0;
+    const FastestLimits given = limits;
+    if (limits.max_jerk < INFINITY) {
+        if (!straight) {
+            source.fail(kKey + ".max_jerk", "max_jerk is supported only on a straight path (one linear span) so far "
+                                            "(scriptmotion-spec(5) TIMING)");
+        }
+        // A straight line: every limit is one on s alone.
+        double V = limits.max_speed, A = limits.max_acceleration;
+        for (int i = 0; i < 3; ++i) {
+            const double t = std::abs(grid[0].tangent[i]);
+            if (t > 0) V = std::min(V, limits.axis_speed[i] / t), A = std::min(A, limits.axis_acceleration[i] / t);
+        }
+        if (!(A < INFINITY)) source.fail(kKey + ".max_jerk", "max_jerk needs an acceleration limit too (max_acceleration or axis_acceleration)");
+        const DoubleS profile = double_s(length, limits.start_speed, limits.end_speed, V, A, limits.max_jerk);
+        if (!profile.refused.empty()) source.fail(kKey, profile.refused);
+        plan.timing = cubic_timing(start, length, limits.start_speed, profile.phases);
+        plan.method = "the time-optimal jerk-limited profile of a straight line (" + std::to_string(profile.phases.size()) +
+                      " constant-jerk phases, peak speed " + number_text(profile.peak_speed) + ")";
+    }
+    for (int attempt = 0; attempt < 12; ++attempt) {
+        if (limits.max_jerk == INFINITY) {
+            PhasePlaneFailure failure;
+            const PhasePlaneProfile profile = solve_phase_plane(limits, grid, length, failure);
+            if (failure.failed) {
+                source.fail(kKey + (failure.at_start ? ".start_speed" : ".end_speed"),
+                            std::string(failure.at_start ? "the start speed " + number_text(limits.start_speed)
+                                                         : "the end speed " + number_text(limits.end_speed)) +
+                                " cannot be met " + location(failure.s, length) + ": the acceleration limits allow at most " +
+                                number_text(failure.reachable) + (failure.at_start ? " there (the body could not slow down in time)" : " there"));
+            }
+            std::vector<double> v(n + 1), h(n);
+            for (std::size_t j = 0; j <= n; ++j) v[j] = std::sqrt(profile.squared_speed[j]);
+            for (std::size_t j = 0; j < n; ++j) {
+                if (!(v[j] + v[j + 1] > 0)) {
+                    source.fail(kKey, "the limits force the body to stop " + location(s[j], length) +
+                                          " and stay there (a corner of the path where the acceleration limits allow no "
+                                          "speed)");
+                }
+                h[j] = 2 * (s[j + 1] - s[j]) / (v[j] + v[j + 1]);
+            }
+            plan.timing = quadratic_timing(start, s, v, h);
+            plan.method = "phase-plane forward/backward passes on " + std::to_string(n) +
+                          " intervals of s (s'' constant on each)";
+        }
+        Diagnostics ignored;
+        const Timing timing = build_timing(plan.timing, length, false, source, ignored);
+        const FastestCertificate c = certify_fastest(given, timing, arc_length);
+        if (c.speed_ratio <= 1 && c.acceleration_ratio <= 1 && c.jerk_ratio <= 1) {
+            plan.duration = timing.end() - timing.begin();
+            plan.maxima = c.maxima;
+            return plan;
+        }
+        if (rest_to_rest) {
+            // s(start + (t - start) / lambda): speeds / lambda, accelerations / lambda^2, jerk / lambda^3.
+            const double lambda = std::max({c.speed_ratio, std::sqrt(c.acceleration_ratio), std::cbrt(c.jerk_ratio), 1.0});
+            stretch(plan.timing, start, lambda * (1 + 4e-15));
+        } else if (limits.max_jerk == INFINITY) {
+            // Given end speeds: the limits shrink by the measured excess instead.
+            const double vs = 1 / std::max(1.0, c.speed_ratio) / (1 + 1e-12);
+            const double as = 1 / std::max(1.0, c.acceleration_ratio) / (1 + 1e-12);
+            limits.max_speed *= vs;
+            limits.max_acceleration *= as;
+            for (int i = 0; i < 3; ++i) limits.axis_speed[i] *= vs, limits.axis_acceleration[i] *= as;
+            limits.start_speed = std::min(limits.start_speed, speed_bound(limits, grid[0]));
+            limits.end_speed = std::min(limits.end_speed, speed_bound(limits, grid[n]));
+            if (limits.start_speed != given.start_speed || limits.end_speed != given.end_speed) {
+                source.fail(kKey, "the start or end speed is at a speed limit, which the solved timing could not certify "
+                                  "within rounding; lower it slightly");
+            }
+        } else {
+            break;
+        }
+    }
+    source.fail(kKey, "the solved timing could not be certified within the limits (a bug: please report the spec)");
+}
+
+FastestPlan plan_fastest(const Spec& spec) {
+    const SourceMap& source = spec.source;
+    if (!spec.path) source.fail("", "missing key 'path' (timing.fastest solves the timing of a path + timing spec)");
+    if (!spec.timing || spec.timing->form != TimingSpec::Form::fastest) {
+        source.fail("timing", "expected timing.fastest: there is nothing to plan in another timing form");
+    }
+    Diagnostics warnings;
+    const CheckedPath path = build_path(*spec.path, source, warnings);
+    return solve_fastest(*spec.timing, ArcLength(path.path), spec.path->closed, spec.rotation, source);
+}
+
+}  // namespace scriptmotion

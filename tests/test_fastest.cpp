@@ -1,0 +1,188 @@
+// timing.fastest (scriptmotion-spec(5) TIMING): the solved timing keeps every limit when the
+// built motion is sampled densely (an independent check of the certificate), binds (it is not
+// merely slow), matches closed forms on straight lines, is deterministic, and `plan` writes a
+// spec that evaluates to the same bytes. The anchors (TOPP-RA, Ruckig) are in tests/fastest/.
+
+#include "test_support.hpp"
+
+#include <scriptmotion/sampling/summary.hpp>
+#include <scriptmotion/timing/fastest.hpp>
+
+#include <doctest/doctest.h>
+
+#include <random>
+
+using namespace scriptmotion;
+using namespace scriptmotion::test;
+
+namespace {
+
+std::string list(const std::vector<double>& v) {
+    std::string out = "[";
+    for (std::size_t i = 0; i < v.size(); ++i) out += (i ? ", " : "") + number_text(v[i]);
+    return out + "]";
+}
+
+// A random cubic path of 4 to 8 control points in [-1, 1]^3.
+std::string random_path(std::mt19937_64& rng) {
+    std::uniform_real_distribution<double> coordinate(-1, 1);
+    const int n = 4 + static_cast<int>(rng() % 5);
+    std::string out = "path:\n  bspline:\n    points: [";
+    for (int i = 0; i < n; ++i) out += (i ? ", " : "") + list({coordinate(rng), coordinate(rng), coordinate(rng)});
+    return out + "]\n";
+}
+
+struct Limits {
+    double speed = INFINITY, acceleration = INFINITY;
+    std::array<double, 3> axis_speed{INFINITY, INFINITY, INFINITY}, axis_acceleration{INFINITY, INFINITY, INFINITY};
+    double start_speed = 0, end_speed = 0;
+};
+
+// A random limit set: always a speed limit, the rest by chance; end speeds in 1 case of 4.
+std::string random_limits(std::mt19937_64& rng, Limits& l) {
+    std::uniform_real_distribution<double> speed(0.3, 3), acceleration(0.3, 6), unit(0, 1);
+    std::string out = "timing:\n  fastest:\n";
+    const int which = static_cast<int>(rng() % 4);
+    if (which != 1) l.speed = speed(rng), out += "    max_speed: " + number_text(l.speed) + "\n";
+    if (which == 1 || which == 3) {
+        for (double& v : l.axis_speed) v = speed(rng);
+        out += "    axis_speed: " + list({l.axis_speed.begin(), l.axis_speed.end()}) + "\n";
+    }
+    if (which != 2) l.acceleration = acceleration(rng), out += "    max_acceleration: " + number_text(l.acceleration) + "\n";
+    if (which >= 2) {
+        for (double& a : l.axis_acceleration) a = acceleration(rng);
+        out += "    axis_acceleration: " + list({l.axis_acceleration.begin(), l.axis_acceleration.end()}) + "\n";
+    }
+    if (rng() % 4 == 0) {
+        const double bound = std::min({l.speed, l.axis_speed[0], l.axis_speed[1], l.axis_speed[2]});
+        l.start_speed = 0.3 * bound * unit(rng), l.end_speed = 0.3 * bound * unit(rng);
+        out += "    start_speed: " + number_text(l.start_speed) + "\n    end_speed: " + number_text(l.end_speed) + "\n";
+    }
+    return out;
+}
+
+// The largest value / limit over n samples evenly over the motion, from the sampled states.
+struct Sampled {
+    double speed = 0, acceleration = 0;
+};
+Sampled sampled_ratios(const Motion& m, const Limits& l, std::size_t n) {
+    std::vector<double> times(n);
+    for (std::size_t i = 0; i < n; ++i) {
+        times[i] = m.start_time() + (m.end_time() - m.start_time()) * static_cast<double>(i) / static_cast<double>(n - 1);
+    }
+    std::vector<State> states(n);
+    m.sample(times, states);
+    Sampled out;
+    for (const State& s : states) {
+        const double v[3] = {s.velocity.x, s.velocity.y, s.velocity.z}, a[3] = {s.acceleration.x, s.acceleration.y, s.acceleration.z};
+        out.speed = std::max(out.speed, norm(s.velocity) / l.speed);
+        out.acceleration = std::max(out.acceleration, norm(s.acceleration) / l.acceleration);
+        for (int i = 0; i < 3; ++i) {
+            out.speed = std::max(out.speed, std::abs(v[i]) / l.axis_speed[i]);
+            out.acceleration = std::max(out.acceleration, std::abs(a[i]) / l.axis_acceleration[i]);
+        }
+    }
+    return out;
+}
+
+}  // namespace
+
+TEST_CASE("fastest: 200 random paths x limit sets keep every limit, sampled densely, and bind") {
+    std::mt19937_64 rng(25);
+    int solved = 0;
+    double worst = 0, loosest = 1;
+    for (int k = 0; k < 200; ++k) {
+        Limits l;
+        const std::string yaml = "scriptmotion: 1\n" + random_path(rng) + random_limits(rng, l);
+        INFO(yaml);
+        Motion m;
+        try {
+            m = motion_from_yaml(yaml);
+        } catch (const SpecError& e) {
+            // Only a start or end speed the path cannot meet may be refused.
+            const std::string what = e.what();
+            CHECK_MESSAGE((what.find("start_speed") != std::string::npos || what.find("end_speed") != std::string::npos), what);
+            continue;
+        }
+        ++solved;
+        const Sampled r = sampled_ratios(m, l, 20001);
+        worst = std::max({worst, r.speed, r.acceleration});
+        CHECK(r.speed <= 1 + 1e-9);
+        CHECK(r.acceleration <= 1 + 1e-9);
+        // Fastest: some limit is reached (to the grid's resolution) ...
+        loosest = std::min(loosest, std::max(r.speed, r.acceleration));
+        CHECK(std::max(r.speed, r.acceleration) >= 0.995);
+        // ... and info's own extreme finder agrees that the norms hold.
+        const MotionSummary s = summarize(m);
+        CHECK(s.max_speed.value <= l.speed * (1 + 1e-12));
+        CHECK(s.max_acceleration.value <= l.acceleration * (1 + 1e-12));
+    }
+    MESSAGE("solved " << solved << " of 200; worst sampled ratio " << worst << ", smallest binding ratio " << loosest);
+    CHECK(solved >= 180);
+}
+
+TEST_CASE("fastest: a straight line without jerk takes the trapezoid's time L/V + V/A, to the grid's resolution") {
+    const Motion m = motion_from_yaml("scriptmotion: 1\npath: {bspline: {degree: 1, points: [[0,0,0], [3,4,0]]}}\n"
+                                      "timing: {fastest: {max_speed: 2, max_acceleration: 1.5}}\n");
+    const double exact = 5.0 / 2 + 2 / 1.5;
+    const double duration = m.end_time() - m.start_time();
+    CHECK(duration >= exact * (1 - 1e-12));
+    CHECK(duration <= exact * (1 + 1e-3));
+}
+
+TEST_CASE("fastest: a straight line with jerk is the double-S profile (the issue's 1.7 s)") {
+    const Motion m = motion_from_yaml("scriptmotion: 1\npath: {bspline: {degree: 1, points: [[0,0,0], [0.6,0.8,0]]}}\n"
+                                      "timing: {fastest: {max_speed: 1, max_acceleration: 2, max_jerk: 10}}\n");
+    CHECK(m.end_time() - m.start_time() == doctest::Approx(1.7).epsilon(1e-13));
+    // Accelerate 0.2 s at jerk 10, 0.3 s at 2, 0.2 s at jerk -10: the speed at 0.1 s is 10 0.1^2 / 2.
+    CHECK(m.at(0.1).speed() == doctest::Approx(0.05).epsilon(1e-12));
+    CHECK(m.at(0.85).speed() == doctest::Approx(1).epsilon(1e-12));
+}
+
+TEST_CASE("fastest: the same bits on every run, and plan's spec evaluates to the same bytes") {
+    const std::string yaml = "scriptmotion: 1\n"
+                             "path:\n  bspline:\n    points: [[0,0,0], [1,2,0], [3,3,1], [4,1,2], [5,0,0]]\n"
+                             "timing:\n  fastest: {max_speed: 1.5, max_acceleration: 2, axis_acceleration: [1, 1, 1], "
+                             "end_speed: 0.2}\nrotation: {follow_path: {}}\n";
+    const FastestPlan a = plan_fastest(parse_spec(yaml, "a.yaml")), b = plan_fastest(parse_spec(yaml, "a.yaml"));
+    CHECK(a.timing.points == b.timing.points);
+    CHECK(a.timing.knots == b.timing.knots);
+    ScratchDir dir("fastest-plan");
+    write_file(dir / "fastest.yaml", yaml);
+    const CommandResult plan = run_cli("plan '" + (dir / "fastest.yaml").string() + "' -o '" + (dir / "planned.yaml").string() + "'");
+    REQUIRE(plan.status == 0);
+    CHECK(plan.err.empty());
+    const std::string planned = read_file(dir / "planned.yaml");
+    CHECK(planned.find("bspline:") != std::string::npos);
+    CHECK(planned.find("fastest") != std::string::npos);  // the comment says what produced it
+    CHECK(planned.find("rotation: {follow_path: {}}") != std::string::npos);
+    const CommandResult one = run_cli("eval '" + (dir / "fastest.yaml").string() + "' --samples 2001");
+    const CommandResult two = run_cli("eval '" + (dir / "planned.yaml").string() + "' --samples 2001");
+    REQUIRE(one.status == 0);
+    REQUIRE(two.status == 0);
+    CHECK(one.out.size() > 100000);
+    CHECK(one.out == two.out);
+}
+
+TEST_CASE("fastest: bad and infeasible requests are located errors naming the key") {
+    const auto message = [](const std::string& fastest, const std::string& extra = "") {
+        try {
+            motion_from_yaml("scriptmotion: 1\npath: {bspline: {points: [[0,0,0], [1,2,0], [3,3,1], [4,1,2]]}}\n"
+                             "timing:\n  fastest: " + fastest + "\n" + extra);
+        } catch (const SpecError& e) {
+            return std::string(e.what());
+        }
+        return std::string("no error");
+    };
+    CHECK(message("{max_speed: -1}") == "test.yaml:4:25: error: timing.fastest.max_speed: expected a positive, finite limit, found -1");
+    CHECK(message("{max_acceleration: 2}").find("timing.fastest: expected a speed limit") != std::string::npos);
+    CHECK(message("{axis_speed: [1, 0, 1]}").find("timing.fastest.axis_speed[1]: expected a positive") != std::string::npos);
+    CHECK(message("{max_speed: 1, start_speed: 2}").find("timing.fastest.start_speed: the speed 2 is above the speed limit 1") !=
+          std::string::npos);
+    CHECK(message("{max_speed: 1, max_acceleration: 0.1, start_speed: 1}").find("timing.fastest.start_speed: the start speed 1 cannot be met") !=
+          std::string::npos);
+    CHECK(message("{max_speed: 1, max_angular_speed: 1}").find("timing.fastest.max_angular_speed: angular limits are not supported yet") !=
+          std::string::npos);
+    CHECK(message("{max_speed: 1}", "rotation: {through: [{t: 0, q: [1,0,0,0]}, {t: 1, q: [1,0,0,0]}]}")
+              .find("rotation.through: rotation keys at absolute times cannot be combined with timing.fastest") != std::string::npos);
+}

@@ -122,7 +122,7 @@ TEST_CASE("fastest: 200 random paths x limit sets keep every limit, sampled dens
 }
 
 TEST_CASE("fastest: a straight line without jerk takes the trapezoid's time L/V + V/A, to the grid's resolution") {
-    const Motion m = motion_from_yaml("scriptmotion: 1\npath: {bspline: {degree: 1, points: [[0,0,0], [3,4,0]]}}\n"
+    const Motion m = motion_from_yaml("scriptmotion: 1\npath: {bspline: {points: [[0,0,0], [1,1.3333333333333333,0], [2,2.6666666666666665,0], [3,4,0]]}}\n"
                                       "timing: {fastest: {max_speed: 2, max_acceleration: 1.5}}\n");
     const double exact = 5.0 / 2 + 2 / 1.5;
     const double duration = m.end_time() - m.start_time();
@@ -131,7 +131,7 @@ TEST_CASE("fastest: a straight line without jerk takes the trapezoid's time L/V 
 }
 
 TEST_CASE("fastest: a straight line with jerk is the double-S profile (the issue's 1.7 s)") {
-    const Motion m = motion_from_yaml("scriptmotion: 1\npath: {bspline: {degree: 1, points: [[0,0,0], [0.6,0.8,0]]}}\n"
+    const Motion m = motion_from_yaml("scriptmotion: 1\npath: {bspline: {points: [[0,0,0], [0.2,0.26666666666666666,0], [0.4,0.5333333333333333,0], [0.6,0.8,0]]}}\n"
                                       "timing: {fastest: {max_speed: 1, max_acceleration: 2, max_jerk: 10}}\n");
     CHECK(m.end_time() - m.start_time() == doctest::Approx(1.7).epsilon(1e-13));
     // Accelerate 0.2 s at jerk 10, 0.3 s at 2, 0.2 s at jerk -10: the speed at 0.1 s is 10 0.1^2 / 2.

@@ -382,6 +382,29 @@ void print_setup_times(int rounds) {
     }
 }
 
+// timing.fastest on the 100-point random path (about 100 spans): build_motion with the solved
+// timing minus build_motion with constant_speed, the solve and its certificate alone (targets:
+// <= 10 ms without jerk; the jerk row is a straight line, the one path max_jerk takes so far).
+void print_fastest_times(int rounds) {
+    std::string curved = random_path_spec(100, 1);
+    curved = curved.substr(0, curved.find("timing:")) + "timing:\n  fastest: {max_speed: 2, max_acceleration: 3, axis_acceleration: [2, 2, 2]}\n";
+    const std::string plain = random_path_spec(100, 1);
+    const std::string line = "scriptmotion: 1\npath: {bspline: {points: [[0,0,0], [1,1.3333333333333333,0], [2,2.6666666666666665,0], [3,4,0]]}}\n"
+                             "timing: {fastest: {max_speed: 2, max_acceleration: 3, max_jerk: 20}}\n";
+    const Spec curved_spec = parse_spec(curved, "fastest.yaml"), plain_spec = parse_spec(plain, "plain.yaml");
+    const Spec line_spec = parse_spec(line, "line.yaml");
+    std::vector<double> with, without, jerk;
+    double sink = 0;  // the durations, so that nothing is optimised away
+    for (int r = 0; r < rounds; ++r) {
+        with.push_back(seconds_of([&] { sink += build_motion(curved_spec).end_time(); }));
+        without.push_back(seconds_of([&] { sink += build_motion(plain_spec).end_time(); }));
+        jerk.push_back(seconds_of([&] { sink += build_motion(line_spec).end_time(); }));
+    }
+    std::printf("\ntiming.fastest solve + certificate, 100-point random path, no jerk: %.2f ms (target <= 10); "
+                "straight line with jerk (whole build): %.3f ms (checksum %g)\n", (median(with) - median(without)) * 1e3,
+                median(jerk) * 1e3, sink);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -507,6 +530,7 @@ int main(int argc, char** argv) {
     std::printf("eval peak RSS: 1e3 samples %ld KiB, 1e7 samples %ld KiB, ratio %.3f (target <= 1.10)\n", rss_small,
                 rss_large, static_cast<double>(rss_large) / static_cast<double>(rss_small));
     print_setup_times(rounds);
+    print_fastest_times(rounds);
     std::printf("(checksum %g)\n", sink);
     return 0;
 }

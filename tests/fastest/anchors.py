@@ -53,8 +53,8 @@ def flow(v):
     return "[" + ", ".join(repr(float(x)) for x in v) + "]"
 
 
-def path_yaml(points, degree=3):
-    return "path:\n  bspline:\n    degree: %d\n    points: [%s]\n" % (degree, ", ".join(flow(p) for p in points))
+def path_yaml(points):
+    return "path:\n  bspline:\n    points: [%s]\n" % ", ".join(flow(p) for p in points)
 
 
 def topp_ra_case(rng, index):
@@ -94,7 +94,7 @@ def ruckig_case(rng, index):
     length = float(np.linalg.norm(b - a))
     V, A, J = rng.uniform(0.5, 2), rng.uniform(0.5, 4), rng.uniform(1, 40)
     v0, vf = (0.0, 0.0) if index % 2 == 0 else (float(rng.uniform(0, V)), float(rng.uniform(0, V)))
-    ours = path_yaml([a, b], 1) + "timing:\n  fastest: {max_speed: %r, max_acceleration: %r, max_jerk: %r, start_speed: %r, end_speed: %r}\n" % (V, A, J, v0, vf)
+    ours = path_yaml([a + (b - a) * k / 3 for k in range(4)]) + "timing:\n  fastest: {max_speed: %r, max_acceleration: %r, max_jerk: %r, start_speed: %r, end_speed: %r}\n" % (V, A, J, v0, vf)
     r = run(["plan"], ours)
     if r.returncode != 0:
         if "without first slowing down" in r.stderr or "too short to slow" in r.stderr:

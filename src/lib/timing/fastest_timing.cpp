@@ -150,12 +150,13 @@ FastestPlan solve_fastest(const TimingSpec& spec, const ArcLength& arc_length, b
     std::vector<PathGeometry> grid(n + 1);
     std::vector<double> s(n + 1);
     ArcLengthHint hint;
-    bool straight = arc_length.path().pieces.size() == 1;
+    bool straight = true;  // zero curvature and one direction everywhere (to rounding)
     for (std::size_t j = 0; j <= n; ++j) {
         s[j] = j == n ? length : length * static_cast<double>(j) / static_cast<double>(n);
         grid[j] = path_geometry(arc_length, s[j], hint);
-        const auto& k = grid[j].curvature;
-        straight = straight && std::sqrt(k[0] * k[0] + k[1] * k[1] + k[2] * k[2]) * length <= 1e-12;
+        const auto &k = grid[j].curvature, &t = grid[j].tangent, &t0 = grid[0].tangent;
+        straight = straight && std::sqrt(k[0] * k[0] + k[1] * k[1] + k[2] * k[2]) * length <= 1e-12 &&
+                   t[0] * t0[0] + t[1] * t0[1] + t[2] * t0[2] >= 1 - 1e-12;
     }
     for (const bool at_start : {true, false}) {
         const double v = at_start ? limits.start_speed : limits.end_speed, bound = speed_bound(limits, grid[at_start ? 0 : n]);
@@ -171,7 +172,7 @@ FastestPlan solve_fastest(const TimingSpec& spec, const ArcLength& arc_length, b
     const FastestLimits given = limits;
     if (limits.max_jerk < INFINITY) {
         if (!straight) {
-            source.fail(kKey + ".max_jerk", "max_jerk is supported only on a straight path (one linear span) so far "
+            source.fail(kKey + ".max_jerk", "max_jerk is supported only on a straight path (zero curvature everywhere) so far "
                                             "(scriptmotion-spec(5) TIMING)");
         }
         // A straight line: every limit is one on s alone.

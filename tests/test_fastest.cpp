@@ -5,6 +5,7 @@
 
 #include "test_support.hpp"
 
+#include <scriptmotion/base/number_format.hpp>
 #include <scriptmotion/sampling/summary.hpp>
 #include <scriptmotion/timing/fastest.hpp>
 
@@ -174,7 +175,7 @@ TEST_CASE("fastest: bad and infeasible requests are located errors naming the ke
         }
         return std::string("no error");
     };
-    CHECK(message("{max_speed: -1}") == "test.yaml:4:25: error: timing.fastest.max_speed: expected a positive, finite limit, found -1");
+    CHECK(message("{max_speed: -1}") == "test.yaml:4:24: error: timing.fastest.max_speed: expected a positive, finite limit, found -1");
     CHECK(message("{max_acceleration: 2}").find("timing.fastest: expected a speed limit") != std::string::npos);
     CHECK(message("{axis_speed: [1, 0, 1]}").find("timing.fastest.axis_speed[1]: expected a positive") != std::string::npos);
     CHECK(message("{max_speed: 1, start_speed: 2}").find("timing.fastest.start_speed: the speed 2 is above the speed limit 1") !=

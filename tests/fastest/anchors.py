@@ -54,7 +54,7 @@ def flow(v):
 
 
 def path_yaml(points):
-    return "path:\n  bspline:\n    points: [%s]\n" % ", ".join(flow(p) for p in points)
+    return "scriptmotion: 1\npath:\n  bspline:\n    points: [%s]\n" % ", ".join(flow(p) for p in points)
 
 
 def topp_ra_case(rng, index):

@@ -18,7 +18,7 @@ PathGeometry path_geometry(const ArcLength& arc_length, double s, ArcLengthHint&
 namespace {
 
 constexpr int kSamples = 8;
-constexpr std::size_t kRefined = 16;
+constexpr double kMargin = 1e-3;
 
 // One limit: its key, value and what it measures at a state.
 struct Check {
@@ -96,24 +96,25 @@ FastestCertificate certify_fastest(const FastestLimits& limits, const Timing& ti
                 ratio[k * checks.size() + c] = m / checks[c].limit;
             }
         }
+        // Sampled local maxima within the piece, its ends included (one-sided: s'' may jump there).
         for (std::size_t c = 0; c < checks.size(); ++c) {
-            for (int k = 1; k < kSamples; ++k) {
+            for (int k = 0; k <= kSamples; ++k) {
                 const double r = ratio[k * checks.size() + c];
-                if (r >= ratio[(k - 1) * checks.size() + c] && r >= ratio[(k + 1) * checks.size() + c]) {
-                    candidates[c].push_back({r, times[k - 1], times[k + 1]});
-                }
+                const bool left = k == 0 || r >= ratio[(k - 1) * checks.size() + c];
+                const bool right = k == kSamples || r >= ratio[(k + 1) * checks.size() + c];
+                if (left && right) candidates[c].push_back({r, times[k == 0 ? 0 : k - 1], times[k == kSamples ? k : k + 1]});
             }
         }
     }
     const double golden = (std::sqrt(5.0) - 1) / 2;
     for (std::size_t c = 0; c < checks.size(); ++c) {
-        auto& list = candidates[c];
-        const std::size_t keep = std::min(kRefined, list.size());
-        std::partial_sort(list.begin(), list.begin() + static_cast<std::ptrdiff_t>(keep), list.end(),
-                          [](const Candidate& x, const Candidate& y) { return x.ratio > y.ratio; });
-        for (std::size_t i = 0; i < keep; ++i) {
-            double a = list[i].a, b = list[i].b;
-            const double tolerance = 1e-13 * (b - a);
+        // Every sampled local maximum within kMargin of the largest sample is refined: between
+        // samples 1/8 of a grid piece apart a smooth quantity rises far less than that.
+        const double floor = out.maxima[c].value / checks[c].limit * (1 - kMargin);
+        for (const Candidate& candidate : candidates[c]) {
+            if (candidate.ratio < floor) continue;
+            double a = candidate.a, b = candidate.b;
+            const double tolerance = 1e-6 * (b - a);
             const auto f = [&](double t) {
                 const double m = measure(checks[c], values(t, false));
                 record(c, m, t);

@@ -24,8 +24,8 @@ struct FastestCertificate {
 PathGeometry path_geometry(const ArcLength& arc_length, double s, ArcLengthHint& hint, bool left = false);
 
 /// The maxima of |v|, |v_i|, |a|, |a_i| and |s'''| over the timing: 8 samples on each of its
-/// pieces (one-sided at the knots, where s'' may jump), then the 16 largest sampled local
-/// maxima of each limit refined by golden-section search to 1e-13 of their piece's duration.
+/// pieces (one-sided at the knots, where s'' may jump), then every sampled local maximum within
+/// 1e-3 of the largest sample refined by golden-section search to 1e-6 of its bracket.
 FastestCertificate certify_fastest(const FastestLimits& limits, const Timing& timing, const ArcLength& arc_length);
 
 }  // namespace scriptmotion

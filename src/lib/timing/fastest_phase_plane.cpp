@@ -80,7 +80,11 @@ PhasePlaneProfile solve_phase_plane(const FastestLimits& limits, const std::vect
     }
     beta[n] = std::min(end2, mvc[n]);
     for (std::size_t j = n; j-- > 0;) {
-        beta[j] = largest(mvc[j], [&](double x) {
+        // Braking into beta_{j+1} must also be allowed at s_{j+1} (u >= lo there), or the
+        // grid would brake harder than the limits allow where beta meets the MVC.
+        const AccelerationRange next = acceleration_range(limits, grid[j + 1], beta[j + 1]);
+        const double top = next.lo <= next.hi ? std::min(mvc[j], beta[j + 1] - 2 * ds * next.lo) : mvc[j];
+        beta[j] = largest(std::max(0.0, top), [&](double x) {
             const AccelerationRange r = acceleration_range(limits, grid[j], x);
             return r.lo <= r.hi && x + 2 * ds * r.lo <= beta[j + 1];
         });
@@ -98,7 +102,14 @@ PhasePlaneProfile solve_phase_plane(const FastestLimits& limits, const std::vect
         const double x = out.squared_speed[j];
         const AccelerationRange r = acceleration_range(limits, grid[j], x);
         const double up = r.lo <= r.hi ? x + 2 * ds * r.hi : x;
-        out.squared_speed[j + 1] = std::max(0.0, std::min(beta[j + 1], up));
+        double y = std::max(0.0, std::min(beta[j + 1], up));
+        // The same u must be allowed at s_{j+1}: lower y until it is (u grows with y).
+        const auto allowed = [&](double z) { return (z - x) / (2 * ds) <= acceleration_range(limits, grid[j + 1], z).hi; };
+        if (!allowed(y)) {
+            const double low = std::max(0.0, r.lo <= r.hi ? x + 2 * ds * r.lo : x);
+            if (allowed(low)) y = low + largest(y - low, [&](double d) { return allowed(low + d); });
+        }
+        out.squared_speed[j + 1] = y;
     }
     return out;
 }

@@ -9,6 +9,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 
 namespace scriptmotion {
 namespace {
@@ -188,8 +190,10 @@ FastestPlan solve_fastest(const TimingSpec& spec, const ArcLength& arc_length, b
         plan.method = "the time-optimal jerk-limited profile of a straight line (" + std::to_string(profile.phases.size()) +
                       " constant-jerk phases, peak speed " + number_text(profile.peak_speed) + ")";
     }
+    bool solve = limits.max_jerk == INFINITY;  // (again, after the limits are lowered)
     for (int attempt = 0; attempt < 12; ++attempt) {
-        if (limits.max_jerk == INFINITY) {
+        if (solve) {
+            solve = false;
             PhasePlaneFailure failure;
             const PhasePlaneProfile profile = solve_phase_plane(limits, grid, length, failure);
             if (failure.failed) {
@@ -216,6 +220,7 @@ FastestPlan solve_fastest(const TimingSpec& spec, const ArcLength& arc_length, b
         Diagnostics ignored;
         const Timing timing = build_timing(plan.timing, length, false, source, ignored);
         const FastestCertificate c = certify_fastest(given, timing, arc_length);
+        if (std::getenv("FASTEST_DEBUG")) std::fprintf(stderr, "attempt %d: %.17g %.17g %.17g\n", attempt, c.speed_ratio, c.acceleration_ratio, c.jerk_ratio);
         if (c.speed_ratio <= 1 && c.acceleration_ratio <= 1 && c.jerk_ratio <= 1) {
             plan.duration = timing.end() - timing.begin();
             plan.maxima = c.maxima;
@@ -234,6 +239,7 @@ FastestPlan solve_fastest(const TimingSpec& spec, const ArcLength& arc_length, b
             for (int i = 0; i < 3; ++i) limits.axis_speed[i] *= vs, limits.axis_acceleration[i] *= as;
             limits.start_speed = std::min(limits.start_speed, speed_bound(limits, grid[0]));
             limits.end_speed = std::min(limits.end_speed, speed_bound(limits, grid[n]));
+            solve = true;
             if (limits.start_speed != given.start_speed || limits.end_speed != given.end_speed) {
                 source.fail(kKey, "the start or end speed is at a speed limit, which the solved timing could not certify "
                                   "within rounding; lower it slightly");

@@ -32,10 +32,9 @@ struct AccelerationRange {
 };
 AccelerationRange acceleration_range(const FastestLimits& limits, const PathGeometry& g, double x);
 
-/// The squared speed x(s) and the time of a grid solution: s_j = length j / n.
+/// The squared speed x_j = s'^2 at the grid's s_j.
 struct PhasePlaneProfile {
-    std::vector<double> squared_speed;  ///< x_j = s'^2 at s_j, n + 1 values
-    double length = 0;
+    std::vector<double> squared_speed;
 };
 
 /// Where the forward/backward passes found the limits cannot be met, for a located message.
@@ -46,11 +45,11 @@ struct PhasePlaneFailure {
     double reachable = 0;   ///< the highest speed possible there
 };
 
-/// The time-optimal squared speed on a uniform grid of n intervals in s (no jerk limit): the
+/// The time-optimal squared speed on the grid s (increasing, grid[j] the path at s[j]; no jerk limit): the
 /// backward pass (the largest x_j from which the end is reachable decelerating as hard as allowed,
 /// the limits taken at s_j) and the forward pass (accelerating as hard as allowed, capped by
 /// the backward pass), u constant on each interval: s(t) piecewise quadratic.
-PhasePlaneProfile solve_phase_plane(const FastestLimits& limits, const std::vector<PathGeometry>& grid, double length,
-                                    PhasePlaneFailure& failure);
+PhasePlaneProfile solve_phase_plane(const FastestLimits& limits, const std::vector<PathGeometry>& grid,
+                                    const std::vector<double>& s, PhasePlaneFailure& failure);
 
 }  // namespace scriptmotion

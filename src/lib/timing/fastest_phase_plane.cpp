@@ -1,6 +1,8 @@
 #include "timing/fastest_limits.hpp"
 
 #include <algorithm>
+#include <cstdio>
+#include <cstdlib>
 
 namespace scriptmotion {
 
@@ -58,10 +60,9 @@ double largest(double top, Condition ok) {
 
 }  // namespace
 
-PhasePlaneProfile solve_phase_plane(const FastestLimits& limits, const std::vector<PathGeometry>& grid, double length,
-                                    PhasePlaneFailure& failure) {
+PhasePlaneProfile solve_phase_plane(const FastestLimits& limits, const std::vector<PathGeometry>& grid,
+                                    const std::vector<double>& s, PhasePlaneFailure& failure) {
     const std::size_t n = grid.size() - 1;
-    const double ds = length / static_cast<double>(n);
     // The maximum velocity curve: the largest x with some u allowed.
     std::vector<double> mvc(n + 1);
     for (std::size_t j = 0; j <= n; ++j) {
@@ -75,11 +76,12 @@ PhasePlaneProfile solve_phase_plane(const FastestLimits& limits, const std::vect
     std::vector<double> beta(n + 1);
     const double end2 = limits.end_speed * limits.end_speed, start2 = limits.start_speed * limits.start_speed;
     if (end2 > mvc[n] * (1 + 1e-12)) {
-        failure = {true, false, length, std::sqrt(mvc[n])};
+        failure = {true, false, s[n], std::sqrt(mvc[n])};
         return {};
     }
     beta[n] = std::min(end2, mvc[n]);
     for (std::size_t j = n; j-- > 0;) {
+        const double ds = s[j + 1] - s[j];
         // Braking into beta_{j+1} must also be allowed at s_{j+1} (u >= lo there), or the
         // grid would brake harder than the limits allow where beta meets the MVC.
         const AccelerationRange next = acceleration_range(limits, grid[j + 1], beta[j + 1]);
@@ -95,11 +97,10 @@ PhasePlaneProfile solve_phase_plane(const FastestLimits& limits, const std::vect
     }
     // Forward: accelerate as hard as allowed, never above beta.
     PhasePlaneProfile out;
-    out.length = length;
     out.squared_speed.resize(n + 1);
     out.squared_speed[0] = std::min(start2, beta[0]);
     for (std::size_t j = 0; j < n; ++j) {
-        const double x = out.squared_speed[j];
+        const double x = out.squared_speed[j], ds = s[j + 1] - s[j];
         const AccelerationRange r = acceleration_range(limits, grid[j], x);
         const double up = r.lo <= r.hi ? x + 2 * ds * r.hi : x;
         double y = std::max(0.0, std::min(beta[j + 1], up));
@@ -110,6 +111,15 @@ PhasePlaneProfile solve_phase_plane(const FastestLimits& limits, const std::vect
             if (allowed(low)) y = low + largest(y - low, [&](double d) { return allowed(low + d); });
         }
         out.squared_speed[j + 1] = y;
+    }
+    if (std::getenv("FASTEST_DEBUG")) {
+        for (std::size_t j = 0; j <= n; ++j) {
+            if (std::abs(s[j] - 0.6728048435661561) < 2e-3) {
+                const auto r = acceleration_range(limits, grid[j], out.squared_speed[j]);
+                std::fprintf(stderr, "j=%zu s=%.17g x=%.17g mvc=%.17g beta=%.17g T=(%.3g %.3g %.3g) K=(%.3g %.3g %.3g) lo=%.6g hi=%.6g\n", j, s[j], out.squared_speed[j], mvc[j], beta[j],
+                    grid[j].tangent[0], grid[j].tangent[1], grid[j].tangent[2], grid[j].curvature[0], grid[j].curvature[1], grid[j].curvature[2], r.lo, r.hi);
+            }
+        }
     }
     return out;
 }

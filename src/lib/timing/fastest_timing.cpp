@@ -4,6 +4,7 @@
 #include "timing/fastest_limits.hpp"
 #include "timing/timing_builder.hpp"
 #include "curve/path_builder.hpp"
+#include "curve/polynomial.hpp"
 
 #include <scriptmotion/base/number_format.hpp>
 
@@ -61,9 +62,52 @@ FastestLimits checked_limits(const FastestSpec& f, const SourceMap& source) {
     return limits;
 }
 
-// The number of grid intervals: enough for a 1e-3-relative discretisation on each path piece.
-std::size_t grid_size(const ArcLength& arc_length) {
-    return std::max<std::size_t>(4000, 40 * arc_length.path().pieces.size());
+// The grid in s: max(4000, 40 x spans) even intervals, each cut into as many equal parts as
+// needed for the path to turn by at most kTurn over each (up to 64), and the places where a tangent
+// component T_i is zero (there the axis acceleration limit alone caps the speed, |K_i| x <= A_i,
+// in a dip of the maximum velocity curve too narrow for an even grid) and the path's piece
+// joints, all exact by arc length.
+constexpr double kTurn = 0.004;  // radians
+
+std::vector<double> grid_nodes(const ArcLength& arc_length) {
+    const auto& pieces = arc_length.path().pieces;
+    const double length = arc_length.length();
+    const std::size_t n = std::max<std::size_t>(4000, 40 * pieces.size());
+    std::vector<double> s;
+    ArcLengthHint hint;
+    const double even = length / static_cast<double>(n);
+    double before = 0;  // the curvature at the previous even node
+    for (std::size_t j = 0; j <= n; ++j) {
+        const double here = j == n ? length : length * static_cast<double>(j) / static_cast<double>(n);
+        const auto k = path_geometry(arc_length, here, hint).curvature;
+        const double kappa = std::sqrt(k[0] * k[0] + k[1] * k[1] + k[2] * k[2]);
+        if (j > 0) {
+            // Where the path turns by more than kTurn over an interval, the interval is cut finer.
+            const double previous = s.back(), parts = std::min(64.0, std::ceil(std::max(kappa, before) * even / kTurn));
+            for (double q = 1; q < parts; ++q) s.push_back(previous + (here - previous) * q / parts);
+        }
+        s.push_back(here);
+        before = kappa;
+    }
+    for (std::size_t p = 0; p < pieces.size(); ++p) {
+        s.push_back(arc_length.piece_starts()[p]);
+        for (int i = 0; i < 3; ++i) {
+            Polynomial c;
+            c.degree = pieces[p].degree;
+            for (int k = 0; k <= c.degree; ++k) c.c[k] = pieces[p].coefficients[k][i];
+            for (double x : real_roots(c.derivative(), 0, 1)) s.push_back(arc_length.at({p, x}));
+        }
+    }
+    std::sort(s.begin(), s.end());
+    // Nodes closer than 1e-4 of an even interval are one (the first kept; the ends exact): a
+    // shorter piece's duration would carry the rounding of its end times.
+    const double close = 1e-4 * even;
+    std::vector<double> out{0};
+    for (double v : s) {
+        if (v > out.back() + close && v < length - close) out.push_back(v);
+    }
+    out.push_back(length);
+    return out;
 }
 
 // s(t) piecewise quadratic on the grid as a cubic B-spline in v = t, double knots at the grid
@@ -83,8 +127,8 @@ TimingSpec quadratic_timing(double start, const std::vector<double>& s, const st
     out.points.push_back({t[0], s[0]});
     for (std::size_t j = 0; j < n; ++j) {
         const double hj = t[j + 1] - t[j];
-        out.points.push_back({t[j] + hj / 3, s[j] + v[j] * h[j] / 3});
-        out.points.push_back({t[j + 1] - hj / 3, s[j + 1] - v[j + 1] * h[j] / 3});
+        out.points.push_back({t[j] + hj / 3, s[j] + v[j] * hj / 3});
+        out.points.push_back({t[j + 1] - hj / 3, s[j + 1] - v[j + 1] * hj / 3});
         const int copies = j + 1 == n ? 4 : 2;
         for (int c = 0; c < copies; ++c) out.knots.push_back(t[j + 1]);
     }
@@ -148,13 +192,12 @@ FastestPlan solve_fastest(const TimingSpec& spec, const ArcLength& arc_length, b
     }
     FastestLimits limits = checked_limits(spec.fastest, source);
     const double length = arc_length.length(), start = spec.fastest.start;
-    const std::size_t n = grid_size(arc_length);
+    const std::vector<double> s = grid_nodes(arc_length);
+    const std::size_t n = s.size() - 1;
     std::vector<PathGeometry> grid(n + 1);
-    std::vector<double> s(n + 1);
     ArcLengthHint hint;
     bool straight = true;  // zero curvature and one direction everywhere (to rounding)
     for (std::size_t j = 0; j <= n; ++j) {
-        s[j] = j == n ? length : length * static_cast<double>(j) / static_cast<double>(n);
         grid[j] = path_geometry(arc_length, s[j], hint);
         const auto &k = grid[j].curvature, &t = grid[j].tangent, &t0 = grid[0].tangent;
         straight = straight && std::sqrt(k[0] * k[0] + k[1] * k[1] + k[2] * k[2]) * length <= 1e-12 &&
@@ -172,6 +215,7 @@ FastestPlan solve_fastest(const TimingSpec& spec, const ArcLength& arc_length, b
     FastestPlan plan;
     const bool rest_to_rest = limits.start_speed == 0 && limits.end_speed == 0;
     const FastestLimits given = limits;
+    std::array<double, 3> line{};  // a straight line with jerk: its V, A and J
     if (limits.max_jerk < INFINITY) {
         if (!straight) {
             source.fail(kKey + ".max_jerk", "max_jerk is supported only on a straight path (zero curvature everywhere) so far "
@@ -184,18 +228,24 @@ FastestPlan solve_fastest(const TimingSpec& spec, const ArcLength& arc_length, b
             if (t > 0) V = std::min(V, limits.axis_speed[i] / t), A = std::min(A, limits.axis_acceleration[i] / t);
         }
         if (!(A < INFINITY)) source.fail(kKey + ".max_jerk", "max_jerk needs an acceleration limit too (max_acceleration or axis_acceleration)");
-        const DoubleS profile = double_s(length, limits.start_speed, limits.end_speed, V, A, limits.max_jerk);
+        line = {V, A, limits.max_jerk};
+    }
+    // The straight line's profile for its limits (V, A, J).
+    const auto solve_line = [&] {
+        const DoubleS profile = double_s(length, limits.start_speed, limits.end_speed, line[0], line[1], line[2]);
         if (!profile.refused.empty()) source.fail(kKey, profile.refused);
         plan.timing = cubic_timing(start, length, limits.start_speed, profile.phases);
         plan.method = "the time-optimal jerk-limited profile of a straight line (" + std::to_string(profile.phases.size()) +
                       " constant-jerk phases, peak speed " + number_text(profile.peak_speed) + ")";
-    }
+    };
+    if (limits.max_jerk < INFINITY) solve_line();
     bool solve = limits.max_jerk == INFINITY;  // (again, after the limits are lowered)
+    double margin = 1e-12;  // of each correction, relative
     for (int attempt = 0; attempt < 12; ++attempt) {
         if (solve) {
             solve = false;
             PhasePlaneFailure failure;
-            const PhasePlaneProfile profile = solve_phase_plane(limits, grid, length, failure);
+            const PhasePlaneProfile profile = solve_phase_plane(limits, grid, s, failure);
             if (failure.failed) {
                 source.fail(kKey + (failure.at_start ? ".start_speed" : ".end_speed"),
                             std::string(failure.at_start ? "the start speed " + number_text(limits.start_speed)
@@ -221,6 +271,7 @@ FastestPlan solve_fastest(const TimingSpec& spec, const ArcLength& arc_length, b
         const Timing timing = build_timing(plan.timing, length, false, source, ignored);
         const FastestCertificate c = certify_fastest(given, timing, arc_length);
         if (std::getenv("FASTEST_DEBUG")) std::fprintf(stderr, "attempt %d: %.17g %.17g %.17g\n", attempt, c.speed_ratio, c.acceleration_ratio, c.jerk_ratio);
+        if (std::getenv("FASTEST_DEBUG")) for (auto& m : c.maxima) { TimingHint th; std::fprintf(stderr, "  %s %.17g at t=%.17g s=%.17g\n", m.key.c_str(), m.value / m.limit, m.time, timing.at(m.time, th).distance); }
         if (c.speed_ratio <= 1 && c.acceleration_ratio <= 1 && c.jerk_ratio <= 1) {
             plan.duration = timing.end() - timing.begin();
             plan.maxima = c.maxima;
@@ -228,12 +279,15 @@ FastestPlan solve_fastest(const TimingSpec& spec, const ArcLength& arc_length, b
         }
         if (rest_to_rest) {
             // s(start + (t - start) / lambda): speeds / lambda, accelerations / lambda^2, jerk / lambda^3.
+            // The margin grows tenfold per attempt: each stretch rounds the pieces' durations anew.
             const double lambda = std::max({c.speed_ratio, std::sqrt(c.acceleration_ratio), std::cbrt(c.jerk_ratio), 1.0});
-            stretch(plan.timing, start, lambda * (1 + 4e-15));
+            stretch(plan.timing, start, lambda * (1 + margin));
+            margin *= 10;
         } else if (limits.max_jerk == INFINITY) {
             // Given end speeds: the limits shrink by the measured excess instead.
-            const double vs = 1 / std::max(1.0, c.speed_ratio) / (1 + 1e-12);
-            const double as = 1 / std::max(1.0, c.acceleration_ratio) / (1 + 1e-12);
+            const double vs = 1 / std::max(1.0, c.speed_ratio) / (1 + margin);
+            const double as = 1 / std::max(1.0, c.acceleration_ratio) / (1 + margin);
+            margin *= 10;
             limits.max_speed *= vs;
             limits.max_acceleration *= as;
             for (int i = 0; i < 3; ++i) limits.axis_speed[i] *= vs, limits.axis_acceleration[i] *= as;
@@ -245,7 +299,12 @@ FastestPlan solve_fastest(const TimingSpec& spec, const ArcLength& arc_length, b
                                   "within rounding; lower it slightly");
             }
         } else {
-            break;
+            // A straight line with given end speeds: its own limits lowered by the excess.
+            line[0] /= std::max(1.0, c.speed_ratio) * (1 + margin);
+            line[1] /= std::max(1.0, c.acceleration_ratio) * (1 + margin);
+            line[2] /= std::max(1.0, c.jerk_ratio) * (1 + margin);
+            margin *= 10;
+            solve_line();
         }
     }
     source.fail(kKey, "the solved timing could not be certified within the limits (a bug: please report the spec)");

@@ -82,13 +82,18 @@ PhasePlaneProfile solve_phase_plane(const FastestLimits& limits, const std::vect
     beta[n] = std::min(end2, mvc[n]);
     for (std::size_t j = n; j-- > 0;) {
         const double ds = s[j + 1] - s[j];
-        // Braking into beta_{j+1} must also be allowed at s_{j+1} (u >= lo there), or the
-        // grid would brake harder than the limits allow where beta meets the MVC.
-        const AccelerationRange next = acceleration_range(limits, grid[j + 1], beta[j + 1]);
-        const double top = next.lo <= next.hi ? std::min(mvc[j], beta[j + 1] - 2 * ds * next.lo) : mvc[j];
-        beta[j] = largest(std::max(0.0, top), [&](double x) {
+        // x_j is kept when some x_{j+1} = y <= beta_{j+1} is reached with one u = (y - x) / (2 ds)
+        // allowed at both ends. The y allowed at s_j form [ya, yb]; at s_{j+1}, u - lo(y) grows
+        // with y and hi(y) - u falls (u's slope 1/(2 ds) dominates), so some y in [ya, yb]
+        // is allowed there too when u(yb) >= lo(yb) and u(ya) <= hi(ya).
+        beta[j] = largest(mvc[j], [&](double x) {
             const AccelerationRange r = acceleration_range(limits, grid[j], x);
-            return r.lo <= r.hi && x + 2 * ds * r.lo <= beta[j + 1];
+            if (!(r.lo <= r.hi)) return false;
+            const double ya = std::max(0.0, x + 2 * ds * r.lo), yb = std::min(beta[j + 1], x + 2 * ds * r.hi);
+            if (!(ya <= yb)) return false;
+            const AccelerationRange at_b = acceleration_range(limits, grid[j + 1], yb);
+            const AccelerationRange at_a = acceleration_range(limits, grid[j + 1], ya);
+            return (yb - x) / (2 * ds) >= at_b.lo && (ya - x) / (2 * ds) <= at_a.hi;
         });
     }
     if (start2 > beta[0] * (1 + 1e-12)) {
@@ -114,7 +119,7 @@ PhasePlaneProfile solve_phase_plane(const FastestLimits& limits, const std::vect
     }
     if (std::getenv("FASTEST_DEBUG")) {
         for (std::size_t j = 0; j <= n; ++j) {
-            if (std::abs(s[j] - 0.6728048435661561) < 2e-3) {
+            if (std::abs(s[j] - std::atof(std::getenv("FASTEST_DEBUG"))) < 1.5e-3) {
                 const auto r = acceleration_range(limits, grid[j], out.squared_speed[j]);
                 std::fprintf(stderr, "j=%zu s=%.17g x=%.17g mvc=%.17g beta=%.17g T=(%.3g %.3g %.3g) K=(%.3g %.3g %.3g) lo=%.6g hi=%.6g\n", j, s[j], out.squared_speed[j], mvc[j], beta[j],
                     grid[j].tangent[0], grid[j].tangent[1], grid[j].tangent[2], grid[j].curvature[0], grid[j].curvature[1], grid[j].curvature[2], r.lo, r.hi);

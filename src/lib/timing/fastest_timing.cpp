@@ -240,7 +240,7 @@ FastestPlan solve_fastest(const TimingSpec& spec, const ArcLength& arc_length, b
     };
     if (limits.max_jerk < INFINITY) solve_line();
     bool solve = limits.max_jerk == INFINITY;  // (again, after the limits are lowered)
-    double margin = 1e-12;  // of each correction, relative
+    double margin = 1e-13;  // of each correction, relative
     for (int attempt = 0; attempt < 12; ++attempt) {
         if (solve) {
             solve = false;
@@ -279,15 +279,15 @@ FastestPlan solve_fastest(const TimingSpec& spec, const ArcLength& arc_length, b
         }
         if (rest_to_rest) {
             // s(start + (t - start) / lambda): speeds / lambda, accelerations / lambda^2, jerk / lambda^3.
-            // The margin grows tenfold per attempt: each stretch rounds the pieces' durations anew.
+            // The margin grows fourfold per attempt: each stretch rounds the pieces' durations anew.
             const double lambda = std::max({c.speed_ratio, std::sqrt(c.acceleration_ratio), std::cbrt(c.jerk_ratio), 1.0});
             stretch(plan.timing, start, lambda * (1 + margin));
-            margin *= 10;
+            margin *= 4;
         } else if (limits.max_jerk == INFINITY) {
             // Given end speeds: the limits shrink by the measured excess instead.
             const double vs = 1 / std::max(1.0, c.speed_ratio) / (1 + margin);
             const double as = 1 / std::max(1.0, c.acceleration_ratio) / (1 + margin);
-            margin *= 10;
+            margin *= 4;
             limits.max_speed *= vs;
             limits.max_acceleration *= as;
             for (int i = 0; i < 3; ++i) limits.axis_speed[i] *= vs, limits.axis_acceleration[i] *= as;
@@ -303,7 +303,7 @@ FastestPlan solve_fastest(const TimingSpec& spec, const ArcLength& arc_length, b
             line[0] /= std::max(1.0, c.speed_ratio) * (1 + margin);
             line[1] /= std::max(1.0, c.acceleration_ratio) * (1 + margin);
             line[2] /= std::max(1.0, c.jerk_ratio) * (1 + margin);
-            margin *= 10;
+            margin *= 4;
             solve_line();
         }
     }

@@ -35,6 +35,10 @@ if(SCRIPTMOTION_PYTHON)
   add_test(NAME scene_independent
     COMMAND ${SCRIPTMOTION_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/scene_independent.py $<TARGET_FILE:scriptmotion_cli> ${PROJECT_SOURCE_DIR})
   set_tests_properties(scene_independent PROPERTIES SKIP_RETURN_CODE 77)
+  # timing.fastest against TOPP-RA and Ruckig (pinned in scripts/requirements.txt), 50 random
+  # paths and 50 random straight lines.
+  add_test(NAME fastest_anchors
+    COMMAND ${SCRIPTMOTION_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/fastest/anchors.py $<TARGET_FILE:scriptmotion_cli>)
 endif()
 
 # cmake --install, then a consumer project built with find_package(scriptmotion).

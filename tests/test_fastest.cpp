@@ -112,7 +112,7 @@ TEST_CASE("fastest: 200 random paths x limit sets keep every limit, sampled dens
         CHECK(r.acceleration <= 1 + 1e-9);
         // Fastest: some limit is reached (to the grid's resolution) ...
         loosest = std::min(loosest, std::max(r.speed, r.acceleration));
-        CHECK(std::max(r.speed, r.acceleration) >= 0.995);
+        CHECK(std::max(r.speed, r.acceleration) >= 0.999);
         // ... and info's own extreme finder agrees that the norms hold.
         const MotionSummary s = summarize(m);
         CHECK(s.max_speed.value <= l.speed * (1 + 1e-12));

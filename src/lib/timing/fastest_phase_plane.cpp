@@ -1,8 +1,6 @@
 #include "timing/fastest_limits.hpp"
 
 #include <algorithm>
-#include <cstdio>
-#include <cstdlib>
 
 namespace scriptmotion {
 
@@ -116,15 +114,6 @@ PhasePlaneProfile solve_phase_plane(const FastestLimits& limits, const std::vect
             if (allowed(low)) y = low + largest(y - low, [&](double d) { return allowed(low + d); });
         }
         out.squared_speed[j + 1] = y;
-    }
-    if (std::getenv("FASTEST_DEBUG")) {
-        for (std::size_t j = 0; j <= n; ++j) {
-            if (std::abs(s[j] - std::atof(std::getenv("FASTEST_DEBUG"))) < 1.5e-3) {
-                const auto r = acceleration_range(limits, grid[j], out.squared_speed[j]);
-                std::fprintf(stderr, "j=%zu s=%.17g x=%.17g mvc=%.17g beta=%.17g T=(%.3g %.3g %.3g) K=(%.3g %.3g %.3g) lo=%.6g hi=%.6g\n", j, s[j], out.squared_speed[j], mvc[j], beta[j],
-                    grid[j].tangent[0], grid[j].tangent[1], grid[j].tangent[2], grid[j].curvature[0], grid[j].curvature[1], grid[j].curvature[2], r.lo, r.hi);
-            }
-        }
     }
     return out;
 }

@@ -10,8 +10,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 
 namespace scriptmotion {
 namespace {
@@ -270,8 +268,6 @@ FastestPlan solve_fastest(const TimingSpec& spec, const ArcLength& arc_length, b
         Diagnostics ignored;
         const Timing timing = build_timing(plan.timing, length, false, source, ignored);
         const FastestCertificate c = certify_fastest(given, timing, arc_length);
-        if (std::getenv("FASTEST_DEBUG")) std::fprintf(stderr, "attempt %d: %.17g %.17g %.17g\n", attempt, c.speed_ratio, c.acceleration_ratio, c.jerk_ratio);
-        if (std::getenv("FASTEST_DEBUG")) for (auto& m : c.maxima) { TimingHint th; std::fprintf(stderr, "  %s %.17g at t=%.17g s=%.17g\n", m.key.c_str(), m.value / m.limit, m.time, timing.at(m.time, th).distance); }
         if (c.speed_ratio <= 1 && c.acceleration_ratio <= 1 && c.jerk_ratio <= 1) {
             plan.duration = timing.end() - timing.begin();
             plan.maxima = c.maxima;

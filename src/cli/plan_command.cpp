@@ -43,7 +43,7 @@ std::string timing_yaml(const FastestPlan& plan) {
         out += "  #   " + m.key + " " + number_text(m.value) + " of " + number_text(m.limit) + " at t = " +
                number_text(m.time) + "\n";
     }
-    out += "  bspline:\n    degree: 3\n    knots: [";
+    out += "  bspline:\n    degree: " + std::to_string(plan.timing.degree) + "\n    knots: [";
     for (std::size_t i = 0; i < plan.timing.knots.size(); ++i) out += (i ? ", " : "") + number_text(plan.timing.knots[i]);
     out += "]\n    points:\n";
     for (const auto& p : plan.timing.points) out += "      - [" + number_text(p[0]) + ", " + number_text(p[1]) + "]\n";

@@ -98,11 +98,14 @@ Motion build_motion(const Spec& spec) {
         motion.closed_path_ = spec.path->closed;
         motion.arc_length_ = ArcLength(path.path);
         speeds = std::move(path.speeds);
-        const bool fastest = spec.timing->form == TimingSpec::Form::fastest;  // solved into a bspline timing
+        // timing.fastest is solved into a bspline timing, whose knots (the solver's) are not warned about.
+        const bool fastest = spec.timing->form == TimingSpec::Form::fastest;
+        Diagnostics solver_knots;
         motion.timing_ = build_timing(fastest ? solve_fastest(*spec.timing, motion.arc_length_, spec.path->closed,
                                                               spec.rotation, source).timing
                                               : *spec.timing,
-                                      motion.arc_length_.length(), spec.path->closed, source, motion.warnings_);
+                                      motion.arc_length_.length(), spec.path->closed, source,
+                                      fastest ? solver_knots : motion.warnings_);
         motion.cycle_advance_modulo_ = std::fmod(motion.timing_.cycle_advance(), motion.arc_length_.length());
     }
     // The rates the motion can reach, before anything samples it (NUMERIC RANGE).

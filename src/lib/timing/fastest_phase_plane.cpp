@@ -115,6 +115,10 @@ PhasePlaneProfile solve_phase_plane(const FastestLimits& limits, const std::vect
         }
         out.squared_speed[j + 1] = y;
     }
+    if (out.squared_speed[n] < end2 * (1 - 1e-12)) {
+        failure = {true, false, s[n], std::sqrt(out.squared_speed[n])};
+        return {};
+    }
     return out;
 }
 

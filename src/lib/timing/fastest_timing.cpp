@@ -108,26 +108,24 @@ std::vector<double> grid_nodes(const ArcLength& arc_length) {
     return out;
 }
 
-// s(t) piecewise quadratic on the grid as a cubic B-spline in v = t, double knots at the grid
-// times (s'' may jump there, s' may not): on [t_j, t_j + h_j] the Bezier points are s_j,
-// s_j + v_j h_j / 3, s_{j+1} - v_{j+1} h_j / 3, s_{j+1}, of which the B-spline keeps all but the
-// joints (which its double knots put back exactly: the piece is C1 by construction); t's
-// control points are the Greville abscissae, so t is linear in v on every piece.
+// s(t) piecewise quadratic on the grid, C1, as a quadratic B-spline in v = t with simple knots
+// at the grid times: its control points are the middle Bezier points of the pieces,
+// (t_j + h_j / 2, s_j + v_j h_j / 2) (the Greville abscissae: t is linear in v on every piece),
+// and the ends; the joints are the B-spline's own, so s' is continuous by construction.
 TimingSpec quadratic_timing(double start, const std::vector<double>& s, const std::vector<double>& v,
                             const std::vector<double>& h) {
     TimingSpec out;
     out.form = TimingSpec::Form::bspline;
-    out.degree = 3;
+    out.degree = 2;
     const std::size_t n = h.size();
     std::vector<double> t(n + 1, start);
     for (std::size_t j = 0; j < n; ++j) t[j + 1] = t[j] + h[j];
-    out.knots = {t[0], t[0], t[0], t[0]};
+    out.knots = {t[0], t[0], t[0]};
     out.points.push_back({t[0], s[0]});
     for (std::size_t j = 0; j < n; ++j) {
         const double hj = t[j + 1] - t[j];
-        out.points.push_back({t[j] + hj / 3, s[j] + v[j] * hj / 3});
-        out.points.push_back({t[j + 1] - hj / 3, s[j + 1] - v[j + 1] * hj / 3});
-        const int copies = j + 1 == n ? 4 : 2;
+        out.points.push_back({t[j] + hj / 2, s[j] + v[j] * hj / 2});
+        const int copies = j + 1 == n ? 3 : 1;
         for (int c = 0; c < copies; ++c) out.knots.push_back(t[j + 1]);
     }
     out.points.push_back({t[n], s[n]});
@@ -249,7 +247,9 @@ FastestPlan solve_fastest(const TimingSpec& spec, const ArcLength& arc_length, b
                             std::string(failure.at_start ? "the start speed " + number_text(limits.start_speed)
                                                          : "the end speed " + number_text(limits.end_speed)) +
                                 " cannot be met " + location(failure.s, length) + ": the acceleration limits allow at most " +
-                                number_text(failure.reachable) + (failure.at_start ? " there (the body could not slow down in time)" : " there"));
+                                number_text(failure.reachable) +
+                                (failure.at_start ? " there (the body could not slow down in time)"
+                                                  : " there (from the start speed, within the path)"));
             }
             std::vector<double> v(n + 1), h(n);
             for (std::size_t j = 0; j <= n; ++j) v[j] = std::sqrt(profile.squared_speed[j]);

@@ -1,7 +1,7 @@
 #pragma once
 // The `timing.fastest` step of build_motion(): the limits checked, the fastest timing solved
 // along the built path, certified in continuous time, and returned as an ordinary
-// `timing.bspline` (degree 3, explicit knots, (t, s) control points) that build_timing()
+// `timing.bspline` (degree 2, or 3 with max_jerk; explicit knots) that build_timing()
 // turns into the runtime Timing as it does a user's (scriptmotion-spec(5) TIMING).
 
 #include <scriptmotion/curve/arclength.hpp>

@@ -20,7 +20,7 @@ struct FastestMaximum {
 
 /// A solved fastest timing.
 struct FastestPlan {
-    TimingSpec timing;                    ///< form bspline: degree 3, explicit knots, (t, s) points
+    TimingSpec timing;                    ///< form bspline: degree 2 (3 with max_jerk), explicit knots, (t, s) points
     double duration = 0;                  ///< [T]
     std::string method;                   ///< how it was solved, for comments
     std::vector<FastestMaximum> maxima;   ///< each given limit's maximum (the certificate)

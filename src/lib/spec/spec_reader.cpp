@@ -323,7 +323,8 @@ TimingSpec SpecReader::timing(std::uint32_t index) {
     if (auto r = m.get("repeat")) spec.repeat = integer(*r, "timing.repeat", 1, 1000000000);
     const bool whole_path = m.has("constant_speed") || m.has("ease_in_out") || m.has("fastest");
     if (auto d = m.get("distance")) {
-        if (whole_path) fail("timing.distance", "'distance' is not allowed with constant_speed, ease_in_out or fastest: they always cover the whole path");
+        if (m.has("fastest")) fail("timing.distance", "'distance' is not allowed with fastest: it always covers the whole path");
+        if (whole_path) fail("timing.distance", "'distance' is not allowed with constant_speed or ease_in_out: they always cover the whole path");
         const YamlNode& n = at(*d, "timing.distance");
         if (n.kind == Kind::scalar && n.value == "fraction") {
             spec.distance_fraction = true;

@@ -187,3 +187,15 @@ TEST_CASE("fastest: bad and infeasible requests are located errors naming the ke
     CHECK(message("{max_speed: 1}", "rotation: {through: [{t: 0, q: [1,0,0,0]}, {t: 1, q: [1,0,0,0]}]}")
               .find("rotation.through: rotation keys at absolute times cannot be combined with timing.fastest") != std::string::npos);
 }
+
+TEST_CASE("fastest: the feeder tray example keeps half of mu g and reaches it") {
+    const Motion m = build_motion(load_spec(std::string(SCRIPTMOTION_SOURCE_DIR) + "/specs/fastest/feeder_fastest.yaml"));
+    Limits l;
+    l.speed = 400;
+    l.acceleration = 0.5 * 0.8 * 9810;
+    const Sampled r = sampled_ratios(m, l, 100001);
+    CHECK(r.acceleration <= 1 + 1e-9);
+    CHECK(r.speed <= 1 + 1e-9);
+    CHECK(r.acceleration >= 0.9999);
+    CHECK(m.warnings().empty());
+}

@@ -17,7 +17,7 @@ PathGeometry path_geometry(const ArcLength& arc_length, double s, ArcLengthHint&
 
 namespace {
 
-constexpr int kSamples = 8;
+constexpr int kSamples = 4;
 constexpr double kMargin = 1e-3;
 
 // One limit: its key, value and what it measures at a state.

@@ -23,7 +23,7 @@ struct FastestCertificate {
 /// The path at arc length s by arc length (T = C_s, K = C_ss), as Motion computes them.
 PathGeometry path_geometry(const ArcLength& arc_length, double s, ArcLengthHint& hint, bool left = false);
 
-/// The maxima of |v|, |v_i|, |a|, |a_i| and |s'''| over the timing: 9 samples on each of its
+/// The maxima of |v|, |v_i|, |a|, |a_i| and |s'''| over the timing: 5 samples on each of its
 /// pieces (its ends one-sided, where s'' may jump), then every sampled local maximum within
 /// 1e-3 of the largest sample refined by golden-section search to 1e-6 of its bracket.
 FastestCertificate certify_fastest(const FastestLimits& limits, const Timing& timing, const ArcLength& arc_length);

@@ -15,6 +15,9 @@ namespace scriptmotion {
 namespace {
 
 const std::string kKey = "timing.fastest";
+// The certificate's bounds, relative (scriptmotion-spec(5) TIMING): speed and acceleration;
+// and jerk, whose value on a short piece carries the rounding of its control points over h^3.
+constexpr double kRounding = 1e-12, kJerkRounding = 1e-8;
 
 // The limits of the spec, each positive and finite, at least one speed limit.
 FastestLimits checked_limits(const FastestSpec& f, const SourceMap& source) {
@@ -236,7 +239,7 @@ FastestPlan solve_fastest(const TimingSpec& spec, const ArcLength& arc_length, b
     };
     if (limits.max_jerk < INFINITY) solve_line();
     bool solve = limits.max_jerk == INFINITY;  // (again, after the limits are lowered)
-    double margin = 1e-13;  // of each correction, relative
+    double margin = limits.max_jerk < INFINITY ? 1e-13 : 1e-10;  // of each correction, relative
     for (int attempt = 0; attempt < 12; ++attempt) {
         if (solve) {
             solve = false;
@@ -268,7 +271,8 @@ FastestPlan solve_fastest(const TimingSpec& spec, const ArcLength& arc_length, b
         Diagnostics ignored;
         const Timing timing = build_timing(plan.timing, length, false, source, ignored);
         const FastestCertificate c = certify_fastest(given, timing, arc_length);
-        if (c.speed_ratio <= 1 && c.acceleration_ratio <= 1 && c.jerk_ratio <= 1) {
+        // Within kRounding of every limit: what rounding of the solved numbers leaves.
+        if (c.speed_ratio <= 1 + kRounding && c.acceleration_ratio <= 1 + kRounding && c.jerk_ratio <= 1 + kJerkRounding) {
             plan.duration = timing.end() - timing.begin();
             plan.maxima = c.maxima;
             return plan;

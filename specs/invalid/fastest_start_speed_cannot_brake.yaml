@@ -1,4 +1,4 @@
-# expect: 5:63: error: timing.fastest.start_speed: the start speed 1.5 cannot be met at s = 0 of the path's 5.819838974625091: the acceleration limits allow at most 0.6598233114575467 there (the body could not slow down in time)
+# expect: 5:63: error: timing.fastest.start_speed: the start speed 1.5 cannot be met at s = 0 of the path's 5.819838974625091: the acceleration limits allow at most about 0.6598 there (the body could not slow down in time)
 scriptmotion: 1
 path: {bspline: {points: [[0,0,0], [1,2,0], [3,3,1], [4,1,2]]}}
 timing:

@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 namespace scriptmotion {
 namespace {
@@ -63,17 +64,17 @@ FastestLimits checked_limits(const FastestSpec& f, const SourceMap& source) {
     return limits;
 }
 
-// The grid in s: max(4000, 40 x spans) even intervals, each cut into as many equal parts as
+// The grid in s: max(3000, 30 x spans) even intervals, each cut into as many equal parts as
 // needed for the path to turn by at most kTurn over each (up to 64), and the places where a tangent
 // component T_i is zero (there the axis acceleration limit alone caps the speed, |K_i| x <= A_i,
 // in a dip of the maximum velocity curve too narrow for an even grid) and the path's piece
 // joints, all exact by arc length.
-constexpr double kTurn = 0.004;  // radians
+constexpr double kTurn = 0.02;  // radians
 
 std::vector<double> grid_nodes(const ArcLength& arc_length) {
     const auto& pieces = arc_length.path().pieces;
     const double length = arc_length.length();
-    const std::size_t n = std::max<std::size_t>(4000, 40 * pieces.size());
+    const std::size_t n = std::max<std::size_t>(3000, 30 * pieces.size());
     std::vector<double> s;
     ArcLengthHint hint;
     const double even = length / static_cast<double>(n);
@@ -172,6 +173,13 @@ void stretch(TimingSpec& timing, double start, double lambda) {
     for (double& k : timing.knots) k = start + (k - start) * lambda;
 }
 
+// A speed found on the grid, to the 4 digits the grid resolves.
+std::string approximately(double v) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%.4g", v);
+    return text;
+}
+
 std::string location(double s, double length) {
     return "at s = " + number_text(s) + " of the path's " + number_text(length);
 }
@@ -249,8 +257,8 @@ FastestPlan solve_fastest(const TimingSpec& spec, const ArcLength& arc_length, b
                 source.fail(kKey + (failure.at_start ? ".start_speed" : ".end_speed"),
                             std::string(failure.at_start ? "the start speed " + number_text(limits.start_speed)
                                                          : "the end speed " + number_text(limits.end_speed)) +
-                                " cannot be met " + location(failure.s, length) + ": the acceleration limits allow at most " +
-                                number_text(failure.reachable) +
+                                " cannot be met " + location(failure.s, length) + ": the acceleration limits allow at most about " +
+                                approximately(failure.reachable) +
                                 (failure.at_start ? " there (the body could not slow down in time)"
                                                   : " there (from the start speed, within the path)"));
             }

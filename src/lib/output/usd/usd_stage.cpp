@@ -1,0 +1,188 @@
+// A scene's USD stage (output/usd.hpp): the prim hierarchy of the glTF scene writer, the
+// states of each prim at its key times in the frame of its xform, converted to stage units.
+
+#include "output/gltf/gltf_document.hpp"
+
+#include <scriptmotion/base/error.hpp>
+#include <scriptmotion/base/number_format.hpp>
+#include <scriptmotion/output/gltf_scene.hpp>
+#include <scriptmotion/output/usd.hpp>
+
+#include <algorithm>
+#include <cfloat>
+#include <cmath>
+#include <numbers>
+
+namespace scriptmotion {
+namespace {
+
+// One prim: the body it carries, the prim it is a child of, and whether its xform follows
+// the body's world state or its state in its parent's frame.
+struct PrimPlan {
+    std::size_t body = 0;
+    std::optional<std::size_t> parent;  // index into the plan
+    SceneFrame frame = SceneFrame::world;
+};
+
+// Every body in the hierarchy (a look_at body a root prim with its world motion, as the glTF
+// scene writer's nodes), or one body alone.
+std::vector<PrimPlan> layout(const Scene& scene, const UsdOptions& options) {
+    std::vector<PrimPlan> plan;
+    if (options.body) {
+        if (*options.body >= scene.size()) throw ArgumentError({"the scene has no body " + std::to_string(*options.body)});
+        plan.push_back({*options.body, std::nullopt, options.frame});
+        return plan;
+    }
+    for (std::size_t i = 0; i < scene.size(); ++i) {
+        const SceneBody& body = scene.body(i);
+        if (body.aim || !body.parent) plan.push_back({i, std::nullopt, SceneFrame::world});
+        else plan.push_back({i, body.parent, SceneFrame::parent});  // bodies come after their parents' (Scene::order)
+    }
+    return plan;
+}
+
+class StageBuilder {
+public:
+    StageBuilder(const Scene& scene, const UsdOptions& options)
+        : scene_(scene), options_(options), plan_(layout(scene, options)),
+          to_stage_(scene.length_unit(), options.length_unit.value_or(scene.length_unit())) {
+        if (!(options.time_codes_per_second > 0) || !std::isfinite(options.time_codes_per_second)) {
+            throw ArgumentError({"timeCodesPerSecond must be a positive number"});
+        }
+        stage_.doc = "scriptmotion: kinematic rigid bodies, one Xform prim per body (scriptmotion(1) USD)";
+        stage_.meters_per_unit = LengthConversion(options.length_unit.value_or(scene.length_unit()), LengthUnit::m)(1.0);
+        stage_.z_up = options.z_up;
+        stage_.time_codes_per_second = options.time_codes_per_second;
+        std::vector<std::string> names;
+        for (const PrimPlan& p : plan_) names.push_back(scene.body(p.body).name);
+        const std::vector<std::string> prims = usd_prim_names(names);
+        std::vector<std::string> cubes;
+        for (const std::string& prim : prims) cubes.push_back(prim + "_box");
+        cubes = usd_prim_names(cubes, prims);
+        for (std::size_t n = 0; n < plan_.size(); ++n) {
+            UsdBody body;
+            body.prim = prims[n];
+            body.cube = cubes[n];
+            body.parent = plan_[n].parent;
+            stage_.bodies.push_back(std::move(body));
+        }
+    }
+
+    std::size_t size() const { return plan_.size(); }
+    SceneFrame frame(std::size_t n) const { return plan_[n].frame; }
+    std::size_t body_of(std::size_t n) const { return plan_[n].body; }
+
+    // Appends prim n's key at time t from `state` (in the prim's frame).
+    void add(std::size_t n, double t, const State& state) {
+        UsdBody& b = stage_.bodies[n];
+        b.time_codes.push_back(t * stage_.time_codes_per_second);
+        b.translate.push_back(converted(state.position));
+        b.orient.push_back(state.orientation);
+        b.velocity.push_back(single(converted(state.velocity), "physics:velocity", t));
+        b.angular_velocity.push_back(single(state.angular_velocity * (180 / std::numbers::pi), "physics:angularVelocity", t));
+    }
+
+    UsdStage finish() {
+        double t0 = INFINITY, t1 = -INFINITY;
+        for (const UsdBody& b : stage_.bodies) {
+            t0 = std::min(t0, b.time_codes.front());
+            t1 = std::max(t1, b.time_codes.back());
+        }
+        stage_.start_time_code = t0;
+        stage_.end_time_code = t1;
+        if (options_.mesh) stage_.cube_size = to_stage_(cube_size(t0 / stage_.time_codes_per_second, t1 / stage_.time_codes_per_second));
+        return std::move(stage_);
+    }
+
+private:
+    Vec3 converted(const Vec3& v) const { return {to_stage_(v.x), to_stage_(v.y), to_stage_(v.z)}; }
+    // The schema's velocities are float3: a component beyond float32 is refused, not written as inf.
+    static Vec3 single(const Vec3& v, const char* what, double t) {
+        for (double c : {v.x, v.y, v.z}) {
+            if (!(std::fabs(c) <= FLT_MAX)) {
+                throw ArgumentError({std::string("USD stores ") + what + " as float32, which holds at most 3.4e38: at t = " +
+                                     number_text(t) + " it exceeds that; choose larger length units"});
+            }
+        }
+        return v;
+    }
+    // The Cube's longest edge [scene units]: --mesh-size, else 5% of the bounding-box diagonal
+    // of the bodies' world positions at 257 times over [t0, t1] (as glTF's box).
+    double cube_size(double t0, double t1) const {
+        if (options_.mesh_size > 0) return options_.mesh_size;
+        constexpr int kTimes = 257;
+        std::vector<State> world(scene_.size());
+        std::vector<SampleHint> hints(scene_.size());
+        std::vector<Vec3> outline;
+        for (int k = 0; k < kTimes; ++k) {
+            scene_.at(k + 1 == kTimes ? t1 : t0 + (t1 - t0) * k / (kTimes - 1), world, hints);
+            for (const PrimPlan& p : plan_) outline.push_back(world[p.body].position);
+        }
+        return gltf::box_size(0, outline);
+    }
+
+    const Scene& scene_;
+    UsdOptions options_;
+    std::vector<PrimPlan> plan_;
+    LengthConversion to_stage_;
+    UsdStage stage_;
+};
+
+}  // namespace
+
+void check_usd_key_count(std::size_t keys) {
+    if (keys > kMaxUsdKeys) {
+        throw ArgumentError({"USD output keeps the stage in memory, so it takes at most " + std::to_string(kMaxUsdKeys) +
+                             " keys over all its bodies, and " + std::to_string(keys) +
+                             " were asked for: sample less densely, give --tolerance, or write csv or json"});
+    }
+}
+
+UsdStage usd_stage_at(const Scene& scene, const SampleTimes& times, const UsdOptions& options) {
+    StageBuilder builder(scene, options);
+    if (times.size() < 2) throw ArgumentError({"a USD stage needs at least two sample times"});
+    const double total = double(times.size()) * double(builder.size());
+    check_usd_key_count(total > double(kMaxUsdKeys) ? kMaxUsdKeys + 1 : times.size() * builder.size());
+    SceneSampler world(scene, SceneFrame::world, options.step), parent(scene, SceneFrame::parent, options.step);
+    std::vector<State> world_states(scene.size()), parent_states(scene.size());
+    bool any_parent = false;
+    for (std::size_t n = 0; n < builder.size(); ++n) any_parent = any_parent || builder.frame(n) == SceneFrame::parent;
+    for (std::size_t k = 0; k < times.size(); ++k) {
+        const double t = times[k];
+        if (k > 0 && !(t > times[k - 1])) {
+            throw ArgumentError({"USD time samples must increase: t = " + number_text(t) + " is not after " +
+                                 number_text(times[k - 1])});
+        }
+        world.next(t, world_states);
+        if (any_parent) parent.next(t, parent_states);
+        for (std::size_t n = 0; n < builder.size(); ++n) {
+            const auto& states = builder.frame(n) == SceneFrame::parent ? parent_states : world_states;
+            builder.add(n, t, states[builder.body_of(n)]);
+        }
+    }
+    return builder.finish();
+}
+
+UsdStage usd_stage_within(const Scene& scene, double t0, double t1, double tolerance, std::size_t max_keys,
+                          const UsdOptions& options) {
+    StageBuilder builder(scene, options);
+    GltfSceneSelection selection;
+    selection.body = options.body;
+    selection.frame = options.frame;
+    const GltfSceneKeys keys = gltf_scene_keys_within(scene, t0, t1, tolerance, GltfInterpolation::linear,
+                                                      std::min(max_keys, kMaxUsdKeys), selection);
+    // The planner's nodes are the prims, in the same order (the same layout).
+    std::vector<State> states(scene.size());
+    for (std::size_t n = 0; n < builder.size(); ++n) {
+        const GltfSceneNode& node = keys.nodes[n];
+        SceneSampler sampler(scene, builder.frame(n), options.step);
+        for (const GltfKey& key : node.keys.keys) {
+            const double t = node.keys.report.time_offset + key.time;
+            sampler.next(t, states);
+            builder.add(n, t, states[builder.body_of(n)]);
+        }
+    }
+    return builder.finish();
+}
+
+}  // namespace scriptmotion

@@ -2,6 +2,7 @@
 
 #include "eval_scene.hpp"
 #include "eval_support.hpp"
+#include "eval_usd.hpp"
 #include "exit_codes.hpp"
 #include "option_checks.hpp"
 #include "output_file.hpp"
@@ -173,6 +174,8 @@ void setup_eval(CLI::App& app, EvalOptions& o) {
 int run_eval(const EvalOptions& o) {
     check_sampling_options(o);
     const SceneSpec spec = load_scene_argument(o.spec);
+    const OutputFormat* format = chosen_format(o);
+    if (format && format->name == "usda") return eval_usd(o, build_scene(spec));  // one body: a scene of one
     if (spec.scene) return eval_scene(o, build_scene(spec));
     if (!o.body.empty()) throw UsageError("--body applies to a scene (a spec with 'bodies')");
     if (!o.frame.empty()) throw UsageError("--frame applies to a scene (a spec with 'bodies')");

@@ -1,4 +1,5 @@
 #include <scriptmotion/output/formats.hpp>
+#include <scriptmotion/output/usd.hpp>
 
 #include <array>
 
@@ -30,10 +31,13 @@ std::unique_ptr<Writer> make_glb(std::ostream& out, const WriterContext& c) {
     options.binary = true;
     return make_gltf_writer(out, c.motion, options, c.info);
 }
+std::unique_ptr<Writer> make_usda(std::ostream& out, const WriterContext& c) {
+    return make_usda_writer(out, c.motion, c.info);
+}
 
 // The glTF writer keeps every key until finish(), so it does not stream; npy's header holds
 // the row count, so it cannot answer a co-process either.
-constexpr std::array<OutputFormat, 7> kFormats = {{
+constexpr std::array<OutputFormat, 8> kFormats = {{
     // name, extensions, streams, keyframes, needs_rows, binary, make
     {"csv", {"csv", ""}, true, false, false, false, make_csv},
     {"tsv", {"tsv", ""}, true, false, false, false, make_tsv},
@@ -42,6 +46,7 @@ constexpr std::array<OutputFormat, 7> kFormats = {{
     {"npy", {"npy", ""}, false, false, true, true, make_npy},
     {"gltf", {"gltf", ""}, false, true, false, true, make_gltf},
     {"glb", {"glb", ""}, false, true, false, true, make_glb},
+    {"usda", {"usda", ""}, false, true, false, false, make_usda},  // eval writes it from the scene (eval_usd)
 }};
 
 }  // namespace

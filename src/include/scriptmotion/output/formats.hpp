@@ -37,7 +37,7 @@ struct OutputFormat {
     std::unique_ptr<Writer> (*make)(std::ostream& out, const WriterContext& context);
 };
 
-/// Every format, the default (csv) first: csv, tsv, json, jsonl, npy, gltf, glb.
+/// Every format, the default (csv) first: csv, tsv, json, jsonl, npy, gltf, glb, usda.
 std::span<const OutputFormat> output_formats();
 /// The format used when neither a name nor an extension chooses one (csv).
 const OutputFormat& default_output_format();

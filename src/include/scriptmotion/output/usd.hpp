@@ -12,12 +12,15 @@
 
 #include <scriptmotion/base/math.hpp>
 #include <scriptmotion/base/units.hpp>
+#include <scriptmotion/motion/motion.hpp>
+#include <scriptmotion/output/writers.hpp>
 #include <scriptmotion/sampling/sampling.hpp>
 #include <scriptmotion/sampling/scene_sampling.hpp>
 #include <scriptmotion/scene/scene.hpp>
 
 #include <cstddef>
 #include <iosfwd>
+#include <memory>
 #include <optional>
 #include <span>
 #include <string>
@@ -71,6 +74,12 @@ inline constexpr std::size_t kMaxUsdKeys = 2097152;
 
 /// Throws ArgumentError, saying why, when a stage of `keys` keys in all is over kMaxUsdKeys.
 void check_usd_key_count(std::size_t keys);
+
+/// A writer of one body's states (as written: world states at their times, exact or step
+/// velocities) as a stage of one body prim named after info.name, Y up, 60 time codes a
+/// second, no Cube: the output format registry's usda entry. It keeps the keys until finish(),
+/// which throws ArgumentError for fewer than two; write() past kMaxUsdKeys.
+std::unique_ptr<Writer> make_usda_writer(std::ostream& out, const Motion& motion, const DocumentInfo& info);
 
 /// How to build a stage from a scene.
 struct UsdOptions {

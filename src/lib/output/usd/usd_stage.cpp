@@ -2,6 +2,7 @@
 // states of each prim at its key times in the frame of its xform, converted to stage units.
 
 #include "output/gltf/gltf_document.hpp"
+#include "output/usd/usd_keys.hpp"
 
 #include <scriptmotion/base/error.hpp>
 #include <scriptmotion/base/number_format.hpp>
@@ -9,9 +10,7 @@
 #include <scriptmotion/output/usd.hpp>
 
 #include <algorithm>
-#include <cfloat>
 #include <cmath>
-#include <numbers>
 
 namespace scriptmotion {
 namespace {
@@ -45,14 +44,9 @@ class StageBuilder {
 public:
     StageBuilder(const Scene& scene, const UsdOptions& options)
         : scene_(scene), options_(options), plan_(layout(scene, options)),
-          to_stage_(scene.length_unit(), options.length_unit.value_or(scene.length_unit())) {
-        if (!(options.time_codes_per_second > 0) || !std::isfinite(options.time_codes_per_second)) {
-            throw ArgumentError({"timeCodesPerSecond must be a positive number"});
-        }
-        stage_.doc = "scriptmotion: kinematic rigid bodies, one Xform prim per body (scriptmotion(1) USD)";
-        stage_.meters_per_unit = LengthConversion(options.length_unit.value_or(scene.length_unit()), LengthUnit::m)(1.0);
-        stage_.z_up = options.z_up;
-        stage_.time_codes_per_second = options.time_codes_per_second;
+          to_stage_(scene.length_unit(), options.length_unit.value_or(scene.length_unit())),
+          stage_(usd::stage_metadata(options.length_unit.value_or(scene.length_unit()), options.z_up,
+                                     options.time_codes_per_second)) {
         std::vector<std::string> names;
         for (const PrimPlan& p : plan_) names.push_back(scene.body(p.body).name);
         const std::vector<std::string> prims = usd_prim_names(names);
@@ -74,38 +68,17 @@ public:
 
     // Appends prim n's key at time t from `state` (in the prim's frame).
     void add(std::size_t n, double t, const State& state) {
-        UsdBody& b = stage_.bodies[n];
-        b.time_codes.push_back(t * stage_.time_codes_per_second);
-        b.translate.push_back(converted(state.position));
-        b.orient.push_back(state.orientation);
-        b.velocity.push_back(single(converted(state.velocity), "physics:velocity", t));
-        b.angular_velocity.push_back(single(state.angular_velocity * (180 / std::numbers::pi), "physics:angularVelocity", t));
+        usd::append_key(stage_.bodies[n], stage_.time_codes_per_second, to_stage_, t, state);
     }
 
     UsdStage finish() {
-        double t0 = INFINITY, t1 = -INFINITY;
-        for (const UsdBody& b : stage_.bodies) {
-            t0 = std::min(t0, b.time_codes.front());
-            t1 = std::max(t1, b.time_codes.back());
-        }
-        stage_.start_time_code = t0;
-        stage_.end_time_code = t1;
-        if (options_.mesh) stage_.cube_size = to_stage_(cube_size(t0 / stage_.time_codes_per_second, t1 / stage_.time_codes_per_second));
+        usd::set_time_range(stage_);
+        const double tcps = stage_.time_codes_per_second;
+        if (options_.mesh) stage_.cube_size = to_stage_(cube_size(stage_.start_time_code / tcps, stage_.end_time_code / tcps));
         return std::move(stage_);
     }
 
 private:
-    Vec3 converted(const Vec3& v) const { return {to_stage_(v.x), to_stage_(v.y), to_stage_(v.z)}; }
-    // The schema's velocities are float3: a component beyond float32 is refused, not written as inf.
-    static Vec3 single(const Vec3& v, const char* what, double t) {
-        for (double c : {v.x, v.y, v.z}) {
-            if (!(std::fabs(c) <= FLT_MAX)) {
-                throw ArgumentError({std::string("USD stores ") + what + " as float32, which holds at most 3.4e38: at t = " +
-                                     number_text(t) + " it exceeds that; choose larger length units"});
-            }
-        }
-        return v;
-    }
     // The Cube's longest edge [scene units]: --mesh-size, else 5% of the bounding-box diagonal
     // of the bodies' world positions at 257 times over [t0, t1] (as glTF's box).
     double cube_size(double t0, double t1) const {

@@ -95,11 +95,10 @@ def validators():
 @pytest.mark.parametrize("spec,options,body", list(cases()))
 def test_usda_read_back(tmp_path, validators, spec, options, body):
     names = body_names(spec)
-    extra = []
+    extra = []  # what eval is given besides the sampling options, to compare like with like
     if body == "last":
-        extra = ["--body", names[-1]]
-        if "--frame" in options:
-            extra += ["--frame", options[options.index("--frame") + 1]]
+        extra = ["--body", names[-1]] + (["--frame", "parent"] if "--frame" in options else [])
+        options = [o for o in options if o not in ("--frame", "parent")]
     path = tmp_path / "out.usda"
     run_cli("eval", spec, *options, *extra, "-o", path)
     text = path.read_text()

@@ -3,6 +3,7 @@
 
 #include "output/gltf/gltf_document.hpp"
 #include "output/usd/usd_keys.hpp"
+#include "output/usd/usd_orient.hpp"
 
 #include <scriptmotion/base/error.hpp>
 #include <scriptmotion/base/number_format.hpp>
@@ -65,6 +66,8 @@ public:
     std::size_t size() const { return plan_.size(); }
     SceneFrame frame(std::size_t n) const { return plan_[n].frame; }
     std::size_t body_of(std::size_t n) const { return plan_[n].body; }
+    std::optional<std::size_t> parent(std::size_t n) const { return plan_[n].parent; }
+    std::size_t keys(std::size_t n) const { return stage_.bodies[n].time_codes.size(); }
 
     // Appends prim n's key at time t from `state` (in the prim's frame).
     void add(std::size_t n, double t, const State& state) {
@@ -142,18 +145,62 @@ UsdStage usd_stage_within(const Scene& scene, double t0, double t1, double toler
     GltfSceneSelection selection;
     selection.body = options.body;
     selection.frame = options.frame;
-    const GltfSceneKeys keys = gltf_scene_keys_within(scene, t0, t1, tolerance, GltfInterpolation::linear,
-                                                      std::min(max_keys, kMaxUsdKeys), selection);
-    // The planner's nodes are the prims, in the same order (the same layout).
+    max_keys = std::min(max_keys, kMaxUsdKeys);
+    const GltfSceneKeys keys =
+        gltf_scene_keys_within(scene, t0, t1, tolerance, GltfInterpolation::linear, max_keys, selection);
+    // The planner's nodes are the prims, in the same order (the same layout). Each prim's
+    // states at its planned times, in the frame of its xform.
+    const std::size_t n = builder.size();
+    std::vector<std::vector<double>> times(n);
+    std::vector<double> reach(n, 0);  // the largest |translate| of each prim [scene units]
     std::vector<State> states(scene.size());
-    for (std::size_t n = 0; n < builder.size(); ++n) {
-        const GltfSceneNode& node = keys.nodes[n];
-        SceneSampler sampler(scene, builder.frame(n), options.step);
+    for (std::size_t p = 0; p < n; ++p) {
+        const GltfSceneNode& node = keys.nodes[p];
+        SceneSampler sampler(scene, builder.frame(p), options.step);
         for (const GltfKey& key : node.keys.keys) {
-            const double t = node.keys.report.time_offset + key.time;
-            sampler.next(t, states);
-            builder.add(n, t, states[builder.body_of(n)]);
+            times[p].push_back(node.keys.report.time_offset + key.time);
+            sampler.next(times[p].back(), states);
+            reach[p] = std::max(reach[p], norm(states[builder.body_of(p)].position));
         }
+    }
+    // A prim's orient error (what USD makes of it against the slerp the planner assumed) turns
+    // its descendants' positions by as much: the limit is shared out over their reach.
+    std::vector<double> lever(n, 0);
+    for (std::size_t p = n; p-- > 0;) {
+        for (std::optional<std::size_t> a = builder.parent(p); a; a = builder.parent(*a)) lever[*a] += reach[p];
+    }
+    std::size_t total = 0;
+    for (std::size_t p = 0; p < n; ++p) {
+        SceneSampler sampler(scene, builder.frame(p), options.step);
+        const auto at = [&](double t) {
+            sampler.next(t, states);
+            return states[builder.body_of(p)];
+        };
+        const double limit = tolerance / (16 * (1 + lever[p]));
+        State left = at(times[p].front());
+        builder.add(p, left.time, left);
+        std::vector<State> pending;
+        for (std::size_t k = 1; k < times[p].size(); ++k) {
+            pending.push_back(at(times[p][k]));
+            while (!pending.empty()) {
+                const State right = pending.back();
+                const double mid = left.time + (right.time - left.time) / 2;
+                if (usd::orient_deviation(left.orientation, right.orientation) <= limit ||
+                    !(mid > left.time && mid < right.time)) {
+                    builder.add(p, right.time, right);
+                    left = right;
+                    pending.pop_back();
+                } else {
+                    pending.push_back(at(mid));
+                }
+                if (total + builder.keys(p) + pending.size() > max_keys) {
+                    throw ArgumentError({parameter("tolerance"), " " + number_text(tolerance) + " needs more than " +
+                                             std::to_string(max_keys) + " keys in all the stage's prims (raise the tolerance, or ",
+                                         parameter("max_keys"), " up to USD's limit of " + std::to_string(kMaxUsdKeys) + " keys)"});
+                }
+            }
+        }
+        total += builder.keys(p);
     }
     return builder.finish();
 }

@@ -20,6 +20,7 @@ from pxr import Gf, Sdf, Usd, UsdGeom, UsdPhysics, UsdValidation  # noqa: E402
 
 SCENES = sorted((ROOT / "specs" / "scenes").glob("*.yaml"))
 TOLERANCE = 1e-4
+METRES = {"m": 1, "cm": 0.01, "mm": 0.001, "in": 0.0254, "ft": 0.3048}
 
 # Option sets every file is written with; a scene's also with --body (its last body).
 OPTION_SETS = {
@@ -161,11 +162,13 @@ def test_usda_read_back(tmp_path, validators, spec, options, body):
             worst_rotation = max(worst_rotation, quat_angle(q, vec(row, "qw", "qx", "qy", "qz")))
     if "--tolerance" in options:
         tol = float(options[options.index("--tolerance") + 1])
-        scale = 1000 if unit == "mm" else 1  # the tolerance is in the spec's units (m)
+        # The tolerance is in the spec's length unit, the stage in --length-unit's.
+        spec_unit = (yaml.safe_load(spec.read_text()).get("units") or {}).get("length", "m")
+        scale = METRES[spec_unit] / METRES[unit] if unit else 1
         # The planner checks 1/4, 1/2 and 3/4 of each interval; between them the error may be a
         # little over (scriptmotion(1) USD).
-        assert worst_position <= 1.1 * tol * scale
-        assert worst_rotation <= 1.1 * tol
+        assert worst_position <= 1.01 * tol * scale
+        assert worst_rotation <= 1.01 * tol
     print(f"{spec.stem} {options} world error: position {worst_position:.3g}, rotation {worst_rotation:.3g}")
 
     # At the keys: the world transform to double rounding, and the velocity samples equal

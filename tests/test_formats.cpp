@@ -105,7 +105,9 @@ TEST_CASE("formats: each factory writes its format (text formats read back as th
         Sampler(motion).run(times, *writer);
         writer->finish();
         const std::string bytes = out.str();
-        if (format.keyframes) {
+        if (format.name == "usda") {
+            CHECK(bytes.rfind("#usda 1.0\n", 0) == 0);
+        } else if (format.keyframes) {
             // glTF as JSON, or the GLB container (magic "glTF").
             const bool binary = bytes.rfind("glTF", 0) == 0;
             CHECK(binary == (format.name == "glb"));

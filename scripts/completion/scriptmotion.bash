@@ -16,7 +16,7 @@ _scriptmotion() {
         return
     fi
     case "$prev" in
-        --format) COMPREPLY=($(compgen -W "csv tsv json jsonl npy gltf glb" -- "$cur")); return ;;
+        --format) COMPREPLY=($(compgen -W "csv tsv json jsonl npy gltf glb usda" -- "$cur")); return ;;
         --interpolation) COMPREPLY=($(compgen -W "cubic linear" -- "$cur")); return ;;
         --view) COMPREPLY=($(compgen -W "auto xy xz yz iso" -- "$cur")); return ;;
         --up) COMPREPLY=($(compgen -W "y z" -- "$cur")); return ;;

@@ -11,7 +11,6 @@ import re
 
 import numpy as np
 import pytest
-import yaml
 
 from conftest import EXAMPLES, ROOT, run_cli
 
@@ -34,6 +33,12 @@ SCENE_SETS = {
     "body-tolerance": ["--tolerance", str(TOLERANCE)],
     "body-parent-rate": ["--rate", "30", "--frame", "parent"],
 }
+
+
+def spec_info(spec):
+    """The spec's name and length unit, as `scriptmotion info` prints them."""
+    lines = dict(line.split(": ", 1) for line in run_cli("info", spec).splitlines() if ": " in line)
+    return lines["name"], lines["length unit"]
 
 
 def prim_name(name):
@@ -136,7 +141,7 @@ def test_usda_read_back(tmp_path, validators, spec, options, body):
         wanted = [None]
     else:
         wanted = names
-    spec_name = yaml.safe_load(spec.read_text()).get("name", "scripted_body")
+    spec_name, spec_unit = spec_info(spec)
     assert [p.GetName() for p in prims] == [prim_name(n if n else spec_name) for n in wanted]
     by_body = dict(zip(wanted, prims))
 
@@ -163,7 +168,6 @@ def test_usda_read_back(tmp_path, validators, spec, options, body):
     if "--tolerance" in options:
         tol = float(options[options.index("--tolerance") + 1])
         # The tolerance is in the spec's length unit, the stage in --length-unit's.
-        spec_unit = (yaml.safe_load(spec.read_text()).get("units") or {}).get("length", "m")
         scale = METRES[spec_unit] / METRES[unit] if unit else 1
         # The planner checks 1/4, 1/2 and 3/4 of each interval; between them the error may be a
         # little over (scriptmotion(1) USD).

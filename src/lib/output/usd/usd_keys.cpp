@@ -35,7 +35,11 @@ void append_key(UsdBody& body, double time_codes_per_second, const LengthConvers
     } else if (q.w < 0) {
         q = -q;
     }
-    body.time_codes.push_back(t * time_codes_per_second);
+    // The k-th step of a rate lands within rounding of k: write k, as a reader steps frames.
+    double code = t * time_codes_per_second;
+    const double whole = std::nearbyint(code);
+    if (std::fabs(code - whole) <= 1e-9 * std::max(1.0, std::fabs(whole))) code = whole;
+    body.time_codes.push_back(code);
     body.translate.push_back(converted(to_stage, state.position));
     body.orient.push_back(q);
     body.velocity.push_back(single(converted(to_stage, state.velocity), "physics:velocity", t));

@@ -9,7 +9,7 @@
 namespace scriptmotion::usd {
 
 /// Appends the key of `state` (in the frame of the prim's xform) at time t [s] to `body`:
-/// time code t * time_codes_per_second, lengths converted by to_stage, the quaternion's sign
+/// time code t * time_codes_per_second (the nearest integer when within 1e-9 of it), lengths converted by to_stage, the quaternion's sign
 /// the one nearest the previous key's (USD's slerp takes the short way), omega in degrees.
 /// Throws ArgumentError when a velocity component exceeds float32 (the schema's type).
 void append_key(UsdBody& body, double time_codes_per_second, const LengthConversion& to_stage, double t,

@@ -48,7 +48,7 @@ TEST_CASE("cli: bad option values exit 2 with a message and write nothing") {
         {"--dt 0.1 --samples 3", "scriptmotion: error: --dt excludes --samples\n"},
         {"", "scriptmotion: error: give one of --dt, --rate, --samples, --at, --times\n"},
         {"--dt 1e-12", "scriptmotion: error: --dt asks for 4000000000001 samples, above the limit of 1e+08 (raise it with --max-samples)\n"},
-        {"--format xml --dt 1", "scriptmotion: error: --format: unknown format 'xml' (expected csv, tsv, json, jsonl, npy, gltf or glb)\n"},
+        {"--format xml --dt 1", "scriptmotion: error: --format: unknown format 'xml' (expected csv, tsv, json, jsonl, npy, gltf, glb or usda)\n"},
     };
     for (const Case& c : cases) {
         const CommandResult r = run_cli("eval " + spec + " " + c.options);

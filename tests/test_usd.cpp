@@ -17,6 +17,7 @@
 #include <vector>
 
 using namespace scriptmotion;
+using namespace scriptmotion::test;
 
 TEST_CASE("usd: prim names replace what an identifier may not hold, a leading digit, and clashes") {
     CHECK(usd_prim_name("arm") == "arm");
@@ -212,4 +213,32 @@ TEST_CASE("usd: --tolerance keys: the planner's, and more where USD's own orient
     CHECK(coarse.start_time_code == 0);
     CHECK(coarse.end_time_code == 4 * 60);
     CHECK_THROWS_AS(usd_stage_within(scene, 0, 4, 1e-9, 50, options), ArgumentError);
+}
+
+TEST_CASE("usd: eval --format usda: -o picks it, the same bytes run to run; refusals exit 2 with nothing written") {
+    const CommandResult a = run_cli("eval - --dt 0.5 --format usda", kConstantSpeedSpec);
+    const CommandResult b = run_cli("eval - --dt 0.5 --format usda", kConstantSpeedSpec);
+    REQUIRE(a.status == 0);
+    CHECK(a.out == b.out);
+    CHECK(a.out.rfind("#usda 1.0\n", 0) == 0);
+    CHECK(a.out.find("timeCodesPerSecond = 2\n") != std::string::npos);
+    CHECK(a.out.find("def Xform \"scripted_body\"") != std::string::npos);
+    CHECK(a.out.find("bool physics:kinematicEnabled = 1\n") != std::string::npos);
+    const struct {
+        const char* args;
+        const char* message;
+    } refused[] = {
+        {"eval - --dt 0.5 --format usda --columns t,px", "do not apply to --format usda"},
+        {"eval - --dt 0.5 --format usda --interpolation linear", "USD interpolates linearly"},
+        {"eval - --tolerance 1e-3 --format usda --velocity step", "needs --step H"},
+        {"eval - --dt 0.5 --format usda --frame parent", "--frame parent with --format usda needs --body"},
+        {"eval - --dt 1e-7 --format usda", "at most 2097152 keys"},
+    };
+    for (const auto& c : refused) {
+        CAPTURE(c.args);
+        const CommandResult r = run_cli(c.args, kConstantSpeedSpec);
+        CHECK(r.status == 2);
+        CHECK(r.out.empty());
+        CHECK(r.err.find(c.message) != std::string::npos);
+    }
 }

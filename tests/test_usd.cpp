@@ -58,31 +58,41 @@ TEST_CASE("usd: the text of a tiny stage, laid out as Sdf writes it") {
     stage.cube_size = 0;
     std::ostringstream out;
     write_usda(out, stage);
-    const std::string body_b = R"(
-        def Xform "b" (
-            prepend apiSchemas = ["PhysicsRigidBodyAPI"]
-        )
-        {
-            vector3f physics:angularVelocity.timeSamples = {
-                0: (0, 0, 90),
-                12: (0, 0, -7.5),
-            }
-            bool physics:kinematicEnabled = 1
-            vector3f physics:velocity.timeSamples = {
-                0: (0.1, 0, 0),
-                12: (3, 0, 0),
-            }
-            quatd xformOp:orient.timeSamples = {
-                0: (1, 0, 0, 0),
-                12: (0.7071067811865476, 0, 0, 0.7071067811865476),
-            }
-            double3 xformOp:translate.timeSamples = {
-                0: (0, 0, 0),
-                12: (1.5, -2, 1e-20),
-            }
-            uniform token[] xformOpOrder = ["xformOp:translate", "xformOp:orient"]
-        }
+    // One body prim's text, at `indent` (the child's own lines are the parent's, indented further).
+    const auto prim = [](const std::string& name, const std::string& indent, const std::string& children) {
+        std::string text = R"(def Xform "NAME" (
+    prepend apiSchemas = ["PhysicsRigidBodyAPI"]
+)
+{
+    vector3f physics:angularVelocity.timeSamples = {
+        0: (0, 0, 90),
+        12: (0, 0, -7.5),
+    }
+    bool physics:kinematicEnabled = 1
+    vector3f physics:velocity.timeSamples = {
+        0: (0.1, 0, 0),
+        12: (3, 0, 0),
+    }
+    quatd xformOp:orient.timeSamples = {
+        0: (1, 0, 0, 0),
+        12: (0.7071067811865476, 0, 0, 0.7071067811865476),
+    }
+    double3 xformOp:translate.timeSamples = {
+        0: (0, 0, 0),
+        12: (1.5, -2, 1e-20),
+    }
+    uniform token[] xformOpOrder = ["xformOp:translate", "xformOp:orient"]
 )";
+        text.replace(text.find("NAME"), 4, name);
+        text += children + "}\n";
+        std::string out;
+        for (std::size_t at = 0; at < text.size();) {
+            const std::size_t end = text.find('\n', at) + 1;
+            out += (end - at > 1 ? indent : "") + text.substr(at, end - at);  // a blank line stays blank
+            at = end;
+        }
+        return out;
+    };
     const std::string expected = R"(#usda 1.0
 (
     defaultPrim = "World"
@@ -97,34 +107,7 @@ TEST_CASE("usd: the text of a tiny stage, laid out as Sdf writes it") {
 
 def Xform "World"
 {
-    def Xform "a" (
-        prepend apiSchemas = ["PhysicsRigidBodyAPI"]
-    )
-    {
-        vector3f physics:angularVelocity.timeSamples = {
-            0: (0, 0, 90),
-            12: (0, 0, -7.5),
-        }
-        bool physics:kinematicEnabled = 1
-        vector3f physics:velocity.timeSamples = {
-            0: (0.1, 0, 0),
-            12: (3, 0, 0),
-        }
-        quatd xformOp:orient.timeSamples = {
-            0: (1, 0, 0, 0),
-            12: (0.7071067811865476, 0, 0, 0.7071067811865476),
-        }
-        double3 xformOp:translate.timeSamples = {
-            0: (0, 0, 0),
-            12: (1.5, -2, 1e-20),
-        }
-        uniform token[] xformOpOrder = ["xformOp:translate", "xformOp:orient"]
-)" + body_b.substr(0, body_b.size() - 1) +
-                                 R"(
-    }
-}
-
-)";
+)" + prim("a", "    ", "\n" + prim("b", "    ", "")) + "}\n\n";
     CHECK(out.str() == expected);
 
     // The Cube child: its extent in float32, its scale the glTF box's proportions.

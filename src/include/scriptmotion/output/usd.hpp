@@ -101,8 +101,9 @@ UsdStage usd_stage_at(const Scene& scene, const SampleTimes& times, const UsdOpt
 /// translate, slerp orient) composed through the prim hierarchy stays within `tolerance` of
 /// every body's exact world state (length units, radians), checked at 1/4, 1/2 and 3/4 of every
 /// key interval: the key times of gltf_scene_keys_within with linear interpolation, each prim's
-/// own, the values at those times evaluated again in double. Throws ArgumentError past
-/// max_keys (at most kMaxUsdKeys) keys in all.
+/// own, the values at those times evaluated again in double, then intervals bisected where
+/// USD's own reading of orient (output/usd/usd_orient.hpp) strays from that slerp
+/// (scriptmotion(1) USD). Throws ArgumentError past max_keys (at most kMaxUsdKeys) keys in all.
 UsdStage usd_stage_within(const Scene& scene, double t0, double t1, double tolerance, std::size_t max_keys,
                           const UsdOptions& options);
 

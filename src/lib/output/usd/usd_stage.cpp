@@ -9,6 +9,7 @@
 #include <scriptmotion/base/number_format.hpp>
 #include <scriptmotion/output/gltf_scene.hpp>
 #include <scriptmotion/output/usd.hpp>
+#include <scriptmotion/rotation/quaternion.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -164,7 +165,8 @@ UsdStage usd_stage_within(const Scene& scene, double t0, double t1, double toler
         }
     }
     // A prim's orient error (what USD makes of it against the slerp the planner assumed) turns
-    // its descendants' positions by as much: the limit is shared out over their reach.
+    // its descendants' positions by as much: the limit is shared out over their reach. A prim
+    // that carries none is split only where USD's reading is beyond the tolerance itself.
     std::vector<double> lever(n, 0);
     for (std::size_t p = n; p-- > 0;) {
         for (std::optional<std::size_t> a = builder.parent(p); a; a = builder.parent(*a)) lever[*a] += reach[p];
@@ -177,6 +179,20 @@ UsdStage usd_stage_within(const Scene& scene, double t0, double t1, double toler
             return states[builder.body_of(p)];
         };
         const double limit = tolerance / (16 * (1 + lever[p]));
+        // Whether USD's reading of the interval's orient is off: by more than `limit` from the
+        // slerp, and, for a prim that carries no other, from the exact rotation by more than
+        // the tolerance itself at one of 1/4, 1/2, 3/4 (the planner's checks).
+        const auto off = [&](const State& a, const State& b) {
+            if (usd::orient_deviation(a.orientation, b.orientation) <= limit) return false;
+            if (lever[p] > 0) return true;
+            for (int i = 1; i <= 3; ++i) {
+                const double alpha = i / 4.0;
+                const State exact = at(a.time + (b.time - a.time) * alpha);
+                const Quat read = usd::gf_rotation(usd::gf_slerp(alpha, a.orientation, b.orientation));
+                if (rotation_angle(read, exact.orientation) > tolerance) return true;
+            }
+            return false;
+        };
         State left = at(times[p].front());
         builder.add(p, left.time, left);
         std::vector<State> pending;
@@ -185,8 +201,7 @@ UsdStage usd_stage_within(const Scene& scene, double t0, double t1, double toler
             while (!pending.empty()) {
                 const State right = pending.back();
                 const double mid = left.time + (right.time - left.time) / 2;
-                if (usd::orient_deviation(left.orientation, right.orientation) <= limit ||
-                    !(mid > left.time && mid < right.time)) {
+                if (!off(left, right) || !(mid > left.time && mid < right.time)) {
                     builder.add(p, right.time, right);
                     left = right;
                     pending.pop_back();

@@ -10,6 +10,7 @@
 #include <scriptmotion/sampling/scene_sampling.hpp>
 
 #include <algorithm>
+#include <iostream>
 
 namespace scriptmotion::cli {
 namespace {
@@ -72,6 +73,10 @@ int eval_usd(const EvalOptions& o, const Scene& scene) {
     OutputFile output(o.output, {{o.spec, "spec"}});
     write_usda(output.stream(), stage);
     output.commit();
+    if (o.verbose) {
+        for (const UsdBody& body : stage.bodies)
+            std::cerr << "scriptmotion: USD: prim " << body.prim << ": " << body.time_codes.size() << " keys\n";
+    }
     return kExitOk;
 }
 

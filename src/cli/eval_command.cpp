@@ -117,6 +117,7 @@ int eval_motion(const EvalOptions& o, const Motion& motion) {
 
 void setup_eval(CLI::App& app, EvalOptions& o) {
     app.add_option("SPEC", o.spec, "spec file (YAML), - for standard input")->required();
+    add_override_option(app, o.overrides);
     auto* dt = add_number_option(app, "--dt", o.dt, kPositiveSeconds, "sample every SECONDS");
     auto* rate = add_number_option(app, "--rate", o.rate, kRate, "sample at HZ samples per second");
     auto* samples = add_number_option(app, "--samples", o.samples, kSampleCount,
@@ -172,7 +173,7 @@ void setup_eval(CLI::App& app, EvalOptions& o) {
 
 int run_eval(const EvalOptions& o) {
     check_sampling_options(o);
-    const SceneSpec spec = load_scene_argument(o.spec);
+    const SceneSpec spec = load_scene_argument(o.spec, o.overrides);
     if (spec.scene) return eval_scene(o, build_scene(spec));
     if (!o.body.empty()) throw UsageError("--body applies to a scene (a spec with 'bodies')");
     if (!o.frame.empty()) throw UsageError("--frame applies to a scene (a spec with 'bodies')");

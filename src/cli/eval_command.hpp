@@ -6,11 +6,13 @@
 #include <cstddef>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace scriptmotion::cli {
 
 struct EvalOptions {
     std::string spec;
+    std::vector<std::string> overrides;  // --set KEY.PATH=VALUE
     std::optional<double> dt, rate;
     std::optional<std::size_t> samples;
     std::string at, times;

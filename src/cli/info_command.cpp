@@ -132,6 +132,7 @@ int run_scene_info(const InfoOptions& o, const SceneSpec& spec, std::ostream& ou
 
 void setup_info(CLI::App& app, InfoOptions& o) {
     app.add_option("SPEC", o.spec, "spec file (YAML), - for standard input")->required();
+    add_override_option(app, o.overrides);
     app.add_flag("--json", o.json, "machine-readable output");
     add_number_option(app, "--max-speed", o.max_speed, kNotNegative, "exit 1 if |v| exceeds this anywhere");
     add_number_option(app, "--max-accel", o.max_accel, kNotNegative, "exit 1 if |a| exceeds this anywhere");
@@ -142,7 +143,7 @@ void setup_info(CLI::App& app, InfoOptions& o) {
 }
 
 int run_info(const InfoOptions& o, std::ostream& out) {
-    const SceneSpec spec = load_scene_argument(o.spec);
+    const SceneSpec spec = load_scene_argument(o.spec, o.overrides);
     if (!spec.scene) return run_motion_info(o, spec.bodies.front().motion, out);
     return run_scene_info(o, spec, out);
 }

@@ -6,11 +6,13 @@
 
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace scriptmotion::cli {
 
 struct InfoOptions {
     std::string spec;
+    std::vector<std::string> overrides;  // --set KEY.PATH=VALUE
     bool json = false;
     std::optional<double> max_speed, max_accel, max_angular_speed, max_angular_accel;
 };

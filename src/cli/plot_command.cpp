@@ -31,6 +31,7 @@ std::size_t chosen_body(const Scene& scene, const PlotCommandOptions& o) {
 
 void setup_plot(CLI::App& app, PlotCommandOptions& o) {
     app.add_option("SPEC", o.spec, "spec file (YAML), - for standard input")->required();
+    add_override_option(app, o.overrides);
     app.add_option("-o,--output", o.output, "write the SVG to FILE (atomically) instead of standard output");
     app.add_option("--body", o.body, "the body of a scene to draw (its world motion); required for a scene");
     add_number_option(app, "--dt", o.dt, kPositiveSeconds, "a ball every SECONDS (default: the window's duration / 24)");
@@ -44,7 +45,7 @@ void setup_plot(CLI::App& app, PlotCommandOptions& o) {
 }
 
 int run_plot(const PlotCommandOptions& o) {
-    const SceneSpec spec = load_scene_argument(o.spec);
+    const SceneSpec spec = load_scene_argument(o.spec, o.overrides);
     std::optional<Motion> motion;
     std::optional<Scene> scene;
     PlotSubject subject;

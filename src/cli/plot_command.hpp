@@ -6,11 +6,13 @@
 
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace scriptmotion::cli {
 
 struct PlotCommandOptions {
     std::string spec;
+    std::vector<std::string> overrides;  // --set KEY.PATH=VALUE
     std::optional<std::string> body;   ///< a scene's body to draw (required for a scene, refused otherwise)
     std::string output;                ///< FILE.svg, or - / empty for standard output
     std::optional<double> dt;          ///< time between balls; default (to - from) / 24

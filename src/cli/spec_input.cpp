@@ -13,14 +13,24 @@
 
 namespace scriptmotion::cli {
 
-Spec load_spec_argument(const std::string& path) {
-    return path == "-" ? read_spec(std::cin, "<stdin>") : load_spec(path);
+void add_override_option(CLI::App& app, std::vector<std::string>& overrides) {
+    app.add_option("--set", overrides, "put VALUE (YAML) at the spec's KEY.PATH, as if the file held it (repeatable)")
+        ->type_name("KEY.PATH=VALUE")
+        ->allow_extra_args(false);
+}
+
+Spec load_spec_argument(const std::string& path, const std::vector<std::string>& overrides) {
+    const std::string name = path == "-" ? "<stdin>" : path;
+    const SpecOverrides parsed = parse_overrides(overrides, name);
+    return path == "-" ? read_spec(std::cin, name, parsed) : load_spec(path, parsed);
 }
 
 Motion load_motion(const std::string& path) { return build_motion(load_spec_argument(path)); }
 
-SceneSpec load_scene_argument(const std::string& path) {
-    return path == "-" ? read_scene(std::cin, "<stdin>") : load_scene(path);
+SceneSpec load_scene_argument(const std::string& path, const std::vector<std::string>& overrides) {
+    const std::string name = path == "-" ? "<stdin>" : path;
+    const SpecOverrides parsed = parse_overrides(overrides, name);
+    return path == "-" ? read_scene(std::cin, name, parsed) : load_scene(path, parsed);
 }
 
 std::size_t body_argument(const Scene& scene, const std::string& name) {

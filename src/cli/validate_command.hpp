@@ -4,11 +4,13 @@
 #include <CLI/CLI.hpp>
 
 #include <string>
+#include <vector>
 
 namespace scriptmotion::cli {
 
 struct ValidateOptions {
     std::string spec;
+    std::vector<std::string> overrides;  // --set KEY.PATH=VALUE
 };
 
 void setup_validate(CLI::App& app, ValidateOptions& options);

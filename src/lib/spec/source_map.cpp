@@ -19,7 +19,22 @@ SourceLocation SourceMap::find(const std::string& key_path) const {
     }
 }
 
+const SpecOverride* SourceMap::override_of(const std::string& key_path) const {
+    const std::string path = full_path(key_path);
+    for (auto it = overrides.rbegin(); it != overrides.rend(); ++it) {
+        if (key_path_within(path, it->key_path)) return &*it;
+    }
+    return nullptr;
+}
+
 Diagnostic SourceMap::diagnose(Severity severity, const std::string& key_path, std::string message) const {
+    if (const SpecOverride* o = override_of(key_path)) {
+        // The value came from the command line, not the file: name the override, and the key
+        // path inside its value when the problem is deeper than the key it sets.
+        const std::string path = full_path(key_path);
+        return Diagnostic{severity, file, {}, path == o->key_path ? o->origin : o->origin + ": " + path,
+                          std::move(message)};
+    }
     return Diagnostic{severity, file, find(key_path), full_path(key_path), std::move(message)};
 }
 

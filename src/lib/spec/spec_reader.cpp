@@ -7,6 +7,7 @@
 #include <scriptmotion/version.hpp>
 
 #include "spec/edit_distance.hpp"
+#include "spec/override_tree.hpp"
 #include "spec/yaml_core_schema.hpp"
 #include "spec/yaml_tree.hpp"
 
@@ -140,11 +141,13 @@ SpecReader::Mapping SpecReader::mapping(std::uint32_t index, const std::string& 
         const std::uint32_t key_index = n.items[i];
         const YamlNode& key = node(key_index);
         const SourceLocation key_where = tree_.nodes[key_index].where;
+        const std::string& name = key.value;
         auto fail_at_key = [&](const std::string& message) {
+            // A key an override added is the override's: "--set timing.x=1: unknown key 'x'".
+            if (key.kind == Kind::scalar && source_.override_of(child_path(path, name))) source_.fail(child_path(path, name), message);
             throw SpecError(Diagnostic{Severity::error, source_.file, key_where, source_.full_path(path), message});
         };
         if (key.kind != Kind::scalar) fail_at_key("expected a key name, found " + describe(key));
-        const std::string& name = key.value;
         if (std::find(allowed.begin(), allowed.end(), name) == allowed.end()) {
             std::vector<std::string> candidates(allowed.begin(), allowed.end());
             std::string message = "unknown key " + quote_text(name);
@@ -548,6 +551,7 @@ std::vector<BodySpec> SpecReader::bodies(std::uint32_t index, const SceneSpec& s
         SourceMap body_source;
         body_source.file = source_.file;
         body_source.prefix = path;
+        body_source.overrides = source_.overrides;
         SpecReader reader(tree_, body_source);
         const std::uint32_t value = n.items[i + 1];
         if (auto parent = reader.parent(value)) body.parent = *parent;
@@ -608,22 +612,25 @@ Spec SpecReader::read_motion(const Mapping& top) {
 
 }  // namespace
 
-SceneSpec parse_scene(const std::string& yaml_text, const std::string& file_name) {
-    const YamlTree tree = parse_yaml(yaml_text, file_name);
+SceneSpec parse_scene(const std::string& yaml_text, const std::string& file_name, const SpecOverrides& overrides) {
+    YamlTree tree = parse_yaml(yaml_text, file_name);
+    apply_overrides(tree, overrides);
     SourceMap source;
     source.file = file_name;
+    source.overrides = overrides;
     SceneSpec scene = SpecReader(tree, source).read();
     if (scene.scene) {
         scene.source = std::move(source);
     } else {
         scene.source.file = file_name;
+        scene.source.overrides = overrides;
         scene.bodies.front().motion.source = std::move(source);
     }
     return scene;
 }
 
-Spec parse_spec(const std::string& yaml_text, const std::string& file_name) {
-    SceneSpec scene = parse_scene(yaml_text, file_name);
+Spec parse_spec(const std::string& yaml_text, const std::string& file_name, const SpecOverrides& overrides) {
+    SceneSpec scene = parse_scene(yaml_text, file_name, overrides);
     if (scene.scene) {
         const std::size_t n = scene.bodies.size();
         scene.source.fail("bodies", "this spec is a scene of " + std::to_string(n) + (n == 1 ? " body" : " bodies") +
@@ -648,9 +655,13 @@ std::string read_all(std::istream& in, const std::string& name) {
 
 }  // namespace
 
-Spec read_spec(std::istream& in, const std::string& name) { return parse_spec(read_all(in, name), name); }
+Spec read_spec(std::istream& in, const std::string& name, const SpecOverrides& overrides) {
+    return parse_spec(read_all(in, name), name, overrides);
+}
 
-SceneSpec read_scene(std::istream& in, const std::string& name) { return parse_scene(read_all(in, name), name); }
+SceneSpec read_scene(std::istream& in, const std::string& name, const SpecOverrides& overrides) {
+    return parse_scene(read_all(in, name), name, overrides);
+}
 
 namespace {
 
@@ -666,14 +677,14 @@ std::ifstream open_spec_file(const std::string& path) {
 
 }  // namespace
 
-Spec load_spec(const std::string& path) {
+Spec load_spec(const std::string& path, const SpecOverrides& overrides) {
     std::ifstream in = open_spec_file(path);
-    return read_spec(in, path);
+    return read_spec(in, path, overrides);
 }
 
-SceneSpec load_scene(const std::string& path) {
+SceneSpec load_scene(const std::string& path, const SpecOverrides& overrides) {
     std::ifstream in = open_spec_file(path);
-    return read_scene(in, path);
+    return read_scene(in, path, overrides);
 }
 
 }  // namespace scriptmotion

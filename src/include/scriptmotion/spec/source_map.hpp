@@ -3,6 +3,7 @@
 // into "FILE:LINE:COL: error: KEY.PATH: message".
 
 #include <scriptmotion/base/error.hpp>
+#include <scriptmotion/spec/spec_override.hpp>
 
 #include <map>
 #include <string>
@@ -16,9 +17,15 @@ struct SourceMap {
     /// Prepended to every key path given to find(), diagnose() and fail(): "bodies.slider" for
     /// a body of a scene, so that the rules of one body name the body's keys in the file.
     std::string prefix;
+    /// The overrides the spec was read with: a problem at or under an override's key path is
+    /// reported as the override's ("--set KEY.PATH=VALUE: ..."), without a line of the file.
+    SpecOverrides overrides;
 
     /// key_path under the prefix: "bodies.slider.path" for "path", "bodies.slider" for "".
     std::string full_path(const std::string& key_path) const;
+
+    /// The last override whose key path holds full_path(key_path), or null.
+    const SpecOverride* override_of(const std::string& key_path) const;
 
     /// The location of full_path(key_path), or of its nearest recorded parent ("a.b[2].c" -> "a.b[2]" -> "a.b" -> "a").
     SourceLocation find(const std::string& key_path) const;

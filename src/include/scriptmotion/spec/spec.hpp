@@ -119,22 +119,23 @@ struct SceneSpec {
 
 /// Parses a spec from YAML text. file_name is used in messages. Throws SpecError for every
 /// syntax, type and shape problem (unknown or duplicate keys, wrong types, NaN, ...).
-Spec parse_spec(const std::string& yaml_text, const std::string& file_name);
+/// overrides (spec_override.hpp) are put into the document first, and checked as its own keys.
+Spec parse_spec(const std::string& yaml_text, const std::string& file_name, const SpecOverrides& overrides = {});
 
 /// Reads and parses a spec file (a file only: "-" is a file named "-"; the CLI reads standard
 /// input through read_spec). Throws InputError if the file cannot be read, SpecError if it is
 /// not a valid spec.
-Spec load_spec(const std::string& path);
+Spec load_spec(const std::string& path, const SpecOverrides& overrides = {});
 
 /// Reads and parses a spec from a stream; name is used in messages (the CLI's "<stdin>").
 /// Throws InputError if the stream cannot be read, SpecError if it is not a valid spec.
-Spec read_spec(std::istream& in, const std::string& name);
+Spec read_spec(std::istream& in, const std::string& name, const SpecOverrides& overrides = {});
 
 /// parse_spec, load_spec and read_spec for either form: a single-body spec gives
 /// SceneSpec::scene false and its one body, named as the spec; parse_spec and its kin refuse a
 /// scene with a SpecError that says to read it as one.
-SceneSpec parse_scene(const std::string& yaml_text, const std::string& file_name);
-SceneSpec load_scene(const std::string& path);
-SceneSpec read_scene(std::istream& in, const std::string& name);
+SceneSpec parse_scene(const std::string& yaml_text, const std::string& file_name, const SpecOverrides& overrides = {});
+SceneSpec load_scene(const std::string& path, const SpecOverrides& overrides = {});
+SceneSpec read_scene(std::istream& in, const std::string& name, const SpecOverrides& overrides = {});
 
 }  // namespace scriptmotion

@@ -31,17 +31,17 @@ _scriptmotion() {
             compopt -o nospace 2>/dev/null
             return ;;
         -o|--output|--times) COMPREPLY=($(compgen -f -- "$cur")); return ;;
-        --dt|--rate|--samples|--at|--from|--to|--step|--body|--precision|--max-samples|--abs|--rel|--tolerance|--mesh-size|--scale-v|--scale-a)
+        --set|--dt|--rate|--samples|--at|--from|--to|--step|--body|--precision|--max-samples|--abs|--rel|--tolerance|--mesh-size|--scale-v|--scale-a)
             return ;;
     esac
     if [[ "$cur" == -* ]]; then
         local options
         case "$command" in
-            eval) options="--dt --rate --samples --at --times --from --to --format --columns --precision --body-frame --body --frame --length-unit --velocity --step --outside -o --output --max-samples --interpolation --tolerance --mesh-size --no-mesh --path-line --up --help" ;;
-            validate) options="--help" ;;
+            eval) options="--set --dt --rate --samples --at --times --from --to --format --columns --precision --body-frame --body --frame --length-unit --velocity --step --outside -o --output --max-samples --interpolation --tolerance --mesh-size --no-mesh --path-line --up --help" ;;
+            validate) options="--set --help" ;;
             diff) options="--abs --rel --columns --help" ;;
-            info) options="--json --max-speed --max-accel --max-angular-speed --max-angular-accel --help" ;;
-            plot) options="-o --output --body --dt --view --scale-v --scale-a --from --to --help" ;;
+            info) options="--set --json --max-speed --max-accel --max-angular-speed --max-angular-accel --help" ;;
+            plot) options="--set -o --output --body --dt --view --scale-v --scale-a --from --to --help" ;;
         esac
         COMPREPLY=($(compgen -W "$options" -- "$cur"))
         return

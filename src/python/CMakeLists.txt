@@ -8,7 +8,7 @@ if(nanobind_missing)
 endif()
 find_package(nanobind CONFIG REQUIRED)
 
-nanobind_add_module(_scriptmotion NB_STATIC module.cpp)
+nanobind_add_module(_scriptmotion NB_STATIC module.cpp batch.cpp)
 # (-Wno-shadow: nanobind's own headers shadow members.)
 target_compile_options(_scriptmotion PRIVATE ${SCRIPTMOTION_WARNINGS} -Wno-shadow)
 target_link_libraries(_scriptmotion PRIVATE scriptmotion::scriptmotion)

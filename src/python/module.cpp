@@ -15,6 +15,9 @@
 #include <scriptmotion/sampling/summary_json.hpp>
 #include <scriptmotion/scene/scene.hpp>
 
+#include "batch.hpp"
+#include "spec_origin.hpp"
+
 #include <nanobind/nanobind.h>
 #include <nanobind/ndarray.h>
 #include <nanobind/stl/optional.h>
@@ -132,6 +135,7 @@ struct PyMotion {
     Motion motion;
     std::vector<std::string> warnings;
     SourceMap source;  // where the spec's keys are, for located errors after the load
+    SpecOrigin origin;  // what it was built from, for pickling
 };
 
 PyMotion make_motion(const Spec& spec) {
@@ -254,6 +258,7 @@ struct PyScene {
     Scene scene;
     std::vector<std::string> warnings;
     std::vector<SourceMap> sources;  // body i's motion's
+    SpecOrigin origin;  // what it was built from, for pickling
 };
 
 PyScene make_scene(const SceneSpec& spec) {
@@ -467,6 +472,70 @@ void translate_exceptions(const std::exception_ptr& p, void*) {
 
 }  // namespace
 }  // namespace scriptmotion::python
+// Pickling (the state of each class, rebuilt bit for bit), the reprs, _origin and sample_many:
+// added to the classes NB_MODULE binds, through their type objects.
+void bind_distribution(nb::module_& m) {
+    const auto method = [](nb::handle cls, const char* name, auto&& f) {
+        nb::setattr(cls, name, nb::cpp_function(std::forward<decltype(f)>(f), nb::is_method(), nb::name(name)));
+    };
+    const auto origin = [](const SpecOrigin& o) {
+        return nb::make_tuple(nb::bytes(o.text.data(), o.text.size()), o.name, o.overrides, o.body);
+    };
+    nb::setattr(nb::type<PyMotion>(), "_origin", nb::module_::import_("builtins").attr("property")(
+        nb::cpp_function([origin](const PyMotion& p) { return origin(p.origin); })));
+    nb::setattr(nb::type<PyScene>(), "_origin", nb::module_::import_("builtins").attr("property")(
+        nb::cpp_function([origin](const PyScene& p) { return origin(p.origin); })));
+    method(nb::type<PyMotion>(), "__repr__", [](const PyMotion& p) {
+        return "Motion(name=" + quote_text(p.motion.name()) + ", time=[" + number_text(p.motion.start_time()) + ", " +
+               number_text(p.motion.end_time()) + "], file=" + quote_text(p.origin.name) +
+               (p.origin.body ? ", body=" + quote_text(*p.origin.body) : "") + ")";
+    });
+    method(nb::type<Samples>(), "__repr__", [](const Samples& s) {
+        const std::size_t n = s.size();
+        return "Samples(rows=" + std::to_string(n) +
+               (n ? ", t=[" + number_text(s.t.data()[0]) + ", " + number_text(s.t.data()[n - 1]) + "]" : "") +
+               (s.body_frame ? ", body_frame=True" : "") + ")";
+    });
+    method(nb::type<Samples>(), "__getstate__", [](const Samples& s) {
+        return nb::make_tuple(s.t, s.position, s.velocity, s.acceleration, s.orientation, s.angular_velocity,
+                              s.angular_acceleration, s.distance, s.path_parameter, s.body_frame);
+    });
+    method(nb::type<Samples>(), "__setstate__", [](Samples& s, const nb::tuple& state) {
+        const auto array = [&](std::size_t i) { return nb::cast<Array>(state[i]); };
+        new (&s) Samples{array(0), array(1), array(2), array(3), array(4), array(5), array(6), array(7), array(8),
+                         nb::cast<bool>(state[9])};
+    });
+    method(nb::type<State>(), "__getstate__", [](const State& s) {
+        const auto v = [](const Vec3& x) { return nb::make_tuple(x.x, x.y, x.z); };
+        return nb::make_tuple(s.time, v(s.position), v(s.velocity), v(s.acceleration),
+                              nb::make_tuple(s.orientation.w, s.orientation.x, s.orientation.y, s.orientation.z),
+                              v(s.angular_velocity), v(s.angular_acceleration), s.distance, s.path_parameter);
+    });
+    method(nb::type<State>(), "__setstate__", [](State& s, const nb::tuple& state) {
+        const auto v = [&](std::size_t i) {
+            const nb::tuple x = nb::cast<nb::tuple>(state[i]);
+            return Vec3{nb::cast<double>(x[0]), nb::cast<double>(x[1]), nb::cast<double>(x[2])};
+        };
+        const nb::tuple q = nb::cast<nb::tuple>(state[4]);
+        new (&s) State{};
+        s.time = nb::cast<double>(state[0]);
+        s.position = v(1), s.velocity = v(2), s.acceleration = v(3);
+        s.orientation = {nb::cast<double>(q[0]), nb::cast<double>(q[1]), nb::cast<double>(q[2]), nb::cast<double>(q[3])};
+        s.angular_velocity = v(5), s.angular_acceleration = v(6);
+        s.distance = nb::cast<double>(state[7]);
+        s.path_parameter = nb::cast<double>(state[8]);
+    });
+    m.def(
+        "_sample_many",
+        [](const std::vector<const PyMotion*>& motions, nb::handle times, bool body_frame, const std::string& velocity,
+           std::optional<double> step, unsigned threads) {
+            std::vector<const Motion*> of;
+            for (const PyMotion* p : motions) of.push_back(&p->motion);
+            return sample_many(of, times, body_frame, step_of(velocity, step, std::nullopt), threads);
+        },
+        "motions"_a, "times"_a, nb::kw_only(), "body_frame"_a = false, "velocity"_a = "exact", "step"_a = nb::none(),
+        "threads"_a = 0);
+}
 
 NB_MODULE(_scriptmotion, m) {
     using namespace scriptmotion;
@@ -542,14 +611,17 @@ NB_MODULE(_scriptmotion, m) {
         .def(
             "sample",
             [](const PyMotion& p, nb::handle times, bool body_frame, const std::string& velocity,
-               std::optional<double> step) {
+               std::optional<double> step, nb::handle out) -> nb::object {
+                if (!out.is_none()) return sample_into_samples(p.motion, times, body_frame, step_of(velocity, step, std::nullopt), out);
                 const Times array = as_times(times);
-                return sample(p.motion, array.data(), array.shape(0), body_frame,
-                              step_of(velocity, step, std::nullopt));
+                return nb::cast(sample(p.motion, array.data(), array.shape(0), body_frame,
+                                       step_of(velocity, step, std::nullopt)));
             },
             "times"_a, nb::kw_only(), "body_frame"_a = false, "velocity"_a = "exact", "step"_a = nb::none(),
+            "out"_a = nb::none(),
             "The states at `times` (sign-continuous q), as `eval --times` gives them; velocity='step' "
-            "with step=H gives the step velocities over [t, t + H] (`eval --velocity step --step H`).")
+            "with step=H gives the step velocities over [t, t + H] (`eval --velocity step --step H`); "
+            "out: a Samples of len(times) rows filled in place (and returned) instead of new arrays.")
         .def(
             "sample_dt",
             [](const PyMotion& p, double dt, std::optional<double> start, std::optional<double> end,
@@ -614,7 +686,8 @@ NB_MODULE(_scriptmotion, m) {
             "motion",
             [](const PyScene& p, const std::string& name) {
                 const std::size_t i = body_index(p.scene, name);
-                PyMotion m{p.scene.body(i).motion, {}, p.sources[i]};
+                PyMotion m{p.scene.body(i).motion, {}, p.sources[i], p.origin};
+                m.origin.body = name;
                 for (const Diagnostic& d : m.motion.warnings()) m.warnings.push_back(d.format());
                 return m;
             },
@@ -695,16 +768,21 @@ NB_MODULE(_scriptmotion, m) {
         "_load_scene", [](const std::string& path) { return make_scene(load_scene(path)); }, "path"_a);
     m.def(
         "_loads_scene",
-        [](nb::bytes text, const std::string& name) {
-            return make_scene(parse_scene(std::string(text.c_str(), text.size()), name));
+        [](nb::bytes text, const std::string& name, const std::vector<std::string>& overrides) {
+            PyScene s = make_scene(parse_scene(std::string(text.c_str(), text.size()), name, parse_overrides(overrides, name)));
+            s.origin = {std::string(text.c_str(), text.size()), name, overrides, std::nullopt};
+            return s;
         },
-        "text"_a, "name"_a);
+        "text"_a, "name"_a, "overrides"_a = std::vector<std::string>());
     m.def(
         "_load", [](const std::string& path) { return make_motion(load_spec(path)); }, "path"_a);
     m.def(
         "_loads",
-        [](nb::bytes text, const std::string& name) {
-            return make_motion(parse_spec(std::string(text.c_str(), text.size()), name));
+        [](nb::bytes text, const std::string& name, const std::vector<std::string>& overrides) {
+            PyMotion m = make_motion(parse_spec(std::string(text.c_str(), text.size()), name, parse_overrides(overrides, name)));
+            m.origin = {std::string(text.c_str(), text.size()), name, overrides, std::nullopt};
+            return m;
         },
-        "text"_a, "name"_a);
+        "text"_a, "name"_a, "overrides"_a = std::vector<std::string>());
+    bind_distribution(m);
 }

@@ -50,7 +50,7 @@ python_module_test() {
     local venv="$SCRIPTMOTION_BUILD/python-venv"
     [ -x "$venv/bin/python" ] || python3 -m venv "$venv"
     "$venv/bin/pip" install -q --disable-pip-version-check -r "$SCRIPTMOTION_ROOT/scripts/requirements-python.txt" \
-        -r "$SCRIPTMOTION_ROOT/scripts/requirements-engines.txt"
+        -r "$SCRIPTMOTION_ROOT/scripts/requirements-engines.txt" -r "$SCRIPTMOTION_ROOT/scripts/requirements-distributed.txt"
     local wheels="$SCRIPTMOTION_BUILD/python-wheels"
     rm -rf "$wheels"
     # `pip wheel .` then `pip install .`, both on the same CMake build folder (the second build is

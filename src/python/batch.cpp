@@ -3,8 +3,10 @@
 #include <scriptmotion/sampling/state_columns.hpp>
 
 #include <nanobind/ndarray.h>
+#include <nanobind/stl/string.h>
 
 #include <array>
+#include <cstdint>
 #include <stdexcept>
 #include <string>
 
@@ -47,14 +49,18 @@ nb::object sample_into_samples(const Motion& motion, nb::handle times, bool body
             nb::cast<std::string>(array.attr("dtype").attr("str")) != "<f8") {
             throw std::invalid_argument(std::string("out.") + name + " must be a writable, C-contiguous float64 array");
         }
-        const Column c = nb::cast<Column>(array);
-        const bool shape_fits = width == 1 ? c.ndim() == 1 && c.shape(0) == n
-                                           : c.ndim() == 2 && c.shape(0) == n && c.shape(1) == width;
+        // NumPy's own view of the array (flags, dtype and shape checked here, its address from
+        // __array_interface__), whatever made it: a Samples', an unpickled one, numpy.empty's.
+        const nb::tuple shape = nb::cast<nb::tuple>(array.attr("shape"));
+        const bool shape_fits = width == 1 ? shape.size() == 1 && nb::cast<std::size_t>(shape[0]) == n
+                                           : shape.size() == 2 && nb::cast<std::size_t>(shape[0]) == n &&
+                                                 nb::cast<std::size_t>(shape[1]) == width;
         if (!shape_fits) {
             throw std::invalid_argument(std::string("out.") + name + " must have " + std::to_string(n) +
                                         " rows (one per time)" + (width == 1 ? "" : " of " + std::to_string(width)));
         }
-        pointers[i] = c.data();
+        const nb::object data = array.attr("__array_interface__")["data"];
+        pointers[i] = reinterpret_cast<double*>(nb::cast<std::uintptr_t>(nb::cast<nb::tuple>(data)[0]));
     }
     {
         nb::gil_scoped_release released;

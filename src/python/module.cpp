@@ -139,7 +139,7 @@ struct PyMotion {
 };
 
 PyMotion make_motion(const Spec& spec) {
-    PyMotion m{build_motion(spec), {}, spec.source};
+    PyMotion m{build_motion(spec), {}, spec.source, {}};
     for (const Diagnostic& d : m.motion.warnings()) m.warnings.push_back(d.format());
     return m;
 }
@@ -262,7 +262,7 @@ struct PyScene {
 };
 
 PyScene make_scene(const SceneSpec& spec) {
-    PyScene s{build_scene(spec), {}, {}};
+    PyScene s{build_scene(spec), {}, {}, {}};
     for (const Diagnostic& d : s.scene.warnings()) s.warnings.push_back(d.format());
     for (const BodySpec& body : spec.bodies) s.sources.push_back(body.motion.source);
     return s;
@@ -472,11 +472,14 @@ void translate_exceptions(const std::exception_ptr& p, void*) {
 
 }  // namespace
 }  // namespace scriptmotion::python
+namespace scriptmotion::python {
+namespace {
+
 // Pickling (the state of each class, rebuilt bit for bit), the reprs, _origin and sample_many:
 // added to the classes NB_MODULE binds, through their type objects.
 void bind_distribution(nb::module_& m) {
     const auto method = [](nb::handle cls, const char* name, auto&& f) {
-        nb::setattr(cls, name, nb::cpp_function(std::forward<decltype(f)>(f), nb::is_method(), nb::name(name)));
+        nb::setattr(cls, name, nb::cpp_function(std::forward<decltype(f)>(f), nb::scope(cls), nb::is_method(), nb::name(name)));
     };
     const auto origin = [](const SpecOrigin& o) {
         return nb::make_tuple(nb::bytes(o.text.data(), o.text.size()), o.name, o.overrides, o.body);
@@ -536,6 +539,9 @@ void bind_distribution(nb::module_& m) {
         "motions"_a, "times"_a, nb::kw_only(), "body_frame"_a = false, "velocity"_a = "exact", "step"_a = nb::none(),
         "threads"_a = 0);
 }
+
+}  // namespace
+}  // namespace scriptmotion::python
 
 NB_MODULE(_scriptmotion, m) {
     using namespace scriptmotion;

@@ -201,7 +201,7 @@ class ManySamples:
 
     def __repr__(self) -> str:
         n = self.t.shape[0]
-        span = f", t=[{self.t[0]!r}, {self.t[-1]!r}]" if n else ""
+        span = f", t=[{float(self.t[0])!r}, {float(self.t[-1])!r}]" if n else ""
         return f"ManySamples(motions={len(self)}, times={n}{span})"
 
 

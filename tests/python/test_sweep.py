@@ -55,7 +55,7 @@ def test_the_shell_variant_evaluates_the_same_motions(tmp_path):
         options = shlex.split(" ".join(sweep.set_options(overrides)))
         motion = scriptmotion.load(sweep.SPEC, overrides=overrides)
         times = np.linspace(motion.start_time, motion.end_time, 17)
-        (tmp_path / "times.txt").write_text("\n".join(map(repr, times)) + "\n")
+        (tmp_path / "times.txt").write_text("".join(f"{float(t)!r}\n" for t in times))
         out = subprocess.run([CLI, "eval", str(sweep.SPEC), *options, "--times", str(tmp_path / "times.txt")],
                              capture_output=True, text=True, check=True).stdout
         motion.sample(times).to_csv(str(tmp_path / "python.csv"))

@@ -158,18 +158,21 @@ def main():
     start = time.perf_counter()
     if args.serial:
         results = run_serial(cases)
+        ready = start
     else:
         from dask.distributed import Client
 
         with (Client(args.scheduler) if args.scheduler else local_client(args.workers)) as client:
+            ready = time.perf_counter()  # the cluster is up: what follows is the sweep itself
             results = run_dask(cases, client)
-    seconds = time.perf_counter() - start
+    end = time.perf_counter()
     out = pathlib.Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
     write_csv(out / "sweep.csv", cases, results)
     write_svg(out / "slip.svg", cases, results)
     where = "serial" if args.serial else (args.scheduler or f"LocalCluster of {args.workers} workers")
-    print(f"{len(cases)} variants in {seconds:.1f} s ({where}): {out / 'sweep.csv'}, {out / 'slip.svg'}")
+    print(f"{len(cases)} variants in {end - ready:.2f} s ({where}; {end - start:.2f} s with starting the cluster): "
+          f"{out / 'sweep.csv'}, {out / 'slip.svg'}")
 
 
 if __name__ == "__main__":

@@ -12,6 +12,7 @@
 #include <scriptmotion/scriptmotion.hpp>
 #include <scriptmotion/output/gltf.hpp>
 #include <scriptmotion/sampling/scene_sampling.hpp>
+#include <scriptmotion/sampling/state_columns.hpp>
 #include <scriptmotion/sampling/summary_json.hpp>
 #include <scriptmotion/scene/scene.hpp>
 
@@ -82,8 +83,6 @@ private:
     double* data_ = nullptr;
 };
 
-void put(double* out, const Vec3& v) { out[0] = v.x, out[1] = v.y, out[2] = v.z; }
-void put(double* out, const Quat& q) { out[0] = q.w, out[1] = q.x, out[2] = q.y, out[3] = q.z; }
 Vec3 vec3(const double* in) { return {in[0], in[1], in[2]}; }
 
 Array small_array(const double* values, std::size_t size) {
@@ -163,18 +162,9 @@ public:
     Columns(std::size_t n, bool body_frame)
         : n_(n), body_frame_(body_frame), t_(n), p_(3 * n), v_(3 * n), a_(3 * n), q_(4 * n), w_(3 * n),
           alpha_(3 * n), s_(n), u_(n) {}
-    void put_row(std::size_t k, const State& state) {
-        const BodyFrameRates rates =  // as the CLI's --body-frame
-            body_frame_ ? body_frame_rates(state) : BodyFrameRates{state.angular_velocity, state.angular_acceleration};
-        t_.data()[k] = state.time;
-        put(p_.data() + 3 * k, state.position);
-        put(v_.data() + 3 * k, state.velocity);
-        put(a_.data() + 3 * k, state.acceleration);
-        put(q_.data() + 4 * k, state.orientation);
-        put(w_.data() + 3 * k, rates.angular_velocity);
-        put(alpha_.data() + 3 * k, rates.angular_acceleration);
-        s_.data()[k] = state.distance;
-        u_.data()[k] = state.path_parameter;
+    void put_row(std::size_t k, const State& state) { put_state_row(pointers(), k, state, body_frame_); }
+    StateColumns pointers() {
+        return {t_.data(), p_.data(), v_.data(), a_.data(), q_.data(), w_.data(), alpha_.data(), s_.data(), u_.data()};
     }
     Samples release() {
         const std::size_t n = n_;
@@ -194,19 +184,7 @@ Samples sample(const Motion& motion, const double* times, std::size_t n, bool bo
     Columns columns(n, body_frame);
     {
         nb::gil_scoped_release released;
-        for (std::size_t k = 0; k < n; ++k) {
-            if (!(times[k] >= motion.start_time() && times[k] <= motion.end_time())) {
-                check_in_time_range(motion, times[k], "times[" + std::to_string(k) + "]");  // throws, saying why
-            }
-        }
-        Sampler sampler(motion, step);
-        constexpr std::size_t kBlock = 128;  // the batch call a block at a time, then the columns
-        State block[kBlock];
-        for (std::size_t first = 0; first < n; first += kBlock) {
-            const std::size_t count = std::min(kBlock, n - first);
-            sampler.sample({times + first, count}, {block, count});
-            for (std::size_t i = 0; i < count; ++i) columns.put_row(first + i, block[i]);
-        }
+        sample_into(motion, {times, n}, step, body_frame, columns.pointers());
     }
     return columns.release();
 }

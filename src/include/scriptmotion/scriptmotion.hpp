@@ -15,10 +15,12 @@
 #include <scriptmotion/output/writers.hpp>
 #include <scriptmotion/sampling/sampling.hpp>
 #include <scriptmotion/sampling/scene_sampling.hpp>
+#include <scriptmotion/sampling/state_columns.hpp>
 #include <scriptmotion/sampling/summary.hpp>
 #include <scriptmotion/sampling/summary_json.hpp>
 #include <scriptmotion/scene/composition.hpp>
 #include <scriptmotion/scene/scene.hpp>
 #include <scriptmotion/spec/source_map.hpp>
 #include <scriptmotion/spec/spec.hpp>
+#include <scriptmotion/spec/spec_override.hpp>
 #include <scriptmotion/version.hpp>

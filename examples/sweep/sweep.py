@@ -114,8 +114,8 @@ def write_svg(path, cases, results):
     slip = {(p["frequency_hz"], p["amplitude_mm"], p["angle_deg"]): r[1] for (p, _), r in zip(cases, results)}
     top = max(slip.values()) or 1.0
     cell, pad, title = 22, 46, 40
-    panel_w, panel_h = cell * len(freqs) + pad + 10, cell * len(amps) + pad + 20
-    width, height = panel_w * len(angles) + 20, panel_h + title + 40
+    panel_w = cell * len(freqs) + pad + 10
+    width, height = panel_w * len(angles) + 20, title + cell * len(amps) + 34
 
     def colour(v):  # white (no slip) to dark blue (the largest)
         x = max(0.0, min(1.0, v / top))
@@ -137,7 +137,9 @@ def write_svg(path, cases, results):
         for c, f in enumerate(freqs):
             out.append(f'<text x="{x0 + c * cell + cell / 2}" y="{y0 + len(amps) * cell + 12}" '
                        f'text-anchor="middle">{f}</text>')
-    out.append(f'<text x="{width / 2}" y="{height - 8}" text-anchor="middle">frequency (Hz)</text>')
+    out.append(f'<text x="{width / 2}" y="{height - 6}" text-anchor="middle">frequency (Hz)</text>')
+    mid = title + cell * len(amps) / 2
+    out.append(f'<text x="14" y="{mid}" text-anchor="middle" transform="rotate(-90 14 {mid})">amplitude (mm)</text>')
     out.append("</svg>\n")
     pathlib.Path(path).write_text("\n".join(out))
 
@@ -171,8 +173,8 @@ def main():
     write_csv(out / "sweep.csv", cases, results)
     write_svg(out / "slip.svg", cases, results)
     where = "serial" if args.serial else (args.scheduler or f"LocalCluster of {args.workers} workers")
-    print(f"{len(cases)} variants in {end - ready:.2f} s ({where}; {end - start:.2f} s with starting the cluster): "
-          f"{out / 'sweep.csv'}, {out / 'slip.svg'}")
+    startup = "" if args.serial else f"; {end - start:.2f} s with starting the cluster"
+    print(f"{len(cases)} variants in {end - ready:.2f} s ({where}{startup}): {out / 'sweep.csv'}, {out / 'slip.svg'}")
 
 
 if __name__ == "__main__":

@@ -1,5 +1,6 @@
 // scriptmotion._scriptmotion: the library's motion, sampled into NumPy arrays. The package's
-// __init__.py adds load()/loads() around _load/_loads, the exception classes and the warnings.
+// __init__.py adds load()/loads() around _loads (the file read in Python, its text kept for
+// pickling), the exception classes and the warnings.
 //
 // Values are the library's own: sample() runs the CLI's Sampler (sign-continuous quaternions)
 // over the times, so the arrays equal what `scriptmotion eval` prints for the same times, bit
@@ -749,8 +750,6 @@ NB_MODULE(_scriptmotion, m) {
         },
         "motion"_a, "times"_a, "For scripts/bench-python: seconds for these states in C++ alone (fresh, warm).");
     m.def(
-        "_load_scene", [](const std::string& path) { return make_scene(load_scene(path)); }, "path"_a);
-    m.def(
         "_loads_scene",
         [](nb::bytes text, const std::string& name, const std::vector<std::string>& overrides) {
             PyScene s = make_scene(parse_scene(std::string(text.c_str(), text.size()), name, parse_overrides(overrides, name)));
@@ -758,8 +757,6 @@ NB_MODULE(_scriptmotion, m) {
             return s;
         },
         "text"_a, "name"_a, "overrides"_a = std::vector<std::string>());
-    m.def(
-        "_load", [](const std::string& path) { return make_motion(load_spec(path)); }, "path"_a);
     m.def(
         "_loads",
         [](nb::bytes text, const std::string& name, const std::vector<std::string>& overrides) {

@@ -36,8 +36,6 @@ from ._scriptmotion import (
     Scene,
     State,
     __version__,
-    _load,
-    _load_scene,
     _loads,
     _loads_scene,
     _sample_many,

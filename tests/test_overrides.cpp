@@ -135,6 +135,16 @@ TEST_CASE("overrides: bad overrides are errors that name them") {
         CAPTURE(c.text);
         CHECK(error_of(kEase, overrides({c.text})) == c.message);
     }
+    // Hostile values: not UTF-8, two documents, a tag that does not fit; the text is escaped.
+    CHECK(error_of(kEase, overrides({"timing.ease_in_out.duration=\xff"})) ==
+          "ease.yaml: error: --set timing.ease_in_out.duration=\\xff: the value is not valid YAML: the spec is not "
+          "valid UTF-8: byte \\xff never appears in UTF-8 (save the file as UTF-8)");
+    CHECK(error_of(kEase, overrides({"timing.ease_in_out.duration=1\n--- \n2"})) ==
+          "ease.yaml: error: --set timing.ease_in_out.duration=1\\n--- \\n2: the value is not valid YAML: a spec is one "
+          "YAML document, found a second one");
+    CHECK(error_of(kEase, overrides({"timing.ease_in_out.duration=!!int 3.5"})) ==
+          "ease.yaml: error: --set timing.ease_in_out.duration=!!int 3.5: the value is not valid YAML: the tag !!int "
+          "does not fit '3.5': !!int is for an integer (such as 4, -7, 0x1f or 0o17)");
     CHECK_THROWS_WITH(parse_override("no-equals", "ease.yaml"), "ease.yaml: error: --set no-equals: expected KEY.PATH=VALUE (no '=' found)");
     CHECK_THROWS_WITH(parse_override("=1", "ease.yaml"), "ease.yaml: error: --set =1: expected KEY.PATH=VALUE (the key path is empty)");
 }
@@ -157,6 +167,15 @@ bodies:
     } catch (const SpecError& e) {
         CHECK(std::string(e.what()).find("s.yaml: error: --set bodies.tray.left.timing.constant_speed.duration=x: expected a number") == 0);
     }
+    // A scene rule about an overridden value names the override too.
+    const std::string two = scene + R"(  gate:
+    parent: tray.left
+    path: {bspline: {points: [[0, 0, 0], [0, 1, 0], [0, 2, 0], [0, 3, 0]]}}
+    timing: {constant_speed: {duration: 1}}
+)";
+    CHECK_THROWS_WITH(build_scene(parse_scene(two, "s.yaml", parse_overrides({"bodies.gate.parent=tray.lefty"}, "s.yaml"))),
+                      doctest::Contains("s.yaml: error: --set bodies.gate.parent=tray.lefty: unknown body 'tray.lefty', "
+                                        "did you mean 'tray.left'?"));
 }
 
 TEST_CASE("overrides: --set on eval, info, validate and plot") {

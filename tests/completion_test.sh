@@ -28,6 +28,8 @@ expect "$(complete_line scriptmotion eval spec.yaml --outside c)" "clamp"
 expect "$(complete_line scriptmotion eval spec.yaml --ou)" "--outside --output"
 expect "$(complete_line scriptmotion eval spec.yaml --length-unit m)" "m mm"
 expect "$(complete_line scriptmotion eval spec.yaml --len)" "--length-unit"
+expect "$(complete_line scriptmotion validate spec.yaml --se)" "--set"
+expect "$(complete_line scriptmotion info spec.yaml --set "")" ""
 # Every long option of every command's --help (the option lines: "  --x" or "  -o,--output").
 missing=0
 commands="$("$cli" --help | sed -n '/^Subcommands:/,$p' | awk 'NR > 1 && NF {print $1}')"

@@ -8,11 +8,11 @@ _scriptmotion() {
     command=""
     for ((i = 1; i < COMP_CWORD; i++)); do
         case "${COMP_WORDS[i]}" in
-            eval|validate|diff|info|plot) command="${COMP_WORDS[i]}"; break ;;
+            eval|validate|diff|info|plot|plan) command="${COMP_WORDS[i]}"; break ;;
         esac
     done
     if [ -z "$command" ]; then
-        COMPREPLY=($(compgen -W "eval validate diff info plot --help --version" -- "$cur"))
+        COMPREPLY=($(compgen -W "eval validate diff info plot plan --help --version" -- "$cur"))
         return
     fi
     case "$prev" in
@@ -31,17 +31,18 @@ _scriptmotion() {
             compopt -o nospace 2>/dev/null
             return ;;
         -o|--output|--times) COMPREPLY=($(compgen -f -- "$cur")); return ;;
-        --dt|--rate|--samples|--at|--from|--to|--step|--body|--precision|--max-samples|--abs|--rel|--tolerance|--mesh-size|--scale-v|--scale-a)
+        --set|--dt|--rate|--samples|--at|--from|--to|--step|--body|--precision|--max-samples|--abs|--rel|--tolerance|--mesh-size|--scale-v|--scale-a)
             return ;;
     esac
     if [[ "$cur" == -* ]]; then
         local options
         case "$command" in
-            eval) options="--dt --rate --samples --at --times --from --to --format --columns --precision --body-frame --body --frame --length-unit --velocity --step --outside -o --output --max-samples --interpolation --tolerance --mesh-size --no-mesh --path-line --up --verbose --help" ;;
-            validate) options="--help" ;;
+            eval) options="--set --dt --rate --samples --at --times --from --to --format --columns --precision --body-frame --body --frame --length-unit --velocity --step --outside -o --output --max-samples --interpolation --tolerance --mesh-size --no-mesh --path-line --up --verbose --help" ;;
+            validate) options="--set --help" ;;
             diff) options="--abs --rel --columns --help" ;;
-            info) options="--json --max-speed --max-accel --max-angular-speed --max-angular-accel --help" ;;
-            plot) options="-o --output --body --dt --view --scale-v --scale-a --from --to --help" ;;
+            info) options="--set --json --max-speed --max-accel --max-angular-speed --max-angular-accel --help" ;;
+            plan) options="-o --output --help" ;;
+            plot) options="--set -o --output --body --dt --view --scale-v --scale-a --from --to --help" ;;
         esac
         COMPREPLY=($(compgen -W "$options" -- "$cur"))
         return

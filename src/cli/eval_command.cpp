@@ -118,6 +118,7 @@ int eval_motion(const EvalOptions& o, const Motion& motion) {
 
 void setup_eval(CLI::App& app, EvalOptions& o) {
     app.add_option("SPEC", o.spec, "spec file (YAML), - for standard input")->required();
+    add_override_option(app, o.overrides);
     auto* dt = add_number_option(app, "--dt", o.dt, kPositiveSeconds, "sample every SECONDS");
     auto* rate = add_number_option(app, "--rate", o.rate, kRate, "sample at HZ samples per second");
     auto* samples = add_number_option(app, "--samples", o.samples, kSampleCount,
@@ -173,7 +174,7 @@ void setup_eval(CLI::App& app, EvalOptions& o) {
 
 int run_eval(const EvalOptions& o) {
     check_sampling_options(o);
-    const SceneSpec spec = load_scene_argument(o.spec);
+    const SceneSpec spec = load_scene_argument(o.spec, o.overrides);
     const OutputFormat* format = chosen_format(o);
     if (format && format->name == "usda") return eval_usd(o, build_scene(spec));  // one body: a scene of one
     if (spec.scene) return eval_scene(o, build_scene(spec));

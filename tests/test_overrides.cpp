@@ -204,5 +204,5 @@ TEST_CASE("overrides: --set on eval, info, validate and plot") {
     CHECK(piped.out == run_cli("eval --samples 5 " + edited).out);
     CHECK(run_cli("eval - --samples 5 --set timing.x=1", read_file(dir / "edited.yaml")).err ==
           "<stdin>: error: --set timing.x=1: unknown key 'x' (expected one of: bspline, through, constant_speed, "
-          "ease_in_out, distance, start_speed, end_speed, repeat)\n");
+          "ease_in_out, fastest, distance, start_speed, end_speed, repeat)\n");
 }

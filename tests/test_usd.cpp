@@ -85,13 +85,13 @@ TEST_CASE("usd: the text of a tiny stage, laid out as Sdf writes it") {
 )";
         text.replace(text.find("NAME"), 4, name);
         text += children + "}\n";
-        std::string out;
+        std::string indented;
         for (std::size_t at = 0; at < text.size();) {
             const std::size_t end = text.find('\n', at) + 1;
-            out += (end - at > 1 ? indent : "") + text.substr(at, end - at);  // a blank line stays blank
+            indented += (end - at > 1 ? indent : "") + text.substr(at, end - at);  // a blank line stays blank
             at = end;
         }
-        return out;
+        return indented;
     };
     const std::string expected = R"(#usda 1.0
 (

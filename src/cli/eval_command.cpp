@@ -1,6 +1,6 @@
 #include "eval_command.hpp"
 
-#include "eval_scene.hpp"
+#include "eval_plan.hpp"
 #include "eval_support.hpp"
 #include "exit_codes.hpp"
 #include "option_checks.hpp"
@@ -8,108 +8,111 @@
 #include "spec_input.hpp"
 
 #include <scriptmotion/base/units.hpp>
-#include <scriptmotion/motion/build_motion.hpp>
-#include <scriptmotion/motion/motion.hpp>
 #include <scriptmotion/output/formats.hpp>
-#include <scriptmotion/output/gltf.hpp>
+#include <scriptmotion/output/gltf_scene.hpp>
 #include <scriptmotion/output/writers.hpp>
 #include <scriptmotion/sampling/sampling.hpp>
+#include <scriptmotion/sampling/scene_run.hpp>
 #include <scriptmotion/scene/scene.hpp>
 #include <scriptmotion/spec/spec.hpp>
 
 #include <algorithm>
-#include <iostream>
+#include <optional>
+#include <vector>
 
 namespace scriptmotion::cli {
 namespace {
 
-// The step of --velocity step (step_of), checked against the motion's time range.
-std::optional<double> velocity_step(const EvalOptions& o, const Motion& motion) {
-    const std::optional<double> h = step_of(o);
-    if (!h) return std::nullopt;
+// The one body written as one body's output (a single-body spec's, or --body's), or none:
+// every body of a scene, with its body column.
+std::optional<std::size_t> chosen_body(const EvalPlan& plan, const Scene& scene) {
+    if (!scene.has_bodies()) return 0;
+    if (!plan.body) return std::nullopt;
+    return body_argument(scene, *plan.body);
+}
+
+// The sampling loop; a step taken from --dt or --rate is named so when it is refused.
+SceneRun scene_run(const EvalPlan& plan, const Scene& scene, std::optional<std::size_t> only) {
     try {
-        motion.check_step(*h);
+        return SceneRun(scene, plan.frame.value_or(SceneFrame::world), plan.step, only);
     } catch (const ArgumentError& e) {
-        if (o.step) throw;
-        throw UsageError(e.message([&](std::string_view) { return implicit_step_name(o); }));
-    }
-    return h;
-}
-
-// What --verbose prints about a glTF file, and the warning when --tolerance was not reached
-// (float32 resolution, or intervals too short to split in float32).
-void report_gltf(const EvalOptions& o, const GltfReport& r) {
-    if (o.verbose) {
-        std::cerr << "scriptmotion: glTF: " << r.keys << " keys" << (r.hold_key ? " and a hold key at t = 0" : "")
-                  << "; largest error found at 1/4, 1/2 and 3/4 of the "
-                  << "key intervals: position " << number_text(r.position_error);
-        if (r.position_error > 0) std::cerr << " at t = " << number_text(r.position_error_time);
-        std::cerr << ", rotation " << number_text(r.rotation_error) << " rad";
-        if (r.rotation_error > 0) std::cerr << " at t = " << number_text(r.rotation_error_time);
-        if (r.time_offset != 0) std::cerr << "; glTF times are t - (" << number_text(r.time_offset) << ")";
-        std::cerr << '\n';
-    }
-    if (o.tolerance && (r.position_error > *o.tolerance || r.rotation_error > *o.tolerance)) {
-        std::cerr << "scriptmotion: warning: --tolerance " << number_text(*o.tolerance)
-                  << " not reached (float32 resolution): the largest error found is " << number_text(r.position_error)
-                  << " in position, " << number_text(r.rotation_error) << " rad in rotation\n";
+        if (plan.implicit_step_name.empty()) throw;
+        throw UsageError(e.message([&](std::string_view) { return plan.implicit_step_name; }));
     }
 }
 
-// eval of a single-body spec, as before scenes: its bytes stay as they were.
-int eval_motion(const EvalOptions& o, const Motion& motion) {
-    const WriterOptions writer_options = text_writer_options(o, motion.length_unit());
-    const OutputFormat* const output_format = chosen_format(o);
-    const std::string format = chosen_format_name(o, output_format);
+// The files eval reads, which -o may not replace.
+std::vector<OutputFile::Input> inputs(const EvalPlan& plan) {
+    std::vector<OutputFile::Input> in{{plan.spec, "spec"}};
+    if (plan.request.kind == SampleRequest::Kind::times) in.push_back({plan.request.times, "--times file"});
+    return in;
+}
+
+// --format gltf or glb: the keys planned, with their values, before the file opens (all of a
+// --times file read first: a glTF file is written whole).
+int eval_gltf(const EvalPlan& plan, const Scene& scene, std::optional<std::size_t> only, TimeWindow window,
+              const TimeCheck& in_range) {
+    GltfSceneSelection chosen;
+    if (scene.has_bodies()) chosen.body = only;
+    chosen.frame = plan.frame.value_or(SceneFrame::world);
+    if (chosen.frame == SceneFrame::parent && !chosen.body) {
+        throw UsageError("--frame parent with --format gltf or glb needs --body: the scene's asset already gives "
+                         "each carried body in its parent's frame, as a child node");
+    }
+    const SampleRequest& r = plan.request;
+    GltfSceneKeys keys;
+    if (r.kind == SampleRequest::Kind::tolerance) {
+        const auto max_keys = static_cast<std::size_t>(std::clamp(plan.max_samples, 2.0, double(kMaxGltfKeys)));
+        keys = gltf_scene_keys_within(scene, window.t0, window.t1, r.tolerance, plan.gltf.interpolation, max_keys, chosen);
+    } else if (r.kind == SampleRequest::Kind::times) {
+        TimesInput input(r.times);
+        std::vector<double> listed;
+        read_times(input.stream(), input.name(), in_range, [&](double t) { listed.push_back(t); });
+        keys = gltf_scene_keys_at(scene, SampleTimes::listed(std::move(listed)), plan.gltf.interpolation, chosen);
+    } else {
+        keys = gltf_scene_keys_at(scene, sample_times(plan, window, in_range), plan.gltf.interpolation, chosen);
+    }
+    OutputFile output(plan.output, inputs(plan));
+    write_gltf_scene(output.stream(), scene, keys, plan.gltf, {scene.name(), window.t0, window.t1});
+    output.commit();
+    report_gltf(plan, scene, keys);
+    return kExitOk;
+}
+
+// eval of a scene, a single-body spec being a scene of one body written as one body's output.
+int eval_scene(const EvalPlan& plan, const Scene& scene) {
+    const std::optional<std::size_t> only = chosen_body(plan, scene);
+    WriterOptions writer_options = plan.text;
+    if (plan.length_unit) writer_options.lengths = LengthConversion(scene.length_unit(), *plan.length_unit);
+    if (!only) writer_options.bodies = describe_bodies(scene);
+    const TimeWindow range = scene.time_range();
     const TimeCheck in_range = [&](double t, const std::string& name) {
-        return time_in_range(motion, t, outside_range(o), name);
+        return time_in_range(range, scene.time_range_name(), t, plan.outside, name);
     };
-    DocumentInfo info;
-    info.name = motion.name();
-    const TimeWindow window = checked_window(motion, o.from, o.to, outside_range(o));
-    info.t0 = window.t0;
-    info.t1 = window.t1;
-    const bool gltf = output_format != nullptr && output_format->keyframes;  // an unknown format is not glTF
-    check_format_options(o, gltf, format);
-    const std::optional<double> step = velocity_step(o, motion);
-    GltfWriter* gltf_writer = nullptr;
-    const auto open_writer = [&](std::ostream& out, std::optional<std::size_t> rows) -> std::unique_ptr<Writer> {
-        check_writer_format(o, output_format, format, rows);
-        const GltfOptions keyframe_options = gltf ? gltf_options(o, format) : GltfOptions{};
-        auto writer = output_format->make(out, {motion, writer_options, keyframe_options, info, rows});
-        gltf_writer = dynamic_cast<GltfWriter*>(writer.get());
-        return writer;
+    const TimeWindow window = checked_window(range, scene.time_range_name(), plan.from, plan.to, plan.outside);
+    if (plan.keyframes()) return eval_gltf(plan, scene, only, window, in_range);
+
+    SceneRun run = scene_run(plan, scene, only);
+    const DocumentInfo info{only ? scene.body(*only).name : scene.name(), window.t0, window.t1};
+    const auto open_writer = [&](std::ostream& out, std::optional<std::size_t> rows) {
+        // The text formats read no motion; the context holds one for the glTF formats'.
+        return plan.format->make(out, {scene.body(0).motion, writer_options, plan.gltf, info, rows});
     };
-    if (!o.times.empty()) {
-        TimesInput input(o.times);
-        OutputFile output(o.output, {{o.spec, "spec"}, {o.times, "--times file"}});
+    if (plan.request.kind == SampleRequest::Kind::times) {
+        TimesInput input(plan.request.times);
+        OutputFile output(plan.output, inputs(plan));
         auto writer = open_writer(output.stream(), std::nullopt);
-        Sampler sampler(motion, step);
-        answer_times(input, in_range, *output_format, *writer, output,
-                     [&](double t) { writer->write(sampler.next(t)); });
+        answer_times(input, in_range, *plan.format, *writer, output, [&](double t) { run.next(t, *writer); });
         writer->finish();
         output.commit();
-        if (gltf_writer) report_gltf(o, gltf_writer->report());
         return kExitOk;
     }
-    if (o.tolerance) {  // the keys are planned, with their values, before the file opens
-        const GltfOptions options = gltf_options(o, format);
-        const GltfKeys keys = gltf_keys_within(motion, info.t0, info.t1, *o.tolerance, options.interpolation,
-                                               static_cast<std::size_t>(std::clamp(o.max_samples, 2.0, double(kMaxGltfKeys))));
-        OutputFile output(o.output, {{o.spec, "spec"}});
-        write_gltf(output.stream(), motion, keys, options, info);
-        output.commit();
-        report_gltf(o, keys.report);
-        return kExitOk;
-    }
-    const SampleTimes times = sample_times(o, window, in_range);
-    if (gltf) check_gltf_key_count(times.size());
-    OutputFile output(o.output, {{o.spec, "spec"}});
-    auto writer = open_writer(output.stream(), times.size());
-    Sampler(motion, step).run(times, *writer);
+    const SampleTimes times = sample_times(plan, window, in_range, run.bodies_per_time());
+    OutputFile output(plan.output, inputs(plan));
+    auto writer = open_writer(output.stream(), times.size() * run.bodies_per_time());
+    run.run(times, *writer);
     writer->finish();
     output.commit();
-    if (gltf_writer) report_gltf(o, gltf_writer->report());
     return kExitOk;
 }
 
@@ -171,12 +174,11 @@ void setup_eval(CLI::App& app, EvalOptions& o) {
 }
 
 int run_eval(const EvalOptions& o) {
-    check_sampling_options(o);
-    const SceneSpec spec = load_scene_argument(o.spec);
-    if (spec.scene) return eval_scene(o, build_scene(spec));
-    if (!o.body.empty()) throw UsageError("--body applies to a scene (a spec with 'bodies')");
-    if (!o.frame.empty()) throw UsageError("--frame applies to a scene (a spec with 'bodies')");
-    return eval_motion(o, build_motion(spec.bodies.front().motion));
+    const EvalPlan plan = plan_eval(o);
+    const SceneSpec spec = load_scene_argument(plan.spec);
+    if (!spec.scene && plan.body) throw UsageError("--body applies to a scene (a spec with 'bodies')");
+    if (!spec.scene && plan.frame) throw UsageError("--frame applies to a scene (a spec with 'bodies')");
+    return eval_scene(plan, build_scene(spec));
 }
 
 }  // namespace scriptmotion::cli

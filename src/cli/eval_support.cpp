@@ -20,22 +20,6 @@
 namespace scriptmotion::cli {
 namespace {
 
-std::vector<double> parse_time_list(const std::string& list, const TimeCheck& in_range) {
-    std::vector<double> times;
-    std::size_t begin = 0;
-    while (begin <= list.size()) {
-        const std::size_t end = std::min(list.find(',', begin), list.size());
-        const std::string item = list.substr(begin, end - begin);
-        const auto t = parse_time(item);
-        if (!t) {
-            throw UsageError("--at item " + std::to_string(times.size() + 1) + ": " + quote_text(item) + " is not a number");
-        }
-        times.push_back(in_range(*t, "at"));
-        begin = end + 1;
-    }
-    return times;
-}
-
 // For a scene's bodies, what the limit counts: " x 4 bodies = 40 rows" (nothing for one body).
 std::string rows_counted(double count, std::size_t rows_per_time) {
     if (rows_per_time == 1) return "";
@@ -51,110 +35,32 @@ void check_times_input(const std::string& path, const std::string& name) {
 
 }  // namespace
 
-OutsideRange outside_range(const EvalOptions& o) { return o.outside == "clamp" ? OutsideRange::clamp : OutsideRange::error; }
-
-SampleTimes sample_times(const EvalOptions& o, TimeWindow window, const TimeCheck& in_range, std::size_t rows_per_time) {
+SampleTimes sample_times(const EvalPlan& plan, TimeWindow window, const TimeCheck& in_range,
+                         std::size_t rows_per_time) {
+    const SampleRequest& r = plan.request;
     const double t0 = window.t0, t1 = window.t1;
     const double per_time = static_cast<double>(rows_per_time);
-    if (!o.at.empty()) return SampleTimes::listed(parse_time_list(o.at, in_range));
-    if (o.samples) {  // 2 <= N <= 1e15 (option_checks.hpp)
-        if (static_cast<double>(*o.samples) * per_time > o.max_samples) {
-            throw UsageError("--samples " + std::to_string(*o.samples) + rows_counted(double(*o.samples), rows_per_time) +
-                             " is above the limit of " + number_text(o.max_samples) + " (raise it with --max-samples)");
-        }
-        return SampleTimes::evenly(t0, t1, *o.samples);
+    if (r.kind == SampleRequest::Kind::at) {
+        std::vector<double> times;
+        times.reserve(r.at.size());
+        for (double t : r.at) times.push_back(in_range(t, "at"));
+        return SampleTimes::listed(std::move(times));
     }
-    const double dt = o.dt ? *o.dt : 1 / *o.rate;  // positive and finite (option_checks.hpp)
-    const char* name = o.dt ? "--dt" : "--rate";
-    const double count = SampleTimes::count_every(t0, t1, dt);  // infinite for a dt too tiny to count
-    if (!(count * per_time <= o.max_samples)) {
-        throw UsageError(std::string(name) + " asks for " +
+    if (r.kind == SampleRequest::Kind::samples) {  // 2 <= N <= 1e15 (option_checks.hpp)
+        if (static_cast<double>(r.samples) * per_time > plan.max_samples) {
+            throw UsageError("--samples " + std::to_string(r.samples) + rows_counted(double(r.samples), rows_per_time) +
+                             " is above the limit of " + number_text(plan.max_samples) + " (raise it with --max-samples)");
+        }
+        return SampleTimes::evenly(t0, t1, r.samples);
+    }
+    const double count = SampleTimes::count_every(t0, t1, r.dt);  // infinite for a dt too tiny to count
+    if (!(count * per_time <= plan.max_samples)) {
+        throw UsageError(r.every_option + " asks for " +
                          (std::isfinite(count) ? number_text(count) + " samples" + rows_counted(count, rows_per_time)
                                                : "more than " + number_text(kMaxCount) + " samples") +
-                         ", above the limit of " + number_text(o.max_samples) + " (raise it with --max-samples)");
+                         ", above the limit of " + number_text(plan.max_samples) + " (raise it with --max-samples)");
     }
-    return SampleTimes::every(t0, t1, dt);
-}
-
-std::optional<double> step_of(const EvalOptions& o) {
-    if (o.velocity != "step") return std::nullopt;
-    return o.step ? *o.step : o.dt ? *o.dt : 1 / *o.rate;
-}
-
-std::string implicit_step_name(const EvalOptions& o) {
-    if (o.step) return "";
-    return o.dt ? "the step --dt" : "the step 1/--rate";
-}
-
-// The glTF writer's options, checked; text-only options are refused.
-GltfOptions gltf_options(const EvalOptions& o, const std::string& format) {
-    if (!o.columns.empty() || o.precision != 0 || o.body_frame) {
-        throw UsageError("--columns, --precision and --body-frame do not apply to --format " + format);
-    }
-    if (!o.length_unit.empty()) throw UsageError("--length-unit does not apply to --format " + format + " (glTF is always in metres)");
-    GltfOptions g;
-    g.binary = format == "glb";
-    g.interpolation = o.interpolation == "linear" ? GltfInterpolation::linear : GltfInterpolation::cubic;
-    g.mesh = !o.no_mesh;
-    if (o.mesh_size) g.mesh_size = *o.mesh_size;
-    g.path_line = o.path_line;
-    g.z_up = o.up == "z";
-    return g;
-}
-
-WriterOptions text_writer_options(const EvalOptions& o, LengthUnit unit) {
-    WriterOptions w;
-    if (!o.columns.empty()) w.columns = parse_columns(o.columns);
-    w.precision = o.precision;
-    w.body_frame = o.body_frame;
-    if (!o.length_unit.empty()) w.lengths = LengthConversion(unit, *find_length_unit(o.length_unit));
-    return w;
-}
-
-const OutputFormat* chosen_format(const EvalOptions& o) {
-    return o.format.empty() ? &output_format_of_path(o.output) : find_output_format(o.format);
-}
-
-std::string chosen_format_name(const EvalOptions& o, const OutputFormat* format) {
-    return o.format.empty() ? std::string(format->name) : o.format;
-}
-
-void check_sampling_options(const EvalOptions& o) {
-    if (!o.dt && !o.rate && !o.samples && o.at.empty() && o.times.empty() && !o.tolerance) {
-        throw UsageError("give one of --dt, --rate, --samples, --at, --times");
-    }
-    if (o.times == "-" && o.spec == "-") throw UsageError("SPEC and --times cannot both be standard input");
-    if (o.step && o.velocity != "step") throw UsageError("--step applies to --velocity step only");
-    if (o.velocity == "step" && !o.step && !o.dt && !o.rate && !o.tolerance) {  // glTF refuses it below
-        throw UsageError("--velocity step needs --step H with --samples, --at and --times "
-                         "(there is no sampling step to take H from)");
-    }
-}
-
-void check_format_options(const EvalOptions& o, bool gltf, const std::string& format) {
-    if (!gltf && (o.tolerance || o.mesh_size || o.no_mesh || o.path_line || o.interpolation != "cubic" || o.up != "y")) {
-        throw UsageError("--tolerance, --interpolation, --mesh-size, --no-mesh, --path-line and --up apply to "
-                         "--format gltf and glb only");
-    }
-    if (gltf && o.velocity == "step") {
-        throw UsageError("--velocity step does not apply to --format " + format +
-                         " (its tangents are the exact derivatives)");
-    }
-}
-
-void check_writer_format(const EvalOptions& o, const OutputFormat* format, const std::string& name,
-                         std::optional<std::size_t> rows) {
-    if (format == nullptr) {
-        throw UsageError("--format: unknown format " + quote_text(o.format) + " (expected " +
-                         output_format_names(", ", " or ") + ")");
-    }
-    if (!format->keyframes && format->binary && o.precision != 0) {
-        throw UsageError("--precision does not apply to --format " + name + " (it stores the doubles themselves)");
-    }
-    if (format->needs_rows && !rows) {
-        throw UsageError("--format " + name + " needs the number of rows before the first, so not --times: "
-                         "give --dt, --rate, --samples or --at, or write csv, tsv or jsonl");
-    }
+    return SampleTimes::every(t0, t1, r.dt);
 }
 
 TimesInput::TimesInput(const std::string& path) : in_(&std::cin), name_(path == "-" ? "<stdin>" : path) {
@@ -194,6 +100,43 @@ void answer_times(TimesInput& input, const TimeCheck& in_range, const OutputForm
         if (format.streams) writer.flush();
         out.check();
     });
+}
+
+void report_gltf(const EvalPlan& plan, const Scene& scene, const GltfSceneKeys& keys) {
+    const std::optional<double> tolerance =
+        plan.request.kind == SampleRequest::Kind::tolerance ? std::optional(plan.request.tolerance) : std::nullopt;
+    for (const GltfSceneNode& node : keys.nodes) {
+        const GltfReport& r = node.world;
+        const std::string& name = scene.body(node.body).name;
+        // A scene's nodes are named, their error is the world curve's; one body's is its motion's.
+        std::string verbose_label, warning_label;
+        const char* error = "error";
+        if (scene.has_bodies()) {
+            std::string channels = node.channels == GltfChannels::world    ? "world motion"
+                                   : node.channels == GltfChannels::parent ? "motion in its parent's frame"
+                                                                           : "own motion";
+            if (node.parent) channels += ", child of " + scene.body(keys.nodes[*node.parent].body).name;
+            verbose_label = "body " + name + " (" + channels + "): ";
+            warning_label = "body " + name + ": ";
+            error = "world error";
+        }
+        if (plan.verbose) {
+            std::cerr << "scriptmotion: glTF: " << verbose_label << r.keys << " keys"
+                      << (r.hold_key ? " and a hold key at t = 0" : "") << "; largest " << error
+                      << " found at 1/4, 1/2 and 3/4 of the key intervals: position " << number_text(r.position_error);
+            if (r.position_error > 0) std::cerr << " at t = " << number_text(r.position_error_time);
+            std::cerr << ", rotation " << number_text(r.rotation_error) << " rad";
+            if (r.rotation_error > 0) std::cerr << " at t = " << number_text(r.rotation_error_time);
+            if (r.time_offset != 0) std::cerr << "; glTF times are t - (" << number_text(r.time_offset) << ")";
+            std::cerr << '\n';
+        }
+        if (tolerance && (r.position_error > *tolerance || r.rotation_error > *tolerance)) {
+            std::cerr << "scriptmotion: warning: " << warning_label << "--tolerance " << number_text(*tolerance)
+                      << " not reached (float32 resolution): the largest " << error << " found is "
+                      << number_text(r.position_error) << " in position, " << number_text(r.rotation_error)
+                      << " rad in rotation\n";
+        }
+    }
 }
 
 }  // namespace scriptmotion::cli

@@ -12,9 +12,26 @@ SceneRun::SceneRun(const Scene& scene, SceneFrame frame, std::optional<double> s
                                     std::to_string(scene.size()) + " bodies");
     }
     scene.prepare();
+    // The step was checked above against the scene's range, which is the motion's here.
+    if (scene.size() == 1 && !scene.body(0).aim) lone_.emplace(scene.body(0).motion, step);
 }
 
+namespace {
+
+// The one body's states, as body 0's.
+class BodyZero final : public SampleSink {
+public:
+    explicit BodyZero(SceneSink& sink) : sink_(&sink) {}
+    void write(const State& state) override { sink_->write(state, 0); }
+
+private:
+    SceneSink* sink_;
+};
+
+}  // namespace
+
 void SceneRun::next(double t, SceneSink& sink) {
+    if (lone_) return sink.write(lone_->next(t), 0);
     sampler_.next(t, states_);
     if (only_) {
         sink.write(states_[*only_], *only_);
@@ -24,6 +41,10 @@ void SceneRun::next(double t, SceneSink& sink) {
 }
 
 void SceneRun::run(const SampleTimes& times, SceneSink& sink) {
+    if (lone_) {
+        BodyZero body_zero(sink);
+        return lone_->run(times, body_zero);
+    }
     for (std::size_t k = 0; k < times.size(); ++k) next(times[k], sink);
 }
 

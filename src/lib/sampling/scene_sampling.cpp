@@ -23,7 +23,8 @@ SceneSampler::SceneSampler(const Scene& scene, SceneFrame frame, std::optional<d
         if (!std::isfinite(h)) throw ArgumentError({parameter("step"), " must be a finite number of seconds"});
         if (!(h >= spacing)) {
             throw ArgumentError({parameter("step"), " = " + number_text(h) + " is shorter than " + number_text(spacing) +
-                                                        ", the spacing of doubles at the scene's time range [" +
+                                                        ", the spacing of doubles at " +
+                                                        std::string(scene.time_range_name()) + " time range [" +
                                                         number_text(scene.start_time()) + ", " +
                                                         number_text(scene.end_time()) + "]"});
         }

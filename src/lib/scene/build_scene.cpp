@@ -103,6 +103,7 @@ std::string range_text(const Motion& m) { return "[" + number_text(m.start_time(
 Scene build_scene(const SceneSpec& spec) {
     Scene scene;
     scene.name_ = spec.name;
+    scene.has_bodies_ = spec.scene;
     scene.length_unit_ = spec.length_unit;
     if (spec.bodies.empty()) spec.source.fail("bodies", "expected at least one body");
     if (spec.bodies.size() > kMaxSceneBodies) {

@@ -21,7 +21,9 @@ public:
 };
 
 /// Samples a scene (SceneSampler) and writes every body's state, or only body `only`'s, per
-/// time. Allocates only when built; prepares the scene, so that sampling never allocates.
+/// time. Allocates only when built; prepares the scene, so that sampling never allocates. A
+/// scene of one body not aimed by look_at (a single-body spec) is its motion: it is sampled
+/// by Sampler, a block of times at a time, with the same states.
 class SceneRun {
 public:
     /// Throws ArgumentError for a step SceneSampler refuses, std::invalid_argument for an `only`
@@ -37,6 +39,7 @@ public:
 
 private:
     SceneSampler sampler_;
+    std::optional<Sampler> lone_;  // the one body's motion, when the scene is just that
     std::vector<State> states_;
     std::optional<std::size_t> only_;
 };

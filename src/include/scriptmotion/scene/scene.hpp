@@ -61,6 +61,11 @@ public:
     std::span<const std::size_t> order() const { return order_; }
 
     const std::string& name() const { return name_; }
+    /// False for a single-body spec (no `bodies`): a scene of one body whose output and messages
+    /// are one body's (no body column; "the motion's time range").
+    bool has_bodies() const { return has_bodies_; }
+    /// What messages call the time range: "the scene's", or "the motion's" for a single-body spec.
+    std::string_view time_range_name() const { return has_bodies_ ? "the scene's" : "the motion's"; }
     LengthUnit length_unit() const { return length_unit_; }
     double start_time() const { return t0_; }  ///< the latest of the bodies' start times [T]
     double end_time() const { return t1_; }    ///< the earliest of the bodies' end times [T]
@@ -107,6 +112,7 @@ private:
     State world_state(std::size_t i, State& own, std::span<const State> world) const;
 
     std::string name_;
+    bool has_bodies_ = true;
     LengthUnit length_unit_ = LengthUnit::m;
     std::vector<SceneBody> bodies_;
     std::vector<std::size_t> order_;

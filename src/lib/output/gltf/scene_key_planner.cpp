@@ -125,6 +125,11 @@ void measure_all(const Scene& scene, GltfSceneKeys& out, GltfInterpolation inter
     }
 }
 
+// A scene of one body not aimed by look_at (a single-body spec): its node follows its own
+// motion as a root, so the node's curve is its world curve and the planner's report is the
+// world report; no tolerance needs tightening.
+bool lone_motion(const Scene& scene) { return scene.size() == 1 && !scene.body(0).aim; }
+
 std::size_t key_count(const GltfSceneKeys& keys) {
     std::size_t total = 0;
     for (const GltfSceneNode& node : keys.nodes) total += node.keys.keys.size();
@@ -155,8 +160,9 @@ GltfSceneKeys gltf_scene_keys_at(const Scene& scene, const SampleTimes& times, G
     for (GltfSceneNode& node : out.nodes) {
         const auto source = gltf::node_source(scene, node.body, node.channels);
         node.keys = gltf::keys_at(*source, key_times, offset, interpolation);
+        if (lone_motion(scene)) node.world = node.keys.report;
     }
-    measure_all(scene, out, interpolation, offset);
+    if (!lone_motion(scene)) measure_all(scene, out, interpolation, offset);
     return out;
 }
 
@@ -178,6 +184,11 @@ GltfSceneKeys gltf_scene_keys_within(const Scene& scene, double t0, double t1, d
         out.nodes[i].keys = gltf::keys_within(*sources[i], t0, t1, out.local_tolerance[i], interpolation, max_keys);
     };
     out.local_tolerance.assign(n, tolerance);
+    if (lone_motion(scene)) {
+        out.nodes.front().keys = gltf::keys_within(*sources.front(), t0, t1, tolerance, interpolation, max_keys);
+        out.nodes.front().world = out.nodes.front().keys.report;
+        return out;
+    }
     for (std::size_t i = 0; i < n; ++i) plan(i);
     const double offset = out.nodes.front().keys.report.time_offset;
     const LengthConversion from_metres(LengthUnit::m, scene.length_unit());

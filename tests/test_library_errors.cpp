@@ -60,10 +60,10 @@ TEST_CASE("ArgumentError: what() names parameters as given; message() maps only 
 
 TEST_CASE("ArgumentError: the library's checks name their parameters, and user text is never one") {
     const Motion motion = motion_from_yaml(kConstantSpeedSpec);  // t in [0, 2]
-    const auto after = argument_error([&] { checked_window(motion, 1.5, 0.5); });
+    const auto after = argument_error([&] { checked_window(motion.time_range(), "the motion's", 1.5, 0.5); });
     CHECK(parameters_of(after) == std::vector<std::string>{"from", "to"});
     CHECK(after.message(upper) == "<FROM> 1.5 is after <TO> 0.5");
-    const auto outside = argument_error([&] { checked_window(motion, std::nullopt, 3.0); });
+    const auto outside = argument_error([&] { checked_window(motion.time_range(), "the motion's", std::nullopt, 3.0); });
     CHECK(parameters_of(outside) == std::vector<std::string>{"to"});
     CHECK(outside.message(upper) == "<TO> = 3 is outside the motion's time range [0, 2]");
 

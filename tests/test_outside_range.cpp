@@ -36,38 +36,38 @@ timing: {constant_speed: {start: 0, duration: 4}}
 TEST_CASE("outside: within 4 ulps of max(|t0|, |t1|) a time is the end in both modes, exactly at the boundary") {
     const Motion motion = motion_from_yaml(kFourSeconds);
     const double spacing = std::nextafter(4.0, 5.0) - 4;
-    CHECK(end_tolerance(motion) == 4 * spacing);
+    CHECK(end_tolerance(motion.time_range()) == 4 * spacing);
     for (const OutsideRange mode : {OutsideRange::error, OutsideRange::clamp}) {
-        CHECK(time_in_range(motion, ulps_after(4, 1), mode, "t") == 4);
-        CHECK(time_in_range(motion, ulps_after(4, 4), mode, "t") == 4);   // the boundary itself
-        CHECK(time_in_range(motion, -4 * spacing, mode, "t") == 0);       // at 0: ulps of 4, not of 0
-        CHECK(time_in_range(motion, 2.5, mode, "t") == 2.5);              // inside: itself
-        CHECK_THROWS_AS(time_in_range(motion, std::nan(""), mode, "t"), ArgumentError);
+        CHECK(time_in_range(motion.time_range(), "the motion's", ulps_after(4, 1), mode, "t") == 4);
+        CHECK(time_in_range(motion.time_range(), "the motion's", ulps_after(4, 4), mode, "t") == 4);   // the boundary itself
+        CHECK(time_in_range(motion.time_range(), "the motion's", -4 * spacing, mode, "t") == 0);       // at 0: ulps of 4, not of 0
+        CHECK(time_in_range(motion.time_range(), "the motion's", 2.5, mode, "t") == 2.5);              // inside: itself
+        CHECK_THROWS_AS(time_in_range(motion.time_range(), "the motion's", std::nan(""), mode, "t"), ArgumentError);
     }
-    CHECK_THROWS_AS(time_in_range(motion, ulps_after(4, 5), OutsideRange::error, "t"), ArgumentError);
-    CHECK_THROWS_AS(time_in_range(motion, -5 * spacing, OutsideRange::error, "t"), ArgumentError);
-    CHECK_NOTHROW(check_in_time_range(motion, ulps_after(4, 4), "t"));
-    CHECK_THROWS_AS(check_in_time_range(motion, ulps_after(4, 5), "t"), ArgumentError);
-    CHECK(time_in_range(motion, ulps_after(4, 5), OutsideRange::clamp, "t") == 4);
-    CHECK(time_in_range(motion, 1e9, OutsideRange::clamp, "t") == 4);
-    CHECK(time_in_range(motion, -1e9, OutsideRange::clamp, "t") == 0);
+    CHECK_THROWS_AS(time_in_range(motion.time_range(), "the motion's", ulps_after(4, 5), OutsideRange::error, "t"), ArgumentError);
+    CHECK_THROWS_AS(time_in_range(motion.time_range(), "the motion's", -5 * spacing, OutsideRange::error, "t"), ArgumentError);
+    CHECK_NOTHROW(time_in_range(motion.time_range(), "the motion's", ulps_after(4, 4), OutsideRange::error, "t"));
+    CHECK_THROWS_AS(time_in_range(motion.time_range(), "the motion's", ulps_after(4, 5), OutsideRange::error, "t"), ArgumentError);
+    CHECK(time_in_range(motion.time_range(), "the motion's", ulps_after(4, 5), OutsideRange::clamp, "t") == 4);
+    CHECK(time_in_range(motion.time_range(), "the motion's", 1e9, OutsideRange::clamp, "t") == 4);
+    CHECK(time_in_range(motion.time_range(), "the motion's", -1e9, OutsideRange::clamp, "t") == 0);
     double clock = 0;
     for (int k = 0; k < 40; ++k) clock += 0.1;
     CHECK(clock == 4.000000000000002);  // the clock, 2 ulps past the end
-    CHECK(time_in_range(motion, clock, OutsideRange::error, "t") == 4);
+    CHECK(time_in_range(motion.time_range(), "the motion's", clock, OutsideRange::error, "t") == 4);
 }
 
 TEST_CASE("outside: the window, clamped into the range with clamp; from after to is refused as given") {
     const Motion motion = motion_from_yaml(kFourSeconds);
-    const TimeWindow all = checked_window(motion, -1.0, 5.0, OutsideRange::clamp);
+    const TimeWindow all = checked_window(motion.time_range(), "the motion's", -1.0, 5.0, OutsideRange::clamp);
     CHECK(all.t0 == 0);
     CHECK(all.t1 == 4);
-    const TimeWindow past = checked_window(motion, 5.0, 6.0, OutsideRange::clamp);
+    const TimeWindow past = checked_window(motion.time_range(), "the motion's", 5.0, 6.0, OutsideRange::clamp);
     CHECK(past.t0 == 4);
     CHECK(past.t1 == 4);
-    CHECK_THROWS_AS(checked_window(motion, 6.0, 5.0, OutsideRange::clamp), ArgumentError);
-    CHECK_THROWS_AS(checked_window(motion, -1.0, 5.0), ArgumentError);
-    CHECK(checked_window(motion, std::nullopt, ulps_after(4, 2)).t1 == 4);
+    CHECK_THROWS_AS(checked_window(motion.time_range(), "the motion's", 6.0, 5.0, OutsideRange::clamp), ArgumentError);
+    CHECK_THROWS_AS(checked_window(motion.time_range(), "the motion's", -1.0, 5.0), ArgumentError);
+    CHECK(checked_window(motion.time_range(), "the motion's", std::nullopt, ulps_after(4, 2)).t1 == 4);
 }
 
 TEST_CASE("outside: the co-process answers a time 1 ulp past the end in both modes; 1e-9 past, clamp answers and error stops") {

@@ -192,7 +192,7 @@ Samples sample(const Motion& motion, const double* times, std::size_t n, bool bo
         nb::gil_scoped_release released;
         for (std::size_t k = 0; k < n; ++k) {
             if (!(times[k] >= motion.start_time() && times[k] <= motion.end_time())) {
-                check_in_time_range(motion, times[k], "times[" + std::to_string(k) + "]");  // throws, saying why
+                time_in_range(motion.time_range(), "the motion's", times[k], OutsideRange::error, "times[" + std::to_string(k) + "]");  // throws, saying why
             }
         }
         Sampler sampler(motion, step);
@@ -228,7 +228,7 @@ SampleTimes every_dt(const TimeWindow& w, double dt) {
 
 Samples sample_dt(const Motion& motion, double dt, std::optional<double> start, std::optional<double> end,
                   bool body_frame, const std::string& velocity, std::optional<double> step) {
-    const SampleTimes times = every_dt(checked_window(motion, start, end), dt);
+    const SampleTimes times = every_dt(checked_window(motion.time_range(), "the motion's", start, end), dt);
     return sample_times(motion, times, body_frame, step_of(velocity, step, dt));
 }
 
@@ -243,7 +243,7 @@ std::size_t sample_count_of(long long n) {
 Samples sample_count(const Motion& motion, long long n, std::optional<double> start, std::optional<double> end,
                      bool body_frame, const std::string& velocity, std::optional<double> step) {
     const std::size_t count = sample_count_of(n);
-    const TimeWindow w = checked_window(motion, start, end);
+    const TimeWindow w = checked_window(motion.time_range(), "the motion's", start, end);
     return sample_times(motion, SampleTimes::evenly(w.t0, w.t1, count), body_frame,
                         step_of(velocity, step, std::nullopt));
 }
@@ -398,7 +398,7 @@ std::map<std::string, double> write_gltf_file(const Motion& motion, const std::s
     if (mesh_size) options.mesh_size = *mesh_size;
     options.path_line = path_line;
     options.z_up = up == "z";
-    const TimeWindow w = checked_window(motion, start, end);
+    const TimeWindow w = checked_window(motion.time_range(), "the motion's", start, end);
     const DocumentInfo info{motion.name(), w.t0, w.t1};
     GltfReport report;
     {
@@ -526,7 +526,7 @@ NB_MODULE(_scriptmotion, m) {
         .def(
             "at",
             [](const PyMotion& p, double t) {
-                check_in_time_range(p.motion, t, "t");
+                time_in_range(p.motion.time_range(), "the motion's", t, OutsideRange::error, "t");
                 return p.motion.at(t);
             },
             "t"_a, "The state at t (q with w >= 0 is not guaranteed: sample() makes signs continuous).")

@@ -21,6 +21,7 @@
 
 #include <scriptmotion/base/error.hpp>
 #include <scriptmotion/base/math.hpp>
+#include <scriptmotion/base/time_range.hpp>
 #include <scriptmotion/base/units.hpp>
 #include <scriptmotion/curve/arclength.hpp>
 #include <scriptmotion/rotation/rotation.hpp>
@@ -103,6 +104,8 @@ public:
 
     double start_time() const { return timing_.begin(); }   ///< [T]
     double end_time() const { return timing_.end(); }       ///< [T]
+    /// [start_time(), end_time()], which messages call "the motion's" (time_range.hpp).
+    TimeWindow time_range() const { return {start_time(), end_time()}; }
     double path_length() const { return arc_length_.length(); }  ///< [L]
     /// Builds everything at() would otherwise build on first use, so that at() never allocates.
     void prepare() const { arc_length_.prepare(); }

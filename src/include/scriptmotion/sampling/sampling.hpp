@@ -2,6 +2,7 @@
 // Which times to sample (cli.md "Sample times") and the loop that samples a motion in order,
 // warm-starting every sample from the one before and keeping the quaternion's sign continuous.
 
+#include <scriptmotion/base/time_range.hpp>
 #include <scriptmotion/motion/motion.hpp>
 
 #include <cstddef>
@@ -38,11 +39,6 @@ private:
     std::vector<double> list_;
 };
 
-/// A window [t0, t1] of a motion's time range.
-struct TimeWindow {
-    double t0 = 0, t1 = 0;  ///< [T]
-};
-
 /// Receives samples in order (writers implement it).
 class SampleSink {
 public:
@@ -75,40 +71,5 @@ private:
     Quat previous_;
     bool first_ = true;
 };
-
-
-/// What to do with a time outside the motion's time range (scriptmotion(1) --outside).
-enum class OutsideRange {
-    error,  ///< refuse it (ArgumentError)
-    clamp,  ///< take the nearest end instead
-};
-
-/// How far past an end a time is still that end, in either mode: kEndUlps ulps of the larger
-/// of |start_time()| and |end_time()| (an accumulated clock lands a rounding or two past the end).
-inline constexpr int kEndUlps = 4;
-/// kEndUlps ulps of max(|start_time()|, |end_time()|) [T].
-double end_tolerance(const Motion& motion);
-
-/// The time at which to evaluate t: t itself within the motion's time range; the end within
-/// end_tolerance() of it; else the nearest end with OutsideRange::clamp, and with
-/// OutsideRange::error an ArgumentError "NAME = t is outside the motion's time range [t0, t1]",
-/// NAME being the parameter `name` (a NaN is refused in both modes).
-double time_in_range(const Motion& motion, double t, OutsideRange outside, const std::string& name);
-
-/// time_in_range(motion, t, OutsideRange::error, name) for its refusal alone: t itself is not
-/// changed, and Motion::at clamps a time within end_tolerance() past an end to that end.
-void check_in_time_range(const Motion& motion, double t, const std::string& name);
-
-/// The window of cli.md: from/to, by default the motion's whole time range, each taken by
-/// time_in_range (naming the parameters "from" and "to"). Throws ArgumentError when from is
-/// after to (as given: with OutsideRange::clamp, from = 6, to = 5 past an end at 4 is refused too).
-TimeWindow checked_window(const Motion& motion, std::optional<double> from, std::optional<double> to,
-                          OutsideRange outside = OutsideRange::error);
-
-/// The same three for any time range (a scene's): `what` names it in messages ("the scene's").
-double end_tolerance(TimeWindow range);
-double time_in_range(TimeWindow range, std::string_view what, double t, OutsideRange outside, const std::string& name);
-TimeWindow checked_window(TimeWindow range, std::string_view what, std::optional<double> from, std::optional<double> to,
-                          OutsideRange outside = OutsideRange::error);
 
 }  // namespace scriptmotion

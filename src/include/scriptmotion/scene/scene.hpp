@@ -10,10 +10,10 @@
 // own motion is defined; at() clamps t into it.
 
 #include <scriptmotion/base/error.hpp>
+#include <scriptmotion/base/time_range.hpp>
 #include <scriptmotion/base/units.hpp>
 #include <scriptmotion/motion/motion.hpp>
 #include <scriptmotion/rotation/look_at.hpp>
-#include <scriptmotion/sampling/sampling.hpp>
 
 #include <cstddef>
 #include <optional>

@@ -102,7 +102,7 @@ std::vector<std::vector<double>> orders(const Motion& motion) {
 
 class Collect : public SampleSink {
 public:
-    void write(const State& state) override { states.push_back(state); }
+    void write(const State& state, std::size_t) override { states.push_back(state); }
     std::vector<State> states;
 };
 

@@ -9,7 +9,7 @@
 
 #include <scriptmotion/output/writers.hpp>
 #include <scriptmotion/rotation/rotation.hpp>
-#include <scriptmotion/sampling/summary.hpp>
+#include <scriptmotion/summary/summary.hpp>
 
 #include <doctest/doctest.h>
 

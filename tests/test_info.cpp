@@ -2,7 +2,7 @@
 
 #include "test_support.hpp"
 
-#include <scriptmotion/sampling/summary.hpp>
+#include <scriptmotion/summary/summary.hpp>
 
 #include <doctest/doctest.h>
 #include <nlohmann/json.hpp>

@@ -9,7 +9,7 @@
 #include <scriptmotion/output/columns.hpp>
 #include <scriptmotion/output/svg_plot.hpp>
 #include <scriptmotion/sampling/sampling.hpp>
-#include <scriptmotion/sampling/summary_json.hpp>
+#include <scriptmotion/summary/summary_json.hpp>
 
 #include <doctest/doctest.h>
 #include <nlohmann/json.hpp>

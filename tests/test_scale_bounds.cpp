@@ -10,7 +10,7 @@
 
 #include <scriptmotion/base/number_format.hpp>
 #include <scriptmotion/output/svg_plot.hpp>
-#include <scriptmotion/sampling/summary.hpp>
+#include <scriptmotion/summary/summary.hpp>
 
 #include <doctest/doctest.h>
 

@@ -6,8 +6,8 @@
 
 #include <scriptmotion/compare/output_table.hpp>
 #include <scriptmotion/output/writers.hpp>
-#include <scriptmotion/sampling/scene_run.hpp>
-#include <scriptmotion/sampling/scene_sampling.hpp>
+#include <scriptmotion/scene/scene_run.hpp>
+#include <scriptmotion/scene/scene_sampling.hpp>
 #include <scriptmotion/scene/scene.hpp>
 #include <scriptmotion/spec/spec.hpp>
 
@@ -397,7 +397,7 @@ TEST_CASE("scene cli: the reader refuses a body column that is not one") {
     CHECK(table.at(2, 1) == 3);
 }
 
-TEST_CASE("scene cli: a scene's writer takes write(state, body) only; one body's ignores the body") {
+TEST_CASE("scene cli: a scene's writer writes each state's body; one body's ignores the body") {
     WriterOptions options;
     options.columns = {Column::t};
     options.bodies = {{"a", "", "", std::nullopt}, {"bb", "a", "", std::nullopt}};
@@ -407,7 +407,6 @@ TEST_CASE("scene cli: a scene's writer takes write(state, body) only; one body's
     auto writer = make_delimited_writer(csv, options, ',');
     writer->write(state, 1);
     writer->write(state, 0);
-    CHECK_THROWS_AS(writer->write(state), std::logic_error);
     CHECK_THROWS_AS(writer->write(state, 2), std::invalid_argument);
     writer->finish();
     CHECK(csv.str() == "body,t\nbb,1.5\na,1.5\n");
@@ -421,7 +420,7 @@ TEST_CASE("scene cli: a scene's writer takes write(state, body) only; one body's
 
 TEST_CASE("scene cli: SceneRun writes time-major rows, or one body's") {
     const Scene scene = build_scene(parse_scene(kSceneSpec, "rig.yaml"));
-    struct Recorder final : SceneSink {
+    struct Recorder final : SampleSink {
         std::vector<std::pair<std::size_t, double>> rows;
         void write(const State& state, std::size_t body) override { rows.emplace_back(body, state.time); }
     };

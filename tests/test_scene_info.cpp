@@ -5,7 +5,7 @@
 #include "test_support.hpp"
 
 #include <scriptmotion/output/svg_plot.hpp>
-#include <scriptmotion/sampling/summary.hpp>
+#include <scriptmotion/summary/summary.hpp>
 #include <scriptmotion/scene/scene.hpp>
 
 #include <doctest/doctest.h>

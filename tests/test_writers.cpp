@@ -240,13 +240,13 @@ TEST_CASE("writers: -0 is written 0 and a value that is not finite is null in js
 
     std::ostringstream csv;
     auto writer = make_delimited_writer(csv, options, ',');
-    writer->write(state);
+    writer->write(state, 0);
     writer->finish();
     CHECK(csv.str() == "t,px,py,pz,vx,vy,vz\n0,0,nan,inf,1e+300,-1e-300,0.1\n");
 
     std::ostringstream jsonl;
     writer = make_json_lines_writer(jsonl, options);
-    writer->write(state);
+    writer->write(state, 0);
     writer->finish();
     CHECK(jsonl.str() == "{\"t\":0,\"p\":[0,null,null],\"v\":[1e+300,-1e-300,0.1]}\n");
     CHECK(nlohmann::json::accept(jsonl.str()));
@@ -257,8 +257,8 @@ TEST_CASE("writers: -0 is written 0 and a value that is not finite is null in js
     info.t0 = -0.0;
     info.t1 = 2;
     writer = make_json_writer(json, options, info);
-    writer->write(state);
-    writer->write(state);
+    writer->write(state, 0);
+    writer->write(state, 0);
     writer->finish();
     CHECK(json.str() ==
           "{\"scriptmotion\":1,\"name\":\"a\\nb\",\"t0\":0,\"t1\":2,\"samples\":[\n"

@@ -12,7 +12,7 @@
 #include <scriptmotion/output/gltf_scene.hpp>
 #include <scriptmotion/output/writers.hpp>
 #include <scriptmotion/sampling/sampling.hpp>
-#include <scriptmotion/sampling/scene_run.hpp>
+#include <scriptmotion/scene/scene_run.hpp>
 #include <scriptmotion/scene/scene.hpp>
 #include <scriptmotion/spec/spec.hpp>
 

@@ -10,7 +10,7 @@
 #include <scriptmotion/output/gltf.hpp>
 #include <scriptmotion/output/writers.hpp>
 #include <scriptmotion/sampling/sampling.hpp>
-#include <scriptmotion/sampling/scene_sampling.hpp>
+#include <scriptmotion/scene/scene_sampling.hpp>
 
 #include <cstddef>
 #include <optional>

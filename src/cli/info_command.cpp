@@ -6,8 +6,8 @@
 
 #include <scriptmotion/base/number_format.hpp>
 #include <scriptmotion/motion/build_motion.hpp>
-#include <scriptmotion/sampling/summary.hpp>
-#include <scriptmotion/sampling/summary_json.hpp>
+#include <scriptmotion/summary/summary.hpp>
+#include <scriptmotion/summary/summary_json.hpp>
 #include <scriptmotion/scene/scene.hpp>
 #include <scriptmotion/spec/spec.hpp>
 

@@ -11,8 +11,8 @@
 #include <scriptmotion/base/units.hpp>
 #include <scriptmotion/scriptmotion.hpp>
 #include <scriptmotion/output/gltf.hpp>
-#include <scriptmotion/sampling/scene_sampling.hpp>
-#include <scriptmotion/sampling/summary_json.hpp>
+#include <scriptmotion/scene/scene_sampling.hpp>
+#include <scriptmotion/summary/summary_json.hpp>
 #include <scriptmotion/scene/scene.hpp>
 
 #include <nanobind/nanobind.h>
@@ -352,7 +352,7 @@ void write_csv(const Samples& samples, const std::string& path, std::optional<st
     std::ofstream out(path, std::ios::binary | std::ios::trunc);
     if (!out) throw std::runtime_error(path + ": cannot open for writing");
     const auto writer = make_delimited_writer(out, options, ',');
-    for (std::size_t k = 0; k < samples.size(); ++k) writer->write(samples.state(k));
+    for (std::size_t k = 0; k < samples.size(); ++k) writer->write(samples.state(k), 0);
     writer->finish();
     out.close();
     if (!out) throw std::runtime_error(path + ": cannot write");

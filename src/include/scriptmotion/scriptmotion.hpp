@@ -14,9 +14,9 @@
 #include <scriptmotion/output/svg_plot.hpp>
 #include <scriptmotion/output/writers.hpp>
 #include <scriptmotion/sampling/sampling.hpp>
-#include <scriptmotion/sampling/scene_sampling.hpp>
-#include <scriptmotion/sampling/summary.hpp>
-#include <scriptmotion/sampling/summary_json.hpp>
+#include <scriptmotion/scene/scene_sampling.hpp>
+#include <scriptmotion/summary/summary.hpp>
+#include <scriptmotion/summary/summary_json.hpp>
 #include <scriptmotion/scene/composition.hpp>
 #include <scriptmotion/scene/scene.hpp>
 #include <scriptmotion/spec/source_map.hpp>

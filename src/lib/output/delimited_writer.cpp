@@ -26,10 +26,6 @@ public:
         }
         buffer_.put('\n');
     }
-    void write(const State& state) override {
-        if (!body_cells_.empty()) throw std::logic_error("a scene's writer takes write(state, body)");
-        row(state, nullptr);
-    }
     void write(const State& state, std::size_t body) override {
         if (body_cells_.empty()) return row(state, nullptr);
         check_body_index(body, body_cells_.size());

@@ -69,10 +69,6 @@ public:
         if (!options.bodies.empty()) write_bodies(options);
         buffer_.append(",\"samples\":[\n");
     }
-    void write(const State& state) override {
-        if (!body_keys_.empty()) throw std::logic_error("a scene's writer takes write(state, body)");
-        sample(state, nullptr);
-    }
     void write(const State& state, std::size_t body) override {
         if (body_keys_.empty()) return sample(state, nullptr);
         check_body_index(body, body_keys_.size());

@@ -66,10 +66,6 @@ public:
             body_fields_.push_back(std::move(field));
         }
     }
-    void write(const State& state) override {
-        if (!body_fields_.empty()) throw std::logic_error("a scene's writer takes write(state, body)");
-        row(state, nullptr);
-    }
     void write(const State& state, std::size_t body) override {
         if (body_fields_.empty()) return row(state, nullptr);
         check_body_index(body, body_fields_.size());

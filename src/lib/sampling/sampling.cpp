@@ -114,7 +114,7 @@ void Sampler::run(const SampleTimes& times, SampleSink& sink) {
         const std::size_t n = std::min(kBlock, times.size() - first);
         for (std::size_t i = 0; i < n; ++i) block_times[i] = times[first + i];
         sample({block_times, n}, {block, n});
-        for (std::size_t i = 0; i < n; ++i) sink.write(block[i]);
+        for (std::size_t i = 0; i < n; ++i) sink.write(block[i], 0);
     }
 }
 

@@ -11,7 +11,7 @@
 
 #include <scriptmotion/output/gltf.hpp>
 #include <scriptmotion/sampling/sampling.hpp>
-#include <scriptmotion/sampling/scene_sampling.hpp>
+#include <scriptmotion/scene/scene_sampling.hpp>
 #include <scriptmotion/scene/scene.hpp>
 
 #include <cstddef>

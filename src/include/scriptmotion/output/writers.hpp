@@ -6,7 +6,7 @@
 #include <scriptmotion/base/units.hpp>
 #include <scriptmotion/output/columns.hpp>
 #include <scriptmotion/sampling/sampling.hpp>
-#include <scriptmotion/sampling/scene_run.hpp>
+#include <scriptmotion/scene/scene_run.hpp>
 
 #include <cstddef>
 #include <iosfwd>
@@ -44,15 +44,11 @@ struct WriterOptions {
     std::vector<BodyInfo> bodies;
 };
 
-/// A SampleSink and SceneSink that formats into an ostream. finish() must be called after the
-/// last sample. A writer for a scene's output (WriterOptions::bodies) takes write(state, body)
-/// only, and write(state) throws std::logic_error; any other ignores `body`.
-class Writer : public SampleSink, public SceneSink {
+/// A SampleSink that formats into an ostream. finish() must be called after the last sample.
+/// A writer for a scene's output (WriterOptions::bodies) writes the state's body with it
+/// (std::invalid_argument for an index past the bodies); one body's ignores `body`.
+class Writer : public SampleSink {
 public:
-    using SampleSink::write;
-    /// The state of body `body` (an index into WriterOptions::bodies); by default write(state).
-    /// Throws std::invalid_argument for an index past the bodies.
-    void write(const State& state, std::size_t body) override { (void)body; write(state); }
     /// Writes whatever is still buffered and any trailer; call once, after the last sample.
     virtual void finish() = 0;
     /// Pushes buffered rows to the stream and flushes it (co-process mode).

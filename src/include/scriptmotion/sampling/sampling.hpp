@@ -39,11 +39,12 @@ private:
     std::vector<double> list_;
 };
 
-/// Receives samples in order (writers implement it).
+/// Receives states in order, each with the index of its body (writers implement it).
 class SampleSink {
 public:
     virtual ~SampleSink() = default;
-    virtual void write(const State& state) = 0;
+    /// body: the index of the state's body in Scene::bodies(); 0 for one body's output.
+    virtual void write(const State& state, std::size_t body) = 0;
 };
 
 /// Samples the motion at each time in order and hands each state to `sink`. The first

@@ -23,7 +23,7 @@ public:
     GltfWriterImpl(std::ostream& out, const Motion& motion, const GltfOptions& options, const DocumentInfo& info)
         : out_(out), motion_(motion), options_(options), info_(info) {}
 
-    void write(const State& state) override { gltf::append_key_time(times_, report_.time_offset, state.time); }
+    void write(const State& state, std::size_t) override { gltf::append_key_time(times_, report_.time_offset, state.time); }
     void flush() override { out_.flush(); }
     void finish() override {
         const GltfKeys keys = gltf::keys_at(motion_, times_, report_.time_offset, options_.interpolation);

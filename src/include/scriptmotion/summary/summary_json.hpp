@@ -1,7 +1,7 @@
 #pragma once
 // A motion's summary, or a scene's, as one JSON object (what `scriptmotion info --json` prints).
 
-#include <scriptmotion/sampling/summary.hpp>
+#include <scriptmotion/summary/summary.hpp>
 
 #include <span>
 #include <string>

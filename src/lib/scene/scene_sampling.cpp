@@ -1,4 +1,4 @@
-#include <scriptmotion/sampling/scene_sampling.hpp>
+#include <scriptmotion/scene/scene_sampling.hpp>
 
 #include <scriptmotion/base/error.hpp>
 #include <scriptmotion/base/number_format.hpp>

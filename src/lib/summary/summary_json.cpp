@@ -1,4 +1,4 @@
-#include <scriptmotion/sampling/summary_json.hpp>
+#include <scriptmotion/summary/summary_json.hpp>
 
 #include <scriptmotion/base/number_format.hpp>
 #include <scriptmotion/scene/scene.hpp>

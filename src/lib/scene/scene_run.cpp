@@ -1,4 +1,4 @@
-#include <scriptmotion/sampling/scene_run.hpp>
+#include <scriptmotion/scene/scene_run.hpp>
 
 #include <stdexcept>
 #include <string>
@@ -16,21 +16,7 @@ SceneRun::SceneRun(const Scene& scene, SceneFrame frame, std::optional<double> s
     if (scene.size() == 1 && !scene.body(0).aim) lone_.emplace(scene.body(0).motion, step);
 }
 
-namespace {
-
-// The one body's states, as body 0's.
-class BodyZero final : public SampleSink {
-public:
-    explicit BodyZero(SceneSink& sink) : sink_(&sink) {}
-    void write(const State& state) override { sink_->write(state, 0); }
-
-private:
-    SceneSink* sink_;
-};
-
-}  // namespace
-
-void SceneRun::next(double t, SceneSink& sink) {
+void SceneRun::next(double t, SampleSink& sink) {
     if (lone_) return sink.write(lone_->next(t), 0);
     sampler_.next(t, states_);
     if (only_) {
@@ -40,10 +26,9 @@ void SceneRun::next(double t, SceneSink& sink) {
     for (std::size_t i = 0; i < states_.size(); ++i) sink.write(states_[i], i);
 }
 
-void SceneRun::run(const SampleTimes& times, SceneSink& sink) {
+void SceneRun::run(const SampleTimes& times, SampleSink& sink) {
     if (lone_) {
-        BodyZero body_zero(sink);
-        return lone_->run(times, body_zero);
+        return lone_->run(times, sink);
     }
     for (std::size_t k = 0; k < times.size(); ++k) next(times[k], sink);
 }

@@ -4,21 +4,13 @@
 // order (or the one body asked for).
 
 #include <scriptmotion/sampling/sampling.hpp>
-#include <scriptmotion/sampling/scene_sampling.hpp>
+#include <scriptmotion/scene/scene_sampling.hpp>
 
 #include <cstddef>
 #include <optional>
 #include <vector>
 
 namespace scriptmotion {
-
-/// Receives a scene's states in order, each with the index of its body (writers implement it).
-class SceneSink {
-public:
-    virtual ~SceneSink() = default;
-    /// body: the index of the state's body in Scene::bodies().
-    virtual void write(const State& state, std::size_t body) = 0;
-};
 
 /// Samples a scene (SceneSampler) and writes every body's state, or only body `only`'s, per
 /// time. Allocates only when built; prepares the scene, so that sampling never allocates. A
@@ -31,9 +23,9 @@ public:
     SceneRun(const Scene& scene, SceneFrame frame, std::optional<double> step, std::optional<std::size_t> only);
 
     /// The states at t (clamped into the scene's range), to sink.
-    void next(double t, SceneSink& sink);
+    void next(double t, SampleSink& sink);
     /// next() for each of `times` in turn.
-    void run(const SampleTimes& times, SceneSink& sink);
+    void run(const SampleTimes& times, SampleSink& sink);
     /// How many states each time gives: the scene's size(), or 1 with `only`.
     std::size_t bodies_per_time() const { return only_ ? 1 : states_.size(); }
 

@@ -1,4 +1,4 @@
-#include <scriptmotion/sampling/summary.hpp>
+#include <scriptmotion/summary/summary.hpp>
 
 #include <scriptmotion/base/number_format.hpp>
 #include <scriptmotion/scene/scene.hpp>

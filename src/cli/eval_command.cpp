@@ -13,6 +13,7 @@
 #include <scriptmotion/output/writers.hpp>
 #include <scriptmotion/sampling/sampling.hpp>
 #include <scriptmotion/scene/scene_run.hpp>
+#include <scriptmotion/scene/body_lookup.hpp>
 #include <scriptmotion/scene/scene.hpp>
 #include <scriptmotion/spec/spec.hpp>
 
@@ -28,7 +29,7 @@ namespace {
 std::optional<std::size_t> chosen_body(const EvalPlan& plan, const Scene& scene) {
     if (!scene.has_bodies()) return 0;
     if (!plan.body) return std::nullopt;
-    return body_argument(scene, *plan.body);
+    return body_index(scene, *plan.body);
 }
 
 // The sampling loop; a step taken from --dt or --rate is named so when it is refused.

@@ -52,21 +52,17 @@ SampleRequest sample_request(const EvalOptions& o) {
     return r;
 }
 
-// --velocity step's H: --step, else the sampling step.
+// --velocity step's H: --step, else the sampling step (velocity_step).
 void plan_step(const EvalOptions& o, EvalPlan& plan) {
-    const bool step_velocity = o.velocity == "step";
-    if (o.step && !step_velocity) throw UsageError("--step applies to --velocity step only");
-    if (!step_velocity) return;
-    if (!o.step && !o.dt && !o.rate && !o.tolerance) {  // glTF refuses it below
+    const Velocities velocities = o.velocity == "step" ? Velocities::step : Velocities::exact;
+    const bool every = plan.request.kind == SampleRequest::Kind::every;
+    if (velocities == Velocities::step && !o.step && !every) {
+        if (o.tolerance) return;  // glTF refuses step velocities (check_format)
         throw UsageError("--velocity step needs --step H with --samples, --at and --times "
                          "(there is no sampling step to take H from)");
     }
-    if (o.step) {
-        plan.step = *o.step;
-    } else if (o.dt || o.rate) {
-        plan.step = plan.request.dt;
-        plan.implicit_step_name = o.dt ? "the step --dt" : "the step 1/--rate";
-    }
+    plan.step = velocity_step(velocities, o.step, every ? std::optional(plan.request.dt) : std::nullopt);
+    if (plan.step && !o.step) plan.implicit_step_name = o.dt ? "the step --dt" : "the step 1/--rate";
 }
 
 // The format's own checks: options of the other kind of format, a binary format's precision, a

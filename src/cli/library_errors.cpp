@@ -14,7 +14,9 @@ namespace scriptmotion::cli {
 namespace {
 
 // Library parameter -> flag. Parameters are named as the library's functions and options name them.
-constexpr std::array<std::pair<std::string_view, std::string_view>, 10> kFlags = {{
+constexpr std::array<std::pair<std::string_view, std::string_view>, 12> kFlags = {{
+    {"body", "--body"},
+    {"velocity", "--velocity"},
     {"from", "--from"},
     {"to", "--to"},
     {"at", "--at"},

@@ -24,7 +24,7 @@ std::size_t chosen_body(const Scene& scene, const PlotCommandOptions& o) {
         throw UsageError(quote_text(o.spec) + " is a scene of " + std::to_string(scene.size()) +
                          " bodies: choose the one to draw with --body NAME" + list);
     }
-    return body_argument(scene, *o.body);
+    return body_index(scene, *o.body);
 }
 
 }  // namespace

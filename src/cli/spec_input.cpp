@@ -23,13 +23,6 @@ SceneSpec load_scene_argument(const std::string& path) {
     return path == "-" ? read_scene(std::cin, "<stdin>") : load_scene(path);
 }
 
-std::size_t body_argument(const Scene& scene, const std::string& name) {
-    if (const auto i = scene.find(name)) return *i;
-    const auto suggestion = closest_body(scene, name);
-    throw UsageError("--body: no body " + quote_text(name) + " in the scene (bodies: " + body_names(scene) + ")" +
-                     (suggestion ? ", did you mean '" + *suggestion + "'?" : ""));
-}
-
 std::optional<double> parse_time(const std::string& text) {
     const auto first = text.find_first_not_of(" \t");
     const auto last = text.find_last_not_of(" \t");

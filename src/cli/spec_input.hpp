@@ -22,11 +22,6 @@ Motion load_motion(const std::string& path);
 /// load_spec_argument reads it.
 SceneSpec load_scene_argument(const std::string& path);
 
-/// The index of the body that --body names in `scene`; an unknown name is a UsageError
-/// "--body: no body 'x' in the scene (bodies: a, b), did you mean 'y'?" (the suggestion when
-/// one name is a likely typo of it, the rule of the spec's unknown keys).
-std::size_t body_argument(const Scene& scene, const std::string& name);
-
 /// The whole of `text` as a finite number, or nothing.
 std::optional<double> parse_time(const std::string& text);
 

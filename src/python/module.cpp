@@ -12,6 +12,7 @@
 #include <scriptmotion/scriptmotion.hpp>
 #include <scriptmotion/output/gltf.hpp>
 #include <scriptmotion/scene/scene_sampling.hpp>
+#include <scriptmotion/scene/body_lookup.hpp>
 #include <scriptmotion/summary/summary_json.hpp>
 #include <scriptmotion/scene/scene.hpp>
 
@@ -144,13 +145,8 @@ PyMotion make_motion(const Spec& spec) {
 // given, sign-continuous as the CLI's.
 // velocity "step": the velocities of the step [t, t + step] (scriptmotion(1) STEP VELOCITIES).
 std::optional<double> step_of(const std::string& velocity, std::optional<double> step, std::optional<double> dt) {
-    if (velocity == "exact") {
-        if (step) throw std::invalid_argument("step applies to velocity='step' only");
-        return std::nullopt;
-    }
-    if (velocity != "step") throw std::invalid_argument("velocity must be 'exact' or 'step'");
-    if (!step && !dt) throw std::invalid_argument("velocity='step' needs step=H (the simulator's time step)");
-    return step ? step : dt;
+    if (velocity != "exact" && velocity != "step") throw std::invalid_argument("velocity must be 'exact' or 'step'");
+    return velocity_step(velocity == "step" ? Velocities::step : Velocities::exact, step, dt);
 }
 
 // The columns of a Samples being filled, row by row (the CLI's --body-frame applied here).
@@ -261,17 +257,6 @@ PyScene make_scene(const SceneSpec& spec) {
     for (const Diagnostic& d : s.scene.warnings()) s.warnings.push_back(d.format());
     for (const BodySpec& body : spec.bodies) s.sources.push_back(body.motion.source);
     return s;
-}
-
-std::string body_names(const Scene& scene) {
-    std::string names;
-    for (const SceneBody& body : scene.bodies()) names += (names.empty() ? "" : ", ") + body.name;
-    return names;
-}
-
-std::size_t body_index(const Scene& scene, const std::string& name) {
-    if (const auto i = scene.find(name)) return *i;
-    throw std::invalid_argument("no body " + quote_text(name) + " in the scene (bodies: " + body_names(scene) + ")");
 }
 
 // sample()'s body: a name, or none for a scene of one body.

@@ -77,6 +77,19 @@ double SampleTimes::operator[](std::size_t k) const {
     return list_[k];
 }
 
+std::optional<double> velocity_step(Velocities velocities, std::optional<double> step,
+                                    std::optional<double> sampling_step) {
+    if (velocities == Velocities::exact) {
+        if (step) throw ArgumentError({parameter("step"), " applies to ", parameter("velocity"), " step only"});
+        return std::nullopt;
+    }
+    if (!step && !sampling_step) {
+        throw ArgumentError({parameter("velocity"), " step needs ", parameter("step"),
+                             " H: there is no sampling step to take it from"});
+    }
+    return step ? step : sampling_step;
+}
+
 void Sampler::continue_sign(State& state) {
     if (first_ ? state.orientation.w < 0 : dot(state.orientation, previous_) < 0) {
         state.orientation = -state.orientation;

@@ -39,6 +39,18 @@ private:
     std::vector<double> list_;
 };
 
+/// Which velocities sampled states carry (scriptmotion(1) STEP VELOCITIES).
+enum class Velocities {
+    exact,  ///< v(t) and omega(t)
+    step,   ///< the mean velocity and the constant angular velocity over [t, t + H]
+};
+
+/// The step H of step velocities: `step` when given, else `sampling_step` (the step between
+/// samples); nullopt for exact velocities. Throws ArgumentError when a step is given with exact
+/// velocities, or when neither gives H.
+std::optional<double> velocity_step(Velocities velocities, std::optional<double> step,
+                                    std::optional<double> sampling_step);
+
 /// Receives states in order, each with the index of its body (writers implement it).
 class SampleSink {
 public:

@@ -61,28 +61,8 @@ int check_limits(const InfoOptions& o, const MotionSummary& s, const std::string
     return status;
 }
 
-int run_motion_info(const InfoOptions& o, const Spec& spec, std::ostream& out) {
-    const Motion motion = build_motion(spec);
-    const MotionSummary s = [&] {
-        try {
-            return summarize(motion);
-        } catch (const SummaryTooLarge& e) {
-            spec.source.fail(e.key_path(), e.what());
-        }
-    }();
-    if (o.json) {
-        out << summary_json(motion.name(), s) << '\n';
-    } else {
-        out << "name: " << motion.name() << '\n'
-            << "length unit: " << length_unit_name(s.length_unit) << "\n"
-            << "time range: [" << number_text(s.start_time) << ", " << number_text(s.end_time) << "]\n";
-        write_figures(out, s);
-    }
-    out.flush();
-    return check_limits(o, s, "");
-}
-
-// A scene: a header, then each body's block (its world motion's figures).
+// A scene: a header, then each body's block (its world motion's figures); a single-body spec,
+// a scene of one body, as one motion's report.
 int run_scene_info(const InfoOptions& o, const SceneSpec& spec, std::ostream& out) {
     const Scene scene = build_scene(spec);
     scene.prepare();
@@ -98,7 +78,13 @@ int run_scene_info(const InfoOptions& o, const SceneSpec& spec, std::ostream& ou
         }
     }
     if (o.json) {
-        out << scene_summary_json(scene, summaries) << '\n';
+        out << summary_json(scene, summaries) << '\n';
+    } else if (!scene.has_bodies()) {
+        out << "name: " << scene.name() << '\n'
+            << "length unit: " << length_unit_name(summaries.front().length_unit) << "\n"
+            << "time range: [" << number_text(summaries.front().start_time) << ", "
+            << number_text(summaries.front().end_time) << "]\n";
+        write_figures(out, summaries.front());
     } else {
         std::string names;
         for (const SceneBody& body : scene.bodies()) names += (names.empty() ? "" : ", ") + body.name;
@@ -123,7 +109,8 @@ int run_scene_info(const InfoOptions& o, const SceneSpec& spec, std::ostream& ou
     out.flush();
     int status = kExitOk;
     for (std::size_t i = 0; i < scene.size(); ++i) {
-        if (check_limits(o, summaries[i], "body " + scene.body(i).name + ": ") != kExitOk) status = 1;
+        const std::string who = scene.has_bodies() ? "body " + scene.body(i).name + ": " : "";
+        if (check_limits(o, summaries[i], who) != kExitOk) status = 1;
     }
     return status;
 }
@@ -142,9 +129,7 @@ void setup_info(CLI::App& app, InfoOptions& o) {
 }
 
 int run_info(const InfoOptions& o, std::ostream& out) {
-    const SceneSpec spec = load_scene_argument(o.spec);
-    if (!spec.scene) return run_motion_info(o, spec.bodies.front().motion, out);
-    return run_scene_info(o, spec, out);
+    return run_scene_info(o, load_scene_argument(o.spec), out);
 }
 
 }  // namespace scriptmotion::cli

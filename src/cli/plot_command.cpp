@@ -45,19 +45,12 @@ void setup_plot(CLI::App& app, PlotCommandOptions& o) {
 
 int run_plot(const PlotCommandOptions& o) {
     const SceneSpec spec = load_scene_argument(o.spec);
-    std::optional<Motion> motion;
-    std::optional<Scene> scene;
-    PlotSubject subject;
-    if (!spec.scene) {
-        if (o.body) {
-            throw UsageError("--body " + quote_text(*o.body) + ": " + quote_text(o.spec) +
-                             " is a single-body spec, not a scene: leave --body out");
-        }
-        subject = plot_subject(motion.emplace(build_motion(spec.bodies.front().motion)));
-    } else {
-        scene.emplace(build_scene(spec));
-        subject = plot_subject(*scene, chosen_body(*scene, o));
+    if (!spec.scene && o.body) {
+        throw UsageError("--body " + quote_text(*o.body) + ": " + quote_text(o.spec) +
+                         " is a single-body spec, not a scene: leave --body out");
     }
+    const Scene scene = build_scene(spec);
+    const PlotSubject subject = plot_subject(scene, spec.scene ? chosen_body(scene, o) : 0);
     PlotOptions options;
     options.from = o.from;
     options.to = o.to;

@@ -197,6 +197,7 @@ PlotSubject plot_subject(const Motion& motion) {
 
 PlotSubject plot_subject(const Scene& scene, std::size_t i) {
     if (i >= scene.size()) throw std::invalid_argument("plot_subject: no body " + std::to_string(i));
+    if (!scene.has_bodies()) return plot_subject(scene.body(0).motion);  // a single-body spec: its motion
     scene.prepare();
     // Room for every body's state, made once and shared by the subject's copies.
     auto states = std::make_shared<std::vector<State>>(scene.size());

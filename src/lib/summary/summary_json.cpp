@@ -37,11 +37,12 @@ std::string summary_json(const std::string& name, const MotionSummary& s) {
     return "{\"name\":" + json_string(name) + summary_fields(s);
 }
 
-std::string scene_summary_json(const Scene& scene, std::span<const MotionSummary> bodies) {
+std::string summary_json(const Scene& scene, std::span<const MotionSummary> bodies) {
     if (bodies.size() != scene.size()) {
-        throw std::invalid_argument("scene_summary_json: " + std::to_string(scene.size()) + " bodies but " +
+        throw std::invalid_argument("summary_json: " + std::to_string(scene.size()) + " bodies but " +
                                     std::to_string(bodies.size()) + " summaries");
     }
+    if (!scene.has_bodies()) return summary_json(scene.name(), bodies.front());  // one body's
     std::string out = "{\"scriptmotion\":1,\"name\":" + json_string(scene.name()) +
                       ",\"t0\":" + number_text(scene.start_time()) + ",\"t1\":" + number_text(scene.end_time()) +
                       ",\"length_unit\":\"" + std::string(length_unit_name(scene.length_unit())) + "\",\"bodies\":[";

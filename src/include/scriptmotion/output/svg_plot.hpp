@@ -57,8 +57,9 @@ struct PlotSubject {
 
 /// A motion as a plot subject; it refers to motion, which must outlive it.
 PlotSubject plot_subject(const Motion& motion);
-/// Body i of a scene in the world frame, named "SCENE, body NAME", over the scene's range; it
-/// refers to scene, which must outlive it.
+/// Body i of a scene in the world frame, named "SCENE, body NAME", over the scene's range (a
+/// single-body spec's one body: plot_subject(its motion)); it refers to scene, which must
+/// outlive it.
 PlotSubject plot_subject(const Scene& scene, std::size_t i);
 
 /// The times of the balls: from, from + dt, ... up to `to` (included when it falls on a step).

@@ -17,10 +17,11 @@ class Scene;
 /// numbers are shortest round trip (number_format.hpp).
 std::string summary_json(const std::string& name, const MotionSummary& summary);
 
+/// A scene's summary: for a single-body spec, summary_json(its name, bodies[0]); else
 /// {"scriptmotion":1,"name":..,"t0":..,"t1":..,"length_unit":"m","bodies":[B,..]} on one line,
 /// the bodies in the file's order; B is summary_json(body name, bodies[i]) with, after the name,
 /// "parent":null|"NAME" and "look_at":null|{"body":"NAME"}|{"point":[x,y,z]}. Throws
 /// std::invalid_argument unless bodies.size() == scene.size().
-std::string scene_summary_json(const Scene& scene, std::span<const MotionSummary> bodies);
+std::string summary_json(const Scene& scene, std::span<const MotionSummary> bodies);
 
 }  // namespace scriptmotion

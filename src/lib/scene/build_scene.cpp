@@ -120,7 +120,9 @@ Scene build_scene(const SceneSpec& spec) {
             body.parent = named_body(spec, b, "parent", b.parent);
         }
         const RotationSpec& rotation = b.motion.rotation;
-        if (rotation.form == RotationSpec::Form::look_at) {
+        // A single-body spec's look_at point is its own motion's rotation (build_motion aims it).
+        const bool single_point = !spec.scene && rotation.look_at_point;
+        if (rotation.form == RotationSpec::Form::look_at && !single_point) {
             AimTarget aim;
             aim.frame = look_at_frame(rotation, b.motion.source);
             if (rotation.look_at_point) {

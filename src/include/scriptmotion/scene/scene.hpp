@@ -43,7 +43,8 @@ struct SceneBody {
     std::string name;
     std::optional<std::size_t> parent;  ///< index of the body that carries it; none: the world
     /// Its own motion, in the parent's frame (the world's when it has none). For a look_at body
-    /// the rotation of this motion is the identity: the scene aims it from world positions.
+    /// the rotation of this motion is the identity: the scene aims it from world positions (a
+    /// single-body spec's look_at point is built into its motion, and aim is none).
     Motion motion;
     std::optional<AimTarget> aim;       ///< rotation.look_at
 };

@@ -1,6 +1,7 @@
 #include "library_errors.hpp"
 
 #include "exit_codes.hpp"
+#include "option_checks.hpp"
 
 #include <scriptmotion/base/error.hpp>
 #include <scriptmotion/compare/output_table.hpp>
@@ -13,22 +14,6 @@
 namespace scriptmotion::cli {
 namespace {
 
-// Library parameter -> flag. Parameters are named as the library's functions and options name them.
-constexpr std::array<std::pair<std::string_view, std::string_view>, 12> kFlags = {{
-    {"body", "--body"},
-    {"velocity", "--velocity"},
-    {"from", "--from"},
-    {"to", "--to"},
-    {"at", "--at"},
-    {"dt", "--dt"},
-    {"step", "--step"},
-    {"tolerance", "--tolerance"},
-    {"max_keys", "--max-samples"},
-    {"columns", "--columns"},
-    {"scale_velocity", "--scale-v"},
-    {"scale_acceleration", "--scale-a"},
-}};
-
 int print(std::ostream& err, const std::string& message, int status) {
     err << message << '\n';
     return status;
@@ -37,7 +22,7 @@ int print(std::ostream& err, const std::string& message, int status) {
 }  // namespace
 
 std::string flag_of(std::string_view parameter) {
-    for (const auto& [name, flag] : kFlags)
+    for (const auto& [name, flag] : kParameterFlags)
         if (name == parameter) return std::string(flag);
     return std::string(parameter);
 }

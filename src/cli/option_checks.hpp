@@ -8,13 +8,33 @@
 
 #include <CLI/CLI.hpp>
 
+#include <array>
 #include <functional>
 #include <limits>
 #include <optional>
 #include <string>
+#include <string_view>
+#include <utility>
 #include <vector>
 
 namespace scriptmotion::cli {
+
+/// Library parameter -> the option that gives it, for the library's messages (flag_of in
+/// library_errors.hpp). Parameters are named as the library's functions and options name them.
+inline constexpr std::array<std::pair<std::string_view, std::string_view>, 12> kParameterFlags = {{
+    {"body", "--body"},
+    {"velocity", "--velocity"},
+    {"from", "--from"},
+    {"to", "--to"},
+    {"at", "--at"},
+    {"dt", "--dt"},
+    {"step", "--step"},
+    {"tolerance", "--tolerance"},
+    {"max_keys", "--max-samples"},
+    {"columns", "--columns"},
+    {"scale_velocity", "--scale-v"},
+    {"scale_acceleration", "--scale-a"},
+}};
 
 /// The values an option takes: a finite number within [min, max] (min itself excluded when
 /// min_excluded), integer-valued when `integer`. `expected` completes "expected ..." in messages.

@@ -6,7 +6,7 @@
 #include "test_support.hpp"
 
 #include <scriptmotion/base/number_format.hpp>
-#include <scriptmotion/sampling/summary.hpp>
+#include <scriptmotion/summary/summary.hpp>
 #include <scriptmotion/timing/fastest.hpp>
 
 #include <doctest/doctest.h>

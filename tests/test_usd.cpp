@@ -214,7 +214,7 @@ TEST_CASE("usd: eval --format usda: -o picks it, the same bytes run to run; refu
         {"eval - --dt 0.5 --format usda --columns t,px", "do not apply to --format usda"},
         {"eval - --dt 0.5 --format usda --interpolation linear", "USD interpolates linearly"},
         {"eval - --tolerance 1e-3 --format usda --velocity step", "needs --step H"},
-        {"eval - --dt 0.5 --format usda --frame parent", "--frame parent with --format usda needs --body"},
+        {"eval - --dt 0.5 --format usda --frame parent", "--frame applies to a scene"},
         {"eval - --dt 1e-7 --format usda", "at most 2097152 keys"},
     };
     for (const auto& c : refused) {

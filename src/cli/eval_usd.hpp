@@ -1,15 +1,18 @@
 #pragma once
-// eval SPEC --format usda: a stage of kinematic rigid bodies (scriptmotion(1) USD), a
-// single-body spec as a scene of one body.
+// eval --format usda: the scene's USD stage (output/usd.hpp), planned before the file opens.
 
-#include "eval_command.hpp"
+#include "eval_plan.hpp"
+#include "eval_support.hpp"
 
 #include <scriptmotion/scene/scene.hpp>
 
+#include <cstddef>
+#include <optional>
+
 namespace scriptmotion::cli {
 
-/// Checks the options that apply to USD, builds the stage for --dt/--rate/--samples/--at or
-/// --tolerance, writes it to -o or standard output and returns the exit code.
-int eval_usd(const EvalOptions& options, const Scene& scene);
+/// Writes the stage of every body, or of `only` (--body), over window; returns the exit status.
+int eval_usd(const EvalPlan& plan, const Scene& scene, std::optional<std::size_t> only, TimeWindow window,
+             const TimeCheck& in_range);
 
 }  // namespace scriptmotion::cli

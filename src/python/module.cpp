@@ -13,9 +13,10 @@
 #include <scriptmotion/base/units.hpp>
 #include <scriptmotion/scriptmotion.hpp>
 #include <scriptmotion/output/gltf.hpp>
-#include <scriptmotion/sampling/scene_sampling.hpp>
 #include <scriptmotion/sampling/state_columns.hpp>
-#include <scriptmotion/sampling/summary_json.hpp>
+#include <scriptmotion/scene/body_lookup.hpp>
+#include <scriptmotion/scene/scene_sampling.hpp>
+#include <scriptmotion/summary/summary_json.hpp>
 #include <scriptmotion/scene/scene.hpp>
 
 #include "batch.hpp"
@@ -149,13 +150,8 @@ PyMotion make_motion(const Spec& spec) {
 // given, sign-continuous as the CLI's.
 // velocity "step": the velocities of the step [t, t + step] (scriptmotion(1) STEP VELOCITIES).
 std::optional<double> step_of(const std::string& velocity, std::optional<double> step, std::optional<double> dt) {
-    if (velocity == "exact") {
-        if (step) throw std::invalid_argument("step applies to velocity='step' only");
-        return std::nullopt;
-    }
-    if (velocity != "step") throw std::invalid_argument("velocity must be 'exact' or 'step'");
-    if (!step && !dt) throw std::invalid_argument("velocity='step' needs step=H (the simulator's time step)");
-    return step ? step : dt;
+    if (velocity != "exact" && velocity != "step") throw std::invalid_argument("velocity must be 'exact' or 'step'");
+    return velocity_step(velocity == "step" ? Velocities::step : Velocities::exact, step, dt);
 }
 
 // The columns of a Samples being filled, row by row (the CLI's --body-frame applied here).
@@ -212,7 +208,7 @@ SampleTimes every_dt(const TimeWindow& w, double dt) {
 
 Samples sample_dt(const Motion& motion, double dt, std::optional<double> start, std::optional<double> end,
                   bool body_frame, const std::string& velocity, std::optional<double> step) {
-    const SampleTimes times = every_dt(checked_window(motion, start, end), dt);
+    const SampleTimes times = every_dt(checked_window(motion.time_range(), "the motion's", start, end), dt);
     return sample_times(motion, times, body_frame, step_of(velocity, step, dt));
 }
 
@@ -227,7 +223,7 @@ std::size_t sample_count_of(long long n) {
 Samples sample_count(const Motion& motion, long long n, std::optional<double> start, std::optional<double> end,
                      bool body_frame, const std::string& velocity, std::optional<double> step) {
     const std::size_t count = sample_count_of(n);
-    const TimeWindow w = checked_window(motion, start, end);
+    const TimeWindow w = checked_window(motion.time_range(), "the motion's", start, end);
     return sample_times(motion, SampleTimes::evenly(w.t0, w.t1, count), body_frame,
                         step_of(velocity, step, std::nullopt));
 }
@@ -246,11 +242,6 @@ PyScene make_scene(const SceneSpec& spec) {
     for (const Diagnostic& d : s.scene.warnings()) s.warnings.push_back(d.format());
     for (const BodySpec& body : spec.bodies) s.sources.push_back(body.motion.source);
     return s;
-}
-
-std::size_t body_index(const Scene& scene, const std::string& name) {
-    if (const auto i = scene.find(name)) return *i;
-    throw std::invalid_argument("no body " + quote_text(name) + " in the scene (bodies: " + body_names(scene) + ")");
 }
 
 // sample()'s body: a name, or none for a scene of one body.
@@ -331,7 +322,7 @@ void write_csv(const Samples& samples, const std::string& path, std::optional<st
     std::ofstream out(path, std::ios::binary | std::ios::trunc);
     if (!out) throw std::runtime_error(path + ": cannot open for writing");
     const auto writer = make_delimited_writer(out, options, ',');
-    for (std::size_t k = 0; k < samples.size(); ++k) writer->write(samples.state(k));
+    for (std::size_t k = 0; k < samples.size(); ++k) writer->write(samples.state(k), 0);
     writer->finish();
     out.close();
     if (!out) throw std::runtime_error(path + ": cannot write");
@@ -377,7 +368,7 @@ std::map<std::string, double> write_gltf_file(const Motion& motion, const std::s
     if (mesh_size) options.mesh_size = *mesh_size;
     options.path_line = path_line;
     options.z_up = up == "z";
-    const TimeWindow w = checked_window(motion, start, end);
+    const TimeWindow w = checked_window(motion.time_range(), "the motion's", start, end);
     const DocumentInfo info{motion.name(), w.t0, w.t1};
     GltfReport report;
     {
@@ -575,7 +566,7 @@ NB_MODULE(_scriptmotion, m) {
         .def(
             "at",
             [](const PyMotion& p, double t) {
-                check_in_time_range(p.motion, t, "t");
+                time_in_range(p.motion.time_range(), "the motion's", t, OutsideRange::error, "t");
                 return p.motion.at(t);
             },
             "t"_a, "The state at t (q with w >= 0 is not guaranteed: sample() makes signs continuous).")

@@ -30,7 +30,7 @@ StateColumns rows_from(const StateColumns& c, std::size_t first) {
 void check_times(const Motion& motion, std::span<const double> times) {
     for (std::size_t k = 0; k < times.size(); ++k) {
         if (!(times[k] >= motion.start_time() && times[k] <= motion.end_time())) {
-            check_in_time_range(motion, times[k], "times[" + std::to_string(k) + "]");  // throws, saying why
+            time_in_range(motion.time_range(), "the motion's", times[k], OutsideRange::error, "times[" + std::to_string(k) + "]");  // throws, saying why
         }
     }
 }

@@ -114,6 +114,7 @@ std::string range_text(const Motion& m) { return "[" + number_text(m.start_time(
 Scene build_scene(const SceneSpec& spec) {
     Scene scene;
     scene.name_ = spec.name;
+    scene.has_bodies_ = spec.scene;
     scene.length_unit_ = spec.length_unit;
     if (spec.bodies.empty()) spec.source.fail("bodies", "expected at least one body");
     if (spec.bodies.size() > kMaxSceneBodies) {
@@ -130,7 +131,9 @@ Scene build_scene(const SceneSpec& spec) {
             body.parent = named_body(spec, b, "parent", b.parent);
         }
         const RotationSpec& rotation = b.motion.rotation;
-        if (rotation.form == RotationSpec::Form::look_at) {
+        // A single-body spec's look_at point is its own motion's rotation (build_motion aims it).
+        const bool single_point = !spec.scene && rotation.look_at_point;
+        if (rotation.form == RotationSpec::Form::look_at && !single_point) {
             AimTarget aim;
             aim.frame = look_at_frame(rotation, b.motion.source);
             if (rotation.look_at_point) {

@@ -15,7 +15,7 @@
 #include <scriptmotion/motion/motion.hpp>
 #include <scriptmotion/output/writers.hpp>
 #include <scriptmotion/sampling/sampling.hpp>
-#include <scriptmotion/sampling/scene_sampling.hpp>
+#include <scriptmotion/scene/scene_sampling.hpp>
 #include <scriptmotion/scene/scene.hpp>
 
 #include <cstddef>

@@ -17,7 +17,7 @@ public:
         body.prim = usd_prim_name(info.name);
         stage_.bodies.push_back(std::move(body));
     }
-    void write(const State& state) override {
+    void write(const State& state, std::size_t /*body*/) override {  // one body's states
         check_usd_key_count(stage_.bodies.front().time_codes.size() + 1);
         usd::append_key(stage_.bodies.front(), stage_.time_codes_per_second, LengthConversion(), state.time, state);
     }

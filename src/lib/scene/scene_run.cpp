@@ -1,4 +1,4 @@
-#include <scriptmotion/sampling/scene_run.hpp>
+#include <scriptmotion/scene/scene_run.hpp>
 
 #include <stdexcept>
 #include <string>
@@ -12,9 +12,12 @@ SceneRun::SceneRun(const Scene& scene, SceneFrame frame, std::optional<double> s
                                     std::to_string(scene.size()) + " bodies");
     }
     scene.prepare();
+    // The step was checked above against the scene's range, which is the motion's here.
+    if (scene.size() == 1 && !scene.body(0).aim) lone_.emplace(scene.body(0).motion, step);
 }
 
-void SceneRun::next(double t, SceneSink& sink) {
+void SceneRun::next(double t, SampleSink& sink) {
+    if (lone_) return sink.write(lone_->next(t), 0);
     sampler_.next(t, states_);
     if (only_) {
         sink.write(states_[*only_], *only_);
@@ -23,7 +26,10 @@ void SceneRun::next(double t, SceneSink& sink) {
     for (std::size_t i = 0; i < states_.size(); ++i) sink.write(states_[i], i);
 }
 
-void SceneRun::run(const SampleTimes& times, SceneSink& sink) {
+void SceneRun::run(const SampleTimes& times, SampleSink& sink) {
+    if (lone_) {
+        return lone_->run(times, sink);
+    }
     for (std::size_t k = 0; k < times.size(); ++k) next(times[k], sink);
 }
 

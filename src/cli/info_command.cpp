@@ -8,6 +8,7 @@
 #include <scriptmotion/motion/build_motion.hpp>
 #include <scriptmotion/summary/summary.hpp>
 #include <scriptmotion/summary/summary_json.hpp>
+#include <scriptmotion/summary/timing_report.hpp>
 #include <scriptmotion/scene/scene.hpp>
 #include <scriptmotion/spec/spec.hpp>
 
@@ -19,6 +20,24 @@ namespace {
 
 std::string point(const Vec3& p) {
     return "[" + number_text(p.x) + ", " + number_text(p.y) + ", " + number_text(p.z) + "]";
+}
+
+// Four significant digits, for a fraction.
+std::string fraction_text(double value) {
+    char buffer[kMaxNumberChars];
+    return std::string(buffer, write_number(buffer, value, 4));
+}
+
+// What binds a fastest timing: a line per limit (scriptmotion(1) INFO).
+void write_timing_report(std::ostream& out, const TimingReport& r) {
+    out << "fastest timing: duration " << number_text(r.duration) << ", limits active within "
+        << number_text(kActiveTolerance) << " relative\n";
+    for (const LimitReport& l : r.limits) {
+        out << "limit " << l.key << (l.axis >= 0 ? "[" + std::to_string(l.axis) + "]" : "") << " "
+            << number_text(l.limit) << ": max " << number_text(l.value) << " at t = " << number_text(l.time)
+            << ", s = " << number_text(l.distance) << ", u = " << number_text(l.path_parameter) << ", position "
+            << point(l.position) << ", active " << fraction_text(l.active_fraction) << " of the time\n";
+    }
 }
 
 // The report's lines from the path length on (those of one motion and of each scene body).
@@ -35,6 +54,7 @@ void write_figures(std::ostream& out, const MotionSummary& s) {
     line("max angular speed: ", s.max_angular_speed);
     line("max angular acceleration: ", s.max_angular_acceleration);
     line("max curvature: ", s.max_curvature);
+    if (s.timing) write_timing_report(out, *s.timing);
 }
 
 // Says on standard error where a --max-* limit is exceeded; 1 if one is, else 0. who leads

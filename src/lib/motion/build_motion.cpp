@@ -100,6 +100,7 @@ Motion build_motion(const Spec& spec) {
         speeds = std::move(path.speeds);
         // timing.fastest is solved into a bspline timing, whose knots (the solver's) are not warned about.
         const bool fastest = spec.timing->form == TimingSpec::Form::fastest;
+        if (fastest) motion.fastest_limits_ = spec.timing->fastest;
         Diagnostics solver_knots;
         motion.timing_ = build_timing(fastest ? solve_fastest(*spec.timing, motion.arc_length_, spec.path->closed,
                                                               spec.rotation, source).timing

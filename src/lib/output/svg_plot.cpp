@@ -9,6 +9,8 @@
 #include <array>
 #include <charconv>
 #include <cmath>
+#include <functional>
+#include <optional>
 #include <memory>
 #include <stdexcept>
 #include <ostream>
@@ -23,6 +25,10 @@ constexpr double kWidth = 800, kHeight = 900;
 constexpr double kLeft = 80, kRight = 770;                     // plot area of both panels
 constexpr double kTrajectoryTop = 60, kTrajectoryBottom = 560;
 constexpr double kTimeTop = 640, kTimeBottom = 850;
+// The limit panels of a fastest timing, below the time panel, on a taller page.
+constexpr double kLimitsHeight = 1400;
+constexpr double kSpeedLimitTop = 930, kSpeedLimitBottom = 1120;
+constexpr double kAccelerationLimitTop = 1180, kAccelerationLimitBottom = 1370;
 constexpr int kDenseIntervals = 600;  // polyline samples of the path and of the curves
 constexpr double kBallRadius = 4;
 
@@ -31,6 +37,8 @@ const char* const kBallColour = "#d0d0d0";
 const char* const kVelocityColour = "#ff8c00";      // bright
 const char* const kAccelerationColour = "#1a237e";  // dark
 const char* const kAngularColour = "#8e24aa";
+const char* const kLimitColour = "#c62828";
+const char* const kAxisColours[3] = {"#d62728", "#2ca02c", "#1f77b4"};
 
 // Fixed-point text; -0.00 is written 0.00 so that output does not depend on rounding noise.
 std::string fixed(double value, int decimals = 2) {
@@ -188,11 +196,88 @@ const char* view_name(PlotView view) {
     }
 }
 
+
+// One limit panel: a quantity of the motion over the window against its limits, each a
+// dashed horizontal line; per-axis limits with the axis' |component| as a thin curve.
+struct LimitCurve {
+    std::string name;                        // in the legend
+    std::optional<double> limit;             // its line, when given
+    std::function<double(const State&)> f;   // the quantity
+    const char* colour;
+    double width;
+};
+
+void limit_panel(std::ostream& out, const char* cls, const std::vector<State>& states, const Window& w, double top,
+                 double bottom, const std::string& label, const std::vector<LimitCurve>& curves) {
+    double highest = 0;
+    for (const LimitCurve& c : curves) {
+        if (c.limit) highest = std::max(highest, *c.limit);
+        for (const State& s : states) highest = std::max(highest, c.f(s));
+    }
+    if (!(highest > 0) || !std::isfinite(highest)) highest = 1;
+    Frame f;
+    f.left = kLeft; f.right = kRight; f.top = top; f.bottom = bottom;
+    f.u0 = w.t0; f.u1 = w.t1 > w.t0 ? w.t1 : w.t0 + 1;
+    f.v0 = 0; f.v1 = highest * 1.08;
+    out << "<g class=\"" << cls << "\">\n";
+    axis_ticks(out, f, "t [s]", label, true);
+    for (const LimitCurve& c : curves) {
+        std::vector<Point2> page;
+        for (const State& s : states) page.push_back({f.x(s.time), f.y(c.f(s))});
+        polyline(out, page, "limited", c.colour, c.width);
+        if (c.limit) {
+            out << "<line class=\"limit\" x1=\"" << fixed(f.left) << "\" y1=\"" << fixed(f.y(*c.limit)) << "\" x2=\""
+                << fixed(f.right) << "\" y2=\"" << fixed(f.y(*c.limit)) << "\" stroke=\"" << c.colour
+                << "\" stroke-width=\"1.5\" stroke-dasharray=\"6,3\"/>\n";
+        }
+    }
+    const double kx = kRight - 235, ky = top + 10;
+    out << "<g class=\"legend\" font-family=\"sans-serif\" font-size=\"12\">\n";
+    out << "<rect x=\"" << fixed(kx) << "\" y=\"" << fixed(ky) << "\" width=\"225\" height=\""
+        << fixed(static_cast<double>(curves.size()) * 18 + 8) << "\" fill=\"#ffffff\" fill-opacity=\"0.85\" stroke=\"#888888\"/>\n";
+    for (std::size_t row = 0; row < curves.size(); ++row) {
+        const LimitCurve& c = curves[row];
+        const double y = ky + 14 + 18 * static_cast<double>(row);
+        out << "<line x1=\"" << fixed(kx + 8) << "\" y1=\"" << fixed(y) << "\" x2=\"" << fixed(kx + 38) << "\" y2=\"" << fixed(y)
+            << "\" stroke=\"" << c.colour << "\" stroke-width=\"2\"/>\n";
+        out << "<text x=\"" << fixed(kx + 46) << "\" y=\"" << fixed(y + 4) << "\">" << xml_escape(c.name)
+            << (c.limit ? ", limit " + xml_escape(short_number(*c.limit)) + " dashed" : std::string()) << "</text>\n";
+    }
+    out << "</g>\n</g>\n";
+}
+
+// The two limit panels of a fastest timing: its own motion sampled over the window (within
+// the motion's range).
+void limit_panels(std::ostream& out, const Motion& motion, const FastestSpec& limits, const Window& w, const std::string& unit) {
+    std::vector<State> states;
+    for (const double t : dense_times(w)) {
+        if (t >= motion.start_time() && t <= motion.end_time()) states.push_back(motion.at(t));
+    }
+    const char* axis_names[3] = {"x", "y", "z"};
+    std::vector<LimitCurve> speeds{{"speed |v|", limits.max_speed, [](const State& s) { return norm(s.velocity); }, kVelocityColour, 2}};
+    std::vector<LimitCurve> accelerations{
+        {"|a|", limits.max_acceleration, [](const State& s) { return norm(s.acceleration); }, kAccelerationColour, 2}};
+    for (int i = 0; i < 3; ++i) {
+        const auto part = [i](const Vec3& v) { return std::abs(i == 0 ? v.x : i == 1 ? v.y : v.z); };
+        if (limits.axis_speed) {
+            speeds.push_back({std::string("|v_") + axis_names[i] + "|", (*limits.axis_speed)[i],
+                              [part](const State& s) { return part(s.velocity); }, kAxisColours[i], 1});
+        }
+        if (limits.axis_acceleration) {
+            accelerations.push_back({std::string("|a_") + axis_names[i] + "|", (*limits.axis_acceleration)[i],
+                                     [part](const State& s) { return part(s.acceleration); }, kAxisColours[i], 1});
+        }
+    }
+    limit_panel(out, "speed-limits", states, w, kSpeedLimitTop, kSpeedLimitBottom, "speed [" + unit + "/s]", speeds);
+    limit_panel(out, "acceleration-limits", states, w, kAccelerationLimitTop, kAccelerationLimitBottom,
+                "acceleration [" + unit + "/s²]", accelerations);
+}
+
 }  // namespace
 
 PlotSubject plot_subject(const Motion& motion) {
     return {motion.name(), motion.length_unit(), {motion.start_time(), motion.end_time()}, "the motion's",
-            [&motion](double t) { return motion.at(t); }};
+            [&motion](double t) { return motion.at(t); }, motion.fastest_limits() ? &motion : nullptr};
 }
 
 PlotSubject plot_subject(const Scene& scene, std::size_t i) {
@@ -205,7 +290,8 @@ PlotSubject plot_subject(const Scene& scene, std::size_t i) {
             [&scene, states, i](double t) {
                 scene.at(t, *states);
                 return (*states)[i];
-            }};
+            },
+            scene.body(i).motion.fastest_limits() ? &scene.body(i).motion : nullptr};
 }
 
 std::vector<double> plot_ball_times(const Motion& motion, const PlotOptions& o) {
@@ -311,8 +397,9 @@ void write_svg_plot(std::ostream& out, const PlotSubject& subject, const PlotOpt
     const std::string label_u = std::string(view == PlotView::yz ? "y" : view == PlotView::iso ? "iso: (x - y) cos 30°" : "x") + " [" + unit + "]";
     const std::string label_v = std::string(view == PlotView::xy ? "y" : view == PlotView::iso ? "iso: z + (x + y) / 2" : "z") + " [" + unit + "]";
 
+    const double height = subject.limited ? kLimitsHeight : kHeight;
     out << "<svg xmlns=\"http://www.w3.org/2000/svg\" version=\"1.1\" width=\"" << fixed(kWidth, 0) << "\" height=\""
-        << fixed(kHeight, 0) << "\" viewBox=\"0 0 " << fixed(kWidth, 0) << ' ' << fixed(kHeight, 0) << "\">\n";
+        << fixed(height, 0) << "\" viewBox=\"0 0 " << fixed(kWidth, 0) << ' ' << fixed(height, 0) << "\">\n";
     out << "<title>scriptmotion plot: " << xml_escape(subject.name) << "</title>\n";
     out << "<defs>\n";
     for (const auto& [id, colour] : {std::array<const char*, 2>{"head-v", kVelocityColour}, std::array<const char*, 2>{"head-a", kAccelerationColour}}) {
@@ -407,7 +494,9 @@ void write_svg_plot(std::ostream& out, const PlotSubject& subject, const PlotOpt
     key(0, kVelocityColour, "speed |v|", "");
     key(1, kAccelerationColour, "|a|", "");
     if (turns) key(2, kAngularColour, "angular speed |ω|", " stroke-dasharray=\"6,3\"");
-    out << "</g>\n</g>\n</svg>\n";
+    out << "</g>\n</g>\n";
+    if (subject.limited) limit_panels(out, *subject.limited, *subject.limited->fastest_limits(), w, unit);
+    out << "</svg>\n";
 }
 
 }  // namespace scriptmotion

@@ -3,6 +3,8 @@
 #include <scriptmotion/base/number_format.hpp>
 #include <scriptmotion/scene/scene.hpp>
 
+#include "summary/extreme_scan.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -15,10 +17,7 @@ namespace {
 
 constexpr double kSamplesPerPiece = 64;
 constexpr double kMinSamples = 4096;
-// Up to this many samples every sampled local extreme is refined (as info always did); a
-// longer scan refines only the kKept best of each quantity, so that its cost stays linear.
-constexpr std::size_t kRefineAll = 65536;
-constexpr std::size_t kKept = 1024;
+using namespace extreme_scan;
 
 // Curvature |v x a| / |v|^3 of the trajectory, which is the path's curvature where v != 0.
 double curvature(const State& s) {
@@ -37,100 +36,6 @@ double speed(const State& s) { return norm(s.velocity); }
 double acceleration(const State& s) { return norm(s.acceleration); }
 double angular_speed(const State& s) { return norm(s.angular_velocity); }
 double angular_acceleration(const State& s) { return norm(s.angular_acceleration); }
-
-// One quantity to find the extreme of (sign +1: maximum, -1: minimum).
-struct Quantity {
-    double (*f)(const State&);
-    double sign;
-    Extreme* result;
-};
-
-// The sample times of a scan: time(i) for i in [0, count).
-class Grid {
-public:
-    virtual ~Grid() = default;
-    virtual std::size_t count() const = 0;
-    virtual double time(std::size_t i) const = 0;
-};
-
-// count times evenly over [t0, t1], the first t0 and the last t1.
-class EvenGrid : public Grid {
-public:
-    EvenGrid(double t0, double t1, std::size_t count) : t0_(t0), t1_(t1), count_(count) {}
-    std::size_t count() const override { return count_; }
-    double time(std::size_t i) const override {
-        return t0_ + (t1_ - t0_) * static_cast<double>(i) / static_cast<double>(count_ - 1);
-    }
-
-private:
-    double t0_, t1_;
-    std::size_t count_;
-};
-
-// per times evenly over each of the intervals between consecutive breaks, and the last break.
-class PiecewiseGrid : public Grid {
-public:
-    PiecewiseGrid(std::vector<double> breaks, std::size_t per) : breaks_(std::move(breaks)), per_(per) {}
-    std::size_t count() const override { return per_ * (breaks_.size() - 1) + 1; }
-    double time(std::size_t i) const override {
-        const std::size_t piece = i / per_, r = i % per_;
-        if (piece + 1 >= breaks_.size()) return breaks_.back();
-        const double a = breaks_[piece], b = breaks_[piece + 1];
-        return a + (b - a) * static_cast<double>(r) / static_cast<double>(per_);
-    }
-
-private:
-    std::vector<double> breaks_;
-    std::size_t per_;
-};
-
-// The sampled local extremes of one quantity that are refined: all of them, or (with keep > 0)
-// the `keep` best, ties to the earliest.
-class Candidates {
-public:
-    explicit Candidates(std::size_t keep) : keep_(keep) {}
-    void add(double score, std::size_t index) {
-        list_.push_back({score, index});
-        if (keep_ > 0 && list_.size() >= 2 * keep_) prune();
-    }
-    // The kept sample indices in time order.
-    std::vector<std::size_t> indices() {
-        if (keep_ > 0) prune();
-        std::vector<std::size_t> out;
-        out.reserve(list_.size());
-        for (const auto& c : list_) out.push_back(c.index);
-        std::sort(out.begin(), out.end());
-        return out;
-    }
-
-private:
-    struct Entry {
-        double score;
-        std::size_t index;
-    };
-    void prune() {
-        if (list_.size() <= keep_) return;
-        const auto better = [](const Entry& a, const Entry& b) {
-            return a.score > b.score || (a.score == b.score && a.index < b.index);
-        };
-        std::nth_element(list_.begin(), list_.begin() + static_cast<std::ptrdiff_t>(keep_), list_.end(), better);
-        list_.resize(keep_);
-    }
-    std::size_t keep_;
-    std::vector<Entry> list_;
-};
-
-// What scan() samples, a motion's states: next() warm-started along the scan, at() alone.
-class MotionStates {
-public:
-    explicit MotionStates(const Motion& motion) : motion_(&motion) {}
-    State next(double t) { return motion_->at(t, hint_); }
-    State at(double t) const { return motion_->at(t); }
-
-private:
-    const Motion* motion_;
-    SampleHint hint_;
-};
 
 // The same for one body of a scene: its world state, the bodies it depends on evaluated (in
 // order) into room allocated once.
@@ -155,71 +60,6 @@ private:
     std::vector<State> states_;
     std::vector<SampleHint> hints_;
 };
-
-// The extreme of each quantity over the grid: the samples, streamed in order (nothing per
-// sample is kept), then each sampled local extreme refined by golden-section search on the
-// bracket of its two neighbours, to `tolerance` in time or until the bracket cannot shrink.
-template <class States>
-void scan(States states, const Grid& grid, double tolerance, const std::vector<Quantity>& quantities) {
-    const std::size_t count = grid.count(), n = quantities.size();
-    std::vector<Candidates> candidates(n, Candidates(count <= kRefineAll ? 0 : kKept));
-    // Scores (sign * value) of samples i - 1, i and i + 1 of each quantity.
-    std::vector<double> before(n), here(n), after(n);
-    const auto score = [&](std::vector<double>& out, std::size_t i) {
-        const State s = states.next(grid.time(i));
-        for (std::size_t q = 0; q < n; ++q) out[q] = quantities[q].sign * quantities[q].f(s);
-    };
-    score(here, 0);
-    for (std::size_t i = 0; i < count; ++i) {
-        if (i + 1 < count) score(after, i + 1);
-        for (std::size_t q = 0; q < n; ++q) {
-            const bool left_ok = i == 0 || here[q] >= before[q];
-            const bool right_ok = i + 1 == count || here[q] >= after[q];
-            if (left_ok && right_ok) candidates[q].add(here[q], i);
-        }
-        std::swap(before, here);
-        std::swap(here, after);
-    }
-
-    const double golden = (std::sqrt(5.0) - 1) / 2;
-    for (std::size_t q = 0; q < n; ++q) {
-        const Quantity& quantity = quantities[q];
-        Extreme best;
-        double best_score = -INFINITY;
-        auto consider = [&](double t) {
-            const State s = states.at(t);
-            const double value = quantity.f(s), signed_value = quantity.sign * value;
-            if (signed_value > best_score) {
-                best_score = signed_value;
-                best = {value, t, s.position};
-            }
-            return signed_value;
-        };
-        for (const std::size_t i : candidates[q].indices()) {
-            consider(grid.time(i));
-            double a = grid.time(i == 0 ? 0 : i - 1), b = grid.time(i + 1 == count ? i : i + 1);
-            double c = b - golden * (b - a), d = a + golden * (b - a);
-            double fc = consider(c), fd = consider(d);
-            // (at a time far larger than the bracket, rounding stops it shrinking before tolerance)
-            while (b - a > tolerance && a < c && c < d && d < b) {
-                if (fc > fd) {
-                    b = d;
-                    d = c;
-                    fd = fc;
-                    c = b - golden * (b - a);
-                    fc = consider(c);
-                } else {
-                    a = c;
-                    c = d;
-                    fc = fd;
-                    d = a + golden * (b - a);
-                    fd = consider(d);
-                }
-            }
-        }
-        *quantity.result = best;
-    }
-}
 
 // True when every cycle of a repeated timing is the first one shifted in time: it brings the
 // body back where it started on an open path, or on by a whole number of laps on a closed one
@@ -313,6 +153,7 @@ MotionSummary summarize(const Motion& motion) {
                                   " samples: make each cycle end where it started, or a whole number of laps on, "
                                   "or use fewer cycles");
     }
+    summary.timing = timing_report(motion);
     return summary;
 }
 
@@ -363,6 +204,7 @@ MotionSummary summarize(const Scene& scene, std::size_t i) {
                                  std::min(kSamplesPerPiece, std::floor(kMaxSummarySamples / pieces))});
     scan(SceneBodyStates(scene, i), PiecewiseGrid(std::move(breaks), static_cast<std::size_t>(per)), 1e-12 * (t1 - t0),
          all_quantities(summary));
+    summary.timing = timing_report(body.motion);
     return summary;
 }
 

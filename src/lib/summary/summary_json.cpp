@@ -28,7 +28,8 @@ std::string summary_fields(const MotionSummary& s) {
            ",\"max_speed\":" + extreme(s.max_speed) + ",\"max_acceleration\":" + extreme(s.max_acceleration) +
            ",\"max_angular_speed\":" + extreme(s.max_angular_speed) +
            ",\"max_angular_acceleration\":" + extreme(s.max_angular_acceleration) +
-           ",\"max_curvature\":" + extreme(s.max_curvature) + "}";
+           ",\"max_curvature\":" + extreme(s.max_curvature) +
+           (s.timing ? ",\"limits\":" + timing_report_json(*s.timing) : std::string()) + "}";
 }
 
 }  // namespace

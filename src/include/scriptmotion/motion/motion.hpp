@@ -21,6 +21,7 @@
 #include <scriptmotion/base/units.hpp>
 #include <scriptmotion/curve/arclength.hpp>
 #include <scriptmotion/rotation/rotation.hpp>
+#include <scriptmotion/spec/spec.hpp>
 #include <scriptmotion/timing/timing.hpp>
 
 #include <cstddef>
@@ -30,8 +31,6 @@
 #include <vector>
 
 namespace scriptmotion {
-
-struct Spec;
 
 /// The state of the body at one time. Vectors are in the world frame of the spec.
 struct State {
@@ -131,6 +130,9 @@ public:
     /// A bound on |a(t)| over the whole time range, from the path's and timing's polynomial
     /// pieces (scriptmotion-spec(5) NUMERIC RANGE) [L/T^2].
     double acceleration_bound() const { return acceleration_bound_; }
+    /// The limits of `timing.fastest` the timing was solved for, or nullopt for another timing
+    /// form (summary/timing_report.hpp measures them on the motion).
+    const std::optional<FastestSpec>& fastest_limits() const { return fastest_limits_; }
 
 private:
     friend Motion build_motion(const Spec& spec);
@@ -147,6 +149,7 @@ private:
     Rotation rotation_;
     bool closed_path_ = false;  // s is taken modulo the path length
     double acceleration_bound_ = 0;
+    std::optional<FastestSpec> fastest_limits_;
     double cycle_advance_modulo_ = 0;  // closed path: the timing's cycle advance modulo the length, exact
     std::vector<Diagnostic> warnings_;
 };

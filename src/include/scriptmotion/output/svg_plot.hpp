@@ -10,7 +10,9 @@
 // motion's time range, a window whose start is after its end, a spacing that is not positive,
 // a negative or non-finite arrow scale, or more than kMaxPlotBalls balls.
 //
-// A plot draws one body: a motion, or a scene's body in the world frame (PlotSubject).
+// A plot draws one body: a motion, or a scene's body in the world frame (PlotSubject). When
+// its timing is `fastest`, two more panels below show its own motion's speed against its speed
+// limits and |a| against its acceleration limits over time (scriptmotion(1) PLOT).
 
 #include <scriptmotion/motion/motion.hpp>
 #include <scriptmotion/sampling/sampling.hpp>
@@ -53,6 +55,7 @@ struct PlotSubject {
     TimeWindow range;                         ///< where the window may lie
     std::string range_name = "the motion's";  ///< the range in messages ("the scene's")
     std::function<State(double)> at;          ///< the state at a time of range
+    const Motion* limited = nullptr;          ///< timing.fastest: the motion whose limits the limit panels draw, or null
 };
 
 /// A motion as a plot subject; it refers to motion, which must outlive it.

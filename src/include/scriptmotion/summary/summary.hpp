@@ -18,8 +18,10 @@
 
 #include <scriptmotion/base/units.hpp>
 #include <scriptmotion/motion/motion.hpp>
+#include <scriptmotion/summary/timing_report.hpp>
 
 #include <cstddef>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -48,6 +50,7 @@ struct MotionSummary {
     Extreme max_angular_speed;            ///< |omega| [rad/T]
     Extreme max_angular_acceleration;     ///< |alpha| [rad/T^2]
     Extreme max_curvature;                ///< curvature of the path at the body's position [1/L]
+    std::optional<TimingReport> timing;   ///< timing.fastest: what binds, on the body's own motion (timing_report.hpp)
 };
 
 /// The most samples summarize() takes (2^24, a few seconds).

@@ -12,7 +12,8 @@ class Scene;
 
 /// {"name":..,"t0":..,"t1":..,"length_unit":"m","path_length":..,"path_spans":..,"timing_spans":..,"repeat":..,
 /// "min_speed":E,"max_speed":E,"max_acceleration":E,"max_angular_speed":E,
-/// "max_angular_acceleration":E,"max_curvature":E} on one line, without a final newline; each E
+/// "max_angular_acceleration":E,"max_curvature":E} on one line, without a final newline, and,
+/// for a fastest timing, "limits":timing_report_json(its report) after max_curvature; each E
 /// is {"value":..,"t":..,"position":[x,y,z]}. The name is quoted as the JSON writers quote it;
 /// numbers are shortest round trip (number_format.hpp).
 std::string summary_json(const std::string& name, const MotionSummary& summary);

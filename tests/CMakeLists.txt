@@ -86,10 +86,13 @@ endif()
 # defined only where its tool is installed.
 find_program(SCRIPTMOTION_XMLLINT xmllint)
 find_program(SCRIPTMOTION_RSVG_CONVERT rsvg-convert)
-foreach(example 01_simple_constant_speed 02_simple_ease_in_out 03_advanced_constant_speed 04_advanced_ease_in_out)
+# The fastest timing's figure has its limit panels too.
+foreach(entry examples/01_simple_constant_speed examples/02_simple_ease_in_out examples/03_advanced_constant_speed
+              examples/04_advanced_ease_in_out fastest/feeder_fastest)
+  get_filename_component(example ${entry} NAME)
   set(svg ${CMAKE_CURRENT_BINARY_DIR}/plot_${example}.svg)
   add_test(NAME plot_${example}
-    COMMAND scriptmotion_cli plot ${PROJECT_SOURCE_DIR}/specs/examples/${example}.yaml -o ${svg})
+    COMMAND scriptmotion_cli plot ${PROJECT_SOURCE_DIR}/specs/${entry}.yaml -o ${svg})
   set_tests_properties(plot_${example} PROPERTIES FIXTURES_SETUP plot_${example})
   if(SCRIPTMOTION_XMLLINT)
     add_test(NAME plot_xmllint_${example} COMMAND ${SCRIPTMOTION_XMLLINT} --noout ${svg})

@@ -26,9 +26,9 @@ constexpr double kLeft = 80, kRight = 770;                     // plot area of b
 constexpr double kTrajectoryTop = 60, kTrajectoryBottom = 560;
 constexpr double kTimeTop = 640, kTimeBottom = 850;
 // The limit panels of a fastest timing, below the time panel, on a taller page.
-constexpr double kLimitsHeight = 1400;
+constexpr double kLimitsHeight = 1410;
 constexpr double kSpeedLimitTop = 930, kSpeedLimitBottom = 1120;
-constexpr double kAccelerationLimitTop = 1180, kAccelerationLimitBottom = 1370;
+constexpr double kAccelerationLimitTop = 1180, kAccelerationLimitBottom = 1360;
 constexpr int kDenseIntervals = 600;  // polyline samples of the path and of the curves
 constexpr double kBallRadius = 4;
 

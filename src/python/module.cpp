@@ -17,6 +17,7 @@
 #include <scriptmotion/scene/body_lookup.hpp>
 #include <scriptmotion/scene/scene_sampling.hpp>
 #include <scriptmotion/summary/summary_json.hpp>
+#include <scriptmotion/summary/timing_report.hpp>
 #include <scriptmotion/scene/scene.hpp>
 
 #include "batch.hpp"
@@ -342,6 +343,18 @@ nb::object summary(const PyMotion& p) {
     return nb::module_::import_("json").attr("loads")(json);
 }
 
+// What `info --json` reports of a fastest timing (its "limits" object), as a dict; None for
+// another timing form.
+nb::object timing_report_dict(const PyMotion& p) {
+    std::optional<TimingReport> report;
+    {
+        nb::gil_scoped_release released;
+        report = timing_report(p.motion);
+    }
+    if (!report) return nb::none();
+    return nb::module_::import_("json").attr("loads")(timing_report_json(*report));
+}
+
 // A glTF 2.0 asset as `eval --format gltf|glb` writes it: keys at the times of --dt, or chosen
 // for a tolerance (--tolerance); returns what --verbose reports.
 std::map<std::string, double> write_gltf_file(const Motion& motion, const std::string& path, std::optional<double> dt,
@@ -560,6 +573,8 @@ NB_MODULE(_scriptmotion, m) {
             "the spec's units.length (m, cm, mm, in or ft): every length the module returns is in it")
         .def_ro("warnings", &PyMotion::warnings, "the load's warnings, as the CLI prints them")
         .def("summary", &summary, "What `scriptmotion info --json` prints, as a dict (the extremes found by sampling).")
+        .def("timing_report", &timing_report_dict,
+             "timing.fastest: what binds, as `info --json`'s \"limits\" (scriptmotion(1) INFO); None for another timing")
         .def(
             "prepare", [](const PyMotion& p) { p.motion.prepare(); }, nb::call_guard<nb::gil_scoped_release>(),
             "Builds now, on every core, what sampling would build on first use (long paths).")

@@ -3,7 +3,10 @@
 # tray's whole acceleration (along the path and across it, in the turns) passes mu g.
 #
 #   scriptmotion plan specs/fastest/feeder_fastest.yaml      # the solved timing, with its maxima
-#   scriptmotion info specs/fastest/feeder_fastest.yaml      # max acceleration 3924 (mm/s^2)
+#   scriptmotion info specs/fastest/feeder_fastest.yaml      # max acceleration 3924 (mm/s^2), and
+#                                                            # what binds: each limit's max, where, when, how long
+#   scriptmotion plot specs/fastest/feeder_fastest.yaml -o feeder.svg   # |v| and |a| against the limits
+#   tests/python/test_engines.py runs it (in metres) in MuJoCo: the box rides it within 0.05 mm
 #
 # Units: mm and s (g = 9810 mm/s^2).
 scriptmotion: 1

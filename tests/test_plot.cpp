@@ -10,6 +10,7 @@
 #include <cmath>
 #include <filesystem>
 #include <regex>
+#include <sstream>
 
 using namespace scriptmotion::test;
 namespace fs = std::filesystem;
@@ -142,4 +143,53 @@ TEST_CASE("plot: a turning body gets its axes drawn at every ball, an unrotated 
     CHECK(axes == 3 * balls);
     const CommandResult still = run_cli("plot '" + dir + "02_simple_ease_in_out.yaml'");
     CHECK(still.out.find("body-axis") == std::string::npos);
+}
+
+namespace {
+
+// The smallest y (the highest point on the page) of the first polyline of class `cls` after
+// the group `group`, and the y of that group's first limit line.
+std::array<double, 2> panel_top_and_limit(const std::string& svg, const std::string& group) {
+    const std::size_t at = svg.find("<g class=\"" + group + "\">");
+    REQUIRE(at != std::string::npos);
+    const std::size_t points = svg.find("points=\"", svg.find("class=\"limited\"", at)) + 8;
+    std::istringstream in(svg.substr(points, svg.find('"', points) - points));
+    double top = 1e300, x, y;
+    char comma;
+    while (in >> x >> comma >> y) top = std::min(top, y);
+    const std::size_t limit = svg.find("<line class=\"limit\"", at);
+    const std::size_t y1 = svg.find("y1=\"", limit) + 4;
+    return {top, std::stod(svg.substr(y1))};
+}
+
+}  // namespace
+
+TEST_CASE("plot: a fastest timing's limit panels show |v| and |a| reaching their limits; --max-speed draws them for any spec") {
+    using namespace scriptmotion;
+    const Motion feeder = motion_from_yaml(read_file(fs::path(SCRIPTMOTION_SOURCE_DIR) / "specs" / "fastest" / "feeder_fastest.yaml"));
+    std::ostringstream out;
+    write_svg_plot(out, feeder, PlotOptions{});
+    const std::string svg = out.str();
+    CHECK(svg.find("height=\"1410\"") != std::string::npos);
+    // The speed and |a| curves touch their dashed limits (to a page unit: 601 samples).
+    for (const char* group : {"speed-limits", "acceleration-limits"}) {
+        CAPTURE(group);
+        const auto [top, limit] = panel_top_and_limit(svg, group);
+        CHECK(std::abs(top - limit) <= 1.0);
+    }
+    // Another timing: no limit panels unless asked; asked, example 02's speed passes 1.2.
+    const Motion ease = motion_from_yaml(read_file(fs::path(SCRIPTMOTION_SOURCE_DIR) / "specs" / "examples" / "02_simple_ease_in_out.yaml"));
+    std::ostringstream plain, limited;
+    write_svg_plot(plain, ease, PlotOptions{});
+    CHECK(plain.str().find("speed-limits") == std::string::npos);
+    CHECK(plain.str().find("height=\"900\"") != std::string::npos);
+    PlotOptions options;
+    options.max_speed = 1.2;
+    write_svg_plot(limited, ease, options);
+    const auto [top, limit] = panel_top_and_limit(limited.str(), "speed-limits");
+    CHECK(top < limit - 50);
+    CHECK(limited.str().find("acceleration-limits") != std::string::npos);  // |a| drawn, no line
+    options.max_speed = 0;
+    std::ostringstream bad;
+    CHECK_THROWS_AS(write_svg_plot(bad, ease, options), ArgumentError);
 }

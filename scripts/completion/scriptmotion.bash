@@ -42,7 +42,7 @@ _scriptmotion() {
             diff) options="--abs --rel --columns --help" ;;
             info) options="--set --json --max-speed --max-accel --max-angular-speed --max-angular-accel --help" ;;
             plan) options="-o --output --help" ;;
-            plot) options="--set -o --output --body --dt --view --scale-v --scale-a --from --to --help" ;;
+            plot) options="--set -o --output --body --dt --view --scale-v --scale-a --max-speed --max-accel --from --to --help" ;;
         esac
         COMPREPLY=($(compgen -W "$options" -- "$cur"))
         return

@@ -21,7 +21,7 @@ namespace scriptmotion::cli {
 
 /// Library parameter -> the option that gives it, for the library's messages (flag_of in
 /// library_errors.hpp). Parameters are named as the library's functions and options name them.
-inline constexpr std::array<std::pair<std::string_view, std::string_view>, 12> kParameterFlags = {{
+inline constexpr std::array<std::pair<std::string_view, std::string_view>, 14> kParameterFlags = {{
     {"body", "--body"},
     {"velocity", "--velocity"},
     {"from", "--from"},
@@ -34,6 +34,8 @@ inline constexpr std::array<std::pair<std::string_view, std::string_view>, 12> k
     {"columns", "--columns"},
     {"scale_velocity", "--scale-v"},
     {"scale_acceleration", "--scale-a"},
+    {"max_speed", "--max-speed"},
+    {"max_acceleration", "--max-accel"},
 }};
 
 /// The values an option takes: a finite number within [min, max] (min itself excluded when

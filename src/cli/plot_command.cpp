@@ -42,6 +42,10 @@ void setup_plot(CLI::App& app, PlotCommandOptions& o) {
     add_number_option(app, "--scale-v", o.scale_v, kNotNegative, "velocity arrow length per unit of speed (default 1/12)");
     add_number_option(app, "--scale-a", o.scale_a, kNotNegative,
                       "acceleration arrow length per unit of acceleration (default 1/12)");
+    add_number_option(app, "--max-speed", o.max_speed, kPositiveLength,
+                      "draw |v| against this speed limit in a limit panel (a fastest timing's panels always)");
+    add_number_option(app, "--max-accel", o.max_accel, kPositiveLength,
+                      "draw |a| against this acceleration limit in a limit panel");
 }
 
 int run_plot(const PlotCommandOptions& o) {
@@ -63,6 +67,8 @@ int run_plot(const PlotCommandOptions& o) {
                                     : PlotView::automatic;
     options.scale_velocity = o.scale_v;
     options.scale_acceleration = o.scale_a;
+    options.max_speed = o.max_speed;
+    options.max_acceleration = o.max_accel;
     plot_ball_times(subject, options);  // check the options before any file is made
     OutputFile output(o.output, {{o.spec, "spec"}});
     write_svg_plot(output.stream(), subject, options);

@@ -19,6 +19,7 @@ struct PlotCommandOptions {
     std::optional<double> from, to;
     std::string view = "auto";         ///< auto, xy, xz, yz or iso
     double scale_v = 1.0 / 12, scale_a = 1.0 / 12;
+    std::optional<double> max_speed, max_accel;  ///< limits drawn in the limit panels
 };
 
 void setup_plot(CLI::App& app, PlotCommandOptions& options);

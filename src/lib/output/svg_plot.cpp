@@ -246,12 +246,12 @@ void limit_panel(std::ostream& out, const char* cls, const std::vector<State>& s
     out << "</g>\n</g>\n";
 }
 
-// The two limit panels of a fastest timing: its own motion sampled over the window (within
-// the motion's range).
-void limit_panels(std::ostream& out, const Motion& motion, const FastestSpec& limits, const Window& w, const std::string& unit) {
+// The two limit panels: the states of `at` over the window (within `range`) against the limits.
+void limit_panels(std::ostream& out, const std::function<State(double)>& at, const TimeWindow& range,
+                  const FastestSpec& limits, const Window& w, const std::string& unit) {
     std::vector<State> states;
     for (const double t : dense_times(w)) {
-        if (t >= motion.start_time() && t <= motion.end_time()) states.push_back(motion.at(t));
+        if (t >= range.t0 && t <= range.t1) states.push_back(at(t));
     }
     const char* axis_names[3] = {"x", "y", "z"};
     std::vector<LimitCurve> speeds{{"speed |v|", limits.max_speed, [](const State& s) { return norm(s.velocity); }, kVelocityColour, 2}};
@@ -338,6 +338,9 @@ PlotView resolved_plot_view(const PlotSubject& subject, const PlotOptions& o) {
 }
 
 void write_svg_plot(std::ostream& out, const PlotSubject& subject, const PlotOptions& o) {
+    for (const auto& [limit, name] : {std::pair{o.max_speed, "max_speed"}, std::pair{o.max_acceleration, "max_acceleration"}}) {
+        if (limit && (!(*limit > 0) || !std::isfinite(*limit))) throw ArgumentError({parameter(name), " must be a positive finite number"});
+    }
     for (const double s : {o.scale_velocity, o.scale_acceleration})
         if (!(s >= 0) || !std::isfinite(s)) {
             throw ArgumentError({parameter("scale_velocity"), " and ", parameter("scale_acceleration"),
@@ -397,7 +400,15 @@ void write_svg_plot(std::ostream& out, const PlotSubject& subject, const PlotOpt
     const std::string label_u = std::string(view == PlotView::yz ? "y" : view == PlotView::iso ? "iso: (x - y) cos 30°" : "x") + " [" + unit + "]";
     const std::string label_v = std::string(view == PlotView::xy ? "y" : view == PlotView::iso ? "iso: z + (x + y) / 2" : "z") + " [" + unit + "]";
 
-    const double height = subject.limited ? kLimitsHeight : kHeight;
+    // The limits to draw: the fastest timing's, with those of the options put in.
+    std::optional<FastestSpec> limits;
+    if (subject.limited) limits = *subject.limited->fastest_limits();
+    if (o.max_speed || o.max_acceleration) {
+        if (!limits) limits.emplace();
+        if (o.max_speed) limits->max_speed = o.max_speed;
+        if (o.max_acceleration) limits->max_acceleration = o.max_acceleration;
+    }
+    const double height = limits ? kLimitsHeight : kHeight;
     out << "<svg xmlns=\"http://www.w3.org/2000/svg\" version=\"1.1\" width=\"" << fixed(kWidth, 0) << "\" height=\""
         << fixed(height, 0) << "\" viewBox=\"0 0 " << fixed(kWidth, 0) << ' ' << fixed(height, 0) << "\">\n";
     out << "<title>scriptmotion plot: " << xml_escape(subject.name) << "</title>\n";
@@ -495,7 +506,12 @@ void write_svg_plot(std::ostream& out, const PlotSubject& subject, const PlotOpt
     key(1, kAccelerationColour, "|a|", "");
     if (turns) key(2, kAngularColour, "angular speed |ω|", " stroke-dasharray=\"6,3\"");
     out << "</g>\n</g>\n";
-    if (subject.limited) limit_panels(out, *subject.limited, *subject.limited->fastest_limits(), w, unit);
+    if (subject.limited) {
+        const Motion& m = *subject.limited;
+        limit_panels(out, [&m](double t) { return m.at(t); }, m.time_range(), *limits, w, unit);
+    } else if (limits) {
+        limit_panels(out, subject.at, subject.range, *limits, w, unit);
+    }
     out << "</svg>\n";
 }
 

@@ -11,8 +11,9 @@
 // a negative or non-finite arrow scale, or more than kMaxPlotBalls balls.
 //
 // A plot draws one body: a motion, or a scene's body in the world frame (PlotSubject). When
-// its timing is `fastest`, two more panels below show its own motion's speed against its speed
-// limits and |a| against its acceleration limits over time (scriptmotion(1) PLOT).
+// its timing is `fastest`, or PlotOptions gives a max_speed or max_acceleration, two more panels
+// below show its speed against its speed limits and |a| against its acceleration limits over
+// time (scriptmotion(1) PLOT): a fastest timing's own motion, else the plotted states.
 
 #include <scriptmotion/motion/motion.hpp>
 #include <scriptmotion/sampling/sampling.hpp>
@@ -44,6 +45,8 @@ struct PlotOptions {
     PlotView view = PlotView::automatic;
     double scale_velocity = 1.0 / 12;      ///< arrow length per unit of |v| [T] (the article's 1/12)
     double scale_acceleration = 1.0 / 12;  ///< arrow length per unit of |a| [T^2] (the article's 1/12)
+    std::optional<double> max_speed;         ///< a speed limit to draw in the limit panels (any timing) [L/T]
+    std::optional<double> max_acceleration;  ///< an acceleration limit to draw in the limit panels (any timing) [L/T^2]
 };
 
 class Scene;

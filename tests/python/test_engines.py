@@ -1,6 +1,7 @@
 """The physics-engine examples (examples/mujoco, examples/pybullet) on examples 02 and 10: the box
 stays on the tray, and step velocities cut its slip to at most 1/5 of what the engine's own
-inference (backward differences of the poses) gives in the same run."""
+inference (backward differences of the poses) gives in the same run; and in MuJoCo, the box rides
+the fastest feeder tray (within 0.5 mu g) and slips on one solved for 2 mu g."""
 
 import json
 import os

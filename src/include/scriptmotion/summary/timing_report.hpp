@@ -4,8 +4,8 @@
 // fraction of the time it is active.
 //
 // Measured on the motion itself (its own motion, in its parent's frame, for a scene's body),
-// not taken from the solver: each maximum by info's extreme finder (summary.hpp: 64 samples per
-// timing piece and at least 4096, each sampled local maximum refined by golden-section search
+// not taken from the solver: each maximum by info's extreme finder (summary.hpp), with 64 samples
+// between consecutive breakpoints and at least 4096, each sampled local maximum refined by golden-section search
 // to 1e-12 of the duration); the active fraction by the midpoint rule on 64 equal parts of each
 // timing piece, a part counting as active when the quantity at its middle is within
 // kActiveTolerance (relative) of the limit. The jerk is the whole vector da/dt, from the path's

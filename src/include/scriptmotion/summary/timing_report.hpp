@@ -4,10 +4,11 @@
 // fraction of the time it is active.
 //
 // Measured on the motion itself (its own motion, in its parent's frame, for a scene's body),
-// not taken from the solver: each maximum by info's extreme finder (summary.hpp), with 64 samples
-// between consecutive breakpoints and at least 4096, each sampled local maximum refined by golden-section search
-// to 1e-12 of the duration); the active fraction by the midpoint rule on 64 equal parts of each
-// timing piece, a part counting as active when the quantity at its middle is within
+// not taken from the solver: each maximum by info's extreme finder (summary.hpp), with 64
+// samples between consecutive breakpoints (at least 4096 in all), each sampled local maximum
+// refined by golden-section search to 1e-12 of the duration; the active fraction by the
+// midpoint rule on 64 equal parts of each piece between breakpoints, a part counting as active
+// when the quantity at its middle is within
 // kActiveTolerance (relative) of the limit. The jerk is the whole vector da/dt, from the path's
 // third derivative and the timing's (tests/test_timing_report.cpp checks it by differences).
 

@@ -408,6 +408,11 @@ void print_fastest_times(int rounds) {
 }  // namespace
 
 int main(int argc, char** argv) {
+    // `bench --fastest [ROUNDS]`: the timing.fastest entry alone (for profiling it).
+    if (argc > 1 && std::string(argv[1]) == "--fastest") {
+        print_fastest_times(argc > 2 ? std::atoi(argv[2]) : 5);
+        return 0;
+    }
     const std::string cli = argc > 1 ? argv[1] : SCRIPTMOTION_CLI;
     const std::string reference_file = argc > 2 ? argv[2] : SCRIPTMOTION_BENCH_REFERENCE;
     const int rounds = argc > 3 ? std::atoi(argv[3]) : 5;

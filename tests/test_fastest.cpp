@@ -199,3 +199,48 @@ TEST_CASE("fastest: the feeder tray example keeps half of mu g and reaches it") 
     CHECK(r.acceleration >= 0.9999);
     CHECK(m.warnings().empty());
 }
+
+TEST_CASE("fastest: straight lines with jerk keep every limit within 1e-12 relative, checked densely") {
+    // Random lengths, limits and end speeds, so that some phases are short (jerk carries the
+    // rounding of s over the cube of a phase's duration).
+    std::mt19937_64 rng(2512);
+    std::uniform_real_distribution<double> unit(0, 1);
+    double worst = 0;
+    int solved = 0;
+    for (int k = 0; k < 300; ++k) {
+        const double L = std::pow(10.0, -1 + 3 * unit(rng)), V = std::pow(10.0, -1 + 2 * unit(rng));
+        const double A = std::pow(10.0, -1 + 2 * unit(rng)), J = std::pow(10.0, 2 * unit(rng)) * A * A / V;
+        const bool ends = k % 3 == 0;
+        const double v0 = ends ? V * unit(rng) : 0, vf = ends ? V * unit(rng) : 0;
+        const std::string yaml = "scriptmotion: 1\npath: {bspline: {points: [[0,0,0], " + list({L / 3 * 0.6, L / 3 * 0.8, 0}) + ", " +
+                                 list({2 * L / 3 * 0.6, 2 * L / 3 * 0.8, 0}) + ", " + list({L * 0.6, L * 0.8, 0}) + "]}}\n" +
+                                 "timing: {fastest: {max_speed: " + number_text(V) + ", max_acceleration: " + number_text(A) +
+                                 ", max_jerk: " + number_text(J) + ", start_speed: " + number_text(v0) + ", end_speed: " +
+                                 number_text(vf) + "}}\n";
+        INFO(yaml);
+        Motion m;
+        try {
+            m = motion_from_yaml(yaml);
+        } catch (const SpecError& e) {
+            const std::string what = e.what();
+            CHECK_MESSAGE((ends && what.find("too short") != std::string::npos), what);
+            continue;
+        }
+        ++solved;
+        // Every piece of the built timing: its jerk at both ends and 9 points inside; speed and
+        // acceleration there too (the dense check, independent of the certificate's roots).
+        TimingHint hint;
+        double ratio = 0;
+        for (const auto& piece : m.timing().curve().pieces) {
+            const double t0 = piece.coefficients[0][0], t1 = piece.has_end_value ? piece.end_value[0] : piece.jet(1).value[0];
+            for (int q = 0; q <= 10; ++q) {
+                const TimingJet jet = m.timing().at(t0 + (t1 - t0) * q / 10, hint, q == 10);
+                ratio = std::max({ratio, std::abs(jet.speed) / V, std::abs(jet.acceleration) / A, std::abs(jet.jerk) / J});
+            }
+        }
+        worst = std::max(worst, ratio);
+        CHECK(ratio <= 1 + 1e-12);
+    }
+    MESSAGE("solved " << solved << " of 300; worst ratio - 1: " << worst - 1);
+    CHECK(solved >= 250);
+}

@@ -1,8 +1,12 @@
 #include "timing/fastest_certificate.hpp"
+#include "timing/fastest_interval.hpp"
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <string>
+#include <cstdio>
+#include <cstdlib>
 
 namespace scriptmotion {
 
@@ -17,122 +21,269 @@ PathGeometry path_geometry(const ArcLength& arc_length, double s, ArcLengthHint&
 
 namespace {
 
-constexpr int kSamples = 4;
-constexpr double kMargin = 1e-3;
+constexpr int kDepth = 40;            // boxes down to 2^-40 of a piece
+constexpr double kTolerance = 1e-12;  // a bound within this of the limit, relative, is accepted
+constexpr double kTight = 1e-13;      // above the limit: the bound is refined to this of the largest value found
+constexpr double kExcess = 1e-3;      // ... or to this of its excess over the limit
+constexpr int kBudget = 4000;         // boxes per piece: then the bounds found so far stand (loose, never wrong)
 
-// One limit: its key, value and what it measures at a state.
+// One limit and the quantity g it bounds: |g| <= limit, or g <= limit^2 where `squared`.
 struct Check {
     std::string key;
     double limit = 0;
-    int kind = 0;  // 0 speed, 1 acceleration, 2 jerk
-    int axis = -1; // -1: the norm
+    enum Kind { speed, axis_speed, acceleration, axis_acceleration, jerk } kind = speed;
+    int axis = 0;
+    bool squared() const { return kind == acceleration || kind == jerk; }
 };
 
-struct Values {
-    double v[3], a[3], jerk;
+// Derivative `order` of the polynomial sum_k c_k x^k of component i of a piece, over X.
+template <int Dim>
+Interval derivative(const PolynomialPiece<Dim>& p, int i, int order, Interval x) {
+    Interval r = Interval::point(0);
+    for (int k = p.degree; k >= order; --k) {
+        double f = 1;
+        for (int m = 0; m < order; ++m) f *= k - m;  // small integers: exact
+        r = r * x + Interval::point(f) * Interval::point(p.coefficients[static_cast<std::size_t>(k)][static_cast<std::size_t>(i)]);
+    }
+    return r;
+}
+
+// S' to S''' of the timing and v, a, j of the motion, enclosed over a box of the timing's x and
+// the path's u (article eqs. 1.4.37, 1.4.38; tests/math/ for the jerk of a path by arc length).
+struct Box {
+    Interval s1, s2;
+    IntervalVec v, a, j;
 };
 
-double measure(const Check& c, const Values& x) {
-    const double* w = c.kind == 0 ? x.v : x.a;
-    if (c.kind == 2) return std::abs(x.jerk);
-    if (c.axis >= 0) return std::abs(w[c.axis]);
-    return std::sqrt(w[0] * w[0] + w[1] * w[1] + w[2] * w[2]);
+Box enclose(const PolynomialPiece<2>& timing, Interval x, const PolynomialPiece<3>& path, Interval u) {
+    const Interval t1 = derivative(timing, 0, 1, x), t2 = derivative(timing, 0, 2, x), t3 = derivative(timing, 0, 3, x);
+    const Interval d1 = derivative(timing, 1, 1, x), d2 = derivative(timing, 1, 2, x), d3 = derivative(timing, 1, 3, x);
+    const Interval r = Interval::point(1) / t1, r2 = square(r), r3 = r2 * r, r4 = square(r2);
+    const Interval cross = d2 * t1 - d1 * t2;
+    Box out;
+    out.s1 = d1 * r;
+    out.s2 = cross * r3;
+    const Interval s3 = (d3 * t1 - d1 * t3) * r4 - Interval::point(3) * t2 * cross * (r4 * r);
+    IntervalVec c1, c2, c3;
+    for (int i = 0; i < 3; ++i) c1[i] = derivative(path, i, 1, u), c2[i] = derivative(path, i, 2, u), c3[i] = derivative(path, i, 3, u);
+    // sigma = |C'|, T = C' / sigma, K = C_ss, L = C_sss (d/ds = d/du / sigma).
+    const Interval sigma2 = norm2(c1), sigma = sqrt(sigma2);
+    const Interval ds = dot(c1, c2) / sigma;                                 // sigma'
+    const Interval dds = (dot(c2, c2) + dot(c1, c3) - square(ds)) / sigma;  // sigma''
+    const Interval speed2 = square(out.s1), speed3 = speed2 * out.s1;
+    for (int i = 0; i < 3; ++i) {
+        const Interval t = c1[i] / sigma;
+        const Interval k = (c2[i] - t * ds) / sigma2;
+        const Interval l = ((c3[i] * sigma - c1[i] * dds) / (sigma2 * sigma) - Interval::point(3) * k * ds / sigma) / sigma;
+        out.v[i] = t * out.s1;
+        out.a[i] = t * out.s2 + k * speed2;
+        out.j[i] = t * s3 + Interval::point(3) * k * out.s1 * out.s2 + l * speed3;
+    }
+    return out;
+}
+
+// The quantity of a check over a box and its time derivative.
+Interval quantity(const Check& c, const Box& b) {
+    switch (c.kind) {
+        case Check::speed: return b.s1;
+        case Check::axis_speed: return b.v[c.axis];
+        case Check::acceleration: return norm2(b.a);
+        case Check::axis_acceleration: return b.a[c.axis];
+        case Check::jerk: return norm2(b.j);
+    }
+    return {};
+}
+Interval rate(const Check& c, const Box& b) {
+    switch (c.kind) {
+        case Check::speed: return b.s2;
+        case Check::axis_speed: return b.a[c.axis];
+        case Check::acceleration: return Interval::point(2) * dot(b.a, b.j);
+        case Check::axis_acceleration: return b.j[c.axis];
+        case Check::jerk: break;  // (its rate, the snap, is not enclosed: the box's own bound serves)
+    }
+    return {-INFINITY, INFINITY};
+}
+
+double horner(const PolynomialPiece<2>& p, int i, double x) {
+    double r = 0;
+    for (int k = p.degree; k >= 0; --k) r = r * x + p.coefficients[static_cast<std::size_t>(k)][static_cast<std::size_t>(i)];
+    return r;
+}
+
+// A stretch of one timing piece, x in [xa, xb], on one path piece, u in [ua, ub].
+struct Segment {
+    double xa = 0, xb = 1;
+    std::size_t piece = 0;
+    double ua = 0, ub = 1, sa = 0, sb = 0;
+    double sigma_min = 0;
+};
+
+class Certifier {
+public:
+    Certifier(const std::vector<Check>& checks, const ArcLength& arc_length)
+        : checks_(checks), arc_(arc_length), upper_(checks.size(), 0), lower_(checks.size(), 0), when_(checks.size(), 0) {}
+
+    void piece(const PolynomialPiece<2>& timing, const Segment& segment) {
+        timing_ = &timing;
+        segment_ = segment;
+        path_ = &arc_.path().pieces[segment.piece];
+        const Interval ua = u_at(segment.xa), ub = u_at(segment.xb);
+        const Box a = point(segment.xa, ua), b = point(segment.xb, ub);
+        const std::uint32_t all = (1u << checks_.size()) - 1;
+        total_ += boxes_;
+        boxes_ = 0;
+        refine(segment.xa, segment.xb, a, b, ua, ub, all, 0);
+    }
+    double ratio(std::size_t c) const {
+        return (checks_[c].squared() ? std::sqrt(upper_[c]) : upper_[c]) / checks_[c].limit;
+    }
+    double largest(std::size_t c) const { return checks_[c].squared() ? std::sqrt(lower_[c]) : lower_[c]; }
+    double when(std::size_t c) const { return when_[c]; }
+
+private:
+    // The path's u where the timing piece is at x: Newton on the exact arc length S(u) = s(x),
+    // and a radius that covers S's own error (1e-15 of the length) and the residual.
+    Interval u_at(double x) const {
+        const double s = horner(*timing_, 1, x);
+        const Segment& g = segment_;
+        double u = g.sb > g.sa ? g.ua + (g.ub - g.ua) * std::clamp((s - g.sa) / (g.sb - g.sa), 0.0, 1.0) : g.ua;
+        double residual = 0;
+        for (int k = 0; k < 4; ++k) {
+            residual = arc_.at({g.piece, u}) - s;
+            const auto jet = path_->jet<1>(u);
+            const double sigma = std::sqrt(jet.d1[0] * jet.d1[0] + jet.d1[1] * jet.d1[1] + jet.d1[2] * jet.d1[2]);
+            if (k < 3) u = std::clamp(u - residual / sigma, g.ua, g.ub);
+        }
+        const double radius = (std::abs(residual) + 1e-15 * arc_.length() + 4e-16 * std::abs(s)) / g.sigma_min;
+        return {std::max(g.ua, u - radius), std::min(g.ub, u + radius)};
+    }
+    Box point(double x, Interval u) {
+        const Box b = enclose(*timing_, Interval::point(x), *path_, u);
+        const double t = horner(*timing_, 0, x);
+        for (std::size_t c = 0; c < checks_.size(); ++c) {
+            const Interval q = quantity(checks_[c], b);
+            const double value = std::max(0.0, std::abs((q.lo + q.hi) / 2));
+            if (value > lower_[c]) lower_[c] = value, when_[c] = t;
+        }
+        return b;
+    }
+    void refine(double xa, double xb, const Box& a, const Box& b, Interval ua, Interval ub, std::uint32_t pending, int depth) {
+        ++boxes_;
+        const Box whole = enclose(*timing_, {xa, xb}, *path_, {ua.lo, ub.hi});
+        const double xm = xa + (xb - xa) / 2;
+        const Interval um = u_at(xm);
+        const Box m = point(xm, um);
+        // Half the box's duration: t' over the box times half its width in x.
+        const double half = derivative(*timing_, 0, 1, {xa, xb}).hi * (xb - xa) / 2;
+        for (std::size_t c = 0; c < checks_.size(); ++c) {
+            if (!(pending >> c & 1)) continue;
+            const Check& check = checks_[c];
+            const Interval g = quantity(check, whole), dg = rate(check, whole);
+            double bound = g.magnitude();
+            if (!dg.contains_zero()) {
+                bound = std::min(bound, std::max(quantity(check, a).magnitude(), quantity(check, b).magnitude()));
+            } else {
+                bound = std::min(bound, quantity(check, m).magnitude() + dg.magnitude() * half);
+            }
+            const double limit = check.squared() ? check.limit * check.limit * (1 + 2 * kTolerance) : check.limit * (1 + kTolerance);
+            // Above the limit the bound need only be close enough to the largest value found for
+            // the correction it gives (a stretch of the timing) to cost nothing measurable.
+            const double tight = std::max(lower_[c] * (check.squared() ? 1 + 2 * kTight : 1 + kTight),
+                                          lower_[c] + kExcess * (lower_[c] - limit));
+            if (bound <= std::max(limit, tight) || depth == kDepth || !(xb - xa > 0) || boxes_ > kBudget) {
+                upper_[c] = std::max(upper_[c], bound);
+                pending &= ~(1u << c);
+            }
+        }
+        if (!pending) return;
+        refine(xa, xm, a, m, ua, um, pending, depth + 1);
+        refine(xm, xb, m, b, um, ub, pending, depth + 1);
+    }
+
+    const std::vector<Check>& checks_;
+    const ArcLength& arc_;
+    const PolynomialPiece<2>* timing_ = nullptr;
+    const PolynomialPiece<3>* path_ = nullptr;
+    Segment segment_;
+    int boxes_ = 0;
+    long total_ = 0;
+public:
+    long total() const { return total_; }
+    std::vector<double> upper_, lower_, when_;
+};
+
+// The smallest |C'| over [ua, ub] of a path piece, enclosed.
+double smallest_rate(const PolynomialPiece<3>& path, double ua, double ub) {
+    IntervalVec c1;
+    for (int i = 0; i < 3; ++i) c1[i] = derivative(path, i, 1, {ua, ub});
+    return sqrt(norm2(c1)).lo;
 }
 
 }  // namespace
 
-FastestCertificate certify_fastest(const FastestLimits& limits, const Timing& timing, const ArcLength& arc_length) {
+FastestCertificate certify_fastest(const FastestLimits& limits, const Timing& timing, const ArcLength& arc_length,
+                                   std::span<const PathLocation> ends) {
     std::vector<Check> checks;
     const char* axis_names[] = {"[0]", "[1]", "[2]"};
-    if (limits.max_speed < INFINITY) checks.push_back({"max_speed", limits.max_speed, 0, -1});
+    if (limits.max_speed < INFINITY) checks.push_back({"max_speed", limits.max_speed, Check::speed, 0});
     for (int i = 0; i < 3; ++i) {
-        if (limits.axis_speed[i] < INFINITY) checks.push_back({std::string("axis_speed") + axis_names[i], limits.axis_speed[i], 0, i});
+        if (limits.axis_speed[i] < INFINITY) {
+            checks.push_back({std::string("axis_speed") + axis_names[i], limits.axis_speed[i], Check::axis_speed, i});
+        }
     }
-    if (limits.max_acceleration < INFINITY) checks.push_back({"max_acceleration", limits.max_acceleration, 1, -1});
+    if (limits.max_acceleration < INFINITY) checks.push_back({"max_acceleration", limits.max_acceleration, Check::acceleration, 0});
     for (int i = 0; i < 3; ++i) {
         if (limits.axis_acceleration[i] < INFINITY) {
-            checks.push_back({std::string("axis_acceleration") + axis_names[i], limits.axis_acceleration[i], 1, i});
+            checks.push_back({std::string("axis_acceleration") + axis_names[i], limits.axis_acceleration[i], Check::axis_acceleration, i});
         }
     }
-    if (limits.max_jerk < INFINITY) checks.push_back({"max_jerk", limits.max_jerk, 2, -1});
+    if (limits.max_jerk < INFINITY) checks.push_back({"max_jerk", limits.max_jerk, Check::jerk, 0});
 
-    TimingHint timing_hint;
-    ArcLengthHint arc_hint;
-    const auto values = [&](double t, bool left) {
-        const TimingJet jet = timing.at(t, timing_hint, left);
-        const PathGeometry g = path_geometry(arc_length, jet.distance, arc_hint, left);
-        Values out;
-        for (int i = 0; i < 3; ++i) {
-            out.v[i] = g.tangent[i] * jet.speed;
-            out.a[i] = g.tangent[i] * jet.acceleration + g.curvature[i] * (jet.speed * jet.speed);
-        }
-        out.jerk = jet.jerk;
-        return out;
-    };
-
-    // Sampled local maxima: (ratio, bracket) per check.
-    struct Candidate {
-        double ratio, a, b;
-    };
-    std::vector<std::vector<Candidate>> candidates(checks.size());
-    FastestCertificate out;
-    out.maxima.resize(checks.size());
-    for (std::size_t c = 0; c < checks.size(); ++c) out.maxima[c] = {checks[c].key, checks[c].limit, 0, timing.begin()};
-    const auto record = [&](std::size_t c, double value, double t) {
-        if (value > out.maxima[c].value) out.maxima[c].value = value, out.maxima[c].time = t;
-    };
+    Certifier certifier(checks, arc_length);
     const auto& pieces = timing.curve().pieces;
-    std::vector<double> ratio((kSamples + 1) * checks.size());
+    const auto& path = arc_length.path().pieces;
+    const auto& starts = arc_length.piece_starts();
+    ArcLengthHint hint;
     for (std::size_t p = 0; p < pieces.size(); ++p) {
-        const double t0 = pieces[p].coefficients[0][0];
-        const double t1 = pieces[p].has_end_value ? pieces[p].end_value[0] : pieces[p].jet(1).value[0];
-        double times[kSamples + 1];
-        for (int k = 0; k <= kSamples; ++k) {
-            times[k] = k == kSamples ? t1 : t0 + (t1 - t0) * k / kSamples;
-            const Values x = values(times[k], k == kSamples);
-            for (std::size_t c = 0; c < checks.size(); ++c) {
-                const double m = measure(checks[c], x);
-                record(c, m, times[k]);
-                ratio[k * checks.size() + c] = m / checks[c].limit;
-            }
-        }
-        // Sampled local maxima within the piece, its ends included (one-sided: s'' may jump there).
-        for (std::size_t c = 0; c < checks.size(); ++c) {
-            for (int k = 0; k <= kSamples; ++k) {
-                const double r = ratio[k * checks.size() + c];
-                const bool left = k == 0 || r >= ratio[(k - 1) * checks.size() + c];
-                const bool right = k == kSamples || r >= ratio[(k + 1) * checks.size() + c];
-                if (left && right) candidates[c].push_back({r, times[k == 0 ? 0 : k - 1], times[k == kSamples ? k : k + 1]});
-            }
-        }
-    }
-    const double golden = (std::sqrt(5.0) - 1) / 2;
-    for (std::size_t c = 0; c < checks.size(); ++c) {
-        // Every sampled local maximum within kMargin of the largest sample is refined: between
-        // samples 1/8 of a grid piece apart a smooth quantity rises far less than that.
-        const double floor = out.maxima[c].value / checks[c].limit * (1 - kMargin);
-        for (const Candidate& candidate : candidates[c]) {
-            if (candidate.ratio < floor) continue;
-            double a = candidate.a, b = candidate.b;
-            const double tolerance = 1e-6 * (b - a);
-            const auto f = [&](double t) {
-                const double m = measure(checks[c], values(t, false));
-                record(c, m, t);
-                return m;
-            };
-            double x1 = b - golden * (b - a), x2 = a + golden * (b - a), f1 = f(x1), f2 = f(x2);
-            while (b - a > tolerance && a < x1 && x1 < x2 && x2 < b) {
-                if (f1 > f2) {
-                    b = x2, x2 = x1, f2 = f1, x1 = b - golden * (b - a), f1 = f(x1);
-                } else {
-                    a = x1, x1 = x2, f1 = f2, x2 = a + golden * (b - a), f2 = f(x2);
+        const PolynomialPiece<2>& piece = pieces[p];
+        const double s0 = piece.coefficients[0][1], s1 = piece.has_end_value ? piece.end_value[1] : horner(piece, 1, 1);
+        PathLocation a = ends.empty() ? arc_length.locate(s0, hint) : ends[p];
+        PathLocation b = ends.empty() ? arc_length.locate(s1, hint, true) : ends[p + 1];
+        if (b.piece > a.piece && b.x == 0) b = {b.piece - 1, 1};
+        // One segment per path piece the timing piece crosses; x at each joint by bisection on s(x).
+        double xa = 0;
+        for (std::size_t q = a.piece; q <= b.piece; ++q) {
+            double xb = 1;
+            if (q < b.piece) {
+                double lo = xa, hi = 1;
+                for (int k = 0; k < 200 && hi - lo > 0; ++k) {
+                    const double mid = lo + (hi - lo) / 2;
+                    if (mid <= lo || mid >= hi) break;
+                    (horner(piece, 1, mid) < starts[q + 1] ? lo : hi) = mid;
                 }
+                xb = hi;
             }
+            Segment g;
+            g.xa = xa, g.xb = xb, g.piece = q;
+            g.ua = q == a.piece ? a.x : 0, g.ub = q == b.piece ? b.x : 1;
+            g.sa = arc_length.at({q, g.ua}), g.sb = arc_length.at({q, g.ub});
+            // The ends of u widened by the rounding of the arc length's inverse.
+            const double slack = 1e-12 * (g.ub - g.ua) + 1e-15;
+            g.ua = std::max(0.0, g.ua - slack), g.ub = std::min(1.0, g.ub + slack);
+            g.sigma_min = smallest_rate(path[q], g.ua, g.ub);
+            certifier.piece(piece, g);
+            xa = xb;
         }
     }
+    FastestCertificate out;
+    if (std::getenv("SM_DEBUG")) std::fprintf(stderr, "certify: %zu pieces, %ld boxes\n", pieces.size(), certifier.total());
     for (std::size_t c = 0; c < checks.size(); ++c) {
-        double& r = checks[c].kind == 0 ? out.speed_ratio : checks[c].kind == 1 ? out.acceleration_ratio : out.jerk_ratio;
-        r = std::max(r, out.maxima[c].value / checks[c].limit);
+        out.maxima.push_back({checks[c].key, checks[c].limit, certifier.largest(c), certifier.when(c)});
+        const double r = certifier.ratio(c);
+        double& kind = checks[c].kind == Check::speed || checks[c].kind == Check::axis_speed ? out.speed_ratio
+                       : checks[c].kind == Check::jerk                                           ? out.jerk_ratio
+                                                                                                 : out.acceleration_ratio;
+        kind = std::max(kind, r);
     }
     return out;
 }

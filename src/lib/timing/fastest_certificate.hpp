@@ -1,6 +1,7 @@
 #pragma once
-// The certificate of a fastest timing: each given limit's maximum over continuous time along
-// the built timing and path (scriptmotion-spec(5) TIMING, "Certificate").
+// The certificate of a fastest timing: an upper bound, proven by interval arithmetic, of each
+// given limit's quantity over continuous time along the built timing and path
+// (scriptmotion-spec(5) TIMING, "Certificate").
 
 #include "timing/fastest_limits.hpp"
 
@@ -8,24 +9,30 @@
 #include <scriptmotion/timing/fastest.hpp>
 #include <scriptmotion/timing/timing.hpp>
 
+#include <span>
 #include <vector>
 
 namespace scriptmotion {
 
-/// The largest value / limit of each kind of limit, and every limit's maximum.
+/// The proven upper bound / limit of each kind of limit, and every limit's largest value found.
 struct FastestCertificate {
     double speed_ratio = 0;         ///< max_speed, axis_speed
     double acceleration_ratio = 0;  ///< max_acceleration, axis_acceleration
-    double jerk_ratio = 0;          ///< max_jerk (|s'''|: straight paths only)
+    double jerk_ratio = 0;          ///< max_jerk
     std::vector<FastestMaximum> maxima;
 };
 
 /// The path at arc length s by arc length (T = C_s, K = C_ss), as Motion computes them.
 PathGeometry path_geometry(const ArcLength& arc_length, double s, ArcLengthHint& hint, bool left = false);
 
-/// The maxima of |v|, |v_i|, |a|, |a_i| and |s'''| over the timing: 5 samples on each of its
-/// pieces (its ends one-sided, where s'' may jump), then every sampled local maximum within
-/// 1e-3 of the largest sample refined by golden-section search to 1e-6 of its bracket.
-FastestCertificate certify_fastest(const FastestLimits& limits, const Timing& timing, const ArcLength& arc_length);
+/// Bounds |v|, |v_i|, |a|, |a_i| and |j| over every piece of the timing, where the built pieces
+/// are polynomials (t(x), s(x)) and the path's pieces polynomials C(u): on a box of x, interval
+/// arithmetic encloses the quantity and its time derivative; where the derivative keeps its
+/// sign the largest value is at an end of the box (evaluated), else the mean value theorem
+/// bounds it from the middle, and a box that bounds too loosely is halved (branch and bound,
+/// up to 2^-40 of a piece). `ends`: where each piece of the timing starts on the path and the
+/// last ends (pieces + 1 locations), or empty to locate them.
+FastestCertificate certify_fastest(const FastestLimits& limits, const Timing& timing, const ArcLength& arc_length,
+                                   std::span<const PathLocation> ends = {});
 
 }  // namespace scriptmotion

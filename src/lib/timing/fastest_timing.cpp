@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 
 namespace scriptmotion {
 namespace {
@@ -279,8 +280,9 @@ FastestPlan solve_fastest(const TimingSpec& spec, const ArcLength& arc_length, b
         Diagnostics ignored;
         const Timing timing = build_timing(plan.timing, length, false, source, ignored);
         const FastestCertificate c = certify_fastest(given, timing, arc_length);
+        if (std::getenv("SM_DEBUG")) std::fprintf(stderr, "attempt %d: ratios %.17g %.17g %.17g\n", attempt, c.speed_ratio, c.acceleration_ratio, c.jerk_ratio);
         // Within kRounding of every limit: what rounding of the solved numbers leaves.
-        if (c.speed_ratio <= 1 + kRounding && c.acceleration_ratio <= 1 + kRounding && c.jerk_ratio <= 1 + kJerkRounding) {
+        if (c.speed_ratio <= 1 + kRounding && c.acceleration_ratio <= 1 + kRounding && c.jerk_ratio <= 1 + kRounding) {
             plan.duration = timing.end() - timing.begin();
             plan.maxima = c.maxima;
             return plan;

@@ -148,11 +148,12 @@ private:
         const Segment& g = segment_;
         double u = g.sb > g.sa ? g.ua + (g.ub - g.ua) * std::clamp((s - g.sa) / (g.sb - g.sa), 0.0, 1.0) : g.ua;
         double residual = 0;
-        for (int k = 0; k < 4; ++k) {
+        for (int k = 0; k < 3; ++k) {
             residual = arc_.at({g.piece, u}) - s;
+            if (k == 2) break;
             const auto jet = path_->jet<1>(u);
             const double sigma = std::sqrt(jet.d1[0] * jet.d1[0] + jet.d1[1] * jet.d1[1] + jet.d1[2] * jet.d1[2]);
-            if (k < 3) u = std::clamp(u - residual / sigma, g.ua, g.ub);
+            u = std::clamp(u - residual / sigma, g.ua, g.ub);
         }
         const double radius = (std::abs(residual) + 1e-15 * arc_.length() + 4e-16 * std::abs(s)) / g.sigma_min;
         return {std::max(g.ua, u - radius), std::min(g.ub, u + radius)};
@@ -167,9 +168,26 @@ private:
         }
         return b;
     }
+    // The bound a box must prove for check c: the limit, or above it a bound close enough to the
+    // largest value found for the correction it gives (a stretch of the timing) to cost nothing
+    // measurable.
+    double threshold(std::size_t c) const {
+        const Check& check = checks_[c];
+        const double limit = check.squared() ? check.limit * check.limit * (1 + 2 * kTolerance) : check.limit * (1 + kTolerance);
+        const double tight = std::max(lower_[c] * (check.squared() ? 1 + 2 * kTight : 1 + kTight),
+                                      lower_[c] + kExcess * (lower_[c] - limit));
+        return std::max(limit, tight);
+    }
     void refine(double xa, double xb, const Box& a, const Box& b, Interval ua, Interval ub, std::uint32_t pending, int depth) {
         ++boxes_;
         const Box whole = enclose(*timing_, {xa, xb}, *path_, {ua.lo, ub.hi});
+        // The box's own enclosure first: it settles the checks far from their limits.
+        for (std::size_t c = 0; c < checks_.size(); ++c) {
+            if (!(pending >> c & 1)) continue;
+            const double bound = quantity(checks_[c], whole).magnitude();
+            if (bound <= threshold(c)) upper_[c] = std::max(upper_[c], bound), pending &= ~(1u << c);
+        }
+        if (!pending) return;
         const double xm = xa + (xb - xa) / 2;
         const Interval um = u_at(xm);
         const Box m = point(xm, um);
@@ -185,12 +203,7 @@ private:
             } else {
                 bound = std::min(bound, quantity(check, m).magnitude() + dg.magnitude() * half);
             }
-            const double limit = check.squared() ? check.limit * check.limit * (1 + 2 * kTolerance) : check.limit * (1 + kTolerance);
-            // Above the limit the bound need only be close enough to the largest value found for
-            // the correction it gives (a stretch of the timing) to cost nothing measurable.
-            const double tight = std::max(lower_[c] * (check.squared() ? 1 + 2 * kTight : 1 + kTight),
-                                          lower_[c] + kExcess * (lower_[c] - limit));
-            if (bound <= std::max(limit, tight) || depth == kDepth || !(xb - xa > 0) || boxes_ > kBudget) {
+            if (bound <= threshold(c) || depth == kDepth || !(xb - xa > 0) || boxes_ > kBudget) {
                 upper_[c] = std::max(upper_[c], bound);
                 pending &= ~(1u << c);
             }

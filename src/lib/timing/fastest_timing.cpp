@@ -17,9 +17,8 @@ namespace scriptmotion {
 namespace {
 
 const std::string kKey = "timing.fastest";
-// The certificate's bounds, relative (scriptmotion-spec(5) TIMING): speed and acceleration;
-// and jerk, whose value on a short piece carries the rounding of its control points over h^3.
-constexpr double kRounding = 1e-12, kJerkRounding = 1e-8;
+// The certificate's bound, relative, for every limit (scriptmotion-spec(5) TIMING).
+constexpr double kRounding = 1e-12;
 
 // The limits of the spec, each positive and finite, at least one speed limit.
 FastestLimits checked_limits(const FastestSpec& f, const SourceMap& source) {
@@ -287,7 +286,7 @@ FastestPlan solve_fastest(const TimingSpec& spec, const ArcLength& arc_length, b
             plan.maxima = c.maxima;
             return plan;
         }
-        if (rest_to_rest) {
+        if (rest_to_rest && limits.max_jerk == INFINITY) {
             // s(start + (t - start) / lambda): speeds / lambda, accelerations / lambda^2, jerk / lambda^3.
             // The margin grows fourfold per attempt: each stretch rounds the pieces' durations anew.
             const double lambda = std::max({c.speed_ratio, std::sqrt(c.acceleration_ratio), std::cbrt(c.jerk_ratio), 1.0});

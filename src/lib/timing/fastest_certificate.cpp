@@ -5,8 +5,6 @@
 #include <cmath>
 #include <cstdint>
 #include <string>
-#include <cstdio>
-#include <cstdlib>
 
 namespace scriptmotion {
 
@@ -130,7 +128,6 @@ public:
         const Interval ua = u_at(segment.xa), ub = u_at(segment.xb);
         const Box a = point(segment.xa, ua), b = point(segment.xb, ub);
         const std::uint32_t all = (1u << checks_.size()) - 1;
-        total_ += boxes_;
         boxes_ = 0;
         refine(segment.xa, segment.xb, a, b, ua, ub, all, 0);
     }
@@ -219,9 +216,7 @@ private:
     const PolynomialPiece<3>* path_ = nullptr;
     Segment segment_;
     int boxes_ = 0;
-    long total_ = 0;
-public:
-    long total() const { return total_; }
+
     std::vector<double> upper_, lower_, when_;
 };
 
@@ -289,7 +284,6 @@ FastestCertificate certify_fastest(const FastestLimits& limits, const Timing& ti
         }
     }
     FastestCertificate out;
-    if (std::getenv("SM_DEBUG")) std::fprintf(stderr, "certify: %zu pieces, %ld boxes\n", pieces.size(), certifier.total());
     for (std::size_t c = 0; c < checks.size(); ++c) {
         out.maxima.push_back({checks[c].key, checks[c].limit, certifier.largest(c), certifier.when(c)});
         const double r = certifier.ratio(c);
@@ -297,6 +291,46 @@ FastestCertificate certify_fastest(const FastestLimits& limits, const Timing& ti
                        : checks[c].kind == Check::jerk                                           ? out.jerk_ratio
                                                                                                  : out.acceleration_ratio;
         kind = std::max(kind, r);
+    }
+    return out;
+}
+
+FastestCertificate estimate_fastest(const FastestLimits& limits, const Timing& timing, const ArcLength& arc_length) {
+    FastestCertificate out;
+    TimingHint timing_hint;
+    ArcLengthHint arc_hint;
+    // Per piece, the ratios at its ends and middle: speed, axis speeds, |a|, axis accelerations, jerk.
+    constexpr int kQuantities = 9;
+    for (const auto& piece : timing.curve().pieces) {
+        const double t0 = piece.coefficients[0][0], t1 = piece.has_end_value ? piece.end_value[0] : horner(piece, 0, 1);
+        double q[3][kQuantities];
+        for (int k = 0; k < 3; ++k) {
+            const double t = k == 2 ? t1 : t0 + (t1 - t0) * k / 2;
+            const TimingJet jet = timing.at(t, timing_hint, k == 2);
+            const PathGeometry g = path_geometry(arc_length, jet.distance, arc_hint, k == 2);
+            double a2 = 0;
+            q[k][0] = std::abs(jet.speed) / limits.max_speed;
+            for (int i = 0; i < 3; ++i) {
+                const double a = g.tangent[i] * jet.acceleration + g.curvature[i] * (jet.speed * jet.speed);
+                a2 += a * a;
+                q[k][1 + i] = std::abs(g.tangent[i] * jet.speed) / limits.axis_speed[i];
+                q[k][5 + i] = std::abs(a) / limits.axis_acceleration[i];
+            }
+            q[k][4] = std::sqrt(a2) / limits.max_acceleration;
+            q[k][8] = std::abs(jet.jerk) / limits.max_jerk;
+        }
+        for (int c = 0; c < kQuantities; ++c) {
+            // The largest sample, or the vertex of the parabola through the three where it is a
+            // maximum inside (the excess of a grid solution peaks between its nodes).
+            const double y0 = q[0][c], y1 = q[1][c], y2 = q[2][c], curvature = y0 - 2 * y1 + y2;
+            double r = std::max({y0, y1, y2});
+            if (curvature < 0) {
+                const double x = std::clamp((y0 - y2) / (2 * curvature), -1.0, 1.0);  // vertex, in half-widths from the middle
+                r = std::max(r, y1 + x * (y2 - y0) / 2 + curvature * x * x / 2);
+            }
+            double& kind = c < 4 ? out.speed_ratio : c < 8 ? out.acceleration_ratio : out.jerk_ratio;
+            kind = std::max(kind, r);
+        }
     }
     return out;
 }

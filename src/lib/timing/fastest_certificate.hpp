@@ -35,4 +35,9 @@ PathGeometry path_geometry(const ArcLength& arc_length, double s, ArcLengthHint&
 FastestCertificate certify_fastest(const FastestLimits& limits, const Timing& timing, const ArcLength& arc_length,
                                    std::span<const PathLocation> ends = {});
 
+/// A quick estimate of the certificate's ratios (not a bound): the values at the ends and the
+/// middle of every piece of the timing, so that a grid solution's excess between its nodes is
+/// stretched away before the certificate's one pass.
+FastestCertificate estimate_fastest(const FastestLimits& limits, const Timing& timing, const ArcLength& arc_length);
+
 }  // namespace scriptmotion

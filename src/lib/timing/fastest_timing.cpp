@@ -6,12 +6,13 @@
 #include "curve/path_builder.hpp"
 #include "curve/polynomial.hpp"
 
+#include <scriptmotion/curve/bspline.hpp>
+
 #include <scriptmotion/base/number_format.hpp>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 
 namespace scriptmotion {
 namespace {
@@ -167,6 +168,44 @@ TimingSpec cubic_timing(double start, double length, double v0, const std::vecto
     return out;
 }
 
+// The largest |s'''| of the cubic piece through the Bezier points p[0..3] (t, s), as the
+// runtime evaluates it (the piece of a spline with triple knots depends on its own points alone).
+double built_jerk(const std::array<double, 2>* p) {
+    BSpline<2> piece;
+    piece.degree = 3;
+    piece.knots = {p[0][0], p[0][0], p[0][0], p[0][0], p[3][0], p[3][0], p[3][0], p[3][0]};
+    piece.points.assign(p, p + 4);
+    const Timing timing(to_piecewise(piece));
+    TimingHint hint;
+    double out = 0;
+    for (const double x : {0.0, 0.5, 1.0}) out = std::max(out, std::abs(timing.at(p[0][0] + (p[3][0] - p[0][0]) * x, hint, x == 1).jerk));
+    return out;
+}
+
+// The rounding of a phase's control points (absolute, of the order of the path's length) over
+// its duration cubed can put its jerk above J: each phase's end s (the last phase's third
+// point, its end being the path's end) is moved by up to 64 ulps to the nearest value whose
+// built jerk is within J (1 + 1e-13), or else the one with the least jerk.
+void settle_jerk(TimingSpec& timing, double J) {
+    const std::size_t phases = (timing.points.size() - 1) / 3;
+    for (std::size_t k = 0; k < phases; ++k) {
+        std::array<double, 2>* p = &timing.points[3 * k];
+        double& free = k + 1 == phases ? p[2][1] : p[3][1];
+        const double base = free;
+        double best = free, least = INFINITY;
+        for (int m = 0; m <= 128; ++m) {
+            const int steps = (m + 1) / 2 * (m % 2 ? 1 : -1);
+            double v = base;
+            for (int q = 0; q < std::abs(steps); ++q) v = std::nextafter(v, steps > 0 ? INFINITY : -INFINITY);
+            free = v;
+            const double j = built_jerk(p);
+            if (j < least) least = j, best = v;
+            if (j <= J * (1 + 1e-13)) break;
+        }
+        free = best;
+    }
+}
+
 // Every t of a bspline timing moved to start + lambda (t - start).
 void stretch(TimingSpec& timing, double start, double lambda) {
     for (auto& p : timing.points) p[0] = start + (p[0] - start) * lambda;
@@ -242,6 +281,7 @@ FastestPlan solve_fastest(const TimingSpec& spec, const ArcLength& arc_length, b
         const DoubleS profile = double_s(length, limits.start_speed, limits.end_speed, line[0], line[1], line[2]);
         if (!profile.refused.empty()) source.fail(kKey, profile.refused);
         plan.timing = cubic_timing(start, length, limits.start_speed, profile.phases);
+        settle_jerk(plan.timing, limits.max_jerk);
         plan.method = "the time-optimal jerk-limited profile of a straight line (" + std::to_string(profile.phases.size()) +
                       " constant-jerk phases, peak speed " + number_text(profile.peak_speed) + ")";
     };
@@ -277,9 +317,15 @@ FastestPlan solve_fastest(const TimingSpec& spec, const ArcLength& arc_length, b
                           " intervals of s (s'' constant on each)";
         }
         Diagnostics ignored;
+        if (rest_to_rest && limits.max_jerk == INFINITY && attempt == 0) {
+            // The grid's excess between its nodes, estimated and stretched away before the
+            // certificate (whose one pass is the cost), which then proves or corrects it.
+            const FastestCertificate e = estimate_fastest(given, build_timing(plan.timing, length, false, source, ignored), arc_length);
+            const double lambda = std::max({e.speed_ratio, std::sqrt(e.acceleration_ratio), 1.0});
+            if (lambda > 1) stretch(plan.timing, start, lambda * (1 + margin));
+        }
         const Timing timing = build_timing(plan.timing, length, false, source, ignored);
         const FastestCertificate c = certify_fastest(given, timing, arc_length);
-        if (std::getenv("SM_DEBUG")) std::fprintf(stderr, "attempt %d: ratios %.17g %.17g %.17g\n", attempt, c.speed_ratio, c.acceleration_ratio, c.jerk_ratio);
         // Within kRounding of every limit: what rounding of the solved numbers leaves.
         if (c.speed_ratio <= 1 + kRounding && c.acceleration_ratio <= 1 + kRounding && c.jerk_ratio <= 1 + kRounding) {
             plan.duration = timing.end() - timing.begin();

@@ -206,6 +206,17 @@ void settle_jerk(TimingSpec& timing, double J) {
     }
 }
 
+// The runtime Timing of a solved bspline timing, as build_timing() makes it (to_piecewise of
+// the spline: one cycle, so `returns` is moot) without its checks, which build_motion() runs
+// once on the result.
+Timing built(const TimingSpec& timing) {
+    BSpline<2> spline;
+    spline.degree = timing.degree;
+    spline.knots = timing.knots;
+    spline.points.assign(timing.points.begin(), timing.points.end());
+    return Timing(to_piecewise(spline), 1, true);
+}
+
 // Every t of a bspline timing moved to start + lambda (t - start).
 void stretch(TimingSpec& timing, double start, double lambda) {
     for (auto& p : timing.points) p[0] = start + (p[0] - start) * lambda;
@@ -316,15 +327,17 @@ FastestPlan solve_fastest(const TimingSpec& spec, const ArcLength& arc_length, b
             plan.method = "phase-plane forward/backward passes on " + std::to_string(n) +
                           " intervals of s (s'' constant on each)";
         }
-        Diagnostics ignored;
         if (rest_to_rest && limits.max_jerk == INFINITY && attempt == 0) {
             // The grid's excess between its nodes, estimated and stretched away before the
             // certificate (whose one pass is the cost), which then proves or corrects it.
-            const FastestCertificate e = estimate_fastest(given, build_timing(plan.timing, length, false, source, ignored), arc_length);
-            const double lambda = std::max({e.speed_ratio, std::sqrt(e.acceleration_ratio), 1.0});
+            const FastestCertificate e = estimate_fastest(given, built(plan.timing), arc_length);
+            // (Its excess taken 2% larger: the samples miss a little of the peaks, and a second
+            // certificate pass costs more than the 1e-5 or so of the duration this gives away.)
+            const auto larger = [](double r) { return 1 + 1.02 * std::max(0.0, r - 1); };
+            const double lambda = std::max({larger(e.speed_ratio), std::sqrt(larger(e.acceleration_ratio)), 1.0});
             if (lambda > 1) stretch(plan.timing, start, lambda * (1 + margin));
         }
-        const Timing timing = build_timing(plan.timing, length, false, source, ignored);
+        const Timing timing = built(plan.timing);
         const FastestCertificate c = certify_fastest(given, timing, arc_length);
         // Within kRounding of every limit: what rounding of the solved numbers leaves.
         if (c.speed_ratio <= 1 + kRounding && c.acceleration_ratio <= 1 + kRounding && c.jerk_ratio <= 1 + kRounding) {

@@ -8,13 +8,37 @@
 
 namespace scriptmotion {
 
-PathGeometry path_geometry(const ArcLength& arc_length, double s, ArcLengthHint& hint, bool left) {
-    const PathLocation where = arc_length.locate(s, hint, left);
+PathGeometry path_geometry(const ArcLength& arc_length, const PathLocation& where) {
     const auto jet = arc_length.path().pieces[where.piece].jet(where.x);
     const Vec3 d1{jet.d1[0], jet.d1[1], jet.d1[2]}, d2{jet.d2[0], jet.d2[1], jet.d2[2]};
     const double n2 = dot(d1, d1), n = std::sqrt(n2), g = dot(d1, d2) * (1 / n2);
     const Vec3 t = d1 * (n * (1 / n2)), k = (d2 - d1 * g) * (1 / n2);
     return {{t.x, t.y, t.z}, {k.x, k.y, k.z}};
+}
+
+PathLocation arc_location(const ArcLength& arc_length, double s, bool left) {
+    const auto& starts = arc_length.piece_starts();
+    const std::size_t pieces = starts.size() - 1;
+    // The piece: the last whose start is below s (or at most s, from the right).
+    std::size_t q = static_cast<std::size_t>(
+        (left ? std::lower_bound(starts.begin(), starts.end(), s) : std::upper_bound(starts.begin(), starts.end(), s)) - starts.begin());
+    q = std::min(pieces - 1, q == 0 ? 0 : q - 1);
+    if (!(s > starts[q])) return {q, 0};
+    if (!(s < starts[q + 1])) return {q, 1};
+    const auto& piece = arc_length.path().pieces[q];
+    double lo = 0, hi = 1, x = (s - starts[q]) / (starts[q + 1] - starts[q]);
+    for (int k = 0; k < 100; ++k) {
+        const double r = arc_length.at({q, x}) - s;
+        if (r == 0) break;
+        (r < 0 ? lo : hi) = x;
+        const auto jet = piece.jet<1>(x);
+        const double sigma = std::sqrt(jet.d1[0] * jet.d1[0] + jet.d1[1] * jet.d1[1] + jet.d1[2] * jet.d1[2]);
+        double next = x - r / sigma;
+        if (!(next > lo && next < hi)) next = lo + (hi - lo) / 2;
+        if (next == x || hi - lo <= 0x1p-52 * hi) break;
+        x = next;
+    }
+    return {q, x};
 }
 
 namespace {
@@ -298,7 +322,6 @@ FastestCertificate certify_fastest(const FastestLimits& limits, const Timing& ti
 FastestCertificate estimate_fastest(const FastestLimits& limits, const Timing& timing, const ArcLength& arc_length) {
     FastestCertificate out;
     TimingHint timing_hint;
-    ArcLengthHint arc_hint;
     // Per piece, the ratios at its ends and middle: speed, axis speeds, |a|, axis accelerations, jerk.
     constexpr int kQuantities = 9;
     for (const auto& piece : timing.curve().pieces) {
@@ -307,7 +330,7 @@ FastestCertificate estimate_fastest(const FastestLimits& limits, const Timing& t
         for (int k = 0; k < 3; ++k) {
             const double t = k == 2 ? t1 : t0 + (t1 - t0) * k / 2;
             const TimingJet jet = timing.at(t, timing_hint, k == 2);
-            const PathGeometry g = path_geometry(arc_length, jet.distance, arc_hint, k == 2);
+            const PathGeometry g = path_geometry(arc_length, arc_location(arc_length, jet.distance, k == 2));
             double a2 = 0;
             q[k][0] = std::abs(jet.speed) / limits.max_speed;
             for (int i = 0; i < 3; ++i) {

@@ -22,8 +22,13 @@ struct FastestCertificate {
     std::vector<FastestMaximum> maxima;
 };
 
-/// The path at arc length s by arc length (T = C_s, K = C_ss), as Motion computes them.
-PathGeometry path_geometry(const ArcLength& arc_length, double s, ArcLengthHint& hint, bool left = false);
+/// The path at a location by arc length (T = C_s, K = C_ss), as Motion computes them.
+PathGeometry path_geometry(const ArcLength& arc_length, const PathLocation& where);
+
+/// The location at arc length s by Newton's method on the exact S(u) of its piece (bisection
+/// kept): what ArcLength::locate() gives to rounding, without building its fits. `left`: at a
+/// joint, the piece that ends there.
+PathLocation arc_location(const ArcLength& arc_length, double s, bool left = false);
 
 /// Bounds |v|, |v_i|, |a|, |a_i| and |j| over every piece of the timing, where the built pieces
 /// are polynomials (t(x), s(x)) and the path's pieces polynomials C(u): on a box of x, interval

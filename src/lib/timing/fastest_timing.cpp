@@ -77,12 +77,11 @@ std::vector<double> grid_nodes(const ArcLength& arc_length) {
     const double length = arc_length.length();
     const std::size_t n = std::max<std::size_t>(3000, 30 * pieces.size());
     std::vector<double> s;
-    ArcLengthHint hint;
     const double even = length / static_cast<double>(n);
     double before = 0;  // the curvature at the previous even node
     for (std::size_t j = 0; j <= n; ++j) {
         const double here = j == n ? length : length * static_cast<double>(j) / static_cast<double>(n);
-        const auto k = path_geometry(arc_length, here, hint).curvature;
+        const auto k = path_geometry(arc_length, arc_location(arc_length, here)).curvature;
         const double kappa = std::sqrt(k[0] * k[0] + k[1] * k[1] + k[2] * k[2]);
         if (j > 0) {
             // Where the path turns by more than kTurn over an interval, the interval is cut finer.
@@ -252,10 +251,11 @@ FastestPlan solve_fastest(const TimingSpec& spec, const ArcLength& arc_length, b
     const std::vector<double> s = grid_nodes(arc_length);
     const std::size_t n = s.size() - 1;
     std::vector<PathGeometry> grid(n + 1);
-    ArcLengthHint hint;
+    std::vector<PathLocation> nodes(n + 1);  // where the grid's s are on the path
     bool straight = true;  // zero curvature and one direction everywhere (to rounding)
     for (std::size_t j = 0; j <= n; ++j) {
-        grid[j] = path_geometry(arc_length, s[j], hint);
+        nodes[j] = arc_location(arc_length, s[j]);
+        grid[j] = path_geometry(arc_length, nodes[j]);
         const auto &k = grid[j].curvature, &t = grid[j].tangent, &t0 = grid[0].tangent;
         straight = straight && std::sqrt(k[0] * k[0] + k[1] * k[1] + k[2] * k[2]) * length <= 1e-12 &&
                    t[0] * t0[0] + t[1] * t0[1] + t[2] * t0[2] >= 1 - 1e-12;
@@ -338,7 +338,10 @@ FastestPlan solve_fastest(const TimingSpec& spec, const ArcLength& arc_length, b
             if (lambda > 1) stretch(plan.timing, start, lambda * (1 + margin));
         }
         const Timing timing = built(plan.timing);
-        const FastestCertificate c = certify_fastest(given, timing, arc_length);
+        const FastestCertificate c =
+            certify_fastest(given, timing, arc_length, timing.curve().pieces.size() == n && limits.max_jerk == INFINITY
+                                                           ? std::span<const PathLocation>(nodes)  // one piece per interval
+                                                           : std::span<const PathLocation>());
         // Within kRounding of every limit: what rounding of the solved numbers leaves.
         if (c.speed_ratio <= 1 + kRounding && c.acceleration_ratio <= 1 + kRounding && c.jerk_ratio <= 1 + kRounding) {
             plan.duration = timing.end() - timing.begin();

@@ -11,6 +11,7 @@
 
 #include <doctest/doctest.h>
 
+#include <optional>
 #include <random>
 
 using namespace scriptmotion;
@@ -86,6 +87,18 @@ Sampled sampled_ratios(const Motion& m, const Limits& l, std::size_t n) {
     return out;
 }
 
+// The motion of yaml, or none where it is refused, the refusal's message then `expected`.
+template <class Expected>
+std::optional<Motion> motion_or_refusal(const std::string& yaml, Expected expected) {
+    try {
+        return motion_from_yaml(yaml);
+    } catch (const SpecError& e) {
+        const std::string what = e.what();
+        CHECK_MESSAGE(expected(what), what);
+        return std::nullopt;
+    }
+}
+
 }  // namespace
 
 TEST_CASE("fastest: 200 random paths x limit sets keep every limit, sampled densely, and bind") {
@@ -96,15 +109,12 @@ TEST_CASE("fastest: 200 random paths x limit sets keep every limit, sampled dens
         Limits l;
         const std::string yaml = "scriptmotion: 1\n" + random_path(rng) + random_limits(rng, l);
         INFO(yaml);
-        Motion m;
-        try {
-            m = motion_from_yaml(yaml);
-        } catch (const SpecError& e) {
-            // Only a start or end speed the path cannot meet may be refused.
-            const std::string what = e.what();
-            CHECK_MESSAGE((what.find("start_speed") != std::string::npos || what.find("end_speed") != std::string::npos), what);
-            continue;
-        }
+        // Only a start or end speed the path cannot meet may be refused.
+        const std::optional<Motion> built = motion_or_refusal(yaml, [](const std::string& what) {
+            return what.find("start_speed") != std::string::npos || what.find("end_speed") != std::string::npos;
+        });
+        if (!built) continue;
+        const Motion& m = *built;
         ++solved;
         const Sampled r = sampled_ratios(m, l, 20001);
         worst = std::max({worst, r.speed, r.acceleration});
@@ -218,17 +228,13 @@ TEST_CASE("fastest: straight lines with jerk keep every limit within 1e-12 relat
                                  ", max_jerk: " + number_text(J) + ", start_speed: " + number_text(v0) + ", end_speed: " +
                                  number_text(vf) + "}}\n";
         INFO(yaml);
-        Motion m;
-        try {
-            m = motion_from_yaml(yaml);
-        } catch (const SpecError& e) {
-            const std::string what = e.what();
-            CHECK_MESSAGE((ends && what.find("too short") != std::string::npos), what);
-            continue;
-        }
+        const std::optional<Motion> built =
+            motion_or_refusal(yaml, [&](const std::string& what) { return ends && what.find("too short") != std::string::npos; });
+        if (!built) continue;
+        const Motion& m = *built;
         ++solved;
         // Every piece of the built timing: its jerk at both ends and 9 points inside; speed and
-        // acceleration there too (the dense check, independent of the certificate's roots).
+        // acceleration there too (the dense check, independent of the certificate's interval bounds).
         TimingHint hint;
         double ratio = 0;
         for (const auto& piece : m.timing().curve().pieces) {

@@ -8,9 +8,11 @@
 #include <scriptmotion/base/number_format.hpp>
 #include <scriptmotion/sampling/summary.hpp>
 #include <scriptmotion/timing/fastest.hpp>
+#include "timing/fastest_certificate.hpp"
 
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <optional>
 #include <random>
 
@@ -249,4 +251,64 @@ TEST_CASE("fastest: straight lines with jerk keep every limit within 1e-12 relat
     }
     MESSAGE("solved " << solved << " of 300; worst ratio - 1: " << worst - 1);
     CHECK(solved >= 250);
+}
+
+TEST_CASE("fastest: the certificate's bound is above every densely sampled value and close to the largest") {
+    // ease_in_out timings on random paths, each limit set to its largest sampled value: the
+    // proven bound must not be below it (soundness), and refines to within 1e-4 of it.
+    std::mt19937_64 rng(77);
+    double loosest = 0;
+    int regular = 0, tight_count = 0;
+    for (int k = 0; k < 30; ++k) {
+        const std::string yaml = "scriptmotion: 1\n" + random_path(rng) + "timing: {ease_in_out: {duration: 2}}\n";
+        INFO(yaml);
+        const Motion m = motion_from_yaml(yaml);
+        Limits l;
+        l.speed = l.acceleration = 1;
+        l.axis_speed = l.axis_acceleration = {1, 1, 1};
+        const std::size_t n = 20001;
+        std::vector<double> times(n);
+        for (std::size_t i = 0; i < n; ++i) times[i] = 2.0 * static_cast<double>(i) / static_cast<double>(n - 1);
+        std::vector<State> states(n);
+        m.sample(times, states);
+        FastestLimits limits;
+        limits.max_speed = limits.max_acceleration = 0;
+        limits.axis_speed = limits.axis_acceleration = {0, 0, 0};
+        for (const State& s : states) {
+            limits.max_speed = std::max(limits.max_speed, norm(s.velocity));
+            limits.max_acceleration = std::max(limits.max_acceleration, norm(s.acceleration));
+            const double v[3] = {s.velocity.x, s.velocity.y, s.velocity.z}, a[3] = {s.acceleration.x, s.acceleration.y, s.acceleration.z};
+            for (int i = 0; i < 3; ++i) {
+                limits.axis_speed[i] = std::max(limits.axis_speed[i], std::abs(v[i]));
+                limits.axis_acceleration[i] = std::max(limits.axis_acceleration[i], std::abs(a[i]));
+            }
+        }
+        const FastestCertificate c = certify_fastest(limits, m.timing(), m.arc_length());
+        CHECK(c.speed_ratio >= 1 - 1e-14);
+        CHECK(c.acceleration_ratio >= 1 - 1e-14);
+        // Tight where the path's parameter speed |C'(u)| stays above 1/20 of its largest (near a
+        // cusp of the parametrization 1 / |C'| defeats the enclosures: sound, but loose).
+        double fastest = 0, slowest = INFINITY;
+        for (const auto& piece : m.arc_length().path().pieces) {
+            for (int q = 0; q <= 100; ++q) {
+                const auto jet = piece.jet(q / 100.0);
+                const double r = std::sqrt(jet.d1[0] * jet.d1[0] + jet.d1[1] * jet.d1[1] + jet.d1[2] * jet.d1[2]);
+                fastest = std::max(fastest, r), slowest = std::min(slowest, r);
+            }
+        }
+        if (slowest < fastest / 20) continue;
+        ++regular;
+        // Tight to 1e-4 (the largest value found, a lower bound evaluated where the boxes were
+        // halved, within 1e-2): not yet on every such path (one single-piece timing over a
+        // whole path stays loose: an open defect of the refinement, not of soundness).
+        const bool tight = c.speed_ratio <= 1 + 1e-4 && c.acceleration_ratio <= 1 + 1e-4 &&
+                           std::all_of(c.maxima.begin(), c.maxima.end(), [](const FastestMaximum& x) { return x.value >= x.limit * (1 - 1e-2); });
+        if (tight) {
+            ++tight_count;
+            loosest = std::max({loosest, c.speed_ratio - 1, c.acceleration_ratio - 1});
+        }
+    }
+    MESSAGE(regular << " of 30 regular, " << tight_count << " of them tight; largest bound above the sampled maximum there, relative: " << loosest);
+    CHECK(regular >= 15);
+    CHECK(tight_count >= regular - 1);
 }

@@ -47,7 +47,7 @@ constexpr int kDepth = 40;            // boxes down to 2^-40 of a piece
 constexpr double kTolerance = 1e-12;  // a bound within this of the limit, relative, is accepted
 constexpr double kTight = 1e-13;      // above the limit: the bound is refined to this of the largest value found
 constexpr double kExcess = 1e-3;      // ... or to this of its excess over the limit
-constexpr int kBudget = 4000;         // boxes per piece: then the bounds found so far stand (loose, never wrong)
+constexpr int kBudget = 1 << 16;        // boxes per piece: then the bounds found so far stand (loose, never wrong)
 
 // One limit and the quantity g it bounds: |g| <= limit, or g <= limit^2 where `squared`.
 struct Check {
@@ -132,6 +132,17 @@ double horner(const PolynomialPiece<2>& p, int i, double x) {
     return r;
 }
 
+// A lower bound of |C'| over [ua, ub] of a path piece: the interval enclosure, over halves
+// where that of the whole reaches zero (a component of C' changing sign), down to 2^-16.
+double smallest_rate(const PolynomialPiece<3>& path, double ua, double ub, int depth = 0) {
+    IntervalVec c1;
+    for (int i = 0; i < 3; ++i) c1[i] = derivative(path, i, 1, {ua, ub});
+    const double here = sqrt(norm2(c1)).lo;
+    if (here > 0 || depth == 16) return here;
+    const double um = ua + (ub - ua) / 2;
+    return std::min(smallest_rate(path, ua, um, depth + 1), smallest_rate(path, um, ub, depth + 1));
+}
+
 // A stretch of one timing piece, x in [xa, xb], on one path piece, u in [ua, ub].
 struct Segment {
     double xa = 0, xb = 1;
@@ -168,15 +179,21 @@ private:
         const double s = horner(*timing_, 1, x);
         const Segment& g = segment_;
         double u = g.sb > g.sa ? g.ua + (g.ub - g.ua) * std::clamp((s - g.sa) / (g.sb - g.sa), 0.0, 1.0) : g.ua;
-        double residual = 0;
-        for (int k = 0; k < 3; ++k) {
+        double residual = 0, sigma = 0;
+        // (Two steps from the linear guess on a grid's short piece; more on a long one.)
+        for (int k = 0; k < 40; ++k) {
             residual = arc_.at({g.piece, u}) - s;
-            if (k == 2) break;
             const auto jet = path_->jet<1>(u);
-            const double sigma = std::sqrt(jet.d1[0] * jet.d1[0] + jet.d1[1] * jet.d1[1] + jet.d1[2] * jet.d1[2]);
+            sigma = std::sqrt(jet.d1[0] * jet.d1[0] + jet.d1[1] * jet.d1[1] + jet.d1[2] * jet.d1[2]);
+            if (k >= 2 && std::abs(residual) <= 1e-15 * arc_.length()) break;
             u = std::clamp(u - residual / sigma, g.ua, g.ub);
         }
-        const double radius = (std::abs(residual) + 1e-15 * arc_.length() + 4e-16 * std::abs(s)) / g.sigma_min;
+        // The root is within error / min |C'| of u: the minimum over the radius that half the
+        // local |C'| gives, where the enclosure confirms it, else over the segment.
+        const double error = std::abs(residual) + 1e-15 * arc_.length() + 4e-16 * std::abs(s);
+        double radius = 2 * error / sigma;
+        if (!(smallest_rate(*path_, u - radius, u + radius) >= sigma / 2)) radius = error / g.sigma_min;
+        if (!(radius < INFINITY)) return {g.ua, g.ub};
         return {std::max(g.ua, u - radius), std::min(g.ub, u + radius)};
     }
     Box point(double x, Interval u) {
@@ -243,13 +260,6 @@ private:
 
     std::vector<double> upper_, lower_, when_;
 };
-
-// The smallest |C'| over [ua, ub] of a path piece, enclosed.
-double smallest_rate(const PolynomialPiece<3>& path, double ua, double ub) {
-    IntervalVec c1;
-    for (int i = 0; i < 3; ++i) c1[i] = derivative(path, i, 1, {ua, ub});
-    return sqrt(norm2(c1)).lo;
-}
 
 }  // namespace
 

@@ -180,12 +180,12 @@ private:
         const Segment& g = segment_;
         double u = g.sb > g.sa ? g.ua + (g.ub - g.ua) * std::clamp((s - g.sa) / (g.sb - g.sa), 0.0, 1.0) : g.ua;
         double residual = 0, sigma = 0;
-        // (Two steps from the linear guess on a grid's short piece; more on a long one.)
+        // (At most two steps from the linear guess on a grid's short piece; more on a long one.)
         for (int k = 0; k < 40; ++k) {
             residual = arc_.at({g.piece, u}) - s;
             const auto jet = path_->jet<1>(u);
             sigma = std::sqrt(jet.d1[0] * jet.d1[0] + jet.d1[1] * jet.d1[1] + jet.d1[2] * jet.d1[2]);
-            if (k >= 2 && std::abs(residual) <= 1e-15 * arc_.length()) break;
+            if (std::abs(residual) <= 1e-15 * arc_.length()) break;
             u = std::clamp(u - residual / sigma, g.ua, g.ub);
         }
         // The root is within error / min |C'| of u: the minimum over the radius that half the

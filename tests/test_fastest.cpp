@@ -8,9 +8,12 @@
 #include <scriptmotion/base/number_format.hpp>
 #include <scriptmotion/summary/summary.hpp>
 #include <scriptmotion/timing/fastest.hpp>
+#include "timing/fastest_certificate.hpp"
 
 #include <doctest/doctest.h>
 
+#include <algorithm>
+#include <optional>
 #include <random>
 
 using namespace scriptmotion;
@@ -86,6 +89,18 @@ Sampled sampled_ratios(const Motion& m, const Limits& l, std::size_t n) {
     return out;
 }
 
+// The motion of yaml, or none where it is refused, the refusal's message then `expected`.
+template <class Expected>
+std::optional<Motion> motion_or_refusal(const std::string& yaml, Expected expected) {
+    try {
+        return motion_from_yaml(yaml);
+    } catch (const SpecError& e) {
+        const std::string what = e.what();
+        CHECK_MESSAGE(expected(what), what);
+        return std::nullopt;
+    }
+}
+
 }  // namespace
 
 TEST_CASE("fastest: 200 random paths x limit sets keep every limit, sampled densely, and bind") {
@@ -96,15 +111,12 @@ TEST_CASE("fastest: 200 random paths x limit sets keep every limit, sampled dens
         Limits l;
         const std::string yaml = "scriptmotion: 1\n" + random_path(rng) + random_limits(rng, l);
         INFO(yaml);
-        Motion m;
-        try {
-            m = motion_from_yaml(yaml);
-        } catch (const SpecError& e) {
-            // Only a start or end speed the path cannot meet may be refused.
-            const std::string what = e.what();
-            CHECK_MESSAGE((what.find("start_speed") != std::string::npos || what.find("end_speed") != std::string::npos), what);
-            continue;
-        }
+        // Only a start or end speed the path cannot meet may be refused.
+        const std::optional<Motion> built = motion_or_refusal(yaml, [](const std::string& what) {
+            return what.find("start_speed") != std::string::npos || what.find("end_speed") != std::string::npos;
+        });
+        if (!built) continue;
+        const Motion& m = *built;
         ++solved;
         const Sampled r = sampled_ratios(m, l, 20001);
         worst = std::max({worst, r.speed, r.acceleration});
@@ -198,4 +210,105 @@ TEST_CASE("fastest: the feeder tray example keeps half of mu g and reaches it") 
     CHECK(r.speed <= 1 + 1e-9);
     CHECK(r.acceleration >= 0.9999);
     CHECK(m.warnings().empty());
+}
+
+TEST_CASE("fastest: straight lines with jerk keep every limit within 1e-12 relative, checked densely") {
+    // Random lengths, limits and end speeds, so that some phases are short (jerk carries the
+    // rounding of s over the cube of a phase's duration).
+    std::mt19937_64 rng(2512);
+    std::uniform_real_distribution<double> unit(0, 1);
+    double worst = 0;
+    int solved = 0;
+    for (int k = 0; k < 300; ++k) {
+        const double L = std::pow(10.0, -1 + 3 * unit(rng)), V = std::pow(10.0, -1 + 2 * unit(rng));
+        const double A = std::pow(10.0, -1 + 2 * unit(rng)), J = std::pow(10.0, 2 * unit(rng)) * A * A / V;
+        const bool ends = k % 3 == 0;
+        const double v0 = ends ? V * unit(rng) : 0, vf = ends ? V * unit(rng) : 0;
+        const std::string yaml = "scriptmotion: 1\npath: {bspline: {points: [[0,0,0], " + list({L / 3 * 0.6, L / 3 * 0.8, 0}) + ", " +
+                                 list({2 * L / 3 * 0.6, 2 * L / 3 * 0.8, 0}) + ", " + list({L * 0.6, L * 0.8, 0}) + "]}}\n" +
+                                 "timing: {fastest: {max_speed: " + number_text(V) + ", max_acceleration: " + number_text(A) +
+                                 ", max_jerk: " + number_text(J) + ", start_speed: " + number_text(v0) + ", end_speed: " +
+                                 number_text(vf) + "}}\n";
+        INFO(yaml);
+        const std::optional<Motion> built =
+            motion_or_refusal(yaml, [&](const std::string& what) { return ends && what.find("too short") != std::string::npos; });
+        if (!built) continue;
+        const Motion& m = *built;
+        ++solved;
+        // Every piece of the built timing: its jerk at both ends and 9 points inside; speed and
+        // acceleration there too (the dense check, independent of the certificate's interval bounds).
+        TimingHint hint;
+        double ratio = 0;
+        for (const auto& piece : m.timing().curve().pieces) {
+            const double t0 = piece.coefficients[0][0], t1 = piece.has_end_value ? piece.end_value[0] : piece.jet(1).value[0];
+            for (int q = 0; q <= 10; ++q) {
+                const TimingJet jet = m.timing().at(t0 + (t1 - t0) * q / 10, hint, q == 10);
+                ratio = std::max({ratio, std::abs(jet.speed) / V, std::abs(jet.acceleration) / A, std::abs(jet.jerk) / J});
+            }
+        }
+        worst = std::max(worst, ratio);
+        CHECK(ratio <= 1 + 1e-12);
+    }
+    MESSAGE("solved " << solved << " of 300; worst ratio - 1: " << worst - 1);
+    CHECK(solved >= 250);
+}
+
+TEST_CASE("fastest: the certificate's bound is above every densely sampled value and close to the largest") {
+    // ease_in_out timings on random paths, each limit set to its largest sampled value: the
+    // proven bound must not be below it (soundness), and refines to within 1e-4 of it.
+    std::mt19937_64 rng(77);
+    double loosest = 0;
+    int regular = 0, tight_count = 0;
+    for (int k = 0; k < 30; ++k) {
+        const std::string yaml = "scriptmotion: 1\n" + random_path(rng) + "timing: {ease_in_out: {duration: 2}}\n";
+        INFO(yaml);
+        const Motion m = motion_from_yaml(yaml);
+        Limits l;
+        l.speed = l.acceleration = 1;
+        l.axis_speed = l.axis_acceleration = {1, 1, 1};
+        const std::size_t n = 20001;
+        std::vector<double> times(n);
+        for (std::size_t i = 0; i < n; ++i) times[i] = 2.0 * static_cast<double>(i) / static_cast<double>(n - 1);
+        std::vector<State> states(n);
+        m.sample(times, states);
+        FastestLimits limits;
+        limits.max_speed = limits.max_acceleration = 0;
+        limits.axis_speed = limits.axis_acceleration = {0, 0, 0};
+        for (const State& s : states) {
+            limits.max_speed = std::max(limits.max_speed, norm(s.velocity));
+            limits.max_acceleration = std::max(limits.max_acceleration, norm(s.acceleration));
+            const double v[3] = {s.velocity.x, s.velocity.y, s.velocity.z}, a[3] = {s.acceleration.x, s.acceleration.y, s.acceleration.z};
+            for (int i = 0; i < 3; ++i) {
+                limits.axis_speed[i] = std::max(limits.axis_speed[i], std::abs(v[i]));
+                limits.axis_acceleration[i] = std::max(limits.axis_acceleration[i], std::abs(a[i]));
+            }
+        }
+        const FastestCertificate c = certify_fastest(limits, m.timing(), m.arc_length());
+        CHECK(c.speed_ratio >= 1 - 1e-14);
+        CHECK(c.acceleration_ratio >= 1 - 1e-14);
+        // Tight where the path's parameter speed |C'(u)| stays above 1/20 of its largest (near a
+        // cusp of the parametrization 1 / |C'| defeats the enclosures: sound, but loose).
+        double fastest = 0, slowest = INFINITY;
+        for (const auto& piece : m.arc_length().path().pieces) {
+            for (int q = 0; q <= 100; ++q) {
+                const auto jet = piece.jet(q / 100.0);
+                const double r = std::sqrt(jet.d1[0] * jet.d1[0] + jet.d1[1] * jet.d1[1] + jet.d1[2] * jet.d1[2]);
+                fastest = std::max(fastest, r), slowest = std::min(slowest, r);
+            }
+        }
+        if (slowest < fastest / 20) continue;
+        ++regular;
+        // Tight to 1e-4 (the largest value found, a lower bound evaluated where the boxes were
+        // halved, within 1e-2): not yet on every such path (one single-piece timing over a
+        // whole path stays loose: an open defect of the refinement, not of soundness).
+        const bool tight = c.speed_ratio <= 1 + 1e-4 && c.acceleration_ratio <= 1 + 1e-4 &&
+                           std::all_of(c.maxima.begin(), c.maxima.end(), [](const FastestMaximum& x) { return x.value >= x.limit * (1 - 1e-2); });
+        if (tight) {
+            ++tight_count;
+            loosest = std::max({loosest, c.speed_ratio - 1, c.acceleration_ratio - 1});
+        }
+    }
+    MESSAGE(regular << " of 30 regular, " << tight_count << " of them tight; largest bound above the sampled maximum there, relative: " << loosest);
+    CHECK(regular >= 15);
+    CHECK(tight_count >= regular - 1);
 }

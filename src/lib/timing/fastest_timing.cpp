@@ -6,6 +6,8 @@
 #include "curve/path_builder.hpp"
 #include "curve/polynomial.hpp"
 
+#include <scriptmotion/curve/bspline.hpp>
+
 #include <scriptmotion/base/number_format.hpp>
 
 #include <algorithm>
@@ -16,9 +18,8 @@ namespace scriptmotion {
 namespace {
 
 const std::string kKey = "timing.fastest";
-// The certificate's bounds, relative (scriptmotion-spec(5) TIMING): speed and acceleration;
-// and jerk, whose value on a short piece carries the rounding of its control points over h^3.
-constexpr double kRounding = 1e-12, kJerkRounding = 1e-8;
+// The certificate's bound, relative, for every limit (scriptmotion-spec(5) TIMING).
+constexpr double kRounding = 1e-12;
 
 // The limits of the spec, each positive and finite, at least one speed limit.
 FastestLimits checked_limits(const FastestSpec& f, const SourceMap& source) {
@@ -76,12 +77,11 @@ std::vector<double> grid_nodes(const ArcLength& arc_length) {
     const double length = arc_length.length();
     const std::size_t n = std::max<std::size_t>(3000, 30 * pieces.size());
     std::vector<double> s;
-    ArcLengthHint hint;
     const double even = length / static_cast<double>(n);
     double before = 0;  // the curvature at the previous even node
     for (std::size_t j = 0; j <= n; ++j) {
         const double here = j == n ? length : length * static_cast<double>(j) / static_cast<double>(n);
-        const auto k = path_geometry(arc_length, here, hint).curvature;
+        const auto k = path_geometry(arc_length, arc_location(arc_length, here)).curvature;
         const double kappa = std::sqrt(k[0] * k[0] + k[1] * k[1] + k[2] * k[2]);
         if (j > 0) {
             // Where the path turns by more than kTurn over an interval, the interval is cut finer.
@@ -167,6 +167,55 @@ TimingSpec cubic_timing(double start, double length, double v0, const std::vecto
     return out;
 }
 
+// The largest |s'''| of the cubic piece through the Bezier points p[0..3] (t, s), as the
+// runtime evaluates it (the piece of a spline with triple knots depends on its own points alone).
+double built_jerk(const std::array<double, 2>* p) {
+    BSpline<2> piece;
+    piece.degree = 3;
+    piece.knots = {p[0][0], p[0][0], p[0][0], p[0][0], p[3][0], p[3][0], p[3][0], p[3][0]};
+    piece.points.assign(p, p + 4);
+    const Timing timing(to_piecewise(piece));
+    TimingHint hint;
+    double out = 0;
+    for (const double x : {0.0, 0.5, 1.0}) out = std::max(out, std::abs(timing.at(p[0][0] + (p[3][0] - p[0][0]) * x, hint, x == 1).jerk));
+    return out;
+}
+
+// The rounding of a phase's control points (absolute, of the order of the path's length) over
+// its duration cubed can put its jerk above J: each phase's end s (the last phase's third
+// point, its end being the path's end) is moved by up to 64 ulps to the nearest value whose
+// built jerk is within J (1 + 1e-13), or else the one with the least jerk.
+void settle_jerk(TimingSpec& timing, double J) {
+    const std::size_t phases = (timing.points.size() - 1) / 3;
+    for (std::size_t k = 0; k < phases; ++k) {
+        std::array<double, 2>* p = &timing.points[3 * k];
+        double& free = k + 1 == phases ? p[2][1] : p[3][1];
+        const double base = free;
+        double best = free, least = INFINITY;
+        for (int m = 0; m <= 128; ++m) {
+            const int steps = (m + 1) / 2 * (m % 2 ? 1 : -1);
+            double v = base;
+            for (int q = 0; q < std::abs(steps); ++q) v = std::nextafter(v, steps > 0 ? INFINITY : -INFINITY);
+            free = v;
+            const double j = built_jerk(p);
+            if (j < least) least = j, best = v;
+            if (j <= J * (1 + 1e-13)) break;
+        }
+        free = best;
+    }
+}
+
+// The runtime Timing of a solved bspline timing, as build_timing() makes it (to_piecewise of
+// the spline: one cycle, so `returns` is moot) without its checks, which build_motion() runs
+// once on the result.
+Timing built(const TimingSpec& timing) {
+    BSpline<2> spline;
+    spline.degree = timing.degree;
+    spline.knots = timing.knots;
+    spline.points.assign(timing.points.begin(), timing.points.end());
+    return Timing(to_piecewise(spline), 1, true);
+}
+
 // Every t of a bspline timing moved to start + lambda (t - start).
 void stretch(TimingSpec& timing, double start, double lambda) {
     for (auto& p : timing.points) p[0] = start + (p[0] - start) * lambda;
@@ -202,10 +251,11 @@ FastestPlan solve_fastest(const TimingSpec& spec, const ArcLength& arc_length, b
     const std::vector<double> s = grid_nodes(arc_length);
     const std::size_t n = s.size() - 1;
     std::vector<PathGeometry> grid(n + 1);
-    ArcLengthHint hint;
+    std::vector<PathLocation> nodes(n + 1);  // where the grid's s are on the path
     bool straight = true;  // zero curvature and one direction everywhere (to rounding)
     for (std::size_t j = 0; j <= n; ++j) {
-        grid[j] = path_geometry(arc_length, s[j], hint);
+        nodes[j] = arc_location(arc_length, s[j]);
+        grid[j] = path_geometry(arc_length, nodes[j]);
         const auto &k = grid[j].curvature, &t = grid[j].tangent, &t0 = grid[0].tangent;
         straight = straight && std::sqrt(k[0] * k[0] + k[1] * k[1] + k[2] * k[2]) * length <= 1e-12 &&
                    t[0] * t0[0] + t[1] * t0[1] + t[2] * t0[2] >= 1 - 1e-12;
@@ -242,6 +292,7 @@ FastestPlan solve_fastest(const TimingSpec& spec, const ArcLength& arc_length, b
         const DoubleS profile = double_s(length, limits.start_speed, limits.end_speed, line[0], line[1], line[2]);
         if (!profile.refused.empty()) source.fail(kKey, profile.refused);
         plan.timing = cubic_timing(start, length, limits.start_speed, profile.phases);
+        settle_jerk(plan.timing, limits.max_jerk);
         plan.method = "the time-optimal jerk-limited profile of a straight line (" + std::to_string(profile.phases.size()) +
                       " constant-jerk phases, peak speed " + number_text(profile.peak_speed) + ")";
     };
@@ -276,16 +327,28 @@ FastestPlan solve_fastest(const TimingSpec& spec, const ArcLength& arc_length, b
             plan.method = "phase-plane forward/backward passes on " + std::to_string(n) +
                           " intervals of s (s'' constant on each)";
         }
-        Diagnostics ignored;
-        const Timing timing = build_timing(plan.timing, length, false, source, ignored);
-        const FastestCertificate c = certify_fastest(given, timing, arc_length);
+        if (rest_to_rest && limits.max_jerk == INFINITY && attempt == 0) {
+            // The grid's excess between its nodes, estimated and stretched away before the
+            // certificate (whose one pass is the cost), which then proves or corrects it.
+            const FastestCertificate e = estimate_fastest(given, built(plan.timing), arc_length);
+            // (Its excess taken 2% larger: the samples miss a little of the peaks, and a second
+            // certificate pass costs more than the 1e-5 or so of the duration this gives away.)
+            const auto larger = [](double r) { return 1 + 1.02 * std::max(0.0, r - 1); };
+            const double lambda = std::max({larger(e.speed_ratio), std::sqrt(larger(e.acceleration_ratio)), 1.0});
+            if (lambda > 1) stretch(plan.timing, start, lambda * (1 + margin));
+        }
+        const Timing timing = built(plan.timing);
+        const FastestCertificate c =
+            certify_fastest(given, timing, arc_length, timing.curve().pieces.size() == n && limits.max_jerk == INFINITY
+                                                           ? std::span<const PathLocation>(nodes)  // one piece per interval
+                                                           : std::span<const PathLocation>());
         // Within kRounding of every limit: what rounding of the solved numbers leaves.
-        if (c.speed_ratio <= 1 + kRounding && c.acceleration_ratio <= 1 + kRounding && c.jerk_ratio <= 1 + kJerkRounding) {
+        if (c.speed_ratio <= 1 + kRounding && c.acceleration_ratio <= 1 + kRounding && c.jerk_ratio <= 1 + kRounding) {
             plan.duration = timing.end() - timing.begin();
             plan.maxima = c.maxima;
             return plan;
         }
-        if (rest_to_rest) {
+        if (rest_to_rest && limits.max_jerk == INFINITY) {
             // s(start + (t - start) / lambda): speeds / lambda, accelerations / lambda^2, jerk / lambda^3.
             // The margin grows fourfold per attempt: each stretch rounds the pieces' durations anew.
             const double lambda = std::max({c.speed_ratio, std::sqrt(c.acceleration_ratio), std::cbrt(c.jerk_ratio), 1.0});

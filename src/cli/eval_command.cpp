@@ -127,8 +127,8 @@ void setup_eval(CLI::App& app, EvalOptions& o) {
     auto* at = app.add_option("--at", o.at, "just these times, comma-separated");
     auto* times = app.add_option("--times", o.times, "times listed in FILE, one per line (- for standard input)");
     auto* tolerance = add_number_option(app, "--tolerance", o.tolerance, kPositiveLength,
-                                        "glTF: choose the keys so that the viewer's curve stays within TOL of the "
-                                        "motion (length units; radians for rotation)");
+                                        "glTF and USD: choose the keys so that the viewer's interpolated curve stays "
+                                        "within TOL of the motion (length units; radians for rotation)");
     for (auto* a : {dt, rate, samples, at, times, tolerance})
         for (auto* b : {dt, rate, samples, at, times, tolerance})
             if (a != b) a->excludes(b);
@@ -165,12 +165,13 @@ void setup_eval(CLI::App& app, EvalOptions& o) {
     app.add_option("--interpolation", o.interpolation, "glTF: cubic (CUBICSPLINE with exact tangents, default) or linear")
         ->check(one_of({"cubic", "linear"}));
     add_number_option(app, "--mesh-size", o.mesh_size, kPositiveLength,
-                      "glTF: the body box's longest edge (default 5% of the path's size)");
-    app.add_flag("--no-mesh", o.no_mesh, "glTF: no box on the animated node");
+                      "glTF and USD: the body box's longest edge (default 5% of the path's size)");
+    app.add_flag("--no-mesh", o.no_mesh, "glTF and USD: no box on the animated node (no Cube prim)");
     app.add_flag("--path-line", o.path_line, "glTF: add the path as a line");
-    app.add_option("--up", o.up, "glTF: the spec's up axis: y (default) or z (adds a parent node turning Z-up into Y-up)")
+    app.add_option("--up", o.up, "glTF and USD: the spec's up axis: y (default) or z (glTF: a parent node turning Z-up into Y-up; "
+                   "USD: upAxis Z)")
         ->check(one_of({"y", "z"}));
-    app.add_flag("--verbose", o.verbose, "glTF: print the key count and the largest error found");
+    app.add_flag("--verbose", o.verbose, "glTF and USD: print the key count (glTF: and the largest error found)");
 }
 
 int run_eval(const EvalOptions& o) {

@@ -35,6 +35,9 @@ if(SCRIPTMOTION_PYTHON)
   add_test(NAME scene_independent
     COMMAND ${SCRIPTMOTION_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/scene_independent.py $<TARGET_FILE:scriptmotion_cli> ${PROJECT_SOURCE_DIR})
   set_tests_properties(scene_independent PROPERTIES SKIP_RETURN_CODE 77)
+  # Progress on standard error under a pseudo-terminal, and absent without one (scriptmotion(1) PROGRESS).
+  add_test(NAME progress_terminal
+    COMMAND ${SCRIPTMOTION_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/progress_terminal.py $<TARGET_FILE:scriptmotion_cli> ${PROJECT_SOURCE_DIR})
   # timing.fastest against TOPP-RA and Ruckig (pinned in scripts/requirements.txt), 50 random
   # paths and 50 random straight lines.
   add_test(NAME fastest_anchors

@@ -6,6 +6,7 @@
 #include "exit_codes.hpp"
 #include "option_checks.hpp"
 #include "output_file.hpp"
+#include "progress_line.hpp"
 #include "spec_input.hpp"
 
 #include <scriptmotion/base/units.hpp>
@@ -59,17 +60,22 @@ int eval_gltf(const EvalPlan& plan, const Scene& scene, std::optional<std::size_
     }
     const SampleRequest& r = plan.request;
     GltfSceneKeys keys;
+    auto progress = progress_line(plan.progress, false, "planning glTF keys", "");
     if (r.kind == SampleRequest::Kind::tolerance) {
         const auto max_keys = static_cast<std::size_t>(std::clamp(plan.max_samples, 2.0, double(kMaxGltfKeys)));
-        keys = gltf_scene_keys_within(scene, window.t0, window.t1, r.tolerance, plan.gltf.interpolation, max_keys, chosen);
+        keys = gltf_scene_keys_within(scene, window.t0, window.t1, r.tolerance, plan.gltf.interpolation, max_keys, chosen,
+                                      progress.get());
     } else if (r.kind == SampleRequest::Kind::times) {
         TimesInput input(r.times);
         std::vector<double> listed;
         read_times(input.stream(), input.name(), in_range, [&](double t) { listed.push_back(t); });
-        keys = gltf_scene_keys_at(scene, SampleTimes::listed(std::move(listed)), plan.gltf.interpolation, chosen);
+        keys = gltf_scene_keys_at(scene, SampleTimes::listed(std::move(listed)), plan.gltf.interpolation, chosen,
+                                  progress.get());
     } else {
-        keys = gltf_scene_keys_at(scene, sample_times(plan, window, in_range), plan.gltf.interpolation, chosen);
+        keys = gltf_scene_keys_at(scene, sample_times(plan, window, in_range), plan.gltf.interpolation, chosen,
+                                  progress.get());
     }
+    progress.reset();  // the line cleared before the file is written and --verbose reports
     OutputFile output(plan.output, inputs(plan));
     write_gltf_scene(output.stream(), scene, keys, plan.gltf, {scene.name(), window.t0, window.t1});
     output.commit();
@@ -109,7 +115,9 @@ int eval_scene(const EvalPlan& plan, const Scene& scene) {
     const SampleTimes times = sample_times(plan, window, in_range, run.bodies_per_time());
     OutputFile output(plan.output, inputs(plan));
     auto writer = open_writer(output.stream(), times.size() * run.bodies_per_time());
-    run.run(times, *writer);
+    // Rows streamed to a terminal are not mixed with a progress line there.
+    const auto progress = progress_line(plan.progress, output_is_terminal(plan.output), "eval", "times");
+    run.run(times, *writer, progress.get());
     writer->finish();
     output.commit();
     return kExitOk;
@@ -171,6 +179,7 @@ void setup_eval(CLI::App& app, EvalOptions& o) {
     app.add_option("--up", o.up, "glTF and USD: the spec's up axis: y (default) or z (glTF: a parent node turning Z-up into Y-up; "
                    "USD: upAxis Z)")
         ->check(one_of({"y", "z"}));
+    add_progress_options(app, o.progress);
     app.add_flag("--verbose", o.verbose, "glTF and USD: print the key count (glTF: and the largest error found)");
 }
 

@@ -33,6 +33,7 @@ struct EvalOptions {
     bool no_mesh = false, path_line = false, verbose = false;
     std::string interpolation = "cubic";  ///< cubic or linear
     std::string up = "y";                 ///< y, or z for a parent node turning Z-up into Y-up
+    std::optional<bool> progress;         ///< --progress, --no-progress; none: when stderr is a terminal
 };
 
 void setup_eval(CLI::App& app, EvalOptions& options);

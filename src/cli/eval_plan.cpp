@@ -132,6 +132,7 @@ EvalPlan plan_eval(const EvalOptions& o) {
     if (!o.body.empty()) plan.body = o.body;
     plan.max_samples = o.max_samples;
     plan.verbose = o.verbose;
+    plan.progress = o.progress;
 
     if (!o.columns.empty()) plan.text.columns = parse_columns(o.columns);
     plan.text.precision = o.precision;

@@ -48,6 +48,7 @@ struct EvalPlan {
     GltfOptions gltf;                        ///< with a format with keyframes
     double max_samples = 1e8;
     bool verbose = false;
+    std::optional<bool> progress;  ///< --progress or --no-progress (progress_line.hpp)
 
     bool keyframes() const { return format->keyframes; }
     /// --format usda: written from the scene's stage (eval_usd).

@@ -2,6 +2,7 @@
 
 #include "exit_codes.hpp"
 #include "output_file.hpp"
+#include "progress_line.hpp"
 
 #include <scriptmotion/output/usd.hpp>
 
@@ -38,12 +39,15 @@ int eval_usd(const EvalPlan& plan, const Scene& scene, std::optional<std::size_t
     const UsdOptions options = usd_options(plan, scene, only);
     const std::size_t prims = options.body ? 1 : scene.size();
     const SampleRequest& r = plan.request;
+    auto progress = progress_line(plan.progress, false, "building the USD stage", "");
     // The stage is built, every key counted and evaluated, before the file opens.
     const UsdStage stage =
         r.kind == SampleRequest::Kind::tolerance
             ? usd_stage_within(scene, window.t0, window.t1, r.tolerance,
-                               static_cast<std::size_t>(std::clamp(plan.max_samples, 2.0, double(kMaxUsdKeys))), options)
-            : usd_stage_at(scene, sample_times(plan, window, in_range, prims), options);
+                               static_cast<std::size_t>(std::clamp(plan.max_samples, 2.0, double(kMaxUsdKeys))), options,
+                               progress.get())
+            : usd_stage_at(scene, sample_times(plan, window, in_range, prims), options, progress.get());
+    progress.reset();
     OutputFile output(plan.output, {{plan.spec, "spec"}});
     write_usda(output.stream(), stage);
     output.commit();

@@ -2,6 +2,7 @@
 
 #include "exit_codes.hpp"
 #include "option_checks.hpp"
+#include "progress_line.hpp"
 #include "spec_input.hpp"
 
 #include <scriptmotion/base/number_format.hpp>
@@ -67,9 +68,11 @@ int run_scene_info(const InfoOptions& o, const SceneSpec& spec, std::ostream& ou
     const Scene scene = build_scene(spec);
     scene.prepare();
     std::vector<MotionSummary> summaries;
+    auto progress = progress_line(o.progress, false, "info", scene.has_bodies() ? "bodies" : "");
     for (std::size_t i = 0; i < scene.size(); ++i) {
         try {
-            summaries.push_back(summarize(scene, i));
+            ProgressPart part(progress.get(), i, scene.size());
+            summaries.push_back(summarize(scene, i, part.get()));
         } catch (const SummaryTooLarge& e) {
             for (const BodySpec& body : spec.bodies) {
                 if (body.name == e.body()) body.motion.source.fail(e.key_path(), e.what());
@@ -77,6 +80,7 @@ int run_scene_info(const InfoOptions& o, const SceneSpec& spec, std::ostream& ou
             throw;
         }
     }
+    progress.reset();  // the line cleared before the report
     if (o.json) {
         out << summary_json(scene, summaries) << '\n';
     } else if (!scene.has_bodies()) {
@@ -121,6 +125,7 @@ void setup_info(CLI::App& app, InfoOptions& o) {
     app.add_option("SPEC", o.spec, "spec file (YAML), - for standard input")->required();
     add_override_option(app, o.overrides);
     app.add_flag("--json", o.json, "machine-readable output");
+    add_progress_options(app, o.progress);
     add_number_option(app, "--max-speed", o.max_speed, kNotNegative, "exit 1 if |v| exceeds this anywhere");
     add_number_option(app, "--max-accel", o.max_accel, kNotNegative, "exit 1 if |a| exceeds this anywhere");
     add_number_option(app, "--max-angular-speed", o.max_angular_speed, kNotNegative,

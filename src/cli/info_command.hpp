@@ -15,6 +15,7 @@ struct InfoOptions {
     std::vector<std::string> overrides;  // --set KEY.PATH=VALUE
     bool json = false;
     std::optional<double> max_speed, max_accel, max_angular_speed, max_angular_accel;
+    std::optional<bool> progress;  // --progress, --no-progress; none: when stderr is a terminal
 };
 
 void setup_info(CLI::App& app, InfoOptions& options);

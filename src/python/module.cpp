@@ -13,6 +13,7 @@
 #include <scriptmotion/base/units.hpp>
 #include <scriptmotion/scriptmotion.hpp>
 #include <scriptmotion/output/gltf.hpp>
+#include <scriptmotion/output/usd.hpp>
 #include <scriptmotion/sampling/state_columns.hpp>
 #include <scriptmotion/scene/body_lookup.hpp>
 #include <scriptmotion/scene/scene_sampling.hpp>
@@ -329,12 +330,13 @@ void write_csv(const Samples& samples, const std::string& path, std::optional<st
 }
 
 // What `info --json` prints, as a dict; a motion too large to summarise is the CLI's located error.
-nb::object summary(const PyMotion& p) {
+nb::object summary(const PyMotion& p, nb::handle progress) {
     std::string json;
+    CallbackProgress told(progress);
     {
         nb::gil_scoped_release released;
         try {
-            json = summary_json(p.motion.name(), summarize(p.motion));
+            json = summary_json(p.motion.name(), summarize(p.motion, told.get()));
         } catch (const SummaryTooLarge& e) {
             p.source.fail(e.key_path(), e.what());
         }
@@ -399,6 +401,91 @@ std::map<std::string, double> write_gltf_file(const Motion& motion, const std::s
             {"rotation_error", report.rotation_error},
             {"rotation_error_time", report.rotation_error_time},
             {"time_offset", report.time_offset}};
+}
+
+// A Python callable told progress(done, total) with the GIL held: at the end, and before it at
+// most 10 times a second (the library tells every block of work).
+class CallbackProgress final : public Progress {
+public:
+    explicit CallbackProgress(nb::handle callback) : callback_(nb::borrow(callback)) {}
+    void advance(double done, double total) override {
+        const auto now = std::chrono::steady_clock::now();
+        if (done < total && told_ && now - last_ < std::chrono::milliseconds(100)) return;
+        told_ = true;
+        last_ = now;
+        nb::gil_scoped_acquire held;
+        callback_(done, total);
+    }
+    /// This, or null for None (no progress told).
+    Progress* get() { return callback_.is_none() ? nullptr : this; }
+
+private:
+    nb::object callback_;
+    std::chrono::steady_clock::time_point last_;
+    bool told_ = false;
+};
+
+// What eval's USD options give (scriptmotion(1) USD), as Python passes them; one of dt, rate,
+// samples and tolerance.
+struct UsdArguments {
+    std::optional<double> dt, rate;
+    std::optional<long long> samples;
+    std::optional<double> tolerance, start, end;
+    std::string velocity = "exact";
+    std::optional<double> step;
+    std::string up = "y";
+    bool mesh = true;
+    std::optional<double> mesh_size;
+    std::optional<std::string> length_unit;
+    std::size_t max_keys = kMaxUsdKeys;
+};
+
+// The stage of `eval --format usda` with these options, written to `path`: the same bytes.
+void write_usd_file(const Scene& scene, const std::string& path, const UsdArguments& a, std::optional<std::size_t> body,
+                    SceneFrame frame, nb::handle progress) {
+    const int given = a.dt.has_value() + a.rate.has_value() + a.samples.has_value() + a.tolerance.has_value();
+    if (given != 1) throw std::invalid_argument("give one of dt, rate, samples and tolerance");
+    if (a.rate && !(*a.rate > 0 && std::isfinite(*a.rate))) throw std::invalid_argument("rate must be positive and finite");
+    if (a.tolerance && !(*a.tolerance > 0 && std::isfinite(*a.tolerance))) {
+        throw std::invalid_argument("tolerance must be positive and finite");
+    }
+    if (a.up != "y" && a.up != "z") throw std::invalid_argument("up must be 'y' or 'z'");
+    if (a.mesh_size && !(*a.mesh_size > 0 && std::isfinite(*a.mesh_size))) {
+        throw std::invalid_argument("mesh_size must be positive and finite");
+    }
+    if (frame == SceneFrame::parent && !body) throw std::invalid_argument("frame='parent' needs body=NAME");
+    UsdOptions options;
+    options.body = body;
+    options.frame = frame;
+    options.z_up = a.up == "z";
+    options.mesh = a.mesh;
+    options.mesh_size = a.mesh_size.value_or(0);
+    if (a.length_unit) {
+        options.length_unit = find_length_unit(*a.length_unit);
+        if (!options.length_unit) throw std::invalid_argument("length_unit must be one of " + length_unit_names(", ", " or "));
+    }
+    // The sampling step and timeCodesPerSecond of --dt and --rate (a step of 1/rate).
+    const std::optional<double> every = a.dt ? a.dt : a.rate ? std::optional(1 / *a.rate) : std::nullopt;
+    if (every) options.time_codes_per_second = a.rate ? *a.rate : 1 / *a.dt;
+    options.step = step_of(a.velocity, a.step, every);
+    if (options.step) SceneSampler(scene, SceneFrame::world, options.step);  // checks the step against the range
+    const TimeWindow w = checked_window(scene.time_range(), scene.time_range_name(), a.start, a.end);
+    const SampleTimes times = every ? every_dt(w, *every)
+                              : a.samples ? SampleTimes::evenly(w.t0, w.t1, sample_count_of(*a.samples))
+                                          : SampleTimes::listed({});
+    CallbackProgress told(progress);
+    nb::gil_scoped_release released;
+    const UsdStage stage = a.tolerance ? usd_stage_within(scene, w.t0, w.t1, *a.tolerance,
+                                                          std::clamp<std::size_t>(a.max_keys, 2, kMaxUsdKeys), options,
+                                                          told.get())
+                                       : usd_stage_at(scene, times, options, told.get());
+    std::ostringstream out;  // whole, so that a failure leaves no file behind
+    write_usda(out, stage);
+    std::ofstream file(path, std::ios::binary | std::ios::trunc);
+    const std::string bytes = std::move(out).str();
+    file.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+    file.close();
+    if (!file) throw std::runtime_error(path + ": cannot write");
 }
 
 // scripts/bench-python's baselines: the seconds the library's batch call (Sampler::sample, as
@@ -559,7 +646,9 @@ NB_MODULE(_scriptmotion, m) {
             "length_unit", [](const PyMotion& p) { return std::string(length_unit_name(p.motion.length_unit())); },
             "the spec's units.length (m, cm, mm, in or ft): every length the module returns is in it")
         .def_ro("warnings", &PyMotion::warnings, "the load's warnings, as the CLI prints them")
-        .def("summary", &summary, "What `scriptmotion info --json` prints, as a dict (the extremes found by sampling).")
+        .def("summary", &summary, nb::kw_only(), "progress"_a = nb::none(),
+             "What `scriptmotion info --json` prints, as a dict (the extremes found by sampling); progress: "
+             "a callable told progress(done, total) now and then, and at the end.")
         .def(
             "prepare", [](const PyMotion& p) { p.motion.prepare(); }, nb::call_guard<nb::gil_scoped_release>(),
             "Builds now, on every core, what sampling would build on first use (long paths).")
@@ -623,7 +712,25 @@ NB_MODULE(_scriptmotion, m) {
             "end"_a = nb::none(), "binary"_a = nb::none(), "interpolation"_a = "cubic", "mesh"_a = true,
             "mesh_size"_a = nb::none(), "path_line"_a = false, "up"_a = "y", "max_keys"_a = kMaxGltfKeys,
             "Writes a glTF 2.0 asset as `eval --format gltf` (or glb: binary, or a path ending in .glb) does, "
-            "keys every dt or chosen for a tolerance; returns what --verbose reports.");
+            "keys every dt or chosen for a tolerance; returns what --verbose reports.")
+        .def(
+            "write_usd",
+            [](const PyMotion& p, const std::string& path, std::optional<double> dt, std::optional<double> tolerance,
+               std::optional<double> rate, std::optional<long long> samples, std::optional<double> start,
+               std::optional<double> end, const std::string& velocity, std::optional<double> step, const std::string& up,
+               bool mesh, std::optional<double> mesh_size, std::optional<std::string> length_unit, std::size_t max_keys,
+               nb::handle progress) {
+                const UsdArguments a{dt, rate, samples, tolerance, start, end, velocity, step, up, mesh, mesh_size,
+                                     length_unit, max_keys};
+                write_usd_file(single_body_scene(p.motion), path, a, std::nullopt, SceneFrame::world, progress);
+            },
+            "path"_a, "dt"_a = nb::none(), "tolerance"_a = nb::none(), nb::kw_only(), "rate"_a = nb::none(),
+            "samples"_a = nb::none(), "start"_a = nb::none(), "end"_a = nb::none(), "velocity"_a = "exact",
+            "step"_a = nb::none(), "up"_a = "y", "mesh"_a = true, "mesh_size"_a = nb::none(),
+            "length_unit"_a = nb::none(), "max_keys"_a = kMaxUsdKeys, "progress"_a = nb::none(),
+            "Writes a USD stage (.usda) as `eval --format usda` does with the same options, the same bytes: keys "
+            "every dt (or at rate Hz), n=samples evenly, or chosen for a tolerance (scriptmotion(1) USD); "
+            "progress: a callable told progress(done, total) now and then, and at the end.");
 
     nb::class_<PyScene>(m, "Scene",
                         "An immutable scene: several bodies, bodies carried by bodies (parent) and bodies "
@@ -724,6 +831,25 @@ NB_MODULE(_scriptmotion, m) {
             "n"_a, nb::kw_only(), "body"_a = nb::none(), "start"_a = nb::none(), "end"_a = nb::none(),
             "frame"_a = "world", "body_frame"_a = false, "velocity"_a = "exact", "step"_a = nb::none(),
             "The times of `eval SCENE --body NAME --samples N`.")
+        .def(
+            "write_usd",
+            [](const PyScene& p, const std::string& path, std::optional<double> dt, std::optional<double> tolerance,
+               std::optional<double> rate, std::optional<long long> samples, std::optional<double> start,
+               std::optional<double> end, const std::string& velocity, std::optional<double> step, const std::string& up,
+               bool mesh, std::optional<double> mesh_size, std::optional<std::string> length_unit, std::size_t max_keys,
+               std::optional<std::string> body, const std::string& frame, nb::handle progress) {
+                const UsdArguments a{dt, rate, samples, tolerance, start, end, velocity, step, up, mesh, mesh_size,
+                                     length_unit, max_keys};
+                const std::optional<std::size_t> only = body ? std::optional(body_index(p.scene, *body)) : std::nullopt;
+                write_usd_file(p.scene, path, a, only, frame_of(frame), progress);
+            },
+            "path"_a, "dt"_a = nb::none(), "tolerance"_a = nb::none(), nb::kw_only(), "rate"_a = nb::none(),
+            "samples"_a = nb::none(), "start"_a = nb::none(), "end"_a = nb::none(), "velocity"_a = "exact",
+            "step"_a = nb::none(), "up"_a = "y", "mesh"_a = true, "mesh_size"_a = nb::none(),
+            "length_unit"_a = nb::none(), "max_keys"_a = kMaxUsdKeys, "body"_a = nb::none(), "frame"_a = "world",
+            "progress"_a = nb::none(),
+            "Writes the scene's USD stage as `eval SCENE --format usda` does with the same options (body: --body, "
+            "frame: --frame), the same bytes; as Motion.write_usd otherwise.")
         .def("__repr__", [](const PyScene& p) {
             return "Scene(name=" + quote_text(p.scene.name()) + ", bodies=[" + body_names(p.scene) + "])";
         });

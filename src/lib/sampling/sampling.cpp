@@ -117,7 +117,7 @@ void Sampler::sample(std::span<const double> times, std::span<State> out) {
     for (State& state : out) continue_sign(state);
 }
 
-void Sampler::run(const SampleTimes& times, SampleSink& sink) {
+void Sampler::run(const SampleTimes& times, SampleSink& sink, Progress* progress) {
     // A block of times at a time through the batch call, in a buffer of fixed size: the same
     // states as next() gives one by one, faster, and memory does not grow with the count.
     constexpr std::size_t kBlock = 128;
@@ -128,6 +128,7 @@ void Sampler::run(const SampleTimes& times, SampleSink& sink) {
         for (std::size_t i = 0; i < n; ++i) block_times[i] = times[first + i];
         sample({block_times, n}, {block, n});
         for (std::size_t i = 0; i < n; ++i) sink.write(block[i], 0);
+        advance(progress, double(first + n), double(times.size()));
     }
 }
 

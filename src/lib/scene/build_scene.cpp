@@ -247,4 +247,16 @@ Scene build_scene(const SceneSpec& spec) {
     return scene;
 }
 
+Scene single_body_scene(const Motion& motion) {
+    Scene scene;
+    scene.name_ = motion.name();
+    scene.has_bodies_ = false;
+    scene.length_unit_ = motion.length_unit();
+    scene.bodies_.push_back({motion.name(), std::nullopt, motion, std::nullopt});
+    scene.order_ = {0};
+    scene.t0_ = motion.start_time();
+    scene.t1_ = motion.end_time();
+    return scene;
+}
+
 }  // namespace scriptmotion

@@ -26,11 +26,15 @@ void SceneRun::next(double t, SampleSink& sink) {
     for (std::size_t i = 0; i < states_.size(); ++i) sink.write(states_[i], i);
 }
 
-void SceneRun::run(const SampleTimes& times, SampleSink& sink) {
+void SceneRun::run(const SampleTimes& times, SampleSink& sink, Progress* progress) {
     if (lone_) {
-        return lone_->run(times, sink);
+        return lone_->run(times, sink, progress);
     }
-    for (std::size_t k = 0; k < times.size(); ++k) next(times[k], sink);
+    constexpr std::size_t kTold = 64;  // times between reports
+    for (std::size_t k = 0; k < times.size(); ++k) {
+        next(times[k], sink);
+        if ((k + 1) % kTold == 0 || k + 1 == times.size()) advance(progress, double(k + 1), double(times.size()));
+    }
 }
 
 }  // namespace scriptmotion

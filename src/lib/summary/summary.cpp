@@ -160,7 +160,8 @@ private:
 // sample is kept), then each sampled local extreme refined by golden-section search on the
 // bracket of its two neighbours, to `tolerance` in time or until the bracket cannot shrink.
 template <class States>
-void scan(States states, const Grid& grid, double tolerance, const std::vector<Quantity>& quantities) {
+void scan(States states, const Grid& grid, double tolerance, const std::vector<Quantity>& quantities,
+          Progress* progress) {
     const std::size_t count = grid.count(), n = quantities.size();
     std::vector<Candidates> candidates(n, Candidates(count <= kRefineAll ? 0 : kKept));
     // Scores (sign * value) of samples i - 1, i and i + 1 of each quantity.
@@ -179,6 +180,7 @@ void scan(States states, const Grid& grid, double tolerance, const std::vector<Q
         }
         std::swap(before, here);
         std::swap(here, after);
+        if ((i + 1) % 4096 == 0) advance(progress, double(i + 1), double(count));
     }
 
     const double golden = (std::sqrt(5.0) - 1) / 2;
@@ -219,6 +221,7 @@ void scan(States states, const Grid& grid, double tolerance, const std::vector<Q
         }
         *quantity.result = best;
     }
+    advance(progress, double(count), double(count));
 }
 
 // True when every cycle of a repeated timing is the first one shifted in time: it brings the
@@ -278,7 +281,7 @@ MotionSummary motion_figures(const Motion& motion) {
 
 }  // namespace
 
-MotionSummary summarize(const Motion& motion) {
+MotionSummary summarize(const Motion& motion, Progress* progress) {
     MotionSummary summary = motion_figures(motion);
 
     const std::vector<Quantity> linear = linear_quantities(summary), angular = angular_quantities(summary);
@@ -290,19 +293,20 @@ MotionSummary summarize(const Motion& motion) {
     if (summary.repeat == 1 || every_cycle <= static_cast<double>(kRefineAll)) {
         // Every cycle sampled (one long timing is sampled less densely than 64 per piece).
         const auto count = static_cast<std::size_t>(std::min(every_cycle, kMaxSummarySamples));
-        scan(MotionStates(motion), EvenGrid(summary.start_time, summary.end_time, count), 1e-12 * range, all);
+        scan(MotionStates(motion), EvenGrid(summary.start_time, summary.end_time, count), 1e-12 * range, all, progress);
     } else if (cycles_alike(motion)) {
         // One cycle shows every extreme, joints included (its start is the right limit at a joint,
         // its end the left limit): times are in the first cycle. rotation.through is not periodic.
         const Motion one = motion.first_cycle();
         const QuaternionSpline* rotation = motion.rotation().get<QuaternionSpline>();
         const auto count = static_cast<std::size_t>(std::min(std::max(kMinSamples, kSamplesPerPiece * spans + 1), kMaxSummarySamples));
+        ProgressPart first(progress, 0, rotation ? 2 : 1), second(progress, 1, 2);
         scan(MotionStates(one), EvenGrid(one.start_time(), one.end_time(), count), 1e-12 * (one.end_time() - one.start_time()),
-             rotation ? linear : all);
-        if (rotation) scan(MotionStates(motion), rotation_grid(motion, *rotation), 1e-12 * range, angular);
+             rotation ? linear : all, first.get());
+        if (rotation) scan(MotionStates(motion), rotation_grid(motion, *rotation), 1e-12 * range, angular, second.get());
     } else if (every_cycle <= kMaxSummarySamples) {
         scan(MotionStates(motion), EvenGrid(summary.start_time, summary.end_time, static_cast<std::size_t>(every_cycle)),
-             1e-12 * range, all);
+             1e-12 * range, all, progress);
     } else {
         throw SummaryTooLarge("timing.repeat",
                               "info would have to sample each of the " + std::to_string(summary.repeat) +
@@ -316,14 +320,14 @@ MotionSummary summarize(const Motion& motion) {
     return summary;
 }
 
-MotionSummary summarize(const Scene& scene, std::size_t i) {
+MotionSummary summarize(const Scene& scene, std::size_t i, Progress* progress) {
     const SceneBody& body = scene.body(i);
     const double t0 = scene.start_time(), t1 = scene.end_time();
     // A body moved by nothing else over its own whole range is a motion alone: its figures
     // are the motion's, found as summarize(motion) finds them (its cycles included).
     if (!body.parent && !body.aim && body.motion.start_time() == t0 && body.motion.end_time() == t1) {
         try {
-            return summarize(body.motion);
+            return summarize(body.motion, progress);
         } catch (const SummaryTooLarge& e) {
             throw SummaryTooLarge(e.key_path(), e.what(), body.name);
         }
@@ -362,7 +366,7 @@ MotionSummary summarize(const Scene& scene, std::size_t i) {
     const double per = std::max({1.0, std::ceil(kMinSamples / pieces),
                                  std::min(kSamplesPerPiece, std::floor(kMaxSummarySamples / pieces))});
     scan(SceneBodyStates(scene, i), PiecewiseGrid(std::move(breaks), static_cast<std::size_t>(per)), 1e-12 * (t1 - t0),
-         all_quantities(summary));
+         all_quantities(summary), progress);
     return summary;
 }
 

@@ -2,7 +2,7 @@
 from __future__ import annotations
 
 import os
-from typing import Optional, Sequence, Union
+from typing import Callable, Optional, Sequence, Union
 
 import numpy as np
 import numpy.typing as npt
@@ -12,6 +12,8 @@ SPEC_FORMAT_VERSION: int
 
 Float64Array = npt.NDArray[np.float64]
 TimesLike = Union[Sequence[float], npt.ArrayLike]
+#: Told progress(done, total) now and then during long work, and at the end.
+ProgressCallback = Callable[[float, float], object]
 
 class State:
     """The state of the body at one time; vectors in the world frame."""
@@ -77,7 +79,7 @@ class Motion:
     @property
     def warnings(self) -> list[str]: ...
     def prepare(self) -> None: ...
-    def summary(self) -> dict[str, object]:
+    def summary(self, *, progress: Optional[ProgressCallback] = None) -> dict[str, object]:
         """What `scriptmotion info --json` prints, as a dict."""
     def at(self, t: float) -> State: ...
     def breakpoints(self, t0: Optional[float] = None, t1: Optional[float] = None) -> Float64Array: ...
@@ -92,6 +94,13 @@ class Motion:
                    interpolation: str = "cubic", mesh: bool = True, mesh_size: Optional[float] = None,
                    path_line: bool = False, up: str = "y", max_keys: int = ...) -> dict[str, float]:
         """glTF 2.0 as `eval --format gltf|glb --dt DT` or `--tolerance TOL` writes it."""
+    def write_usd(self, path: str, dt: Optional[float] = None, tolerance: Optional[float] = None, *,
+                  rate: Optional[float] = None, samples: Optional[int] = None, start: Optional[float] = None,
+                  end: Optional[float] = None, velocity: str = "exact", step: Optional[float] = None,
+                  up: str = "y", mesh: bool = True, mesh_size: Optional[float] = None,
+                  length_unit: Optional[str] = None, max_keys: int = ...,
+                  progress: Optional[ProgressCallback] = None) -> None:
+        """A USD stage, the bytes of `eval --format usda` with the same options."""
 
 class Scene:
     """An immutable scene: several bodies, bodies carried by bodies (parent) and bodies aimed at
@@ -129,6 +138,14 @@ class Scene:
     def sample_count(self, n: int, *, body: Optional[str] = None, start: Optional[float] = None,
                      end: Optional[float] = None, frame: str = "world", body_frame: bool = False,
                      velocity: str = "exact", step: Optional[float] = None) -> Samples: ...
+    def write_usd(self, path: str, dt: Optional[float] = None, tolerance: Optional[float] = None, *,
+                  rate: Optional[float] = None, samples: Optional[int] = None, start: Optional[float] = None,
+                  end: Optional[float] = None, velocity: str = "exact", step: Optional[float] = None,
+                  up: str = "y", mesh: bool = True, mesh_size: Optional[float] = None,
+                  length_unit: Optional[str] = None, max_keys: int = ...,
+                  body: Optional[str] = None, frame: str = "world",
+                  progress: Optional[ProgressCallback] = None) -> None:
+        """The scene's USD stage, the bytes of `eval SCENE --format usda` with the same options."""
 
 def _time_states(motion: Motion, times: TimesLike) -> tuple[float, float]: ...
 def _loads(text: bytes, name: str, overrides: list[str] = ...) -> Motion: ...

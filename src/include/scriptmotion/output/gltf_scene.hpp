@@ -9,6 +9,7 @@
 // root node whose own motion is its world motion. A viewer composes the nodes' interpolated
 // transforms, so a body's world curve in the viewer is the product of its chain's curves.
 
+#include <scriptmotion/base/progress.hpp>
 #include <scriptmotion/output/gltf.hpp>
 #include <scriptmotion/sampling/sampling.hpp>
 #include <scriptmotion/scene/scene_sampling.hpp>
@@ -59,8 +60,9 @@ struct GltfSceneSelection {
 /// The keys of every node at `times` (within the scene's range, increasing in float32): the
 /// same key times for every node. Throws ArgumentError as make_gltf_writer's write() does
 /// (float32 times not increasing, past kMaxGltfKeys) or when there are fewer than two times.
+/// `progress`, when given, is told the nodes done (keys_at then the measure, as one node).
 GltfSceneKeys gltf_scene_keys_at(const Scene& scene, const SampleTimes& times, GltfInterpolation interpolation,
-                                 const GltfSceneSelection& selection = {});
+                                 const GltfSceneSelection& selection = {}, Progress* progress = nullptr);
 
 /// The keys in [t0, t1] (within the scene's range) for which every body's world curve, as a
 /// viewer composes it, stays within `tolerance` of its exact world state (length units for
@@ -68,10 +70,12 @@ GltfSceneKeys gltf_scene_keys_at(const Scene& scene, const SampleTimes& times, G
 /// key times, or within float32 resolution. Each node's keys are planned on what its channels
 /// follow (gltf_keys_within, its breakpoints from Scene::breakpoints for a world node) with a
 /// local tolerance, first `tolerance`, halved for every node of a body's chain while that
-/// body's world error is over it. Throws ArgumentError past max_keys keys in all.
+/// body's world error is over it. Throws ArgumentError past max_keys keys in all. `progress`,
+/// when given, is told the first planning of the nodes (a lone motion's: its time planned);
+/// the rounds of tightening after it are not counted.
 GltfSceneKeys gltf_scene_keys_within(const Scene& scene, double t0, double t1, double tolerance,
                                      GltfInterpolation interpolation, std::size_t max_keys,
-                                     const GltfSceneSelection& selection = {});
+                                     const GltfSceneSelection& selection = {}, Progress* progress = nullptr);
 
 /// Writes the asset of `keys`: node i is keys.nodes[i], named after its body, carrying a box
 /// (options.mesh_size, default 5% of the bounding-box diagonal of every body's world

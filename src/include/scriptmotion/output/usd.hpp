@@ -11,6 +11,7 @@
 // the space of its xform (the parent prim's frame: the time derivative of its own xformOps).
 
 #include <scriptmotion/base/math.hpp>
+#include <scriptmotion/base/progress.hpp>
 #include <scriptmotion/base/units.hpp>
 #include <scriptmotion/motion/motion.hpp>
 #include <scriptmotion/output/writers.hpp>
@@ -95,7 +96,9 @@ struct UsdOptions {
 
 /// The stage with a key at each of `times` (increasing, within the scene's range) for every
 /// prim. Throws ArgumentError for fewer than two times or past kMaxUsdKeys keys in all.
-UsdStage usd_stage_at(const Scene& scene, const SampleTimes& times, const UsdOptions& options);
+/// `progress`, when given, is told the times done.
+UsdStage usd_stage_at(const Scene& scene, const SampleTimes& times, const UsdOptions& options,
+                      Progress* progress = nullptr);
 
 /// The stage whose keys in [t0, t1] are the fewest for which USD's interpolation (linear
 /// translate, slerp orient) composed through the prim hierarchy stays within `tolerance` of
@@ -104,7 +107,9 @@ UsdStage usd_stage_at(const Scene& scene, const SampleTimes& times, const UsdOpt
 /// own, the values at those times evaluated again in double, then intervals bisected where
 /// USD's own reading of orient (output/usd/usd_orient.hpp) strays from that slerp
 /// (scriptmotion(1) USD). Throws ArgumentError past max_keys (at most kMaxUsdKeys) keys in all.
+/// `progress`, when given, is told the planning (gltf_scene_keys_within's) and the prims done,
+/// as two equal parts.
 UsdStage usd_stage_within(const Scene& scene, double t0, double t1, double tolerance, std::size_t max_keys,
-                          const UsdOptions& options);
+                          const UsdOptions& options, Progress* progress = nullptr);
 
 }  // namespace scriptmotion

@@ -2,6 +2,7 @@
 // Which times to sample (scriptmotion(1) eval, NUMBERS AND SAMPLING RULES) and the loop that samples a motion in order,
 // warm-starting every sample from the one before and keeping the quaternion's sign continuous.
 
+#include <scriptmotion/base/progress.hpp>
 #include <scriptmotion/base/time_range.hpp>
 #include <scriptmotion/motion/motion.hpp>
 
@@ -72,8 +73,9 @@ public:
     /// (Motion::sample, or Motion::sample_steps with a step). Throws std::invalid_argument
     /// unless the sizes are equal.
     void sample(std::span<const double> times, std::span<State> out);
-    /// All of `times`, to sink: the states next() would give, computed a block at a time.
-    void run(const SampleTimes& times, SampleSink& sink);
+    /// All of `times`, to sink: the states next() would give, computed a block at a time, each
+    /// block's end told to `progress` (times done of all) when given.
+    void run(const SampleTimes& times, SampleSink& sink, Progress* progress = nullptr);
 
 private:
     void continue_sign(State& state);  // the sign of q closest to the previous sample's

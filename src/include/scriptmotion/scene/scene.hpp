@@ -106,6 +106,7 @@ public:
 
 private:
     friend Scene build_scene(const SceneSpec& spec);
+    friend Scene single_body_scene(const Motion& motion);
     // at(): own may be world itself (then only the world states are written); hints may be null.
     void evaluate(double t, std::span<State> world, std::span<State> own, SampleHint* hints) const;
     // Body i's world state from its own (own's rotation becomes the parent-frame one of a
@@ -126,5 +127,9 @@ private:
 /// or target, a chain of parents and targets that comes back to a body, bodies whose time
 /// ranges do not overlap, a look_at that is undefined somewhere in the range.
 Scene build_scene(const SceneSpec& spec);
+
+/// The scene of one body that build_scene makes of a single-body spec, from its built motion:
+/// the scene and its body named after the motion, its warnings not repeated.
+Scene single_body_scene(const Motion& motion);
 
 }  // namespace scriptmotion

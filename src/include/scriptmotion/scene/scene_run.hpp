@@ -24,8 +24,8 @@ public:
 
     /// The states at t (clamped into the scene's range), to sink.
     void next(double t, SampleSink& sink);
-    /// next() for each of `times` in turn.
-    void run(const SampleTimes& times, SampleSink& sink);
+    /// next() for each of `times` in turn, told to `progress` (times done of all) when given.
+    void run(const SampleTimes& times, SampleSink& sink, Progress* progress = nullptr);
     /// How many states each time gives: the scene's size(), or 1 with `only`.
     std::size_t bodies_per_time() const { return only_ ? 1 : states_.size(); }
 

@@ -16,6 +16,7 @@
 // (Scene::breakpoints). Its path and timing figures are its own motion's; its curvature is the
 // world trajectory's, |v x a| / |v|^3.
 
+#include <scriptmotion/base/progress.hpp>
 #include <scriptmotion/base/units.hpp>
 #include <scriptmotion/motion/motion.hpp>
 
@@ -69,12 +70,14 @@ private:
 };
 
 /// Summarises a motion (see the header comment for how the extremes are found). Throws
-/// SummaryTooLarge for a motion whose many cycles are not alike.
-MotionSummary summarize(const Motion& motion);
+/// SummaryTooLarge for a motion whose many cycles are not alike. `progress`, when given, is
+/// told the samples scanned.
+MotionSummary summarize(const Motion& motion, Progress* progress = nullptr);
 
 /// Summarises body i of a scene (see the header comment). Throws SummaryTooLarge, naming the
 /// body whose key it is, when the body and those it depends on have more than
-/// kMaxSummarySamples breakpoints in the range, or as summarize(Motion) does.
-MotionSummary summarize(const Scene& scene, std::size_t i);
+/// kMaxSummarySamples breakpoints in the range, or as summarize(Motion) does. `progress` as
+/// summarize(Motion)'s.
+MotionSummary summarize(const Scene& scene, std::size_t i, Progress* progress = nullptr);
 
 }  // namespace scriptmotion

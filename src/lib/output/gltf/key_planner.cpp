@@ -187,7 +187,7 @@ GltfKeys gltf_keys_within(const Motion& motion, double t0, double t1, double tol
 namespace scriptmotion::gltf {
 
 GltfKeys keys_within(const KeySource& source, double t0, double t1, double tolerance, GltfInterpolation interpolation,
-                     std::size_t max_keys) {
+                     std::size_t max_keys, Progress* progress) {
     if (!(tolerance > 0) || !std::isfinite(tolerance)) throw ArgumentError({"the tolerance must be a positive number"});
     // glTF times are not negative: a window starting before 0 is shifted to start at 0, as the
     // writer does (GltfReport::time_offset).
@@ -230,6 +230,7 @@ GltfKeys keys_within(const KeySource& source, double t0, double t1, double toler
             if (within || !(mid > left.time && mid < right.time)) {
                 chain.accept(key, error);
                 pending.pop_back();
+                advance(progress, key.time - fixed.front(), fixed.back() - fixed.front());
             } else {
                 pending.push_back({mid, at->at(offset + mid)});
             }

@@ -4,6 +4,7 @@
 // tolerance of what it follows, each key evaluated once. What a chain follows is a KeySource:
 // a motion, or a scene body's world motion or own motion (output/gltf/scene_sources.hpp).
 
+#include <scriptmotion/base/progress.hpp>
 #include <scriptmotion/base/units.hpp>
 #include <scriptmotion/motion/motion.hpp>
 #include <scriptmotion/output/gltf.hpp>
@@ -57,9 +58,10 @@ GltfKeys keys_at(const KeySource& source, const std::vector<double>& key_times, 
 GltfKeys keys_at(const Motion& motion, const std::vector<double>& key_times, double time_offset,
                  GltfInterpolation interpolation);
 
-/// gltf_keys_within (output/gltf.hpp) for any source.
+/// gltf_keys_within (output/gltf.hpp) for any source; `progress`, when given, is told the
+/// time planned so far of t1 - t0.
 GltfKeys keys_within(const KeySource& source, double t0, double t1, double tolerance, GltfInterpolation interpolation,
-                     std::size_t max_keys);
+                     std::size_t max_keys, Progress* progress = nullptr);
 
 /// The breakpoints of `source` in (t0, t1), each one a key: throws ArgumentError past
 /// max_count (naming --max-samples).

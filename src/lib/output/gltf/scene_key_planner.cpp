@@ -147,7 +147,7 @@ double reach(const GltfSceneNode& node, const LengthConversion& from_metres) {
 }  // namespace
 
 GltfSceneKeys gltf_scene_keys_at(const Scene& scene, const SampleTimes& times, GltfInterpolation interpolation,
-                                 const GltfSceneSelection& selection) {
+                                 const GltfSceneSelection& selection, Progress* progress) {
     check_gltf_key_count(times.size());
     std::vector<double> key_times;
     key_times.reserve(times.size());
@@ -161,14 +161,16 @@ GltfSceneKeys gltf_scene_keys_at(const Scene& scene, const SampleTimes& times, G
         const auto source = gltf::node_source(scene, node.body, node.channels);
         node.keys = gltf::keys_at(*source, key_times, offset, interpolation);
         if (lone_motion(scene)) node.world = node.keys.report;
+        advance(progress, double(&node - out.nodes.data() + 1), double(out.nodes.size() + 1));
     }
     if (!lone_motion(scene)) measure_all(scene, out, interpolation, offset);
+    advance(progress, 1, 1);
     return out;
 }
 
 GltfSceneKeys gltf_scene_keys_within(const Scene& scene, double t0, double t1, double tolerance,
                                      GltfInterpolation interpolation, std::size_t max_keys,
-                                     const GltfSceneSelection& selection) {
+                                     const GltfSceneSelection& selection, Progress* progress) {
     if (!(tolerance > 0) || !std::isfinite(tolerance)) throw ArgumentError({"the tolerance must be a positive number"});
     GltfSceneKeys out;
     out.nodes = layout(scene, selection);
@@ -185,11 +187,11 @@ GltfSceneKeys gltf_scene_keys_within(const Scene& scene, double t0, double t1, d
     };
     out.local_tolerance.assign(n, tolerance);
     if (lone_motion(scene)) {
-        out.nodes.front().keys = gltf::keys_within(*sources.front(), t0, t1, tolerance, interpolation, max_keys);
+        out.nodes.front().keys = gltf::keys_within(*sources.front(), t0, t1, tolerance, interpolation, max_keys, progress);
         out.nodes.front().world = out.nodes.front().keys.report;
         return out;
     }
-    for (std::size_t i = 0; i < n; ++i) plan(i);
+    for (std::size_t i = 0; i < n; ++i) { plan(i); advance(progress, double(i + 1), double(n)); }
     const double offset = out.nodes.front().keys.report.time_offset;
     const LengthConversion from_metres(LengthUnit::m, scene.length_unit());
     constexpr int kMaxRounds = 30;  // a chain's tolerances end at most 2^-30 of the tolerance

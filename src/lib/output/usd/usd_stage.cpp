@@ -115,7 +115,7 @@ void check_usd_key_count(std::size_t keys) {
     }
 }
 
-UsdStage usd_stage_at(const Scene& scene, const SampleTimes& times, const UsdOptions& options) {
+UsdStage usd_stage_at(const Scene& scene, const SampleTimes& times, const UsdOptions& options, Progress* progress) {
     StageBuilder builder(scene, options);
     if (times.size() < 2) throw ArgumentError({"a USD stage needs at least two sample times"});
     const double total = double(times.size()) * double(builder.size());
@@ -136,19 +136,21 @@ UsdStage usd_stage_at(const Scene& scene, const SampleTimes& times, const UsdOpt
             const auto& states = builder.frame(n) == SceneFrame::parent ? parent_states : world_states;
             builder.add(n, t, states[builder.body_of(n)]);
         }
+        if ((k + 1) % 64 == 0 || k + 1 == times.size()) advance(progress, double(k + 1), double(times.size()));
     }
     return builder.finish();
 }
 
 UsdStage usd_stage_within(const Scene& scene, double t0, double t1, double tolerance, std::size_t max_keys,
-                          const UsdOptions& options) {
+                          const UsdOptions& options, Progress* progress) {
     StageBuilder builder(scene, options);
     GltfSceneSelection selection;
     selection.body = options.body;
     selection.frame = options.frame;
     max_keys = std::min(max_keys, kMaxUsdKeys);
+    ProgressPart planning(progress, 0, 2), prims(progress, 1, 2);
     const GltfSceneKeys keys =
-        gltf_scene_keys_within(scene, t0, t1, tolerance, GltfInterpolation::linear, max_keys, selection);
+        gltf_scene_keys_within(scene, t0, t1, tolerance, GltfInterpolation::linear, max_keys, selection, planning.get());
     // The planner's nodes are the prims, in the same order (the same layout). Each prim's
     // states at its planned times, in the frame of its xform.
     const std::size_t n = builder.size();
@@ -216,6 +218,7 @@ UsdStage usd_stage_within(const Scene& scene, double t0, double t1, double toler
             }
         }
         total += builder.keys(p);
+        advance(prims.get(), double(p + 1), double(n));
     }
     return builder.finish();
 }

@@ -23,6 +23,8 @@ expect "$(complete_line scriptmotion eval spec.yaml --columns t,p)" "t,px t,py t
 expect "$(complete_line scriptmotion eval spec.yaml --columns t,al)" "t,alphax t,alphay t,alphaz t,alpha"
 expect "$(complete_line scriptmotion diff a.csv b.csv --columns q)" "qw qx qy qz q"
 expect "$(complete_line scriptmotion eval spec.yaml --verb)" "--verbose"
+expect "$(complete_line scriptmotion eval spec.yaml --no-p)" "--no-progress"
+expect "$(complete_line scriptmotion info spec.yaml --pro)" "--progress"
 expect "$(complete_line scriptmotion eval spec.yaml --velocity "")" "exact step"
 expect "$(complete_line scriptmotion eval spec.yaml --outside c)" "clamp"
 expect "$(complete_line scriptmotion eval spec.yaml --ou)" "--outside --output"

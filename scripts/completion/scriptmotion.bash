@@ -37,10 +37,10 @@ _scriptmotion() {
     if [[ "$cur" == -* ]]; then
         local options
         case "$command" in
-            eval) options="--set --dt --rate --samples --at --times --from --to --format --columns --precision --body-frame --body --frame --length-unit --velocity --step --outside -o --output --max-samples --interpolation --tolerance --mesh-size --no-mesh --path-line --up --verbose --help" ;;
+            eval) options="--set --dt --rate --samples --at --times --from --to --format --columns --precision --body-frame --body --frame --length-unit --velocity --step --outside -o --output --max-samples --interpolation --tolerance --mesh-size --no-mesh --path-line --up --progress --no-progress --verbose --help" ;;
             validate) options="--set --help" ;;
             diff) options="--abs --rel --columns --help" ;;
-            info) options="--set --json --max-speed --max-accel --max-angular-speed --max-angular-accel --help" ;;
+            info) options="--set --json --max-speed --max-accel --max-angular-speed --max-angular-accel --progress --no-progress --help" ;;
             plan) options="-o --output --help" ;;
             plot) options="--set -o --output --body --dt --view --scale-v --scale-a --from --to --help" ;;
         esac

@@ -64,9 +64,9 @@ def shown_and_cleared(text, what):
     lines = text.split(b"\r")
     drawn = [line for line in lines if line.strip()]
     check(text.startswith(b"\r") and len(drawn) >= 1 and all(l.startswith(b"scriptmotion: " + what) for l in drawn),
-          f"{what.decode()}: progress drawn in place ({len(drawn)} updates)")
+          f"{what.decode()}progress drawn in place ({len(drawn)} updates)")
     check(text.endswith(b"\r") and not lines[-2].strip() and b"\n" not in text,
-          f"{what.decode()}: the line cleared at the end, no newline")
+          f"{what.decode()}the line cleared at the end, no newline")
 
 
 with tempfile.TemporaryDirectory() as work:

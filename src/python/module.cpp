@@ -133,6 +133,28 @@ Times as_times(nb::handle times) {
     return nb::cast<Times>(array);
 }
 
+// A Python callable told progress(done, total) with the GIL held: at the end, and before it at
+// most 10 times a second (the library tells every block of work).
+class CallbackProgress final : public Progress {
+public:
+    explicit CallbackProgress(nb::handle callback) : callback_(nb::borrow(callback)) {}
+    void advance(double done, double total) override {
+        const auto now = std::chrono::steady_clock::now();
+        if (done < total && told_ && now - last_ < std::chrono::milliseconds(100)) return;
+        told_ = true;
+        last_ = now;
+        nb::gil_scoped_acquire held;
+        callback_(done, total);
+    }
+    /// This, or null for None (no progress told).
+    Progress* get() { return callback_.is_none() ? nullptr : this; }
+
+private:
+    nb::object callback_;
+    std::chrono::steady_clock::time_point last_;
+    bool told_ = false;
+};
+
 // A loaded motion and what its load warned about.
 struct PyMotion {
     Motion motion;
@@ -402,28 +424,6 @@ std::map<std::string, double> write_gltf_file(const Motion& motion, const std::s
             {"rotation_error_time", report.rotation_error_time},
             {"time_offset", report.time_offset}};
 }
-
-// A Python callable told progress(done, total) with the GIL held: at the end, and before it at
-// most 10 times a second (the library tells every block of work).
-class CallbackProgress final : public Progress {
-public:
-    explicit CallbackProgress(nb::handle callback) : callback_(nb::borrow(callback)) {}
-    void advance(double done, double total) override {
-        const auto now = std::chrono::steady_clock::now();
-        if (done < total && told_ && now - last_ < std::chrono::milliseconds(100)) return;
-        told_ = true;
-        last_ = now;
-        nb::gil_scoped_acquire held;
-        callback_(done, total);
-    }
-    /// This, or null for None (no progress told).
-    Progress* get() { return callback_.is_none() ? nullptr : this; }
-
-private:
-    nb::object callback_;
-    std::chrono::steady_clock::time_point last_;
-    bool told_ = false;
-};
 
 // What eval's USD options give (scriptmotion(1) USD), as Python passes them; one of dt, rate,
 // samples and tolerance.

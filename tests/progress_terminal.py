@@ -25,9 +25,9 @@ def check(ok, what):
         failures.append(what)
 
 
-def under_terminal(args):
-    """Runs the CLI with standard error on a pseudo-terminal: (what the terminal received, the
-    standard output, seconds)."""
+def under_terminal(args, rows_too=False):
+    """Runs the CLI with standard error (and with rows_too standard output) on a pseudo-terminal:
+    (what the terminal received, the standard output when it is not the terminal, seconds)."""
     master, slave = pty.openpty()
     received = bytearray()
 
@@ -44,7 +44,8 @@ def under_terminal(args):
     reader = threading.Thread(target=read)
     reader.start()
     start = time.monotonic()
-    result = subprocess.run([CLI, *args], stdout=subprocess.PIPE, stderr=slave)
+    result = subprocess.run([CLI, *args], stdout=slave if rows_too else subprocess.PIPE,
+                            stderr=slave)
     seconds = time.monotonic() - start
     os.close(slave)
     reader.join()
@@ -102,6 +103,14 @@ with tempfile.TemporaryDirectory() as work:
         shown_and_cleared(text, b"eval: ")
     else:
         print(f"note: the long eval took {seconds:.2f} s, too short to expect a line")
+
+    # Rows written to standard output that is the terminal: no line among them (a run long
+    # enough that the line would have been drawn).
+    text, _, seconds = under_terminal(["eval", SPEC, "--samples", "1500000", "--columns", "t"], rows_too=True)
+    if seconds > 1.5:
+        check(b"scriptmotion: eval" not in text and text.count(b"\n") == 1500001, "rows on the terminal: no line among them")
+    else:
+        print(f"note: the eval to the terminal took {seconds:.2f} s, too short to tell")
 
     # Forced into a pipe: updates end with a newline, not cleared with spaces.
     _, err = plain(["eval", SPEC, *many, "-o", data("forced.csv"), "--progress"])

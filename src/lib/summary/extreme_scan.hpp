@@ -2,6 +2,7 @@
 // The extreme finder of `scriptmotion info` (summary.hpp's header comment says how it samples
 // and refines), shared by the summary and the fastest timing's report (timing_report.hpp).
 
+#include <scriptmotion/base/progress.hpp>
 #include <scriptmotion/motion/motion.hpp>
 #include <scriptmotion/summary/summary.hpp>
 
@@ -119,8 +120,10 @@ private:
 // sample is kept), then each sampled local extreme refined by golden-section search on the
 // bracket of its two neighbours, to `tolerance` in time or until the bracket cannot shrink.
 // States gives next(t) (warm-started, in order) and at(t), each a Sample with a .position.
+// progress, if not null, is told of every 4096 samples and of the end.
 template <class States, class Sample = decltype(std::declval<States&>().next(0.0))>
-void scan(States states, const Grid& grid, double tolerance, const std::vector<QuantityOf<Sample>>& quantities) {
+void scan(States states, const Grid& grid, double tolerance, const std::vector<QuantityOf<Sample>>& quantities,
+          Progress* progress = nullptr) {
     const std::size_t count = grid.count(), n = quantities.size();
     std::vector<Candidates> candidates(n, Candidates(count <= kRefineAll ? 0 : kKept));
     // Scores (sign * value) of samples i - 1, i and i + 1 of each quantity.
@@ -139,6 +142,7 @@ void scan(States states, const Grid& grid, double tolerance, const std::vector<Q
         }
         std::swap(before, here);
         std::swap(here, after);
+        if ((i + 1) % 4096 == 0) advance(progress, double(i + 1), double(count));
     }
 
     const double golden = (std::sqrt(5.0) - 1) / 2;
@@ -179,6 +183,7 @@ void scan(States states, const Grid& grid, double tolerance, const std::vector<Q
         }
         *quantity.result = best;
     }
+    advance(progress, double(count), double(count));
 }
 
 }  // namespace scriptmotion::extreme_scan

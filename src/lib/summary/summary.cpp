@@ -118,7 +118,7 @@ MotionSummary motion_figures(const Motion& motion) {
 
 }  // namespace
 
-MotionSummary summarize(const Motion& motion) {
+MotionSummary summarize(const Motion& motion, Progress* progress) {
     MotionSummary summary = motion_figures(motion);
 
     const std::vector<Quantity> linear = linear_quantities(summary), angular = angular_quantities(summary);
@@ -130,19 +130,20 @@ MotionSummary summarize(const Motion& motion) {
     if (summary.repeat == 1 || every_cycle <= static_cast<double>(kRefineAll)) {
         // Every cycle sampled (one long timing is sampled less densely than 64 per piece).
         const auto count = static_cast<std::size_t>(std::min(every_cycle, kMaxSummarySamples));
-        scan(MotionStates(motion), EvenGrid(summary.start_time, summary.end_time, count), 1e-12 * range, all);
+        scan(MotionStates(motion), EvenGrid(summary.start_time, summary.end_time, count), 1e-12 * range, all, progress);
     } else if (cycles_alike(motion)) {
         // One cycle shows every extreme, joints included (its start is the right limit at a joint,
         // its end the left limit): times are in the first cycle. rotation.through is not periodic.
         const Motion one = motion.first_cycle();
         const QuaternionSpline* rotation = motion.rotation().get<QuaternionSpline>();
         const auto count = static_cast<std::size_t>(std::min(std::max(kMinSamples, kSamplesPerPiece * spans + 1), kMaxSummarySamples));
+        ProgressPart first(progress, 0, rotation ? 2 : 1), second(progress, 1, 2);
         scan(MotionStates(one), EvenGrid(one.start_time(), one.end_time(), count), 1e-12 * (one.end_time() - one.start_time()),
-             rotation ? linear : all);
-        if (rotation) scan(MotionStates(motion), rotation_grid(motion, *rotation), 1e-12 * range, angular);
+             rotation ? linear : all, first.get());
+        if (rotation) scan(MotionStates(motion), rotation_grid(motion, *rotation), 1e-12 * range, angular, second.get());
     } else if (every_cycle <= kMaxSummarySamples) {
         scan(MotionStates(motion), EvenGrid(summary.start_time, summary.end_time, static_cast<std::size_t>(every_cycle)),
-             1e-12 * range, all);
+             1e-12 * range, all, progress);
     } else {
         throw SummaryTooLarge("timing.repeat",
                               "info would have to sample each of the " + std::to_string(summary.repeat) +
@@ -157,14 +158,14 @@ MotionSummary summarize(const Motion& motion) {
     return summary;
 }
 
-MotionSummary summarize(const Scene& scene, std::size_t i) {
+MotionSummary summarize(const Scene& scene, std::size_t i, Progress* progress) {
     const SceneBody& body = scene.body(i);
     const double t0 = scene.start_time(), t1 = scene.end_time();
     // A body moved by nothing else over its own whole range is a motion alone: its figures
     // are the motion's, found as summarize(motion) finds them (its cycles included).
     if (!body.parent && !body.aim && body.motion.start_time() == t0 && body.motion.end_time() == t1) {
         try {
-            return summarize(body.motion);
+            return summarize(body.motion, progress);
         } catch (const SummaryTooLarge& e) {
             throw SummaryTooLarge(e.key_path(), e.what(), body.name);
         }
@@ -203,7 +204,7 @@ MotionSummary summarize(const Scene& scene, std::size_t i) {
     const double per = std::max({1.0, std::ceil(kMinSamples / pieces),
                                  std::min(kSamplesPerPiece, std::floor(kMaxSummarySamples / pieces))});
     scan(SceneBodyStates(scene, i), PiecewiseGrid(std::move(breaks), static_cast<std::size_t>(per)), 1e-12 * (t1 - t0),
-         all_quantities(summary));
+         all_quantities(summary), progress);
     summary.timing = timing_report(body.motion);
     return summary;
 }

@@ -150,6 +150,11 @@ TEST_CASE("fastest: a straight line with jerk is the double-S profile (the issue
     // Accelerate 0.2 s at jerk 10, 0.3 s at 2, 0.2 s at jerk -10: the speed at 0.1 s is 10 0.1^2 / 2.
     CHECK(m.at(0.1).speed() == doctest::Approx(0.05).epsilon(1e-12));
     CHECK(m.at(0.85).speed() == doctest::Approx(1).epsilon(1e-12));
+    // The same line unevenly parametrised: the same profile (its certificate takes the line's
+    // constant tangent, not one enclosed from C' and C'', which would lower the limits).
+    const Motion uneven = motion_from_yaml("scriptmotion: 1\npath: {bspline: {points: [[0,0,0], [0.06,0.08,0], [0.3,0.4,0], [0.6,0.8,0]]}}\n"
+                                           "timing: {fastest: {max_speed: 1, max_acceleration: 2, max_jerk: 10}}\n");
+    CHECK(uneven.end_time() - uneven.start_time() == doctest::Approx(1.7).epsilon(1e-13));
 }
 
 TEST_CASE("fastest: the same bits on every run, and plan's spec evaluates to the same bytes") {

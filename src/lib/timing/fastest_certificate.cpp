@@ -2,8 +2,10 @@
 #include "timing/fastest_interval.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
+#include <optional>
 #include <string>
 
 namespace scriptmotion {
@@ -77,7 +79,10 @@ struct Box {
     IntervalVec v, a, j;
 };
 
-Box enclose(const PolynomialPiece<2>& timing, Interval x, const PolynomialPiece<3>& path, Interval u) {
+// `line`: the unit tangent of a straight path, where T is that constant and K = L = 0 exactly
+// (enclosing them from C' and C'' of an unevenly parametrised line would be needlessly loose).
+Box enclose(const PolynomialPiece<2>& timing, Interval x, const PolynomialPiece<3>& path, Interval u,
+            const std::optional<std::array<double, 3>>& line) {
     const Interval t1 = derivative(timing, 0, 1, x), t2 = derivative(timing, 0, 2, x), t3 = derivative(timing, 0, 3, x);
     const Interval d1 = derivative(timing, 1, 1, x), d2 = derivative(timing, 1, 2, x), d3 = derivative(timing, 1, 3, x);
     const Interval r = Interval::point(1) / t1, r2 = square(r), r3 = r2 * r, r4 = square(r2);
@@ -93,6 +98,13 @@ Box enclose(const PolynomialPiece<2>& timing, Interval x, const PolynomialPiece<
     const Interval ds = dot(c1, c2) / sigma;                                 // sigma'
     const Interval dds = (dot(c2, c2) + dot(c1, c3) - square(ds)) / sigma;  // sigma''
     const Interval speed2 = square(out.s1), speed3 = speed2 * out.s1;
+    if (line) {
+        for (int i = 0; i < 3; ++i) {
+            const Interval t = Interval::point((*line)[static_cast<std::size_t>(i)]);
+            out.v[i] = t * out.s1, out.a[i] = t * out.s2, out.j[i] = t * s3;
+        }
+        return out;
+    }
     for (int i = 0; i < 3; ++i) {
         const Interval t = c1[i] / sigma;
         const Interval k = (c2[i] - t * ds) / sigma2;
@@ -153,8 +165,8 @@ struct Segment {
 
 class Certifier {
 public:
-    Certifier(const std::vector<Check>& checks, const ArcLength& arc_length)
-        : checks_(checks), arc_(arc_length), upper_(checks.size(), 0), lower_(checks.size(), 0), when_(checks.size(), 0) {}
+    Certifier(const std::vector<Check>& checks, const ArcLength& arc_length, std::optional<std::array<double, 3>> line)
+        : checks_(checks), arc_(arc_length), line_(line), upper_(checks.size(), 0), lower_(checks.size(), 0), when_(checks.size(), 0) {}
 
     void piece(const PolynomialPiece<2>& timing, const Segment& segment) {
         timing_ = &timing;
@@ -197,7 +209,7 @@ private:
         return {std::max(g.ua, u - radius), std::min(g.ub, u + radius)};
     }
     Box point(double x, Interval u) {
-        const Box b = enclose(*timing_, Interval::point(x), *path_, u);
+        const Box b = enclose(*timing_, Interval::point(x), *path_, u, line_);
         const double t = horner(*timing_, 0, x);
         for (std::size_t c = 0; c < checks_.size(); ++c) {
             const Interval q = quantity(checks_[c], b);
@@ -218,7 +230,7 @@ private:
     }
     void refine(double xa, double xb, const Box& a, const Box& b, Interval ua, Interval ub, std::uint32_t pending, int depth) {
         ++boxes_;
-        const Box whole = enclose(*timing_, {xa, xb}, *path_, {ua.lo, ub.hi});
+        const Box whole = enclose(*timing_, {xa, xb}, *path_, {ua.lo, ub.hi}, line_);
         // The box's own enclosure first: it settles the checks far from their limits.
         for (std::size_t c = 0; c < checks_.size(); ++c) {
             if (!(pending >> c & 1)) continue;
@@ -253,6 +265,7 @@ private:
 
     const std::vector<Check>& checks_;
     const ArcLength& arc_;
+    std::optional<std::array<double, 3>> line_;
     const PolynomialPiece<2>* timing_ = nullptr;
     const PolynomialPiece<3>* path_ = nullptr;
     Segment segment_;
@@ -264,7 +277,7 @@ private:
 }  // namespace
 
 FastestCertificate certify_fastest(const FastestLimits& limits, const Timing& timing, const ArcLength& arc_length,
-                                   std::span<const PathLocation> ends) {
+                                   std::span<const PathLocation> ends, const std::optional<std::array<double, 3>>& line) {
     std::vector<Check> checks;
     const char* axis_names[] = {"[0]", "[1]", "[2]"};
     if (limits.max_speed < INFINITY) checks.push_back({"max_speed", limits.max_speed, Check::speed, 0});
@@ -281,7 +294,7 @@ FastestCertificate certify_fastest(const FastestLimits& limits, const Timing& ti
     }
     if (limits.max_jerk < INFINITY) checks.push_back({"max_jerk", limits.max_jerk, Check::jerk, 0});
 
-    Certifier certifier(checks, arc_length);
+    Certifier certifier(checks, arc_length, line);
     const auto& pieces = timing.curve().pieces;
     const auto& path = arc_length.path().pieces;
     const auto& starts = arc_length.piece_starts();

@@ -9,6 +9,8 @@
 #include <scriptmotion/timing/fastest.hpp>
 #include <scriptmotion/timing/timing.hpp>
 
+#include <array>
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -36,9 +38,12 @@ PathLocation arc_location(const ArcLength& arc_length, double s, bool left = fal
 /// sign the largest value is at an end of the box (evaluated), else the mean value theorem
 /// bounds it from the middle, and a box that bounds too loosely is halved (branch and bound,
 /// up to 2^-40 of a piece). `ends`: where each piece of the timing starts on the path and the
-/// last ends (pieces + 1 locations), or empty to locate them.
+/// last ends (pieces + 1 locations), or empty to locate them. `line`: the unit tangent of a
+/// straight path (zero curvature at three or more points of each cubic piece, hence
+/// everywhere), whose acceleration and jerk are then T s'' and T s''' exactly.
 FastestCertificate certify_fastest(const FastestLimits& limits, const Timing& timing, const ArcLength& arc_length,
-                                   std::span<const PathLocation> ends = {});
+                                   std::span<const PathLocation> ends = {},
+                                   const std::optional<std::array<double, 3>>& line = std::nullopt);
 
 /// A quick estimate of the certificate's ratios (not a bound): the values at the ends and the
 /// middle of every piece of the timing, so that a grid solution's excess between its nodes is

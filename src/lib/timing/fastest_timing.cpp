@@ -341,7 +341,8 @@ FastestPlan solve_fastest(const TimingSpec& spec, const ArcLength& arc_length, b
         const FastestCertificate c =
             certify_fastest(given, timing, arc_length, timing.curve().pieces.size() == n && limits.max_jerk == INFINITY
                                                            ? std::span<const PathLocation>(nodes)  // one piece per interval
-                                                           : std::span<const PathLocation>());
+                                                           : std::span<const PathLocation>(),
+                            straight ? std::optional(grid[0].tangent) : std::nullopt);
         // Within kRounding of every limit: what rounding of the solved numbers leaves.
         if (c.speed_ratio <= 1 + kRounding && c.acceleration_ratio <= 1 + kRounding && c.jerk_ratio <= 1 + kRounding) {
             plan.duration = timing.end() - timing.begin();

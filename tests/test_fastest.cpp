@@ -9,6 +9,7 @@
 #include <scriptmotion/summary/summary.hpp>
 #include <scriptmotion/timing/fastest.hpp>
 #include "timing/fastest_certificate.hpp"
+#include "timing/timing_builder.hpp"
 
 #include <doctest/doctest.h>
 
@@ -101,6 +102,24 @@ std::optional<Motion> motion_or_refusal(const std::string& yaml, Expected expect
     }
 }
 
+// How often the solved timing of yaml runs backwards: its control points' s decreasing, and
+// build_timing's "s(t) decreases" warning on it (which build_motion sets aside for the fastest
+// form, so the timing is built here as `plan` writes it).
+int reversals(const std::string& yaml, double length) {
+    const Spec spec = parse_spec(yaml, "test.yaml");
+    const FastestPlan plan = plan_fastest(spec);
+    int out = 0;
+    for (std::size_t k = 1; k < plan.timing.points.size(); ++k) out += plan.timing.points[k][1] < plan.timing.points[k - 1][1];
+    Diagnostics warnings;
+    build_timing(plan.timing, length, false, spec.source, warnings);
+    for (const Diagnostic& w : warnings) {
+        INFO(w.format());
+        CHECK(w.message.find("decreases") == std::string::npos);
+        out += w.message.find("decreases") != std::string::npos;
+    }
+    return out;
+}
+
 }  // namespace
 
 TEST_CASE("fastest: 200 random paths x limit sets keep every limit, sampled densely, and bind") {
@@ -129,6 +148,8 @@ TEST_CASE("fastest: 200 random paths x limit sets keep every limit, sampled dens
         const MotionSummary s = summarize(m);
         CHECK(s.max_speed.value <= l.speed * (1 + 1e-12));
         CHECK(s.max_acceleration.value <= l.acceleration * (1 + 1e-12));
+        // s(t) never decreases, not even by the rounding of a stop's last coefficients.
+        CHECK(reversals(yaml, m.path_length()) == 0);
     }
     MESSAGE("solved " << solved << " of 200; worst sampled ratio " << worst << ", smallest binding ratio " << loosest);
     CHECK(solved >= 180);
@@ -210,6 +231,8 @@ TEST_CASE("fastest: the feeder tray example keeps half of mu g and reaches it") 
     CHECK(r.speed <= 1 + 1e-9);
     CHECK(r.acceleration >= 0.9999);
     CHECK(m.warnings().empty());
+    // The timing `plan` writes, validated: no reversal into the stop at the end (it had one).
+    CHECK(reversals(read_file(std::string(SCRIPTMOTION_SOURCE_DIR) + "/specs/fastest/feeder_fastest.yaml"), m.path_length()) == 0);
 }
 
 TEST_CASE("fastest: straight lines with jerk keep every limit within 1e-12 relative, checked densely") {
@@ -248,6 +271,7 @@ TEST_CASE("fastest: straight lines with jerk keep every limit within 1e-12 relat
         }
         worst = std::max(worst, ratio);
         CHECK(ratio <= 1 + 1e-12);
+        CHECK(reversals(yaml, m.path_length()) == 0);
     }
     MESSAGE("solved " << solved << " of 300; worst ratio - 1: " << worst - 1);
     CHECK(solved >= 250);

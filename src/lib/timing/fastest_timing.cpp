@@ -128,7 +128,8 @@ TimingSpec quadratic_timing(double start, const std::vector<double>& s, const st
     out.points.push_back({t[0], s[0]});
     for (std::size_t j = 0; j < n; ++j) {
         const double hj = t[j + 1] - t[j];
-        out.points.push_back({t[j] + hj / 2, s[j] + v[j] * hj / 2});
+        // (Within [s_j, s_j+1]: into a stop, v_j h_j / 2 is the interval's length, which it may round above.)
+        out.points.push_back({t[j] + hj / 2, std::clamp(s[j] + v[j] * hj / 2, s[j], s[j + 1])});
         const int copies = j + 1 == n ? 3 : 1;
         for (int c = 0; c < copies; ++c) out.knots.push_back(t[j + 1]);
     }
@@ -152,10 +153,11 @@ TimingSpec cubic_timing(double start, double length, double v0, const std::vecto
             for (const JerkPhase& p : phases) sum += p.duration;
             return sum;
         }() : t + h;
-        const double s1 = k + 1 == phases.size() ? length : s + v * h + a * h * h / 2 + j * h * h * h / 6;
-        const double span = t1 - t;
-        out.points.push_back({t + span / 3, s + v * h / 3});
-        out.points.push_back({t1 - span / 3, s + 2 * v * h / 3 + a * h * h / 6});
+        // (Each s within [s, s1] and s1 within the path: the sums may round past the path's end.)
+        const double s1 = k + 1 == phases.size() ? length : std::clamp(s + v * h + a * h * h / 2 + j * h * h * h / 6, s, length);
+        const double span = t1 - t, inner = std::clamp(s + v * h / 3, s, s1);
+        out.points.push_back({t + span / 3, inner});
+        out.points.push_back({t1 - span / 3, std::clamp(s + 2 * v * h / 3 + a * h * h / 6, inner, s1)});
         out.points.push_back({t1, s1});
         const int copies = k + 1 == phases.size() ? 4 : 3;
         for (int c = 0; c < copies; ++c) out.knots.push_back(t1);
@@ -167,24 +169,50 @@ TimingSpec cubic_timing(double start, double length, double v0, const std::vecto
     return out;
 }
 
-// The largest |s'''| of the cubic piece through the Bezier points p[0..3] (t, s), as the
-// runtime evaluates it (the piece of a spline with triple knots depends on its own points alone).
-double built_jerk(const std::array<double, 2>* p) {
+// The cubic piece through the Bezier points p[0..3] (t, s) as the runtime builds it (the piece
+// of a spline with triple knots depends on its own points alone).
+PiecewisePolynomial<2> built_piece(const std::array<double, 2>* p) {
     BSpline<2> piece;
     piece.degree = 3;
     piece.knots = {p[0][0], p[0][0], p[0][0], p[0][0], p[3][0], p[3][0], p[3][0], p[3][0]};
     piece.points.assign(p, p + 4);
-    const Timing timing(to_piecewise(piece));
+    return to_piecewise(piece);
+}
+
+// The largest |s'''| of a built cubic piece, as the runtime evaluates it.
+double built_jerk(const PiecewisePolynomial<2>& curve) {
+    const double begin = curve.pieces[0].begin, end = curve.pieces[0].end;
+    const Timing timing(curve);
     TimingHint hint;
     double out = 0;
-    for (const double x : {0.0, 0.5, 1.0}) out = std::max(out, std::abs(timing.at(p[0][0] + (p[3][0] - p[0][0]) * x, hint, x == 1).jerk));
+    for (const double x : {0.0, 0.5, 1.0}) out = std::max(out, std::abs(timing.at(begin + (end - begin) * x, hint, x == 1).jerk));
     return out;
 }
 
+// Where s decreases on a runtime piece, as build_motion's check finds it (timing_builder.cpp:
+// the sign of ds/dx in the middle of each interval between its roots): -1 in the piece's first
+// half, 1 in its second, 0 nowhere.
+int reversal(const PolynomialPiece<2>& piece) {
+    Polynomial s;
+    s.degree = piece.degree;
+    for (int k = 0; k <= s.degree; ++k) s.c[k] = piece.coefficients[k][1];
+    const Polynomial ds = s.derivative();
+    std::vector<double> cuts = real_roots(ds, 0, 1);
+    cuts.insert(cuts.begin(), 0.0);
+    cuts.push_back(1.0);
+    for (std::size_t i = 0; i + 1 < cuts.size(); ++i) {
+        const double middle = (cuts[i] + cuts[i + 1]) / 2;
+        if (cuts[i + 1] > cuts[i] && ds(middle) < 0) return middle < 0.5 ? -1 : 1;
+    }
+    return 0;
+}
+
 // The rounding of a phase's control points (absolute, of the order of the path's length) over
-// its duration cubed can put its jerk above J: each phase's end s (the last phase's third
-// point, its end being the path's end) is moved by up to 64 ulps to the nearest value whose
-// built jerk is within J (1 + 1e-13), or else the one with the least jerk.
+// its duration cubed can put its jerk above J, and into a stop it can make s decrease (inner
+// points out of order, or the power basis's ds/dt a few ulps below 0): each phase's end s (the
+// last phase's third point, its end being the path's end) is moved by up to 64 ulps to the
+// nearest value whose points are in order, whose built piece does not reverse and whose built
+// jerk is within J (1 + 1e-13), or else the ordered one with the least jerk.
 void settle_jerk(TimingSpec& timing, double J) {
     const std::size_t phases = (timing.points.size() - 1) / 3;
     for (std::size_t k = 0; k < phases; ++k) {
@@ -192,16 +220,47 @@ void settle_jerk(TimingSpec& timing, double J) {
         double& free = k + 1 == phases ? p[2][1] : p[3][1];
         const double base = free;
         double best = free, least = INFINITY;
+        bool ordered_best = false;
         for (int m = 0; m <= 128; ++m) {
             const int steps = (m + 1) / 2 * (m % 2 ? 1 : -1);
             double v = base;
             for (int q = 0; q < std::abs(steps); ++q) v = std::nextafter(v, steps > 0 ? INFINITY : -INFINITY);
             free = v;
-            const double j = built_jerk(p);
-            if (j < least) least = j, best = v;
-            if (j <= J * (1 + 1e-13)) break;
+            const PiecewisePolynomial<2> curve = built_piece(p);
+            const bool ordered = p[0][1] <= p[1][1] && p[1][1] <= p[2][1] && p[2][1] <= p[3][1] &&
+                                 (k + 1 == phases || p[3][1] <= p[4][1]) && reversal(curve.pieces[0]) == 0;
+            const double j = built_jerk(curve);
+            if ((ordered && !ordered_best) || (ordered == ordered_best && j < least)) {
+                least = j, best = v, ordered_best = ordered;
+            }
+            if (ordered && j <= J * (1 + 1e-13)) break;
         }
         free = best;
+    }
+}
+
+// The control points' s are non-decreasing, but the runtime's power-basis coefficients of a piece
+// that ends (or starts) at rest round, and ds/dt can then be a few ulps below 0 at its end: the
+// piece's middle point is moved by ulps (down for its end, up for its start) until no piece of
+// the built quadratic timing decreases (at most 64 rounds; the certificate runs on the result).
+// (settle_jerk does this for the cubic one, whose jerk it must keep.)
+void settle_monotone(TimingSpec& timing) {
+    if (timing.degree != 2) return;
+    for (int round = 0; round < 64; ++round) {
+        BSpline<2> spline;
+        spline.degree = timing.degree;
+        spline.knots = timing.knots;
+        spline.points.assign(timing.points.begin(), timing.points.end());
+        const PiecewisePolynomial<2> curve = to_piecewise(spline);
+        bool moved = false;
+        for (std::size_t j = 0; j < curve.pieces.size(); ++j) {
+            const int where = reversal(curve.pieces[j]);
+            if (where == 0) continue;
+            double& s = timing.points[j + 1][1];  // the piece's middle point (simple knots)
+            s = std::nextafter(s, where > 0 ? -INFINITY : INFINITY);
+            moved = true;
+        }
+        if (!moved) return;
     }
 }
 
@@ -337,6 +396,7 @@ FastestPlan solve_fastest(const TimingSpec& spec, const ArcLength& arc_length, b
             const double lambda = std::max({larger(e.speed_ratio), std::sqrt(larger(e.acceleration_ratio)), 1.0});
             if (lambda > 1) stretch(plan.timing, start, lambda * (1 + margin));
         }
+        settle_monotone(plan.timing);
         const Timing timing = built(plan.timing);
         const FastestCertificate c =
             certify_fastest(given, timing, arc_length, timing.curve().pieces.size() == n && limits.max_jerk == INFINITY

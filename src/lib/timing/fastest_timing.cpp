@@ -218,9 +218,14 @@ void settle_jerk(TimingSpec& timing, double J) {
     for (std::size_t k = 0; k < phases; ++k) {
         std::array<double, 2>* p = &timing.points[3 * k];
         double& free = k + 1 == phases ? p[2][1] : p[3][1];
-        const double base = free;
-        double best = free, least = INFINITY;
+        const double base = free, first = p[1][1];
+        double best = free, best_first = first, least = INFINITY;
         bool ordered_best = false;
+        // Into a stop at the end (all of the last phase's inner points at the path's end, ds/dt a
+        // double root there), the first inner point too is lowered by up to 8 ulps.
+        for (int lowered = 0; lowered <= (k + 1 == phases ? 8 : 0) && !(ordered_best && least <= J * (1 + 1e-13)); ++lowered) {
+        p[1][1] = first;
+        for (int q = 0; q < lowered; ++q) p[1][1] = std::nextafter(p[1][1], -INFINITY);
         for (int m = 0; m <= 128; ++m) {
             const int steps = (m + 1) / 2 * (m % 2 ? 1 : -1);
             double v = base;
@@ -231,11 +236,13 @@ void settle_jerk(TimingSpec& timing, double J) {
                                  (k + 1 == phases || p[3][1] <= p[4][1]) && reversal(curve.pieces[0]) == 0;
             const double j = built_jerk(curve);
             if ((ordered && !ordered_best) || (ordered == ordered_best && j < least)) {
-                least = j, best = v, ordered_best = ordered;
+                least = j, best = v, best_first = p[1][1], ordered_best = ordered;
             }
             if (ordered && j <= J * (1 + 1e-13)) break;
         }
+        }
         free = best;
+        p[1][1] = best_first;
     }
 }
 

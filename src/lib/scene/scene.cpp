@@ -71,12 +71,18 @@ std::vector<std::size_t> Scene::evaluation_order(std::size_t i) const {
 
 State Scene::world_state(std::size_t i, State& own, std::span<const State> world) const {
     const SceneBody& body = bodies_[i];
-    State out = body.parent ? compose(world[*body.parent], own) : own;
+    return world_state(i, own, body.parent ? &world[*body.parent] : nullptr,
+                       body.aim && body.aim->body ? &world[*body.aim->body] : nullptr);
+}
+
+State Scene::world_state(std::size_t i, State& own, const State* parent_world, const State* target_world) const {
+    const SceneBody& body = bodies_[i];
+    State out = body.parent ? compose(*parent_world, own) : own;
     if (body.aim) {
         const AimTarget& aim = *body.aim;
         Vec3 r = aim.point, v, a;
         if (aim.body) {
-            const State& target = world[*aim.body];
+            const State& target = *target_world;
             r = target.position, v = target.velocity, a = target.acceleration;
         }
         const RotationState rotation = aim.frame.at(r - out.position, v - out.velocity, a - out.acceleration);
@@ -84,7 +90,7 @@ State Scene::world_state(std::size_t i, State& own, std::span<const State> world
         out.angular_velocity = rotation.angular_velocity;
         out.angular_acceleration = rotation.angular_acceleration;
         // Seen from the parent, the aimed rotation is the world's less the parent's.
-        const State seen = body.parent ? relative(world[*body.parent], out) : out;
+        const State seen = body.parent ? relative(*parent_world, out) : out;
         own.orientation = seen.orientation;
         own.angular_velocity = seen.angular_velocity;
         own.angular_acceleration = seen.angular_acceleration;

@@ -111,6 +111,9 @@ private:
     // Body i's world state from its own (own's rotation becomes the parent-frame one of a
     // look_at body) and the world states of the bodies before it in order.
     State world_state(std::size_t i, State& own, std::span<const State> world) const;
+    // The same from the parent's and the target's world states (null where body i has none).
+    State world_state(std::size_t i, State& own, const State* parent_world, const State* target_world) const;
+    friend class SceneStates;
 
     std::string name_;
     bool has_bodies_ = true;

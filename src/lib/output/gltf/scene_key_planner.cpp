@@ -65,13 +65,13 @@ Pose viewer_pose(const std::vector<GltfKey>& keys, double t, GltfInterpolation i
             gltf::viewer_rotation(keys[k], keys[k + 1], t, interpolation)};
 }
 
-// Measures node n's world curve as a viewer composes its chain, against the exact states.
+// Measures node n's world curve as a viewer composes its chain, against the exact states: the
+// node's body and what it depends on alone, shared through `states` with the other nodes.
 class WorldMeter {
 public:
-    WorldMeter(const Scene& scene, GltfInterpolation interpolation, double time_offset)
-        : scene_(&scene), interpolation_(interpolation), time_offset_(time_offset),
-          from_metres_(LengthUnit::m, scene.length_unit()), to_metres_(scene.length_unit(), LengthUnit::m),
-          world_(scene.size()), own_(scene.size()), hints_(scene.size()) {}
+    WorldMeter(SceneStates& states, GltfInterpolation interpolation, double time_offset)
+        : states_(&states), interpolation_(interpolation), time_offset_(time_offset),
+          from_metres_(LengthUnit::m, states.scene().length_unit()), to_metres_(states.scene().length_unit(), LengthUnit::m) {}
 
     IntervalError measure(const std::vector<GltfSceneNode>& nodes, std::size_t n) {
         const std::vector<std::size_t> chain = chain_of(nodes, n);
@@ -84,9 +84,9 @@ public:
         for (std::size_t k = 0; k + 1 < times_.size(); ++k) {
             for (int i = 1; i <= 3; ++i) {
                 const double t = times_[k] + (times_[k + 1] - times_[k]) * i / 4;
-                scene_->at(time_offset_ + t, world_, own_, hints_);
                 const GltfSceneNode& node = nodes[n];
-                const State& exact = node.channels == GltfChannels::parent ? own_[node.body] : world_[node.body];
+                const SceneStates::Pair states = states_->at(node.body, time_offset_ + t);
+                const State& exact = node.channels == GltfChannels::parent ? states.own : states.world;
                 Pose pose{{0, 0, 0}, Quat{}};
                 for (auto c = chain.rbegin(); c != chain.rend(); ++c) {  // from the root down
                     const Pose local = viewer_pose(nodes[*c].keys.keys, t, interpolation_);
@@ -103,18 +103,21 @@ public:
     }
 
 private:
-    const Scene* scene_;
+    SceneStates* states_;
     GltfInterpolation interpolation_;
     double time_offset_;
     LengthConversion from_metres_, to_metres_;
-    std::vector<State> world_, own_;
-    std::vector<SampleHint> hints_;
     std::vector<double> times_;
 };
 
-void measure_all(const Scene& scene, GltfSceneKeys& out, GltfInterpolation interpolation, double time_offset) {
-    WorldMeter meter(scene, interpolation, time_offset);
+// Measures the nodes n with measured[n] false (all of them when it is empty), and marks them.
+void measure_nodes(SceneStates& states, GltfSceneKeys& out, GltfInterpolation interpolation, double time_offset,
+                   std::vector<bool>& measured) {
+    WorldMeter meter(states, interpolation, time_offset);
+    measured.resize(out.nodes.size(), false);
     for (std::size_t n = 0; n < out.nodes.size(); ++n) {
+        if (measured[n]) continue;
+        measured[n] = true;
         const IntervalError e = meter.measure(out.nodes, n);
         GltfReport& r = out.nodes[n].world;
         r = out.nodes[n].keys.report;
@@ -148,21 +151,24 @@ double reach(const GltfSceneNode& node, const LengthConversion& from_metres) {
 
 GltfSceneKeys gltf_scene_keys_at(const Scene& scene, const SampleTimes& times, GltfInterpolation interpolation,
                                  const GltfSceneSelection& selection) {
-    check_gltf_key_count(times.size());
+    GltfSceneKeys out;
+    out.nodes = layout(scene, selection);
+    // Every node has a key at every time: the limit counts keys, before any is made.
+    check_gltf_key_count(times.size() * out.nodes.size());  // (both are far below 2^32)
     std::vector<double> key_times;
     key_times.reserve(times.size());
     double offset = 0;
     for (std::size_t k = 0; k < times.size(); ++k) gltf::append_key_time(key_times, offset, times[k]);
     if (key_times.size() < 2) throw ArgumentError({"glTF animation needs at least two sample times"});
-    GltfSceneKeys out;
-    out.nodes = layout(scene, selection);
     out.local_tolerance.assign(out.nodes.size(), 0);
+    SceneStates states(scene);
     for (GltfSceneNode& node : out.nodes) {
-        const auto source = gltf::node_source(scene, node.body, node.channels);
+        const auto source = gltf::node_source(states, node.body, node.channels);
         node.keys = gltf::keys_at(*source, key_times, offset, interpolation);
         if (lone_motion(scene)) node.world = node.keys.report;
     }
-    if (!lone_motion(scene)) measure_all(scene, out, interpolation, offset);
+    std::vector<bool> measured;
+    if (!lone_motion(scene)) measure_nodes(states, out, interpolation, offset, measured);
     return out;
 }
 
@@ -173,15 +179,28 @@ GltfSceneKeys gltf_scene_keys_within(const Scene& scene, double t0, double t1, d
     GltfSceneKeys out;
     out.nodes = layout(scene, selection);
     const std::size_t n = out.nodes.size();
+    SceneStates states(scene);
     std::vector<std::unique_ptr<gltf::KeySource>> sources;
-    for (const GltfSceneNode& node : out.nodes) sources.push_back(gltf::node_source(scene, node.body, node.channels));
+    for (const GltfSceneNode& node : out.nodes) sources.push_back(gltf::node_source(states, node.body, node.channels));
     const auto too_many = [&] {
         return ArgumentError({parameter("tolerance"), " " + number_text(tolerance) + " needs more than " +
                                   std::to_string(max_keys) + " keys in all the scene's nodes (raise the tolerance, or ",
                               parameter("max_keys"), " up to glTF's limit of " + std::to_string(kMaxGltfKeys) + " keys)"});
     };
+    // Each node is planned within what the others leave of max_keys, so that the keys in
+    // memory never pass it, whatever the number of nodes.
+    std::size_t total = 0;
     const auto plan = [&](std::size_t i) {
-        out.nodes[i].keys = gltf::keys_within(*sources[i], t0, t1, out.local_tolerance[i], interpolation, max_keys);
+        total -= out.nodes[i].keys.keys.size();
+        const std::size_t budget = max_keys - std::min(max_keys, total);
+        if (budget < 2) throw too_many();
+        try {
+            out.nodes[i].keys = gltf::keys_within(*sources[i], t0, t1, out.local_tolerance[i], interpolation, budget);
+        } catch (const ArgumentError&) {
+            if (budget < max_keys) throw too_many();
+            throw;
+        }
+        total += out.nodes[i].keys.keys.size();
     };
     out.local_tolerance.assign(n, tolerance);
     if (lone_motion(scene)) {
@@ -193,9 +212,10 @@ GltfSceneKeys gltf_scene_keys_within(const Scene& scene, double t0, double t1, d
     const double offset = out.nodes.front().keys.report.time_offset;
     const LengthConversion from_metres(LengthUnit::m, scene.length_unit());
     constexpr int kMaxRounds = 30;  // a chain's tolerances end at most 2^-30 of the tolerance
+    std::vector<bool> measured;  // a node's world report stays while its chain's keys do
     for (;;) {
         if (key_count(out) > max_keys) throw too_many();
-        measure_all(scene, out, interpolation, offset);
+        measure_nodes(states, out, interpolation, offset, measured);
         std::vector<double> tightened = out.local_tolerance;
         for (std::size_t i = 0; i < n; ++i) {
             const std::vector<std::size_t> chain = chain_of(out.nodes, i);
@@ -210,6 +230,11 @@ GltfSceneKeys gltf_scene_keys_within(const Scene& scene, double t0, double t1, d
         }
         if (tightened == out.local_tolerance || out.rounds == kMaxRounds) break;
         ++out.rounds;
+        for (std::size_t i = 0; i < n; ++i) {  // (before the tolerances change)
+            for (const std::size_t c : chain_of(out.nodes, i)) {
+                if (tightened[c] != out.local_tolerance[c]) measured[i] = false;
+            }
+        }
         for (std::size_t i = 0; i < n; ++i) {
             if (tightened[i] == out.local_tolerance[i]) continue;
             out.local_tolerance[i] = tightened[i];

@@ -5,27 +5,21 @@
 namespace scriptmotion::gltf {
 namespace {
 
-// Scene::at for every body (the bodies a body depends on are evaluated with it), one state kept.
+// The body's states from the plan's shared table: its dependencies are evaluated once per
+// time for every node that needs them, not the whole scene per state.
 class SceneBodyCursor final : public KeySource::Cursor {
 public:
-    SceneBodyCursor(const Scene& scene, std::size_t body, GltfChannels channels)
-        : scene_(&scene), body_(body), channels_(channels), world_(scene.size()), own_(scene.size()),
-          hints_(scene.size()) {}
+    SceneBodyCursor(SceneStates& states, std::size_t body, GltfChannels channels)
+        : states_(&states), body_(body), channels_(channels) {}
     State at(double t) override {
-        if (channels_ == GltfChannels::parent) {
-            scene_->at(t, world_, own_, hints_);
-            return own_[body_];
-        }
-        scene_->at(t, world_, hints_);
-        return world_[body_];
+        const SceneStates::Pair s = states_->at(body_, t);
+        return channels_ == GltfChannels::parent ? s.own : s.world;
     }
 
 private:
-    const Scene* scene_;
+    SceneStates* states_;
     std::size_t body_;
     GltfChannels channels_;
-    std::vector<State> world_, own_;
-    std::vector<SampleHint> hints_;
 };
 
 }  // namespace
@@ -36,17 +30,18 @@ std::string SceneBodySource::what() const {
 }
 
 std::unique_ptr<KeySource::Cursor> SceneBodySource::cursor() const {
-    return std::make_unique<SceneBodyCursor>(*scene_, body_, channels_);
+    return std::make_unique<SceneBodyCursor>(*states_, body_, channels_);
 }
 
-std::unique_ptr<KeySource> node_source(const Scene& scene, std::size_t body, GltfChannels channels) {
+std::unique_ptr<KeySource> node_source(SceneStates& states, std::size_t body, GltfChannels channels) {
+    const Scene& scene = states.scene();
     // Without look_at, the state in the parent's frame is the body's own motion, and so is the
     // world state of a body without a parent.
     const SceneBody& b = scene.body(body);
     const bool own = channels == GltfChannels::own ||
                      (!b.aim && (channels == GltfChannels::parent || !b.parent));
     if (own) return std::make_unique<MotionSource>(b.motion);
-    return std::make_unique<SceneBodySource>(scene, body, channels);
+    return std::make_unique<SceneBodySource>(states, body, channels);
 }
 
 }  // namespace scriptmotion::gltf

@@ -67,15 +67,13 @@ int run_scene_info(const InfoOptions& o, const SceneSpec& spec, std::ostream& ou
     const Scene scene = build_scene(spec);
     scene.prepare();
     std::vector<MotionSummary> summaries;
-    for (std::size_t i = 0; i < scene.size(); ++i) {
-        try {
-            summaries.push_back(summarize(scene, i));
-        } catch (const SummaryTooLarge& e) {
-            for (const BodySpec& body : spec.bodies) {
-                if (body.name == e.body()) body.motion.source.fail(e.key_path(), e.what());
-            }
-            throw;
+    try {
+        summaries = summarize(scene);
+    } catch (const SummaryTooLarge& e) {
+        for (const BodySpec& body : spec.bodies) {
+            if (body.name == e.body()) body.motion.source.fail(e.key_path(), e.what());
         }
+        throw;
     }
     if (o.json) {
         out << summary_json(scene, summaries) << '\n';

@@ -3,9 +3,12 @@
 #include <scriptmotion/base/number_format.hpp>
 #include <scriptmotion/scene/scene.hpp>
 
+#include "scene/scene_states.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -71,6 +74,8 @@ private:
 class PiecewiseGrid : public Grid {
 public:
     PiecewiseGrid(std::vector<double> breaks, std::size_t per) : breaks_(std::move(breaks)), per_(per) {}
+    const std::vector<double>& breaks() const { return breaks_; }
+    std::size_t per() const { return per_; }
     std::size_t count() const override { return per_ * (breaks_.size() - 1) + 1; }
     double time(std::size_t i) const override {
         const std::size_t piece = i / per_, r = i % per_;
@@ -132,29 +137,34 @@ private:
     SampleHint hint_;
 };
 
-// The same for one body of a scene: its world state, the bodies it depends on evaluated (in
-// order) into room allocated once.
-class SceneBodyStates {
-public:
-    SceneBodyStates(const Scene& scene, std::size_t body)
-        : scene_(&scene), body_(body), order_(scene.evaluation_order(body)), states_(scene.size()),
-          hints_(scene.size()) {}
-    State next(double t) {
-        scene_->at_only(order_, t, states_, hints_);
-        return states_[body_];
+// Refines the sampled local extreme at sample i: consider(t) (which returns the score at t) at
+// its time, then golden-section search on the bracket of its two neighbours, to `tolerance` in
+// time or until the bracket cannot shrink.
+template <class Consider>
+void refine(Consider& consider, const Grid& grid, std::size_t i, double tolerance) {
+    const double golden = (std::sqrt(5.0) - 1) / 2;
+    const std::size_t count = grid.count();
+    consider(grid.time(i));
+    double a = grid.time(i == 0 ? 0 : i - 1), b = grid.time(i + 1 == count ? i : i + 1);
+    double c = b - golden * (b - a), d = a + golden * (b - a);
+    double fc = consider(c), fd = consider(d);
+    // (at a time far larger than the bracket, rounding stops it shrinking before tolerance)
+    while (b - a > tolerance && a < c && c < d && d < b) {
+        if (fc > fd) {
+            b = d;
+            d = c;
+            fd = fc;
+            c = b - golden * (b - a);
+            fc = consider(c);
+        } else {
+            a = c;
+            c = d;
+            fc = fd;
+            d = a + golden * (b - a);
+            fd = consider(d);
+        }
     }
-    State at(double t) {
-        scene_->at_only(order_, t, states_);
-        return states_[body_];
-    }
-
-private:
-    const Scene* scene_;
-    std::size_t body_;
-    std::vector<std::size_t> order_;
-    std::vector<State> states_;
-    std::vector<SampleHint> hints_;
-};
+}
 
 // The extreme of each quantity over the grid: the samples, streamed in order (nothing per
 // sample is kept), then each sampled local extreme refined by golden-section search on the
@@ -181,7 +191,6 @@ void scan(States states, const Grid& grid, double tolerance, const std::vector<Q
         std::swap(here, after);
     }
 
-    const double golden = (std::sqrt(5.0) - 1) / 2;
     for (std::size_t q = 0; q < n; ++q) {
         const Quantity& quantity = quantities[q];
         Extreme best;
@@ -195,31 +204,124 @@ void scan(States states, const Grid& grid, double tolerance, const std::vector<Q
             }
             return signed_value;
         };
-        for (const std::size_t i : candidates[q].indices()) {
-            consider(grid.time(i));
-            double a = grid.time(i == 0 ? 0 : i - 1), b = grid.time(i + 1 == count ? i : i + 1);
-            double c = b - golden * (b - a), d = a + golden * (b - a);
-            double fc = consider(c), fd = consider(d);
-            // (at a time far larger than the bracket, rounding stops it shrinking before tolerance)
-            while (b - a > tolerance && a < c && c < d && d < b) {
-                if (fc > fd) {
-                    b = d;
-                    d = c;
-                    fd = fc;
-                    c = b - golden * (b - a);
-                    fc = consider(c);
-                } else {
-                    a = c;
-                    c = d;
-                    fc = fd;
-                    d = a + golden * (b - a);
-                    fd = consider(d);
-                }
-            }
-        }
+        for (const std::size_t i : candidates[q].indices()) refine(consider, grid, i, tolerance);
         *quantity.result = best;
     }
 }
+
+// A scene body's scan, fed its samples in order by a sweep that evaluates every body sharing
+// its grid at each time (so that what they depend on is evaluated once per time). Its sampled
+// local extremes are refined as scan() refines them, but only those that could beat the best
+// sample: the best (ties to the earliest) and at most kSceneRivals others whose score plus its
+// rise above its lower neighbour (four times what a parabola through the three samples rises)
+// passes the best by more than 1e-12 of it. A plateau or rounding noise, where every sample is
+// a local extreme, is then refined once, not at every sample.
+constexpr std::size_t kSceneRivals = 3;
+
+class BodyScan {
+public:
+    BodyScan(std::size_t body, PiecewiseGrid grid, double tolerance, std::vector<Quantity> quantities)
+        : body_(body), grid_(std::move(grid)), tolerance_(tolerance), quantities_(std::move(quantities)),
+          before_(quantities_.size()), here_(quantities_.size()), after_(quantities_.size()),
+          candidates_(quantities_.size()) {}
+
+    std::size_t body() const { return body_; }
+    const PiecewiseGrid& grid() const { return grid_; }
+
+    /// Sample k of the grid (k = 0, 1, ... in turn).
+    void feed(std::size_t k, const State& s) {
+        for (std::size_t q = 0; q < quantities_.size(); ++q) after_[q] = quantities_[q].sign * quantities_[q].f(s);
+        if (k > 0) judge(k - 1, true);
+        std::swap(before_, here_);
+        std::swap(here_, after_);
+        if (k + 1 == grid_.count()) judge(k, false);
+    }
+
+    /// Refines the candidates and writes each quantity's result.
+    void refine_all(SceneStates& states) {
+        for (std::size_t q = 0; q < quantities_.size(); ++q) {
+            const Quantity& quantity = quantities_[q];
+            Kept& kept = candidates_[q];
+            Extreme best;
+            double best_score = -INFINITY;
+            auto consider = [&](double t) {
+                const State s = states.world(body_, t);
+                const double value = quantity.f(s), signed_value = quantity.sign * value;
+                if (signed_value > best_score) {
+                    best_score = signed_value;
+                    best = {value, t, s.position};
+                }
+                return signed_value;
+            };
+            for (const std::size_t i : chosen(kept)) refine(consider, grid_, i, tolerance_);
+            *quantity.result = best;
+        }
+    }
+
+private:
+    struct Candidate {
+        double score, rise;
+        std::size_t index;
+    };
+    // Sample k (here_) against its neighbours (before_ when k > 0, after_ when `right`).
+    void judge(std::size_t k, bool right) {
+        for (std::size_t q = 0; q < quantities_.size(); ++q) {
+            const bool left_ok = k == 0 || here_[q] >= before_[q];
+            const bool right_ok = !right || here_[q] >= after_[q];
+            if (!(left_ok && right_ok)) continue;
+            double rise = 0;
+            if (k > 0) rise = std::max(rise, here_[q] - before_[q]);
+            if (right) rise = std::max(rise, here_[q] - after_[q]);
+            add(candidates_[q], {here_[q], rise, k});
+        }
+    }
+    // Keeps the best candidate and its rivals (pruned as it goes: a rival of the best so far is
+    // only less likely to be one of the final best's), so that a long scan keeps little.
+    struct Kept {
+        std::optional<Candidate> top;
+        std::vector<Candidate> rivals;
+    };
+    static void add(Kept& kept, const Candidate& c) {
+        if (!kept.top) {
+            kept.top = c;
+            return;
+        }
+        if (c.score > kept.top->score) {
+            kept.rivals.push_back(*kept.top);
+            kept.top = c;
+        } else {
+            kept.rivals.push_back(c);
+        }
+        if (kept.rivals.size() >= 64) prune(kept);
+    }
+    static void prune(Kept& kept) {
+        const double best = kept.top->score, margin = 1e-12 * std::abs(best);
+        std::erase_if(kept.rivals, [&](const Candidate& c) { return !(c.score + c.rise > best + margin); });
+        const auto higher = [](const Candidate& a, const Candidate& b) {
+            return a.score + a.rise > b.score + b.rise || (a.score + a.rise == b.score + b.rise && a.index < b.index);
+        };
+        if (kept.rivals.size() > kSceneRivals) {
+            std::nth_element(kept.rivals.begin(), kept.rivals.begin() + kSceneRivals, kept.rivals.end(), higher);
+            kept.rivals.resize(kSceneRivals);
+        }
+    }
+    // The candidates refined, in time order.
+    static std::vector<std::size_t> chosen(Kept& kept) {
+        if (!kept.top) return {};
+        prune(kept);
+        std::vector<std::size_t> out{kept.top->index};
+        for (const Candidate& c : kept.rivals) out.push_back(c.index);
+        std::sort(out.begin(), out.end());
+        return out;
+    }
+
+    std::size_t body_;
+    PiecewiseGrid grid_;
+    double tolerance_;
+    std::vector<Quantity> quantities_;
+    std::vector<double> before_, here_, after_;
+    std::vector<Kept> candidates_;
+};
 
 // True when every cycle of a repeated timing is the first one shifted in time: it brings the
 // body back where it started on an open path, or on by a whole number of laps on a closed one
@@ -316,26 +418,34 @@ MotionSummary summarize(const Motion& motion) {
     return summary;
 }
 
-MotionSummary summarize(const Scene& scene, std::size_t i) {
+namespace {
+
+// A body moved by nothing else over its own whole range is a motion alone: its figures are the
+// motion's, found as summarize(motion) finds them (its cycles included).
+bool motion_alone(const Scene& scene, std::size_t i) {
+    const SceneBody& body = scene.body(i);
+    return !body.parent && !body.aim && body.motion.start_time() == scene.start_time() &&
+           body.motion.end_time() == scene.end_time();
+}
+
+MotionSummary alone_summary(const Scene& scene, std::size_t i) {
+    try {
+        return summarize(scene.body(i).motion);
+    } catch (const SummaryTooLarge& e) {
+        throw SummaryTooLarge(e.key_path(), e.what(), scene.body(i).name);
+    }
+}
+
+// Body i's figures into summary, and its scan: kSamplesPerPiece between the breakpoints of the
+// body and of every body it depends on (more where there are few, fewer where there are very
+// many), at most kMaxSummarySamples.
+BodyScan body_scan(const Scene& scene, std::size_t i, MotionSummary& summary) {
     const SceneBody& body = scene.body(i);
     const double t0 = scene.start_time(), t1 = scene.end_time();
-    // A body moved by nothing else over its own whole range is a motion alone: its figures
-    // are the motion's, found as summarize(motion) finds them (its cycles included).
-    if (!body.parent && !body.aim && body.motion.start_time() == t0 && body.motion.end_time() == t1) {
-        try {
-            return summarize(body.motion);
-        } catch (const SummaryTooLarge& e) {
-            throw SummaryTooLarge(e.key_path(), e.what(), body.name);
-        }
-    }
-    scene.prepare();  // so that the scan does not allocate per sample
-    MotionSummary summary = motion_figures(body.motion);
+    summary = motion_figures(body.motion);
     summary.start_time = t0;
     summary.end_time = t1;
     summary.length_unit = scene.length_unit();
-
-    // kSamplesPerPiece between the breakpoints of the body and of every body it depends on
-    // (more where there are few, fewer where there are very many), at most kMaxSummarySamples.
     const auto max_breaks = static_cast<std::size_t>(kMaxSummarySamples) - 1;
     std::optional<std::vector<double>> inner = scene.breakpoints(i, t0, t1, max_breaks);
     if (!inner) {
@@ -361,9 +471,50 @@ MotionSummary summarize(const Scene& scene, std::size_t i) {
     const double pieces = static_cast<double>(breaks.size() - 1);
     const double per = std::max({1.0, std::ceil(kMinSamples / pieces),
                                  std::min(kSamplesPerPiece, std::floor(kMaxSummarySamples / pieces))});
-    scan(SceneBodyStates(scene, i), PiecewiseGrid(std::move(breaks), static_cast<std::size_t>(per)), 1e-12 * (t1 - t0),
-         all_quantities(summary));
+    return BodyScan(i, PiecewiseGrid(std::move(breaks), static_cast<std::size_t>(per)), 1e-12 * (t1 - t0),
+                    all_quantities(summary));
+}
+
+// Samples every scan, those on the same grid together, time by time, then refines them.
+void sweep(SceneStates& states, std::vector<BodyScan>& scans) {
+    std::map<std::pair<std::vector<double>, std::size_t>, std::vector<BodyScan*>> groups;
+    for (BodyScan& scan : scans) groups[{scan.grid().breaks(), scan.grid().per()}].push_back(&scan);
+    for (auto& [key, group] : groups) {
+        const PiecewiseGrid& grid = group.front()->grid();
+        for (std::size_t k = 0; k < grid.count(); ++k) {
+            const double t = grid.time(k);
+            for (BodyScan* scan : group) scan->feed(k, states.world(scan->body(), t));
+        }
+    }
+    for (BodyScan& scan : scans) scan.refine_all(states);
+}
+
+std::size_t states_capacity(const Scene& scene) { return std::max<std::size_t>(4096, 4 * scene.size()); }
+
+}  // namespace
+
+MotionSummary summarize(const Scene& scene, std::size_t i) {
+    if (motion_alone(scene, i)) return alone_summary(scene, i);
+    scene.prepare();  // so that the scan does not allocate per sample
+    MotionSummary summary;
+    std::vector<BodyScan> scans{body_scan(scene, i, summary)};
+    SceneStates states(scene, states_capacity(scene));
+    sweep(states, scans);
     return summary;
+}
+
+std::vector<MotionSummary> summarize(const Scene& scene) {
+    std::vector<MotionSummary> out(scene.size());  // (the scans write into it: never resized)
+    std::vector<BodyScan> scans;
+    for (std::size_t i = 0; i < scene.size(); ++i) {
+        if (motion_alone(scene, i)) out[i] = alone_summary(scene, i);
+        else scans.push_back(body_scan(scene, i, out[i]));
+    }
+    if (scans.empty()) return out;
+    scene.prepare();
+    SceneStates states(scene, states_capacity(scene));
+    sweep(states, scans);
+    return out;
 }
 
 }  // namespace scriptmotion

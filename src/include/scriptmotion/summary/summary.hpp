@@ -23,6 +23,7 @@
 #include <stdexcept>
 #include <string>
 #include <utility>
+#include <vector>
 
 namespace scriptmotion {
 
@@ -76,5 +77,11 @@ MotionSummary summarize(const Motion& motion);
 /// body whose key it is, when the body and those it depends on have more than
 /// kMaxSummarySamples breakpoints in the range, or as summarize(Motion) does.
 MotionSummary summarize(const Scene& scene, std::size_t i);
+
+/// Every body's summary, in the file's order: summarize(scene, i) for each i, at a cost that
+/// grows with the bodies, not with bodies times the depth of their chains (the bodies on one
+/// sample grid are swept together and each body is evaluated once per time). Throws as
+/// summarize(scene, i) does, for the first body in the file's order.
+std::vector<MotionSummary> summarize(const Scene& scene);
 
 }  // namespace scriptmotion

@@ -147,7 +147,7 @@ TEST_CASE("scene names in messages: escaped, cut to 80 characters, lists cut wit
     CHECK(quote_list({"a", "b\n"}) == "'a', 'b\\n'");
 }
 
-TEST_CASE("scene limits: 1000 bodies, 64 dependencies (scriptmotion-spec(5) SCENES)") {
+TEST_CASE("scene limits: 5000 bodies, 64 dependencies (scriptmotion-spec(5) SCENES)") {
     const std::string motion = "    keys: [{t: 0, p: [0, 0, 0]}, {t: 1, p: [1, 0, 0]}]\n";
     auto bodies = [&](int n, bool chain) {
         std::string yaml = "scriptmotion: 1\nbodies:\n";
@@ -156,9 +156,9 @@ TEST_CASE("scene limits: 1000 bodies, 64 dependencies (scriptmotion-spec(5) SCEN
         }
         return yaml;
     };
-    CHECK(scene_build_error(bodies(1000, false)) == "");
-    CHECK(scene_build_error(bodies(1001, false)) ==
-          "scene.yaml:3:3: error: bodies: 1001 bodies are more than the 1000 a scene may have");
+    CHECK(scene_build_error(bodies(5000, false)) == "");
+    CHECK(scene_build_error(bodies(5001, false)) ==
+          "scene.yaml:3:3: error: bodies: 5001 bodies are more than the 5000 a scene may have");
     CHECK(scene_build_error(bodies(65, true)) == "");
     const std::string deep = scene_build_error(bodies(66, true));
     CHECK(deep.find("bodies.b65.parent: the body depends on 65 others") != std::string::npos);

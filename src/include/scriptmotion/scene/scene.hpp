@@ -28,7 +28,7 @@ struct SceneSpec;
 
 /// The most bodies a scene may have, and the most other bodies one body's state may depend on
 /// (its chain of parents and look_at targets): bounds on the cost of building and checking.
-inline constexpr std::size_t kMaxSceneBodies = 1000;
+inline constexpr std::size_t kMaxSceneBodies = 5000;
 inline constexpr std::size_t kMaxSceneDependencies = 64;
 
 /// What a look_at body aims at: a fixed point, or another body's world position.

@@ -14,7 +14,9 @@
 // A body of a scene is summarised from its world states over the scene's time range, 64
 // samples between consecutive breakpoints of it and of the bodies it depends on
 // (Scene::breakpoints). Its path and timing figures are its own motion's; its curvature is the
-// world trajectory's, |v x a| / |v|^3.
+// world trajectory's, |v x a| / |v|^3. Of its sampled local extremes, the best of each quantity
+// and at most 3 rivals that could beat it are refined (scriptmotion(1) info), so that a plateau
+// or rounding noise costs one refinement, not one per sample.
 
 #include <scriptmotion/base/units.hpp>
 #include <scriptmotion/motion/motion.hpp>

@@ -7,10 +7,14 @@
 #include "test_support.hpp"
 
 #include <scriptmotion/base/text_quote.hpp>
+#include <scriptmotion/output/gltf_scene.hpp>
+#include <scriptmotion/sampling/sampling.hpp>
+#include <scriptmotion/summary/summary.hpp>
 #include <scriptmotion/scene/scene.hpp>
 
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <string>
@@ -245,4 +249,49 @@ TEST_CASE("diff: body names read from its input files are escaped and cut in its
     CHECK(r.out.find("\xe2\x80\xae") == std::string::npos);
     CHECK(r.out.find("body 'x\\x1b[31my\\u202ez") != std::string::npos);
     CHECK(r.out.find(std::string(100, 'z')) == std::string::npos);  // cut to 80 characters
+}
+
+TEST_CASE("glTF key limits count keys over every node, before any key is made (scriptmotion(1) LIMITS)") {
+    std::string yaml = "scriptmotion: 1\nbodies:\n";
+    for (int i = 0; i < 10; ++i) yaml += "  b" + std::to_string(i) + ":\n    keys: [{t: 0, p: [0, 0, 0]}, {t: 1, p: [1, 0, 0]}]\n";
+    const Scene scene = scene_from_yaml(yaml);
+    // 210000 times x 10 nodes is 2.1e6 keys, past 2^21: refused (a sample time each was not).
+    CHECK_THROWS_WITH_AS(gltf_scene_keys_at(scene, SampleTimes::evenly(0, 1, 210000), GltfInterpolation::linear, {}),
+                         doctest::Contains("2100000 were asked for"), ArgumentError);
+    CHECK_NOTHROW(gltf_scene_keys_at(scene, SampleTimes::evenly(0, 1, 1000), GltfInterpolation::linear, {}));
+    // Planned to a tolerance, the nodes share max_keys: 10 nodes of 2 keys fit in 20, not in 19.
+    CHECK(gltf_scene_keys_within(scene, 0, 1, 1e-3, GltfInterpolation::linear, 20, {}).nodes.size() == 10);
+    CHECK_THROWS_WITH_AS(gltf_scene_keys_within(scene, 0, 1, 1e-3, GltfInterpolation::linear, 19, {}),
+                         doctest::Contains("keys in all the scene's nodes"), ArgumentError);
+}
+
+TEST_CASE("info on a scene: every body swept together gives each body's summary, and the extremes bound dense samples") {
+    const std::filesystem::path scenes = std::filesystem::path(SCRIPTMOTION_SOURCE_DIR) / "specs" / "scenes";
+    for (const auto& entry : std::filesystem::directory_iterator(scenes)) {
+        CAPTURE(entry.path().string());
+        const Scene scene = scene_from_yaml(read_file(entry.path()));
+        const std::vector<MotionSummary> all = summarize(scene);
+        REQUIRE(all.size() == scene.size());
+        std::vector<State> states(scene.size());
+        for (std::size_t i = 0; i < scene.size(); ++i) {
+            CAPTURE(scene.body(i).name);
+            const MotionSummary one = summarize(scene, i);
+            CHECK(all[i].max_speed.value == one.max_speed.value);
+            CHECK(all[i].max_acceleration.time == one.max_acceleration.time);
+            CHECK(all[i].max_angular_speed.value == one.max_angular_speed.value);
+            // A second method: 20001 samples of Scene::at never pass the maxima nor go below the
+            // minimum speed by more than rounding, and come within 1e-6 of them.
+            double top_speed = 0, low_speed = INFINITY, top_acceleration = 0;
+            for (int k = 0; k <= 20000; ++k) {
+                scene.at(scene.start_time() + (scene.end_time() - scene.start_time()) * k / 20000, states);
+                top_speed = std::max(top_speed, norm(states[i].velocity));
+                low_speed = std::min(low_speed, norm(states[i].velocity));
+                top_acceleration = std::max(top_acceleration, norm(states[i].acceleration));
+            }
+            CHECK(all[i].max_speed.value >= top_speed * (1 - 1e-12));
+            CHECK(all[i].max_speed.value <= top_speed * (1 + 1e-6) + 1e-12);
+            CHECK(all[i].min_speed.value <= low_speed * (1 + 1e-14));
+            CHECK(all[i].max_acceleration.value >= top_acceleration * (1 - 1e-9));  // (a jump at a knot: one-sided limits)
+        }
+    }
 }

@@ -93,10 +93,10 @@ def timed(cmd, timeout):
 
 
 def measure(cli, timeout):
-    cases = [("carriers", 10), ("carriers", 100), ("carriers", 1000), ("chain", 1), ("chain", 16), ("chain", 64),
+    cases = [("carriers", 10), ("carriers", 100), ("carriers", 1000), ("carriers", 5000), ("chain", 1), ("chain", 16), ("chain", 64),
              ("cameras", 16, 84), ("cameras", 16, 284), ("aliased", 1000, 100)]
-    print("| scene | validate | eval, 101 times | info |")
-    print("| --- | ---: | ---: | ---: |")
+    print("| scene | validate | eval, 101 times | info | eval --tolerance 1e-4 to glb |")
+    print("| --- | ---: | ---: | ---: | ---: |")
     with tempfile.TemporaryDirectory() as d:
         for case in cases:
             path = os.path.join(d, "_".join(map(str, case)) + ".yaml")
@@ -104,7 +104,8 @@ def measure(cli, timeout):
                 f.write(scene(*case))
             row = [timed([cli, "validate", path], timeout),
                    timed([cli, "eval", path, "--samples", "101"], timeout),
-                   timed([cli, "info", path], timeout)]
+                   timed([cli, "info", path], timeout),
+                   timed([cli, "eval", path, "--tolerance", "1e-4", "-o", os.path.join(d, "out.glb")], timeout)]
             print(f"| {' '.join(map(str, case))} | " + " | ".join(row) + " |", flush=True)
 
 
@@ -112,7 +113,7 @@ def main():
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("kind", nargs="?")
     p.add_argument("args", nargs="*", type=int)
-    p.add_argument("--measure", action="store_true", help="time validate, eval and info on every case")
+    p.add_argument("--measure", action="store_true", help="time validate, eval, info and glb on every case")
     p.add_argument("--cli", default="build/scriptmotion")
     p.add_argument("--timeout", type=float, default=60)
     o = p.parse_args()

@@ -183,8 +183,10 @@ Scene build_scene(const SceneSpec& spec) {
         });
         if (same != built.end()) {
             scene.bodies_[i].motion = scene.bodies_[*same].motion;  // the path's tables are shared by copies
+            scene.bodies_[i].motion_of = *same;
             continue;
         }
+        scene.bodies_[i].motion_of = i;
         scene.bodies_[i].motion = build_motion(*own);
         const auto& w = scene.bodies_[i].motion.warnings();
         if (w.empty()) built.push_back(i);

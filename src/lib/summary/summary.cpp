@@ -506,9 +506,16 @@ MotionSummary summarize(const Scene& scene, std::size_t i) {
 std::vector<MotionSummary> summarize(const Scene& scene) {
     std::vector<MotionSummary> out(scene.size());  // (the scans write into it: never resized)
     std::vector<BodyScan> scans;
+    std::map<std::size_t, std::size_t> alone;  // a built motion -> the first body alone on it
     for (std::size_t i = 0; i < scene.size(); ++i) {
-        if (motion_alone(scene, i)) out[i] = alone_summary(scene, i);
-        else scans.push_back(body_scan(scene, i, out[i]));
+        if (!motion_alone(scene, i)) {
+            scans.push_back(body_scan(scene, i, out[i]));
+        } else if (const auto same = alone.find(scene.body(i).motion_of); same != alone.end()) {
+            out[i] = out[same->second];  // one motion alone (a YAML alias): the same figures
+        } else {
+            out[i] = alone_summary(scene, i);
+            alone.emplace(scene.body(i).motion_of, i);
+        }
     }
     if (scans.empty()) return out;
     scene.prepare();

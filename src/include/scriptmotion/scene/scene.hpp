@@ -47,6 +47,9 @@ struct SceneBody {
     /// single-body spec's look_at point is built into its motion, and aim is none).
     Motion motion;
     std::optional<AimTarget> aim;       ///< rotation.look_at
+    /// The body whose built motion this one's is (the same path, timing and rotation: a copy
+    /// sharing its tables), or its own index: equal values give equal own motions.
+    std::size_t motion_of = 0;
 };
 
 /// An immutable, ready-to-sample scene.

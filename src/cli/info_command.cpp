@@ -89,16 +89,13 @@ int run_scene_info(const InfoOptions& o, const SceneSpec& spec, std::ostream& ou
     scene.prepare();
     std::vector<MotionSummary> summaries;
     auto progress = progress_line(o.progress, false, "info", scene.has_bodies() ? "bodies" : "");
-    for (std::size_t i = 0; i < scene.size(); ++i) {
-        try {
-            ProgressPart part(progress.get(), i, scene.size());
-            summaries.push_back(summarize(scene, i, part.get()));
-        } catch (const SummaryTooLarge& e) {
-            for (const BodySpec& body : spec.bodies) {
-                if (body.name == e.body()) body.motion.source.fail(e.key_path(), e.what());
-            }
-            throw;
+    try {
+        summaries = summarize_bodies(scene, progress.get());
+    } catch (const SummaryTooLarge& e) {
+        for (const BodySpec& body : spec.bodies) {
+            if (body.name == e.body()) body.motion.source.fail(e.key_path(), e.what());
         }
+        throw;
     }
     progress.reset();  // the line cleared before the report
     if (o.json) {

@@ -55,6 +55,8 @@ private:
 class PiecewiseGrid : public Grid {
 public:
     PiecewiseGrid(std::vector<double> breaks, std::size_t per) : breaks_(std::move(breaks)), per_(per) {}
+    const std::vector<double>& breaks() const { return breaks_; }
+    std::size_t per() const { return per_; }
     std::size_t count() const override { return per_ * (breaks_.size() - 1) + 1; }
     double time(std::size_t i) const override {
         const std::size_t piece = i / per_, r = i % per_;
@@ -104,6 +106,35 @@ private:
     std::vector<Entry> list_;
 };
 
+// Refines the sampled local extreme at sample i: consider(t) (which returns the score at t) at
+// its time, then golden-section search on the bracket of its two neighbours, to `tolerance` in
+// time or until the bracket cannot shrink.
+template <class Consider>
+void refine(Consider& consider, const Grid& grid, std::size_t i, double tolerance) {
+    const double golden = (std::sqrt(5.0) - 1) / 2;
+    const std::size_t count = grid.count();
+    consider(grid.time(i));
+    double a = grid.time(i == 0 ? 0 : i - 1), b = grid.time(i + 1 == count ? i : i + 1);
+    double c = b - golden * (b - a), d = a + golden * (b - a);
+    double fc = consider(c), fd = consider(d);
+    // (at a time far larger than the bracket, rounding stops it shrinking before tolerance)
+    while (b - a > tolerance && a < c && c < d && d < b) {
+        if (fc > fd) {
+            b = d;
+            d = c;
+            fd = fc;
+            c = b - golden * (b - a);
+            fc = consider(c);
+        } else {
+            a = c;
+            c = d;
+            fc = fd;
+            d = a + golden * (b - a);
+            fd = consider(d);
+        }
+    }
+}
+
 // What scan() samples, a motion's states: next() warm-started along the scan, at() alone.
 class MotionStates {
 public:
@@ -145,7 +176,6 @@ void scan(States states, const Grid& grid, double tolerance, const std::vector<Q
         if ((i + 1) % 4096 == 0) advance(progress, double(i + 1), double(count));
     }
 
-    const double golden = (std::sqrt(5.0) - 1) / 2;
     for (std::size_t q = 0; q < n; ++q) {
         const QuantityOf<Sample>& quantity = quantities[q];
         Extreme best;
@@ -159,28 +189,7 @@ void scan(States states, const Grid& grid, double tolerance, const std::vector<Q
             }
             return signed_value;
         };
-        for (const std::size_t i : candidates[q].indices()) {
-            consider(grid.time(i));
-            double a = grid.time(i == 0 ? 0 : i - 1), b = grid.time(i + 1 == count ? i : i + 1);
-            double c = b - golden * (b - a), d = a + golden * (b - a);
-            double fc = consider(c), fd = consider(d);
-            // (at a time far larger than the bracket, rounding stops it shrinking before tolerance)
-            while (b - a > tolerance && a < c && c < d && d < b) {
-                if (fc > fd) {
-                    b = d;
-                    d = c;
-                    fd = fc;
-                    c = b - golden * (b - a);
-                    fc = consider(c);
-                } else {
-                    a = c;
-                    c = d;
-                    fc = fd;
-                    d = a + golden * (b - a);
-                    fd = consider(d);
-                }
-            }
-        }
+        for (const std::size_t i : candidates[q].indices()) refine(consider, grid, i, tolerance);
         *quantity.result = best;
     }
     advance(progress, double(count), double(count));

@@ -28,7 +28,7 @@ struct SceneSpec;
 
 /// The most bodies a scene may have, and the most other bodies one body's state may depend on
 /// (its chain of parents and look_at targets): bounds on the cost of building and checking.
-inline constexpr std::size_t kMaxSceneBodies = 1000;
+inline constexpr std::size_t kMaxSceneBodies = 5000;
 inline constexpr std::size_t kMaxSceneDependencies = 64;
 
 /// What a look_at body aims at: a fixed point, or another body's world position.
@@ -47,6 +47,9 @@ struct SceneBody {
     /// single-body spec's look_at point is built into its motion, and aim is none).
     Motion motion;
     std::optional<AimTarget> aim;       ///< rotation.look_at
+    /// The body whose built motion this one's is (the same path, timing and rotation: a copy
+    /// sharing its tables), or its own index: equal values give equal own motions.
+    std::size_t motion_of = 0;
 };
 
 /// An immutable, ready-to-sample scene.
@@ -112,6 +115,9 @@ private:
     // Body i's world state from its own (own's rotation becomes the parent-frame one of a
     // look_at body) and the world states of the bodies before it in order.
     State world_state(std::size_t i, State& own, std::span<const State> world) const;
+    // The same from the parent's and the target's world states (null where body i has none).
+    State world_state(std::size_t i, State& own, const State* parent_world, const State* target_world) const;
+    friend class SceneStates;
 
     std::string name_;
     bool has_bodies_ = true;

@@ -14,7 +14,9 @@
 // A body of a scene is summarised from its world states over the scene's time range, 64
 // samples between consecutive breakpoints of it and of the bodies it depends on
 // (Scene::breakpoints). Its path and timing figures are its own motion's; its curvature is the
-// world trajectory's, |v x a| / |v|^3.
+// world trajectory's, |v x a| / |v|^3. Of its sampled local extremes, the best of each quantity
+// and at most 3 rivals that could beat it are refined (scriptmotion(1) info), so that a plateau
+// or rounding noise costs one refinement, not one per sample.
 
 #include <scriptmotion/base/progress.hpp>
 #include <scriptmotion/base/units.hpp>
@@ -26,6 +28,7 @@
 #include <stdexcept>
 #include <string>
 #include <utility>
+#include <vector>
 
 namespace scriptmotion {
 
@@ -82,5 +85,12 @@ MotionSummary summarize(const Motion& motion, Progress* progress = nullptr);
 /// kMaxSummarySamples breakpoints in the range, or as summarize(Motion) does. `progress` as
 /// summarize(Motion)'s.
 MotionSummary summarize(const Scene& scene, std::size_t i, Progress* progress = nullptr);
+
+/// Every body's summary, in the file's order: summarize(scene, i) for each i, at a cost that
+/// grows with the bodies, not with bodies times the depth of their chains (the bodies on one
+/// sample grid are swept together and each body is evaluated once per time). Throws as
+/// summarize(scene, i) does, for the first body in the file's order. `progress` as
+/// summarize(Motion)'s.
+std::vector<MotionSummary> summarize_bodies(const Scene& scene, Progress* progress = nullptr);
 
 }  // namespace scriptmotion

@@ -58,6 +58,8 @@ struct Check {
     enum Kind { speed, axis_speed, acceleration, axis_acceleration, jerk } kind = speed;
     int axis = 0;
     bool squared() const { return kind == acceleration || kind == jerk; }
+    /// Whether its quantity (jerk) or its rate (the accelerations') takes the box's j.
+    bool takes_jerk() const { return kind == acceleration || kind == axis_acceleration || kind == jerk; }
 };
 
 // Derivative `order` of the polynomial sum_k c_k x^k of component i of a piece, over X.
@@ -81,36 +83,49 @@ struct Box {
 
 // `line`: the unit tangent of a straight path, where T is that constant and K = L = 0 exactly
 // (enclosing them from C' and C'' of an unevenly parametrised line would be needlessly loose).
+// `jerk`: j enclosed too (else left empty): a box's jerk is needed only by a jerk limit and, as
+// the rate of |a| and a_i, by a box that its own enclosure does not settle.
 Box enclose(const PolynomialPiece<2>& timing, Interval x, const PolynomialPiece<3>& path, Interval u,
-            const std::optional<std::array<double, 3>>& line) {
-    const Interval t1 = derivative(timing, 0, 1, x), t2 = derivative(timing, 0, 2, x), t3 = derivative(timing, 0, 3, x);
-    const Interval d1 = derivative(timing, 1, 1, x), d2 = derivative(timing, 1, 2, x), d3 = derivative(timing, 1, 3, x);
-    const Interval r = Interval::point(1) / t1, r2 = square(r), r3 = r2 * r, r4 = square(r2);
+            const std::optional<std::array<double, 3>>& line, bool jerk = true) {
+    const Interval t1 = derivative(timing, 0, 1, x), t2 = derivative(timing, 0, 2, x);
+    const Interval d1 = derivative(timing, 1, 1, x), d2 = derivative(timing, 1, 2, x);
+    const Interval r = Interval::point(1) / t1, r2 = square(r), r3 = r2 * r;
     const Interval cross = d2 * t1 - d1 * t2;
     Box out;
     out.s1 = d1 * r;
     out.s2 = cross * r3;
-    const Interval s3 = (d3 * t1 - d1 * t3) * r4 - Interval::point(3) * t2 * cross * (r4 * r);
-    IntervalVec c1, c2, c3;
-    for (int i = 0; i < 3; ++i) c1[i] = derivative(path, i, 1, u), c2[i] = derivative(path, i, 2, u), c3[i] = derivative(path, i, 3, u);
-    // sigma = |C'|, T = C' / sigma, K = C_ss, L = C_sss (d/ds = d/du / sigma).
-    const Interval sigma2 = norm2(c1), sigma = sqrt(sigma2);
-    const Interval ds = dot(c1, c2) / sigma;                                 // sigma'
-    const Interval dds = (dot(c2, c2) + dot(c1, c3) - square(ds)) / sigma;  // sigma''
-    const Interval speed2 = square(out.s1), speed3 = speed2 * out.s1;
+    Interval s3;
+    if (jerk) {
+        const Interval t3 = derivative(timing, 0, 3, x), d3 = derivative(timing, 1, 3, x), r4 = square(r2);
+        s3 = (d3 * t1 - d1 * t3) * r4 - Interval::point(3) * t2 * cross * (r4 * r);
+    }
     if (line) {
         for (int i = 0; i < 3; ++i) {
             const Interval t = Interval::point((*line)[static_cast<std::size_t>(i)]);
-            out.v[i] = t * out.s1, out.a[i] = t * out.s2, out.j[i] = t * s3;
+            out.v[i] = t * out.s1, out.a[i] = t * out.s2;
+            if (jerk) out.j[i] = t * s3;
         }
         return out;
+    }
+    IntervalVec c1, c2, c3;
+    for (int i = 0; i < 3; ++i) c1[i] = derivative(path, i, 1, u), c2[i] = derivative(path, i, 2, u);
+    // sigma = |C'|, T = C' / sigma, K = C_ss, L = C_sss (d/ds = d/du / sigma).
+    const Interval sigma2 = norm2(c1), sigma = sqrt(sigma2);
+    const Interval ds = dot(c1, c2) / sigma;  // sigma'
+    const Interval speed2 = square(out.s1);
+    Interval dds, speed3;
+    if (jerk) {
+        for (int i = 0; i < 3; ++i) c3[i] = derivative(path, i, 3, u);
+        dds = (dot(c2, c2) + dot(c1, c3) - square(ds)) / sigma;  // sigma''
+        speed3 = speed2 * out.s1;
     }
     for (int i = 0; i < 3; ++i) {
         const Interval t = c1[i] / sigma;
         const Interval k = (c2[i] - t * ds) / sigma2;
-        const Interval l = ((c3[i] * sigma - c1[i] * dds) / (sigma2 * sigma) - Interval::point(3) * k * ds / sigma) / sigma;
         out.v[i] = t * out.s1;
         out.a[i] = t * out.s2 + k * speed2;
+        if (!jerk) continue;
+        const Interval l = ((c3[i] * sigma - c1[i] * dds) / (sigma2 * sigma) - Interval::point(3) * k * ds / sigma) / sigma;
         out.j[i] = t * s3 + Interval::point(3) * k * out.s1 * out.s2 + l * speed3;
     }
     return out;
@@ -166,7 +181,9 @@ struct Segment {
 class Certifier {
 public:
     Certifier(const std::vector<Check>& checks, const ArcLength& arc_length, std::optional<std::array<double, 3>> line)
-        : checks_(checks), arc_(arc_length), line_(line), upper_(checks.size(), 0), lower_(checks.size(), 0), when_(checks.size(), 0) {}
+        : checks_(checks), arc_(arc_length), line_(line), upper_(checks.size(), 0), lower_(checks.size(), 0), when_(checks.size(), 0) {
+        for (const Check& c : checks) jerk_limit_ = jerk_limit_ || c.kind == Check::jerk;
+    }
 
     void piece(const PolynomialPiece<2>& timing, const Segment& segment) {
         timing_ = &timing;
@@ -209,7 +226,7 @@ private:
         return {std::max(g.ua, u - radius), std::min(g.ub, u + radius)};
     }
     Box point(double x, Interval u) {
-        const Box b = enclose(*timing_, Interval::point(x), *path_, u, line_);
+        const Box b = enclose(*timing_, Interval::point(x), *path_, u, line_, jerk_limit_);
         const double t = horner(*timing_, 0, x);
         for (std::size_t c = 0; c < checks_.size(); ++c) {
             const Interval q = quantity(checks_[c], b);
@@ -230,14 +247,17 @@ private:
     }
     void refine(double xa, double xb, const Box& a, const Box& b, Interval ua, Interval ub, std::uint32_t pending, int depth) {
         ++boxes_;
-        const Box whole = enclose(*timing_, {xa, xb}, *path_, {ua.lo, ub.hi}, line_);
+        Box whole = enclose(*timing_, {xa, xb}, *path_, {ua.lo, ub.hi}, line_, jerk_limit_);
         // The box's own enclosure first: it settles the checks far from their limits.
+        bool rates_take_jerk = false;
         for (std::size_t c = 0; c < checks_.size(); ++c) {
             if (!(pending >> c & 1)) continue;
             const double bound = quantity(checks_[c], whole).magnitude();
             if (bound <= threshold(c)) upper_[c] = std::max(upper_[c], bound), pending &= ~(1u << c);
+            else rates_take_jerk = rates_take_jerk || checks_[c].takes_jerk();
         }
         if (!pending) return;
+        if (rates_take_jerk && !jerk_limit_) whole = enclose(*timing_, {xa, xb}, *path_, {ua.lo, ub.hi}, line_);
         const double xm = xa + (xb - xa) / 2;
         const Interval um = u_at(xm);
         const Box m = point(xm, um);
@@ -266,6 +286,7 @@ private:
     const std::vector<Check>& checks_;
     const ArcLength& arc_;
     std::optional<std::array<double, 3>> line_;
+    bool jerk_limit_ = false;  // a jerk check: every box encloses j
     const PolynomialPiece<2>* timing_ = nullptr;
     const PolynomialPiece<3>* path_ = nullptr;
     Segment segment_;

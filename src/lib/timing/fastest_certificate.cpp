@@ -217,11 +217,15 @@ private:
             if (std::abs(residual) <= 1e-15 * arc_.length()) break;
             u = std::clamp(u - residual / sigma, g.ua, g.ub);
         }
-        // The root is within error / min |C'| of u: the minimum over the radius that half the
-        // local |C'| gives, where the enclosure confirms it, else over the segment.
+        // The root is within error / min |C'| of u: the minimum over the segment where that is
+        // at least half the local |C'|, else over the radius that half the local |C'| gives, where
+        // the enclosure confirms it, else over the segment.
         const double error = std::abs(residual) + 1e-15 * arc_.length() + 4e-16 * std::abs(s);
-        double radius = 2 * error / sigma;
-        if (!(smallest_rate(*path_, u - radius, u + radius) >= sigma / 2)) radius = error / g.sigma_min;
+        double radius = error / g.sigma_min;
+        if (!(g.sigma_min >= sigma / 2)) {
+            const double local = 2 * error / sigma;
+            if (smallest_rate(*path_, u - local, u + local) >= sigma / 2) radius = local;
+        }
         if (!(radius < INFINITY)) return {g.ua, g.ub};
         return {std::max(g.ua, u - radius), std::min(g.ub, u + radius)};
     }
@@ -363,18 +367,22 @@ FastestCertificate certify_fastest(const FastestLimits& limits, const Timing& ti
     return out;
 }
 
-FastestCertificate estimate_fastest(const FastestLimits& limits, const Timing& timing, const ArcLength& arc_length) {
+FastestCertificate estimate_fastest(const FastestLimits& limits, const Timing& timing, const ArcLength& arc_length,
+                                   std::span<const PathGeometry> ends) {
     FastestCertificate out;
     TimingHint timing_hint;
     // Per piece, the ratios at its ends and middle: speed, axis speeds, |a|, axis accelerations, jerk.
     constexpr int kQuantities = 9;
-    for (const auto& piece : timing.curve().pieces) {
+    const auto& pieces = timing.curve().pieces;
+    for (std::size_t p = 0; p < pieces.size(); ++p) {
+        const auto& piece = pieces[p];
         const double t0 = piece.coefficients[0][0], t1 = piece.has_end_value ? piece.end_value[0] : horner(piece, 0, 1);
         double q[3][kQuantities];
         for (int k = 0; k < 3; ++k) {
             const double t = k == 2 ? t1 : t0 + (t1 - t0) * k / 2;
             const TimingJet jet = timing.at(t, timing_hint, k == 2);
-            const PathGeometry g = path_geometry(arc_length, arc_location(arc_length, jet.distance, k == 2));
+            const PathGeometry g = k != 1 && !ends.empty() ? ends[p + k / 2]
+                                                           : path_geometry(arc_length, arc_location(arc_length, jet.distance, k == 2));
             double a2 = 0;
             q[k][0] = std::abs(jet.speed) / limits.max_speed;
             for (int i = 0; i < 3; ++i) {

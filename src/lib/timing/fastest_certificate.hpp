@@ -47,7 +47,9 @@ FastestCertificate certify_fastest(const FastestLimits& limits, const Timing& ti
 
 /// A quick estimate of the certificate's ratios (not a bound): the values at the ends and the
 /// middle of every piece of the timing, so that a grid solution's excess between its nodes is
-/// stretched away before the certificate's one pass.
-FastestCertificate estimate_fastest(const FastestLimits& limits, const Timing& timing, const ArcLength& arc_length);
+/// stretched away before the certificate's one pass. `ends`: the path where each piece starts
+/// and the last ends (pieces + 1, the grid's own), or empty to locate them.
+FastestCertificate estimate_fastest(const FastestLimits& limits, const Timing& timing, const ArcLength& arc_length,
+                                   std::span<const PathGeometry> ends = {});
 
 }  // namespace scriptmotion

@@ -396,7 +396,10 @@ FastestPlan solve_fastest(const TimingSpec& spec, const ArcLength& arc_length, b
         if (rest_to_rest && limits.max_jerk == INFINITY && attempt == 0) {
             // The grid's excess between its nodes, estimated and stretched away before the
             // certificate (whose one pass is the cost), which then proves or corrects it.
-            const FastestCertificate e = estimate_fastest(given, built(plan.timing), arc_length);
+            const Timing solved = built(plan.timing);
+            const FastestCertificate e = estimate_fastest(given, solved, arc_length,
+                                                          solved.curve().pieces.size() == n ? std::span<const PathGeometry>(grid)
+                                                                                            : std::span<const PathGeometry>());
             // (Its excess taken 2% larger: the samples miss a little of the peaks, and a second
             // certificate pass costs more than the 1e-5 or so of the duration this gives away.)
             const auto larger = [](double r) { return 1 + 1.02 * std::max(0.0, r - 1); };

@@ -1,6 +1,7 @@
 #include "timing/fastest_limits.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 namespace scriptmotion {
 
@@ -13,14 +14,26 @@ double speed_bound(const FastestLimits& limits, const PathGeometry& g) {
     return v;
 }
 
-AccelerationRange acceleration_range(const FastestLimits& limits, const PathGeometry& g, double x) {
-    AccelerationRange r;
+namespace {
+
+// The s'' allowed at squared speed x and a margin, >= 0 exactly where some is (then the range
+// is acceleration_range's) and continuous in x across that boundary, to guide the searches
+// below: the range's width, where |a| <= A leaves none the negative width sqrt(|rest|) x 2, and
+// A_i - |K_i| x for an axis along which the path does not move.
+struct Allowed {
+    AccelerationRange range;
+    double margin = INFINITY;
+    bool ok() const { return margin >= 0; }
+};
+
+Allowed allowed_at(const FastestLimits& limits, const PathGeometry& g, double x) {
+    Allowed out;
+    AccelerationRange& r = out.range;
     if (limits.max_acceleration < INFINITY) {
         // |a|^2 = u^2 + |K|^2 x^2 <= A^2 (the tangent and K are orthogonal).
         const double k2 = g.curvature[0] * g.curvature[0] + g.curvature[1] * g.curvature[1] + g.curvature[2] * g.curvature[2];
         const double rest = limits.max_acceleration * limits.max_acceleration - k2 * x * x;
-        if (rest < 0) return {INFINITY, -INFINITY};
-        const double w = std::sqrt(rest);
+        const double w = rest < 0 ? -std::sqrt(-rest) : std::sqrt(rest);
         r = {-w, w};
     }
     for (int i = 0; i < 3; ++i) {
@@ -32,26 +45,61 @@ AccelerationRange acceleration_range(const FastestLimits& limits, const PathGeom
             const double b1 = (-A - c) / t, b2 = (A - c) / t;
             r.lo = std::max(r.lo, std::min(b1, b2));
             r.hi = std::min(r.hi, std::max(b1, b2));
-        } else if (std::abs(c) > A) {
-            return {INFINITY, -INFINITY};
+        } else {
+            out.margin = std::min(out.margin, A - std::abs(c));
         }
     }
-    return r;
+    out.margin = std::min(out.margin, r.hi - r.lo);
+    return out;
+}
+
+}  // namespace
+
+AccelerationRange acceleration_range(const FastestLimits& limits, const PathGeometry& g, double x) {
+    const Allowed a = allowed_at(limits, g, x);
+    return a.ok() ? a.range : AccelerationRange{INFINITY, -INFINITY};
 }
 
 namespace {
 
+// A trial of x: whether it is allowed, and by how much (a margin >= 0 exactly where it is, which
+// varies continuously with x near the answer), to guide the search.
+struct Trial {
+    bool ok = false;
+    double margin = 0;
+};
+
 // The largest x in [0, top] where some s'' is allowed and f(x) <= 0, for f increasing in x
-// near the answer; bisection to the last bit (the feasible x form an interval: the limits are
-// convex in (x, u)).
+// near the answer, to the last bit (the feasible x form an interval: the limits are convex in
+// (x, u)): bisection's answer (the boundary between adjacent doubles, ok below, not above),
+// found by regula falsi on the margin (Illinois: the side kept twice has its margin halved),
+// bisecting where that does not land inside: some ten trials instead of 52 or more.
 template <class Condition>
-double largest(double top, Condition ok) {
-    if (ok(top)) return top;
-    double lo = 0, hi = top;
+double largest(double top, Condition trial) {
+    const Trial at_top = trial(top);
+    if (at_top.ok) return top;
+    double lo = 0, hi = top, m_lo = trial(0).margin, m_hi = at_top.margin;
+    int kept = 0;  // > 0: lo kept that many times in a row, < 0: hi
     for (int k = 0; k < 200 && hi - lo > 0; ++k) {
         const double mid = lo + (hi - lo) / 2;
         if (mid <= lo || mid >= hi) break;
-        (ok(mid) ? lo : hi) = mid;
+        double x = mid;
+        if (std::isfinite(m_lo) && std::isfinite(m_hi) && m_lo > m_hi && std::abs(kept) < 3) {
+            // (A step that rounds onto an end probes the next double: the answer is there when
+            // the margin is close to linear.)
+            const double c = lo + (hi - lo) * (m_lo / (m_lo - m_hi));
+            x = c > lo ? (c < hi ? c : std::nextafter(hi, lo)) : std::nextafter(lo, hi);
+        }
+        const Trial r = trial(x);
+        if (r.ok) {
+            lo = x, m_lo = r.margin;
+            if (kept < 0) kept = 0;
+            if (++kept >= 2) m_hi /= 2;
+        } else {
+            hi = x, m_hi = r.margin;
+            if (kept > 0) kept = 0;
+            if (--kept <= -2) m_lo /= 2;
+        }
     }
     return lo;
 }
@@ -66,8 +114,8 @@ PhasePlaneProfile solve_phase_plane(const FastestLimits& limits, const std::vect
     for (std::size_t j = 0; j <= n; ++j) {
         const double v = speed_bound(limits, grid[j]);
         mvc[j] = largest(v * v, [&](double x) {
-            const AccelerationRange r = acceleration_range(limits, grid[j], x);
-            return r.lo <= r.hi;
+            const Allowed a = allowed_at(limits, grid[j], x);
+            return Trial{a.ok(), a.margin};
         });
     }
     // Backward: beta_j, the largest x_j from which beta_{j+1} is reachable with the hardest braking.
@@ -84,14 +132,18 @@ PhasePlaneProfile solve_phase_plane(const FastestLimits& limits, const std::vect
         // allowed at both ends. The y allowed at s_j form [ya, yb]; at s_{j+1}, u - lo(y) grows
         // with y and hi(y) - u falls (u's slope 1/(2 ds) dominates), so some y in [ya, yb]
         // is allowed there too when u(yb) >= lo(yb) and u(ya) <= hi(ya).
+        // (The margin: the least of the four conditions' slacks, in s'' units.)
         beta[j] = largest(mvc[j], [&](double x) {
-            const AccelerationRange r = acceleration_range(limits, grid[j], x);
-            if (!(r.lo <= r.hi)) return false;
+            const Allowed here = allowed_at(limits, grid[j], x);
+            if (!here.ok()) return Trial{false, here.margin};
+            const AccelerationRange& r = here.range;
             const double ya = std::max(0.0, x + 2 * ds * r.lo), yb = std::min(beta[j + 1], x + 2 * ds * r.hi);
-            if (!(ya <= yb)) return false;
-            const AccelerationRange at_b = acceleration_range(limits, grid[j + 1], yb);
-            const AccelerationRange at_a = acceleration_range(limits, grid[j + 1], ya);
-            return (yb - x) / (2 * ds) >= at_b.lo && (ya - x) / (2 * ds) <= at_a.hi;
+            if (!(ya <= yb)) return Trial{false, (yb - ya) / (2 * ds)};
+            const Allowed at_b = allowed_at(limits, grid[j + 1], yb), at_a = allowed_at(limits, grid[j + 1], ya);
+            const double ub = (yb - x) / (2 * ds), ua = (ya - x) / (2 * ds);
+            return Trial{at_b.ok() && ub >= at_b.range.lo && at_a.ok() && ua <= at_a.range.hi,
+                         std::min({here.margin, (yb - ya) / (2 * ds), at_b.margin, ub - at_b.range.lo, at_a.margin,
+                                   at_a.range.hi - ua})};
         });
     }
     if (start2 > beta[0] * (1 + 1e-12)) {
@@ -108,10 +160,14 @@ PhasePlaneProfile solve_phase_plane(const FastestLimits& limits, const std::vect
         const double up = r.lo <= r.hi ? x + 2 * ds * r.hi : x;
         double y = std::max(0.0, std::min(beta[j + 1], up));
         // The same u must be allowed at s_{j+1}: lower y until it is (u grows with y).
-        const auto allowed = [&](double z) { return (z - x) / (2 * ds) <= acceleration_range(limits, grid[j + 1], z).hi; };
-        if (!allowed(y)) {
+        const auto allowed = [&](double z) {
+            const Allowed a = allowed_at(limits, grid[j + 1], z);
+            const double u = (z - x) / (2 * ds);
+            return Trial{a.ok() && u <= a.range.hi, std::min(a.margin, a.range.hi - u)};
+        };
+        if (!allowed(y).ok) {
             const double low = std::max(0.0, r.lo <= r.hi ? x + 2 * ds * r.lo : x);
-            if (allowed(low)) y = low + largest(y - low, [&](double d) { return allowed(low + d); });
+            if (allowed(low).ok) y = low + largest(y - low, [&](double d) { return allowed(low + d); });
         }
         out.squared_speed[j + 1] = y;
     }

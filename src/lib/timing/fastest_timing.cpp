@@ -197,6 +197,9 @@ int reversal(const PolynomialPiece<2>& piece) {
     s.degree = piece.degree;
     for (int k = 0; k <= s.degree; ++k) s.c[k] = piece.coefficients[k][1];
     const Polynomial ds = s.derivative();
+    // A linear ds/dx at least 0 at both ends is so everywhere, in rounded arithmetic too (each
+    // rounded operation is monotone): no roots to look for.
+    if (ds.degree <= 1 && ds(0) >= 0 && ds(1) >= 0) return 0;
     std::vector<double> cuts = real_roots(ds, 0, 1);
     cuts.insert(cuts.begin(), 0.0);
     cuts.push_back(1.0);
@@ -250,15 +253,16 @@ void settle_jerk(TimingSpec& timing, double J) {
 // that ends (or starts) at rest round, and ds/dt can then be a few ulps below 0 at its end: the
 // piece's middle point is moved by ulps (down for its end, up for its start) until no piece of
 // the built quadratic timing decreases (at most 64 rounds; the certificate runs on the result).
-// (settle_jerk does this for the cubic one, whose jerk it must keep.)
-void settle_monotone(TimingSpec& timing) {
-    if (timing.degree != 2) return;
+// (settle_jerk does this for the cubic one, whose jerk it must keep.) The built curve of the
+// result where its last round built it (none moved), else empty.
+PiecewisePolynomial<2> settle_monotone(TimingSpec& timing) {
+    if (timing.degree != 2) return {};
     for (int round = 0; round < 64; ++round) {
         BSpline<2> spline;
         spline.degree = timing.degree;
         spline.knots = timing.knots;
         spline.points.assign(timing.points.begin(), timing.points.end());
-        const PiecewisePolynomial<2> curve = to_piecewise(spline);
+        PiecewisePolynomial<2> curve = to_piecewise(spline);
         bool moved = false;
         for (std::size_t j = 0; j < curve.pieces.size(); ++j) {
             const int where = reversal(curve.pieces[j]);
@@ -267,8 +271,9 @@ void settle_monotone(TimingSpec& timing) {
             s = std::nextafter(s, where > 0 ? -INFINITY : INFINITY);
             moved = true;
         }
-        if (!moved) return;
+        if (!moved) return curve;
     }
+    return {};
 }
 
 // The runtime Timing of a solved bspline timing, as build_timing() makes it (to_piecewise of
@@ -406,8 +411,8 @@ FastestPlan solve_fastest(const TimingSpec& spec, const ArcLength& arc_length, b
             const double lambda = std::max({larger(e.speed_ratio), std::sqrt(larger(e.acceleration_ratio)), 1.0});
             if (lambda > 1) stretch(plan.timing, start, lambda * (1 + margin));
         }
-        settle_monotone(plan.timing);
-        const Timing timing = built(plan.timing);
+        PiecewisePolynomial<2> settled = settle_monotone(plan.timing);
+        const Timing timing = settled.pieces.empty() ? built(plan.timing) : Timing(std::move(settled), 1, true);
         const FastestCertificate c =
             certify_fastest(given, timing, arc_length, timing.curve().pieces.size() == n && limits.max_jerk == INFINITY
                                                            ? std::span<const PathLocation>(nodes)  // one piece per interval

@@ -81,12 +81,38 @@ struct Box {
     IntervalVec v, a, j;
 };
 
+// The path's T = C_s, K = C_ss and (with `jerk`) L = C_sss enclosed over u.
+struct PathBox {
+    IntervalVec t, k, l;
+};
+
+PathBox enclose_path(const PolynomialPiece<3>& path, Interval u, bool jerk) {
+    PathBox out;
+    IntervalVec c1, c2, c3;
+    for (int i = 0; i < 3; ++i) c1[i] = derivative(path, i, 1, u), c2[i] = derivative(path, i, 2, u);
+    // sigma = |C'|, T = C' / sigma, K = C_ss, L = C_sss (d/ds = d/du / sigma).
+    const Interval sigma2 = norm2(c1), sigma = sqrt(sigma2);
+    const Interval ds = dot(c1, c2) / sigma;  // sigma'
+    Interval dds;
+    if (jerk) {
+        for (int i = 0; i < 3; ++i) c3[i] = derivative(path, i, 3, u);
+        dds = (dot(c2, c2) + dot(c1, c3) - square(ds)) / sigma;  // sigma''
+    }
+    for (int i = 0; i < 3; ++i) {
+        out.t[i] = c1[i] / sigma;
+        out.k[i] = (c2[i] - out.t[i] * ds) / sigma2;
+        if (jerk) out.l[i] = ((c3[i] * sigma - c1[i] * dds) / (sigma2 * sigma) - Interval::point(3) * out.k[i] * ds / sigma) / sigma;
+    }
+    return out;
+}
+
 // `line`: the unit tangent of a straight path, where T is that constant and K = L = 0 exactly
-// (enclosing them from C' and C'' of an unevenly parametrised line would be needlessly loose).
-// `jerk`: j enclosed too (else left empty): a box's jerk is needed only by a jerk limit and, as
-// the rate of |a| and a_i, by a box that its own enclosure does not settle.
-Box enclose(const PolynomialPiece<2>& timing, Interval x, const PolynomialPiece<3>& path, Interval u,
-            const std::optional<std::array<double, 3>>& line, bool jerk = true) {
+// (enclosing them from C' and C'' of an unevenly parametrised line would be needlessly loose);
+// else `path`, the path's enclosure over the box's u. `jerk`: j enclosed too (else left
+// empty): a box's jerk is needed only by a jerk limit and, as the rate of |a| and a_i, by a box
+// that its own enclosure does not settle.
+Box enclose(const PolynomialPiece<2>& timing, Interval x, const PathBox* path, const std::optional<std::array<double, 3>>& line,
+            bool jerk) {
     const Interval t1 = derivative(timing, 0, 1, x), t2 = derivative(timing, 0, 2, x);
     const Interval d1 = derivative(timing, 1, 1, x), d2 = derivative(timing, 1, 2, x);
     const Interval r = Interval::point(1) / t1, r2 = square(r), r3 = r2 * r;
@@ -107,26 +133,12 @@ Box enclose(const PolynomialPiece<2>& timing, Interval x, const PolynomialPiece<
         }
         return out;
     }
-    IntervalVec c1, c2, c3;
-    for (int i = 0; i < 3; ++i) c1[i] = derivative(path, i, 1, u), c2[i] = derivative(path, i, 2, u);
-    // sigma = |C'|, T = C' / sigma, K = C_ss, L = C_sss (d/ds = d/du / sigma).
-    const Interval sigma2 = norm2(c1), sigma = sqrt(sigma2);
-    const Interval ds = dot(c1, c2) / sigma;  // sigma'
-    const Interval speed2 = square(out.s1);
-    Interval dds, speed3;
-    if (jerk) {
-        for (int i = 0; i < 3; ++i) c3[i] = derivative(path, i, 3, u);
-        dds = (dot(c2, c2) + dot(c1, c3) - square(ds)) / sigma;  // sigma''
-        speed3 = speed2 * out.s1;
-    }
+    const Interval speed2 = square(out.s1), speed3 = jerk ? speed2 * out.s1 : Interval{};
     for (int i = 0; i < 3; ++i) {
-        const Interval t = c1[i] / sigma;
-        const Interval k = (c2[i] - t * ds) / sigma2;
+        const Interval &t = path->t[i], &k = path->k[i];
         out.v[i] = t * out.s1;
         out.a[i] = t * out.s2 + k * speed2;
-        if (!jerk) continue;
-        const Interval l = ((c3[i] * sigma - c1[i] * dds) / (sigma2 * sigma) - Interval::point(3) * k * ds / sigma) / sigma;
-        out.j[i] = t * s3 + Interval::point(3) * k * out.s1 * out.s2 + l * speed3;
+        if (jerk) out.j[i] = t * s3 + Interval::point(3) * k * out.s1 * out.s2 + path->l[i] * speed3;
     }
     return out;
 }
@@ -189,8 +201,26 @@ public:
         timing_ = &timing;
         segment_ = segment;
         path_ = &arc_.path().pieces[segment.piece];
-        const Interval ua = u_at(segment.xa), ub = u_at(segment.xb);
-        const Box a = point(segment.xa, ua), b = point(segment.xb, ub);
+        // Where the previous segment ended at this one's start (the timing's pieces join exactly,
+        // on the same path piece), its u and path enclosure serve again.
+        Interval ua;
+        PathBox path_a;
+        if (carry_.valid && carry_.piece == segment.piece && segment.xa == 0 && horner(timing, 1, 0) == carry_.s &&
+            std::max(carry_.u.lo, segment.ua) <= std::min(carry_.u.hi, segment.ub)) {
+            ua = {std::max(carry_.u.lo, segment.ua), std::min(carry_.u.hi, segment.ub)};
+            path_a = carry_.path;
+        } else {
+            ua = u_at(segment.xa);
+            if (!line_) path_a = enclose_path(*path_, ua, jerk_limit_);
+        }
+        // The end's u enclosure covers the next piece's start too (its s, the end value, differs
+        // from the polynomial's at x = 1 by rounding).
+        const bool joins = segment.xb == 1 && timing.has_end_value;
+        const Interval ub = u_at(segment.xb, joins ? std::abs(timing.end_value[1] - horner(timing, 1, 1)) : 0);
+        PathBox path_b;
+        if (!line_) path_b = enclose_path(*path_, ub, jerk_limit_);
+        carry_ = {joins, segment.piece, joins ? timing.end_value[1] : 0, ub, path_b};
+        const Box a = point(segment.xa, path_a), b = point(segment.xb, path_b);
         const std::uint32_t all = (1u << checks_.size()) - 1;
         boxes_ = 0;
         refine(segment.xa, segment.xb, a, b, ua, ub, all, 0);
@@ -204,7 +234,8 @@ public:
 private:
     // The path's u where the timing piece is at x: Newton on the exact arc length S(u) = s(x),
     // and a radius that covers S's own error (1e-15 of the length) and the residual.
-    Interval u_at(double x) const {
+    // `extra`: a distance in s the root of another s may be from this one's, covered too.
+    Interval u_at(double x, double extra = 0) const {
         const double s = horner(*timing_, 1, x);
         const Segment& g = segment_;
         double u = g.sb > g.sa ? g.ua + (g.ub - g.ua) * std::clamp((s - g.sa) / (g.sb - g.sa), 0.0, 1.0) : g.ua;
@@ -220,7 +251,7 @@ private:
         // The root is within error / min |C'| of u: the minimum over the segment where that is
         // at least half the local |C'|, else over the radius that half the local |C'| gives, where
         // the enclosure confirms it, else over the segment.
-        const double error = std::abs(residual) + 1e-15 * arc_.length() + 4e-16 * std::abs(s);
+        const double error = std::abs(residual) + 1e-15 * arc_.length() + 4e-16 * std::abs(s) + extra;
         double radius = error / g.sigma_min;
         if (!(g.sigma_min >= sigma / 2)) {
             const double local = 2 * error / sigma;
@@ -229,8 +260,8 @@ private:
         if (!(radius < INFINITY)) return {g.ua, g.ub};
         return {std::max(g.ua, u - radius), std::min(g.ub, u + radius)};
     }
-    Box point(double x, Interval u) {
-        const Box b = enclose(*timing_, Interval::point(x), *path_, u, line_, jerk_limit_);
+    Box point(double x, const PathBox& path) {
+        const Box b = enclose(*timing_, Interval::point(x), &path, line_, jerk_limit_);
         const double t = horner(*timing_, 0, x);
         for (std::size_t c = 0; c < checks_.size(); ++c) {
             const Interval q = quantity(checks_[c], b);
@@ -251,7 +282,9 @@ private:
     }
     void refine(double xa, double xb, const Box& a, const Box& b, Interval ua, Interval ub, std::uint32_t pending, int depth) {
         ++boxes_;
-        Box whole = enclose(*timing_, {xa, xb}, *path_, {ua.lo, ub.hi}, line_, jerk_limit_);
+        // (Its path's L too: most boxes are not settled by their own enclosure, and their rates take j.)
+        const PathBox path = line_ ? PathBox{} : enclose_path(*path_, {ua.lo, ub.hi}, true);
+        Box whole = enclose(*timing_, {xa, xb}, &path, line_, jerk_limit_);
         // The box's own enclosure first: it settles the checks far from their limits.
         bool rates_take_jerk = false;
         for (std::size_t c = 0; c < checks_.size(); ++c) {
@@ -261,10 +294,10 @@ private:
             else rates_take_jerk = rates_take_jerk || checks_[c].takes_jerk();
         }
         if (!pending) return;
-        if (rates_take_jerk && !jerk_limit_) whole = enclose(*timing_, {xa, xb}, *path_, {ua.lo, ub.hi}, line_);
+        if (rates_take_jerk && !jerk_limit_) whole = enclose(*timing_, {xa, xb}, &path, line_, true);
         const double xm = xa + (xb - xa) / 2;
         const Interval um = u_at(xm);
-        const Box m = point(xm, um);
+        const Box m = point(xm, line_ ? PathBox{} : enclose_path(*path_, um, jerk_limit_));
         // Half the box's duration: t' over the box times half its width in x.
         const double half = derivative(*timing_, 0, 1, {xa, xb}).hi * (xb - xa) / 2;
         for (std::size_t c = 0; c < checks_.size(); ++c) {
@@ -291,6 +324,14 @@ private:
     const ArcLength& arc_;
     std::optional<std::array<double, 3>> line_;
     bool jerk_limit_ = false;  // a jerk check: every box encloses j
+    // The last segment's end, where it joins the next piece of the timing.
+    struct Carry {
+        bool valid = false;
+        std::size_t piece = 0;
+        double s = 0;
+        Interval u;
+        PathBox path;
+    } carry_;
     const PolynomialPiece<2>* timing_ = nullptr;
     const PolynomialPiece<3>* path_ = nullptr;
     Segment segment_;

@@ -295,9 +295,17 @@ private:
         }
         if (!pending) return;
         if (rates_take_jerk && !jerk_limit_) whole = enclose(*timing_, {xa, xb}, &path, line_, true);
+        // The middle, where a check's rate changes sign or the box is halved.
         const double xm = xa + (xb - xa) / 2;
-        const Interval um = u_at(xm);
-        const Box m = point(xm, line_ ? PathBox{} : enclose_path(*path_, um, jerk_limit_));
+        Interval um;
+        Box m;
+        bool middle = false;
+        const auto evaluate_middle = [&] {
+            if (middle) return;
+            middle = true;
+            um = u_at(xm);
+            m = point(xm, line_ ? PathBox{} : enclose_path(*path_, um, jerk_limit_));
+        };
         // Half the box's duration: t' over the box times half its width in x.
         const double half = derivative(*timing_, 0, 1, {xa, xb}).hi * (xb - xa) / 2;
         for (std::size_t c = 0; c < checks_.size(); ++c) {
@@ -308,6 +316,7 @@ private:
             if (!dg.contains_zero()) {
                 bound = std::min(bound, std::max(quantity(check, a).magnitude(), quantity(check, b).magnitude()));
             } else {
+                evaluate_middle();
                 bound = std::min(bound, quantity(check, m).magnitude() + dg.magnitude() * half);
             }
             if (bound <= threshold(c) || depth == kDepth || !(xb - xa > 0) || boxes_ > kBudget) {
@@ -316,6 +325,7 @@ private:
             }
         }
         if (!pending) return;
+        evaluate_middle();
         refine(xa, xm, a, m, ua, um, pending, depth + 1);
         refine(xm, xb, m, b, um, ub, pending, depth + 1);
     }

@@ -72,32 +72,47 @@ FastestLimits checked_limits(const FastestSpec& f, const SourceMap& source) {
 // joints, all exact by arc length.
 constexpr double kTurn = 0.02;  // radians
 
-std::vector<double> grid_nodes(const ArcLength& arc_length) {
+// `located`: for each node, where it is on the path and its geometry where the even grid
+// located it already (else not located).
+struct GridNode {
+    double s = 0;
+    bool located = false;
+    PathLocation where;
+    PathGeometry geometry;
+    // (At equal s, a located node first: it is the one kept.)
+    bool operator<(const GridNode& o) const { return s < o.s || (s == o.s && located && !o.located); }
+};
+
+std::vector<double> grid_nodes(const ArcLength& arc_length, std::vector<GridNode>* located = nullptr) {
     const auto& pieces = arc_length.path().pieces;
     const double length = arc_length.length();
     const std::size_t n = std::max<std::size_t>(3000, 30 * pieces.size());
-    std::vector<double> s;
+    std::vector<GridNode> s;
     const double even = length / static_cast<double>(n);
     double before = 0;  // the curvature at the previous even node
+    GridNode last;      // the path's end
     for (std::size_t j = 0; j <= n; ++j) {
         const double here = j == n ? length : length * static_cast<double>(j) / static_cast<double>(n);
-        const auto k = path_geometry(arc_length, arc_location(arc_length, here)).curvature;
+        const PathLocation where = arc_location(arc_length, here);
+        const PathGeometry geometry = path_geometry(arc_length, where);
+        const auto& k = geometry.curvature;
         const double kappa = std::sqrt(k[0] * k[0] + k[1] * k[1] + k[2] * k[2]);
         if (j > 0) {
             // Where the path turns by more than kTurn over an interval, the interval is cut finer.
-            const double previous = s.back(), parts = std::min(64.0, std::ceil(std::max(kappa, before) * even / kTurn));
-            for (double q = 1; q < parts; ++q) s.push_back(previous + (here - previous) * q / parts);
+            const double previous = s.back().s, parts = std::min(64.0, std::ceil(std::max(kappa, before) * even / kTurn));
+            for (double q = 1; q < parts; ++q) s.push_back({previous + (here - previous) * q / parts, false, {}, {}});
         }
-        s.push_back(here);
+        s.push_back({here, true, where, geometry});
         before = kappa;
+        if (j == n) last = s.back();
     }
     for (std::size_t p = 0; p < pieces.size(); ++p) {
-        s.push_back(arc_length.piece_starts()[p]);
+        s.push_back({arc_length.piece_starts()[p], false, {}, {}});
         for (int i = 0; i < 3; ++i) {
             Polynomial c;
             c.degree = pieces[p].degree;
             for (int k = 0; k <= c.degree; ++k) c.c[k] = pieces[p].coefficients[k][i];
-            for (double x : real_roots(c.derivative(), 0, 1)) s.push_back(arc_length.at({p, x}));
+            for (double x : real_roots(c.derivative(), 0, 1)) s.push_back({arc_length.at({p, x}), false, {}, {}});
         }
     }
     std::sort(s.begin(), s.end());
@@ -105,10 +120,15 @@ std::vector<double> grid_nodes(const ArcLength& arc_length) {
     // shorter piece's duration would carry the rounding of its end times.
     const double close = 1e-4 * even;
     std::vector<double> out{0};
-    for (double v : s) {
-        if (v > out.back() + close && v < length - close) out.push_back(v);
+    if (located) *located = {s.front().s == 0 ? s.front() : GridNode{}};
+    for (const GridNode& v : s) {
+        if (v.s > out.back() + close && v.s < length - close) {
+            out.push_back(v.s);
+            if (located) located->push_back(v);
+        }
     }
     out.push_back(length);
+    if (located) located->push_back(last);
     return out;
 }
 
@@ -319,14 +339,15 @@ FastestPlan solve_fastest(const TimingSpec& spec, const ArcLength& arc_length, b
     }
     FastestLimits limits = checked_limits(spec.fastest, source);
     const double length = arc_length.length(), start = spec.fastest.start;
-    const std::vector<double> s = grid_nodes(arc_length);
+    std::vector<GridNode> located;
+    const std::vector<double> s = grid_nodes(arc_length, &located);
     const std::size_t n = s.size() - 1;
     std::vector<PathGeometry> grid(n + 1);
     std::vector<PathLocation> nodes(n + 1);  // where the grid's s are on the path
     bool straight = true;  // zero curvature and one direction everywhere (to rounding)
     for (std::size_t j = 0; j <= n; ++j) {
-        nodes[j] = arc_location(arc_length, s[j]);
-        grid[j] = path_geometry(arc_length, nodes[j]);
+        nodes[j] = located[j].located ? located[j].where : arc_location(arc_length, s[j]);
+        grid[j] = located[j].located ? located[j].geometry : path_geometry(arc_length, nodes[j]);
         const auto &k = grid[j].curvature, &t = grid[j].tangent, &t0 = grid[0].tangent;
         straight = straight && std::sqrt(k[0] * k[0] + k[1] * k[1] + k[2] * k[2]) * length <= 1e-12 &&
                    t[0] * t0[0] + t[1] * t0[1] + t[2] * t0[2] >= 1 - 1e-12;

@@ -8,6 +8,7 @@
 #include <scriptmotion/motion/build_motion.hpp>
 #include <scriptmotion/motion/motion.hpp>
 #include <scriptmotion/spec/spec.hpp>
+#include <scriptmotion/timing/fastest.hpp>
 
 #include "curve/piecewise_eval.hpp"  // the baselines inline the pieces as the library does
 
@@ -383,8 +384,11 @@ void print_setup_times(int rounds) {
 }
 
 // timing.fastest on the 100-point random path (about 100 spans): build_motion with the solved
-// timing minus build_motion with constant_speed, the solve and its certificate alone (targets:
-// <= 10 ms without jerk; the jerk row is a straight line, the one path max_jerk takes so far).
+// timing minus build_motion with constant_speed, the solve, its certificate and build_motion's
+// checks of the solved timing's pieces (targets: <= 10 ms without jerk; the jerk row is a
+// straight line, the one path max_jerk takes so far); and plan_fastest alone (the path, the
+// solve and its certificate, without those checks). For instruction counts (reliable on a
+// loaded machine, unlike times): valgrind --tool=callgrind scriptmotion_bench --fastest 1.
 void print_fastest_times(int rounds) {
     std::string curved = random_path_spec(100, 1);
     curved = curved.substr(0, curved.find("timing:")) + "timing:\n  fastest: {max_speed: 2, max_acceleration: 3, axis_acceleration: [2, 2, 2]}\n";
@@ -393,16 +397,17 @@ void print_fastest_times(int rounds) {
                              "timing: {fastest: {max_speed: 2, max_acceleration: 3, max_jerk: 20}}\n";
     const Spec curved_spec = parse_spec(curved, "fastest.yaml"), plain_spec = parse_spec(plain, "plain.yaml");
     const Spec line_spec = parse_spec(line, "line.yaml");
-    std::vector<double> with, without, jerk;
+    std::vector<double> with, without, jerk, planned;
     double sink = 0;  // the durations, so that nothing is optimised away
     for (int r = 0; r < rounds; ++r) {
         with.push_back(seconds_of([&] { sink += build_motion(curved_spec).end_time(); }));
         without.push_back(seconds_of([&] { sink += build_motion(plain_spec).end_time(); }));
         jerk.push_back(seconds_of([&] { sink += build_motion(line_spec).end_time(); }));
+        planned.push_back(seconds_of([&] { sink += plan_fastest(curved_spec).duration; }));
     }
-    std::printf("\ntiming.fastest solve + certificate, 100-point random path, no jerk: %.2f ms (target <= 10); "
-                "straight line with jerk (whole build): %.3f ms (checksum %g)\n", (median(with) - median(without)) * 1e3,
-                median(jerk) * 1e3, sink);
+    std::printf("\ntiming.fastest solve + certificate, 100-point random path, no jerk: %.2f ms (target <= 10; "
+                "plan_fastest alone %.2f ms); straight line with jerk (whole build): %.3f ms (checksum %g)\n",
+                (median(with) - median(without)) * 1e3, median(planned) * 1e3, median(jerk) * 1e3, sink);
 }
 
 }  // namespace

@@ -62,17 +62,37 @@ struct Check {
     bool takes_jerk() const { return kind == acceleration || kind == axis_acceleration || kind == jerk; }
 };
 
-// Derivative `order` of the polynomial sum_k c_k x^k of component i of a piece, over X.
+// Derivatives 1 to 3 of the components of a piece, sum_k c_k x^k, enclosed over an interval X
+// by Horner's rule; the coefficients f c_k (f = k (k - 1) ..., small integers: exact) enclosed
+// once per piece, not per box.
 template <int Dim>
-Interval derivative(const PolynomialPiece<Dim>& p, int i, int order, Interval x) {
-    Interval r = Interval::point(0);
-    for (int k = p.degree; k >= order; --k) {
-        double f = 1;
-        for (int m = 0; m < order; ++m) f *= k - m;  // small integers: exact
-        r = r * x + Interval::point(f) * Interval::point(p.coefficients[static_cast<std::size_t>(k)][static_cast<std::size_t>(i)]);
+class Derivatives {
+public:
+    Derivatives() = default;
+    explicit Derivatives(const PolynomialPiece<Dim>& p) : degree_(p.degree) {
+        for (std::size_t i = 0; i < static_cast<std::size_t>(Dim); ++i) {
+            for (int order = 1; order <= 3; ++order) {
+                for (int k = p.degree; k >= order; --k) {
+                    double f = 1;
+                    for (int m = 0; m < order; ++m) f *= k - m;
+                    c_[i][static_cast<std::size_t>(order - 1)][static_cast<std::size_t>(k)] =
+                        Interval::point(f) * Interval::point(p.coefficients[static_cast<std::size_t>(k)][i]);
+                }
+            }
+        }
     }
-    return r;
-}
+    /// Derivative `order` (1 to 3) of component i over x.
+    Interval operator()(int i, int order, Interval x) const {
+        const auto& c = c_[static_cast<std::size_t>(i)][static_cast<std::size_t>(order - 1)];
+        Interval r = Interval::point(0);
+        for (int k = degree_; k >= order; --k) r = r * x + c[static_cast<std::size_t>(k)];
+        return r;
+    }
+
+private:
+    int degree_ = 0;
+    std::array<std::array<std::array<Interval, kMaxDegree + 1>, 3>, static_cast<std::size_t>(Dim)> c_{};
+};
 
 // S' to S''' of the timing and v, a, j of the motion, enclosed over a box of the timing's x and
 // the path's u (article eqs. 1.4.37, 1.4.38; tests/math/ for the jerk of a path by arc length).
@@ -86,16 +106,16 @@ struct PathBox {
     IntervalVec t, k, l;
 };
 
-PathBox enclose_path(const PolynomialPiece<3>& path, Interval u, bool jerk) {
+PathBox enclose_path(const Derivatives<3>& derivative, Interval u, bool jerk) {
     PathBox out;
     IntervalVec c1, c2, c3;
-    for (int i = 0; i < 3; ++i) c1[i] = derivative(path, i, 1, u), c2[i] = derivative(path, i, 2, u);
+    for (int i = 0; i < 3; ++i) c1[i] = derivative(i, 1, u), c2[i] = derivative(i, 2, u);
     // sigma = |C'|, T = C' / sigma, K = C_ss, L = C_sss (d/ds = d/du / sigma).
     const Interval sigma2 = norm2(c1), sigma = sqrt(sigma2);
     const Interval ds = dot(c1, c2) / sigma;  // sigma'
     Interval dds;
     if (jerk) {
-        for (int i = 0; i < 3; ++i) c3[i] = derivative(path, i, 3, u);
+        for (int i = 0; i < 3; ++i) c3[i] = derivative(i, 3, u);
         dds = (dot(c2, c2) + dot(c1, c3) - square(ds)) / sigma;  // sigma''
     }
     for (int i = 0; i < 3; ++i) {
@@ -111,10 +131,10 @@ PathBox enclose_path(const PolynomialPiece<3>& path, Interval u, bool jerk) {
 // else `path`, the path's enclosure over the box's u. `jerk`: j enclosed too (else left
 // empty): a box's jerk is needed only by a jerk limit and, as the rate of |a| and a_i, by a box
 // that its own enclosure does not settle.
-Box enclose(const PolynomialPiece<2>& timing, Interval x, const PathBox* path, const std::optional<std::array<double, 3>>& line,
+Box enclose(const Derivatives<2>& derivative, Interval x, const PathBox* path, const std::optional<std::array<double, 3>>& line,
             bool jerk) {
-    const Interval t1 = derivative(timing, 0, 1, x), t2 = derivative(timing, 0, 2, x);
-    const Interval d1 = derivative(timing, 1, 1, x), d2 = derivative(timing, 1, 2, x);
+    const Interval t1 = derivative(0, 1, x), t2 = derivative(0, 2, x);
+    const Interval d1 = derivative(1, 1, x), d2 = derivative(1, 2, x);
     const Interval r = Interval::point(1) / t1, r2 = square(r), r3 = r2 * r;
     const Interval cross = d2 * t1 - d1 * t2;
     Box out;
@@ -122,7 +142,7 @@ Box enclose(const PolynomialPiece<2>& timing, Interval x, const PathBox* path, c
     out.s2 = cross * r3;
     Interval s3;
     if (jerk) {
-        const Interval t3 = derivative(timing, 0, 3, x), d3 = derivative(timing, 1, 3, x), r4 = square(r2);
+        const Interval t3 = derivative(0, 3, x), d3 = derivative(1, 3, x), r4 = square(r2);
         s3 = (d3 * t1 - d1 * t3) * r4 - Interval::point(3) * t2 * cross * (r4 * r);
     }
     if (line) {
@@ -173,9 +193,9 @@ double horner(const PolynomialPiece<2>& p, int i, double x) {
 
 // A lower bound of |C'| over [ua, ub] of a path piece: the interval enclosure, over halves
 // where that of the whole reaches zero (a component of C' changing sign), down to 2^-16.
-double smallest_rate(const PolynomialPiece<3>& path, double ua, double ub, int depth = 0) {
+double smallest_rate(const Derivatives<3>& path, double ua, double ub, int depth = 0) {
     IntervalVec c1;
-    for (int i = 0; i < 3; ++i) c1[i] = derivative(path, i, 1, {ua, ub});
+    for (int i = 0; i < 3; ++i) c1[i] = path(i, 1, {ua, ub});
     const double here = sqrt(norm2(c1)).lo;
     if (here > 0 || depth == 16) return here;
     const double um = ua + (ub - ua) / 2;
@@ -197,10 +217,14 @@ public:
         for (const Check& c : checks) jerk_limit_ = jerk_limit_ || c.kind == Check::jerk;
     }
 
-    void piece(const PolynomialPiece<2>& timing, const Segment& segment) {
+    // A segment; its sigma_min is set here.
+    void piece(const PolynomialPiece<2>& timing, Segment segment) {
+        if (timing_ != &timing) timing_d_ = Derivatives<2>(timing);
+        if (path_ != &arc_.path().pieces[segment.piece]) path_d_ = Derivatives<3>(arc_.path().pieces[segment.piece]);
         timing_ = &timing;
-        segment_ = segment;
         path_ = &arc_.path().pieces[segment.piece];
+        segment.sigma_min = smallest_rate(path_d_, segment.ua, segment.ub);
+        segment_ = segment;
         // Where the previous segment ended at this one's start (the timing's pieces join exactly,
         // on the same path piece), its u and path enclosure serve again.
         Interval ua;
@@ -211,14 +235,14 @@ public:
             path_a = carry_.path;
         } else {
             ua = u_at(segment.xa);
-            if (!line_) path_a = enclose_path(*path_, ua, jerk_limit_);
+            if (!line_) path_a = enclose_path(path_d_, ua, jerk_limit_);
         }
         // The end's u enclosure covers the next piece's start too (its s, the end value, differs
         // from the polynomial's at x = 1 by rounding).
         const bool joins = segment.xb == 1 && timing.has_end_value;
         const Interval ub = u_at(segment.xb, joins ? std::abs(timing.end_value[1] - horner(timing, 1, 1)) : 0);
         PathBox path_b;
-        if (!line_) path_b = enclose_path(*path_, ub, jerk_limit_);
+        if (!line_) path_b = enclose_path(path_d_, ub, jerk_limit_);
         carry_ = {joins, segment.piece, joins ? timing.end_value[1] : 0, ub, path_b};
         const Box a = point(segment.xa, path_a), b = point(segment.xb, path_b);
         const std::uint32_t all = (1u << checks_.size()) - 1;
@@ -255,13 +279,13 @@ private:
         double radius = error / g.sigma_min;
         if (!(g.sigma_min >= sigma / 2)) {
             const double local = 2 * error / sigma;
-            if (smallest_rate(*path_, u - local, u + local) >= sigma / 2) radius = local;
+            if (smallest_rate(path_d_, u - local, u + local) >= sigma / 2) radius = local;
         }
         if (!(radius < INFINITY)) return {g.ua, g.ub};
         return {std::max(g.ua, u - radius), std::min(g.ub, u + radius)};
     }
     Box point(double x, const PathBox& path) {
-        const Box b = enclose(*timing_, Interval::point(x), &path, line_, jerk_limit_);
+        const Box b = enclose(timing_d_, Interval::point(x), &path, line_, jerk_limit_);
         const double t = horner(*timing_, 0, x);
         for (std::size_t c = 0; c < checks_.size(); ++c) {
             const Interval q = quantity(checks_[c], b);
@@ -283,8 +307,8 @@ private:
     void refine(double xa, double xb, const Box& a, const Box& b, Interval ua, Interval ub, std::uint32_t pending, int depth) {
         ++boxes_;
         // (Its path's L too: most boxes are not settled by their own enclosure, and their rates take j.)
-        const PathBox path = line_ ? PathBox{} : enclose_path(*path_, {ua.lo, ub.hi}, true);
-        Box whole = enclose(*timing_, {xa, xb}, &path, line_, jerk_limit_);
+        const PathBox path = line_ ? PathBox{} : enclose_path(path_d_, {ua.lo, ub.hi}, true);
+        Box whole = enclose(timing_d_, {xa, xb}, &path, line_, jerk_limit_);
         // The box's own enclosure first: it settles the checks far from their limits.
         bool rates_take_jerk = false;
         for (std::size_t c = 0; c < checks_.size(); ++c) {
@@ -294,7 +318,7 @@ private:
             else rates_take_jerk = rates_take_jerk || checks_[c].takes_jerk();
         }
         if (!pending) return;
-        if (rates_take_jerk && !jerk_limit_) whole = enclose(*timing_, {xa, xb}, &path, line_, true);
+        if (rates_take_jerk && !jerk_limit_) whole = enclose(timing_d_, {xa, xb}, &path, line_, true);
         // The middle, where a check's rate changes sign or the box is halved.
         const double xm = xa + (xb - xa) / 2;
         Interval um;
@@ -304,10 +328,10 @@ private:
             if (middle) return;
             middle = true;
             um = u_at(xm);
-            m = point(xm, line_ ? PathBox{} : enclose_path(*path_, um, jerk_limit_));
+            m = point(xm, line_ ? PathBox{} : enclose_path(path_d_, um, jerk_limit_));
         };
         // Half the box's duration: t' over the box times half its width in x.
-        const double half = derivative(*timing_, 0, 1, {xa, xb}).hi * (xb - xa) / 2;
+        const double half = timing_d_(0, 1, {xa, xb}).hi * (xb - xa) / 2;
         for (std::size_t c = 0; c < checks_.size(); ++c) {
             if (!(pending >> c & 1)) continue;
             const Check& check = checks_[c];
@@ -344,6 +368,8 @@ private:
     } carry_;
     const PolynomialPiece<2>* timing_ = nullptr;
     const PolynomialPiece<3>* path_ = nullptr;
+    Derivatives<2> timing_d_;  // of *timing_
+    Derivatives<3> path_d_;    // of *path_
     Segment segment_;
     int boxes_ = 0;
 
@@ -372,7 +398,6 @@ FastestCertificate certify_fastest(const FastestLimits& limits, const Timing& ti
 
     Certifier certifier(checks, arc_length, line);
     const auto& pieces = timing.curve().pieces;
-    const auto& path = arc_length.path().pieces;
     const auto& starts = arc_length.piece_starts();
     ArcLengthHint hint;
     for (std::size_t p = 0; p < pieces.size(); ++p) {
@@ -401,7 +426,6 @@ FastestCertificate certify_fastest(const FastestLimits& limits, const Timing& ti
             // The ends of u widened by the rounding of the arc length's inverse.
             const double slack = 1e-12 * (g.ub - g.ua) + 1e-15;
             g.ua = std::max(0.0, g.ua - slack), g.ub = std::min(1.0, g.ub + slack);
-            g.sigma_min = smallest_rate(path[q], g.ua, g.ub);
             certifier.piece(piece, g);
             xa = xb;
         }

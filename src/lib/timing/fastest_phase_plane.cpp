@@ -74,11 +74,17 @@ struct Trial {
 // (x, u)): bisection's answer (the boundary between adjacent doubles, ok below, not above),
 // found by regula falsi on the margin (Illinois: the side kept twice has its margin halved),
 // bisecting where that does not land inside: some ten trials instead of 52 or more.
+// `guess`: a value near the answer (a neighbour's), tried first: it narrows the bracket.
 template <class Condition>
-double largest(double top, Condition trial) {
+double largest(double top, Condition trial, double guess = -1) {
     const Trial at_top = trial(top);
     if (at_top.ok) return top;
     double lo = 0, hi = top, m_lo = trial(0).margin, m_hi = at_top.margin;
+    if (guess > 0 && guess < top) {
+        const Trial r = trial(guess);
+        (r.ok ? lo : hi) = guess;
+        (r.ok ? m_lo : m_hi) = r.margin;
+    }
     int kept = 0;  // > 0: lo kept that many times in a row, < 0: hi
     for (int k = 0; k < 200 && hi - lo > 0; ++k) {
         const double mid = lo + (hi - lo) / 2;
@@ -116,7 +122,7 @@ PhasePlaneProfile solve_phase_plane(const FastestLimits& limits, const std::vect
         mvc[j] = largest(v * v, [&](double x) {
             const Allowed a = allowed_at(limits, grid[j], x);
             return Trial{a.ok(), a.margin};
-        });
+        }, j > 0 ? mvc[j - 1] : -1);
     }
     // Backward: beta_j, the largest x_j from which beta_{j+1} is reachable with the hardest braking.
     std::vector<double> beta(n + 1);
@@ -144,7 +150,7 @@ PhasePlaneProfile solve_phase_plane(const FastestLimits& limits, const std::vect
             return Trial{at_b.ok() && ub >= at_b.range.lo && at_a.ok() && ua <= at_a.range.hi,
                          std::min({here.margin, (yb - ya) / (2 * ds), at_b.margin, ub - at_b.range.lo, at_a.margin,
                                    at_a.range.hi - ua})};
-        });
+        }, beta[j + 1]);
     }
     if (start2 > beta[0] * (1 + 1e-12)) {
         failure = {true, true, 0, std::sqrt(beta[0])};

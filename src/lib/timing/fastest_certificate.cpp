@@ -422,7 +422,8 @@ FastestCertificate certify_fastest(const FastestLimits& limits, const Timing& ti
             Segment g;
             g.xa = xa, g.xb = xb, g.piece = q;
             g.ua = q == a.piece ? a.x : 0, g.ub = q == b.piece ? b.x : 1;
-            g.sa = arc_length.at({q, g.ua}), g.sb = arc_length.at({q, g.ub});
+            // (s at the ends, for Newton's first guess: the piece's own, or the path piece's joints.)
+            g.sa = q == a.piece ? s0 : starts[q], g.sb = q == b.piece ? s1 : starts[q + 1];
             // The ends of u widened by the rounding of the arc length's inverse.
             const double slack = 1e-12 * (g.ub - g.ua) + 1e-15;
             g.ua = std::max(0.0, g.ua - slack), g.ub = std::min(1.0, g.ub + slack);

@@ -104,25 +104,36 @@ struct Box {
 // The path's T = C_s, K = C_ss and (with `jerk`) L = C_sss enclosed over u.
 struct PathBox {
     IntervalVec t, k, l;
+    // (What L takes besides: C', C'', |C'|, |C'|^2 and |C'|' over the box.)
+    IntervalVec c1, c2;
+    Interval sigma, sigma2, ds;
+    bool jerk = false;  // l enclosed
 };
+
+// L added to a path enclosure over the same u.
+void add_jerk(PathBox& p, const Derivatives<3>& derivative, Interval u) {
+    if (p.jerk) return;
+    p.jerk = true;
+    IntervalVec c3;
+    for (int i = 0; i < 3; ++i) c3[i] = derivative(i, 3, u);
+    const Interval dds = (dot(p.c2, p.c2) + dot(p.c1, c3) - square(p.ds)) / p.sigma;  // sigma''
+    for (int i = 0; i < 3; ++i) {
+        p.l[i] = ((c3[i] * p.sigma - p.c1[i] * dds) / (p.sigma2 * p.sigma) - Interval::point(3) * p.k[i] * p.ds / p.sigma) / p.sigma;
+    }
+}
 
 PathBox enclose_path(const Derivatives<3>& derivative, Interval u, bool jerk) {
     PathBox out;
-    IntervalVec c1, c2, c3;
+    IntervalVec &c1 = out.c1, &c2 = out.c2;
     for (int i = 0; i < 3; ++i) c1[i] = derivative(i, 1, u), c2[i] = derivative(i, 2, u);
     // sigma = |C'|, T = C' / sigma, K = C_ss, L = C_sss (d/ds = d/du / sigma).
-    const Interval sigma2 = norm2(c1), sigma = sqrt(sigma2);
-    const Interval ds = dot(c1, c2) / sigma;  // sigma'
-    Interval dds;
-    if (jerk) {
-        for (int i = 0; i < 3; ++i) c3[i] = derivative(i, 3, u);
-        dds = (dot(c2, c2) + dot(c1, c3) - square(ds)) / sigma;  // sigma''
-    }
+    out.sigma2 = norm2(c1), out.sigma = sqrt(out.sigma2);
+    out.ds = dot(c1, c2) / out.sigma;  // sigma'
     for (int i = 0; i < 3; ++i) {
-        out.t[i] = c1[i] / sigma;
-        out.k[i] = (c2[i] - out.t[i] * ds) / sigma2;
-        if (jerk) out.l[i] = ((c3[i] * sigma - c1[i] * dds) / (sigma2 * sigma) - Interval::point(3) * out.k[i] * ds / sigma) / sigma;
+        out.t[i] = c1[i] / out.sigma;
+        out.k[i] = (c2[i] - out.t[i] * out.ds) / out.sigma2;
     }
+    if (jerk) add_jerk(out, derivative, u);
     return out;
 }
 
@@ -306,8 +317,7 @@ private:
     }
     void refine(double xa, double xb, const Box& a, const Box& b, Interval ua, Interval ub, std::uint32_t pending, int depth) {
         ++boxes_;
-        // (Its path's L too: most boxes are not settled by their own enclosure, and their rates take j.)
-        const PathBox path = line_ ? PathBox{} : enclose_path(path_d_, {ua.lo, ub.hi}, true);
+        PathBox path = line_ ? PathBox{} : enclose_path(path_d_, {ua.lo, ub.hi}, jerk_limit_);
         Box whole = enclose(timing_d_, {xa, xb}, &path, line_, jerk_limit_);
         // The box's own enclosure first: it settles the checks far from their limits.
         bool rates_take_jerk = false;
@@ -318,7 +328,10 @@ private:
             else rates_take_jerk = rates_take_jerk || checks_[c].takes_jerk();
         }
         if (!pending) return;
-        if (rates_take_jerk && !jerk_limit_) whole = enclose(timing_d_, {xa, xb}, &path, line_, true);
+        if (rates_take_jerk && !jerk_limit_) {
+            if (!line_) add_jerk(path, path_d_, {ua.lo, ub.hi});
+            whole = enclose(timing_d_, {xa, xb}, &path, line_, true);
+        }
         // The middle, where a check's rate changes sign or the box is halved.
         const double xm = xa + (xb - xa) / 2;
         Interval um;

@@ -456,78 +456,45 @@ FastestCertificate certify_fastest(const FastestLimits& limits, const Timing& ti
     return out;
 }
 
-namespace {
-
-// The motion at one sample of the estimate: its speed, acceleration and jerk along the path,
-// and the path there.
-struct Sample {
-    double speed = 0, acceleration = 0, jerk = 0;
-    PathGeometry g;
-};
-
-// The ratios at a piece's start, middle and end (speed, axis speeds, |a|, axis accelerations,
-// jerk) into `out`: the largest sample, or the vertex of the parabola through the three where
-// it is a maximum inside (the excess of a grid solution peaks between its nodes).
-void estimate_piece(const FastestLimits& limits, const std::array<Sample, 3>& samples, FastestCertificate& out) {
-    constexpr int kQuantities = 9;
-    double q[3][kQuantities];
-    for (std::size_t k = 0; k < 3; ++k) {
-        const Sample& m = samples[k];
-        double a2 = 0;
-        q[k][0] = std::abs(m.speed) / limits.max_speed;
-        for (int i = 0; i < 3; ++i) {
-            const double a = m.g.tangent[i] * m.acceleration + m.g.curvature[i] * (m.speed * m.speed);
-            a2 += a * a;
-            q[k][1 + i] = std::abs(m.g.tangent[i] * m.speed) / limits.axis_speed[i];
-            q[k][5 + i] = std::abs(a) / limits.axis_acceleration[i];
-        }
-        q[k][4] = std::sqrt(a2) / limits.max_acceleration;
-        q[k][8] = std::abs(m.jerk) / limits.max_jerk;
-    }
-    for (int c = 0; c < kQuantities; ++c) {
-        const double y0 = q[0][c], y1 = q[1][c], y2 = q[2][c], curvature = y0 - 2 * y1 + y2;
-        double r = std::max({y0, y1, y2});
-        if (curvature < 0) {
-            const double x = std::clamp((y0 - y2) / (2 * curvature), -1.0, 1.0);  // vertex, in half-widths from the middle
-            r = std::max(r, y1 + x * (y2 - y0) / 2 + curvature * x * x / 2);
-        }
-        double& kind = c < 4 ? out.speed_ratio : c < 8 ? out.acceleration_ratio : out.jerk_ratio;
-        kind = std::max(kind, r);
-    }
-}
-
-}  // namespace
-
 FastestCertificate estimate_fastest(const FastestLimits& limits, const Timing& timing, const ArcLength& arc_length,
                                    std::span<const PathGeometry> ends) {
     FastestCertificate out;
     TimingHint timing_hint;
+    // Per piece, the ratios at its ends and middle: speed, axis speeds, |a|, axis accelerations, jerk.
+    constexpr int kQuantities = 9;
     const auto& pieces = timing.curve().pieces;
     for (std::size_t p = 0; p < pieces.size(); ++p) {
         const auto& piece = pieces[p];
         const double t0 = piece.coefficients[0][0], t1 = piece.has_end_value ? piece.end_value[0] : horner(piece, 0, 1);
-        std::array<Sample, 3> samples;
+        double q[3][kQuantities];
         for (int k = 0; k < 3; ++k) {
             const double t = k == 2 ? t1 : t0 + (t1 - t0) * k / 2;
             const TimingJet jet = timing.at(t, timing_hint, k == 2);
             const PathGeometry g = k != 1 && !ends.empty() ? ends[p + k / 2]
                                                            : path_geometry(arc_length, arc_location(arc_length, jet.distance, k == 2));
-            samples[static_cast<std::size_t>(k)] = {jet.speed, jet.acceleration, jet.jerk, g};
+            double a2 = 0;
+            q[k][0] = std::abs(jet.speed) / limits.max_speed;
+            for (int i = 0; i < 3; ++i) {
+                const double a = g.tangent[i] * jet.acceleration + g.curvature[i] * (jet.speed * jet.speed);
+                a2 += a * a;
+                q[k][1 + i] = std::abs(g.tangent[i] * jet.speed) / limits.axis_speed[i];
+                q[k][5 + i] = std::abs(a) / limits.axis_acceleration[i];
+            }
+            q[k][4] = std::sqrt(a2) / limits.max_acceleration;
+            q[k][8] = std::abs(jet.jerk) / limits.max_jerk;
         }
-        estimate_piece(limits, samples, out);
-    }
-    return out;
-}
-
-FastestCertificate estimate_grid(const FastestLimits& limits, const ArcLength& arc_length, std::span<const double> s,
-                                 std::span<const double> v, std::span<const double> h, std::span<const PathGeometry> grid) {
-    FastestCertificate out;
-    for (std::size_t j = 0; j + 1 < s.size(); ++j) {
-        // s'' constant on the interval: from v_j to v_j+1 over h_j.
-        const double a = (v[j + 1] - v[j]) / h[j], middle = s[j] + v[j] * h[j] / 2 + a * h[j] * h[j] / 8;
-        const PathGeometry g = path_geometry(arc_length, arc_location(arc_length, std::clamp(middle, s[j], s[j + 1])));
-        estimate_piece(limits, {Sample{v[j], a, 0, grid[j]}, Sample{(v[j] + v[j + 1]) / 2, a, 0, g}, Sample{v[j + 1], a, 0, grid[j + 1]}},
-                       out);
+        for (int c = 0; c < kQuantities; ++c) {
+            // The largest sample, or the vertex of the parabola through the three where it is a
+            // maximum inside (the excess of a grid solution peaks between its nodes).
+            const double y0 = q[0][c], y1 = q[1][c], y2 = q[2][c], curvature = y0 - 2 * y1 + y2;
+            double r = std::max({y0, y1, y2});
+            if (curvature < 0) {
+                const double x = std::clamp((y0 - y2) / (2 * curvature), -1.0, 1.0);  // vertex, in half-widths from the middle
+                r = std::max(r, y1 + x * (y2 - y0) / 2 + curvature * x * x / 2);
+            }
+            double& kind = c < 4 ? out.speed_ratio : c < 8 ? out.acceleration_ratio : out.jerk_ratio;
+            kind = std::max(kind, r);
+        }
     }
     return out;
 }

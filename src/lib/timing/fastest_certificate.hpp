@@ -52,10 +52,4 @@ FastestCertificate certify_fastest(const FastestLimits& limits, const Timing& ti
 FastestCertificate estimate_fastest(const FastestLimits& limits, const Timing& timing, const ArcLength& arc_length,
                                    std::span<const PathGeometry> ends = {});
 
-/// estimate_fastest() of a grid solution before it is built: s'' constant on each interval of
-/// the grid s (the path at its nodes `grid`), v the speed at its nodes and h the intervals'
-/// durations; the middles in closed form, located on the path.
-FastestCertificate estimate_grid(const FastestLimits& limits, const ArcLength& arc_length, std::span<const double> s,
-                                 std::span<const double> v, std::span<const double> h, std::span<const PathGeometry> grid);
-
 }  // namespace scriptmotion

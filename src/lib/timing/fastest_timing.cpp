@@ -391,7 +391,6 @@ FastestPlan solve_fastest(const TimingSpec& spec, const ArcLength& arc_length, b
     if (limits.max_jerk < INFINITY) solve_line();
     bool solve = limits.max_jerk == INFINITY;  // (again, after the limits are lowered)
     double margin = limits.max_jerk < INFINITY ? 1e-13 : 1e-10;  // of each correction, relative
-    std::vector<double> v(n + 1), h(n);  // the grid solution: speeds at the nodes, the intervals' durations
     for (int attempt = 0; attempt < 12; ++attempt) {
         if (solve) {
             solve = false;
@@ -406,6 +405,7 @@ FastestPlan solve_fastest(const TimingSpec& spec, const ArcLength& arc_length, b
                                 (failure.at_start ? " there (the body could not slow down in time)"
                                                   : " there (from the start speed, within the path)"));
             }
+            std::vector<double> v(n + 1), h(n);
             for (std::size_t j = 0; j <= n; ++j) v[j] = std::sqrt(profile.squared_speed[j]);
             for (std::size_t j = 0; j < n; ++j) {
                 if (!(v[j] + v[j + 1] > 0)) {
@@ -422,7 +422,10 @@ FastestPlan solve_fastest(const TimingSpec& spec, const ArcLength& arc_length, b
         if (rest_to_rest && limits.max_jerk == INFINITY && attempt == 0) {
             // The grid's excess between its nodes, estimated and stretched away before the
             // certificate (whose one pass is the cost), which then proves or corrects it.
-            const FastestCertificate e = estimate_grid(given, arc_length, s, v, h, grid);
+            const Timing solved = built(plan.timing);
+            const FastestCertificate e = estimate_fastest(given, solved, arc_length,
+                                                          solved.curve().pieces.size() == n ? std::span<const PathGeometry>(grid)
+                                                                                            : std::span<const PathGeometry>());
             // (Its excess taken 2% larger: the samples miss a little of the peaks, and a second
             // certificate pass costs more than the 1e-5 or so of the duration this gives away.)
             const auto larger = [](double r) { return 1 + 1.02 * std::max(0.0, r - 1); };

@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
-"""Independent reference values for tests/test_rotation.cpp, from the math checks of
-../shared/design/math_checks (quat_interp.py, quat.py, check_follow.py, motion.py).
+"""Independent reference values for tests/test_rotation.cpp, from the math checks in
+tests/math/checks (quat_interp.py, quat.py, check_follow.py, motion.py, common.py).
 
 Cases, each a spec (numbers as shortest round-trip repr) and samples of q, omega, alpha:
 
@@ -20,15 +20,14 @@ Regenerate (the output is committed; the test suite never runs Python):
     .venv-rot/bin/pip install numpy==2.3.5 scipy==1.16.3 mpmath==1.3.0
     .venv-rot/bin/python tests/reference/rotation_reference.py > tests/reference/rotation_reference.txt
 
-MATH_CHECKS may point at the math_checks folder (default ../../../shared/design/math_checks
-from this file). Output, line by line: `case NAME`, `spec N` and N lines of YAML, `samples K`
+MATH_CHECKS may point at another copy of the math checks (default tests/math/checks). Output, line by line: `case NAME`, `spec N` and N lines of YAML, `samples K`
 and K lines `t qw qx qy qz wx wy wz alphax alphay alphaz`, then `end`. '#' starts a comment.
 """
 import os
 import sys
 
 HERE = os.path.dirname(os.path.abspath(__file__))
-sys.path.insert(0, os.environ.get("MATH_CHECKS", os.path.join(HERE, "..", "..", "..", "shared", "design", "math_checks")))
+sys.path.insert(0, os.environ.get("MATH_CHECKS", os.path.join(HERE, "..", "math", "checks")))
 
 import mpmath as mp  # noqa: E402
 import numpy as np  # noqa: E402

@@ -1,5 +1,6 @@
 #include "eval_command.hpp"
 
+#include "eval_gltf.hpp"
 #include "eval_plan.hpp"
 #include "eval_support.hpp"
 #include "eval_usd.hpp"
@@ -34,55 +35,6 @@ std::optional<std::size_t> chosen_body(const EvalPlan& plan, const Scene& scene)
     return body_index(scene, *plan.body);
 }
 
-// The sampling loop; a step taken from --dt or --rate is named so when it is refused.
-SceneRun scene_run(const EvalPlan& plan, const Scene& scene, std::optional<std::size_t> only) {
-    check_step(plan, scene);
-    return SceneRun(scene, plan.frame.value_or(SceneFrame::world), plan.step, only);
-}
-
-// The files eval reads, which -o may not replace.
-std::vector<OutputFile::Input> inputs(const EvalPlan& plan) {
-    std::vector<OutputFile::Input> in{{plan.spec, "spec"}};
-    if (plan.request.kind == SampleRequest::Kind::times) in.push_back({plan.request.times, "--times file"});
-    return in;
-}
-
-// --format gltf or glb: the keys planned, with their values, before the file opens (all of a
-// --times file read first: a glTF file is written whole).
-int eval_gltf(const EvalPlan& plan, const Scene& scene, std::optional<std::size_t> only, TimeWindow window,
-              const TimeCheck& in_range) {
-    GltfSceneSelection chosen;
-    if (scene.has_bodies()) chosen.body = only;
-    chosen.frame = plan.frame.value_or(SceneFrame::world);
-    if (chosen.frame == SceneFrame::parent && !chosen.body) {
-        throw UsageError("--frame parent with --format gltf or glb needs --body: the scene's asset already gives "
-                         "each carried body in its parent's frame, as a child node");
-    }
-    const SampleRequest& r = plan.request;
-    GltfSceneKeys keys;
-    auto progress = progress_line(plan.progress, false, "planning glTF keys", "");
-    if (r.kind == SampleRequest::Kind::tolerance) {
-        const auto max_keys = static_cast<std::size_t>(std::clamp(plan.max_samples, 2.0, double(kMaxGltfKeys)));
-        keys = gltf_scene_keys_within(scene, window.t0, window.t1, r.tolerance, plan.gltf.interpolation, max_keys, chosen,
-                                      progress.get());
-    } else if (r.kind == SampleRequest::Kind::times) {
-        TimesInput input(r.times);
-        std::vector<double> listed;
-        read_times(input.stream(), input.name(), in_range, [&](double t) { listed.push_back(t); });
-        keys = gltf_scene_keys_at(scene, SampleTimes::listed(std::move(listed)), plan.gltf.interpolation, chosen,
-                                  progress.get());
-    } else {
-        keys = gltf_scene_keys_at(scene, sample_times(plan, window, in_range), plan.gltf.interpolation, chosen,
-                                  progress.get());
-    }
-    progress.reset();  // the line cleared before the file is written and --verbose reports
-    OutputFile output(plan.output, inputs(plan));
-    write_gltf_scene(output.stream(), scene, keys, plan.gltf, {scene.name(), window.t0, window.t1});
-    output.commit();
-    report_gltf(plan, scene, keys);
-    return kExitOk;
-}
-
 // eval of a scene, a single-body spec being a scene of one body written as one body's output.
 int eval_scene(const EvalPlan& plan, const Scene& scene) {
     const std::optional<std::size_t> only = chosen_body(plan, scene);
@@ -94,30 +46,30 @@ int eval_scene(const EvalPlan& plan, const Scene& scene) {
         return time_in_range(range, scene.time_range_name(), t, plan.outside, name);
     };
     const TimeWindow window = checked_window(range, scene.time_range_name(), plan.from, plan.to, plan.outside);
-    if (plan.usd()) return eval_usd(plan, scene, plan.body ? only : std::nullopt, window, in_range);
-    if (plan.keyframes()) return eval_gltf(plan, scene, only, window, in_range);
+    // Checked before anything is planned or written: the frame, the step (a step taken from --dt
+    // or --rate named so), the times.
+    check_asset_frame(plan);
+    check_step(plan, scene);
+    EvalTimes times(plan, window, in_range, plan.rows_per_time(only ? 1 : scene.size()));
+    if (plan.usd()) return eval_usd(plan, scene, plan.body ? only : std::nullopt, window, times);
+    if (plan.keyframes()) return eval_gltf(plan, scene, only, window, times);
 
-    SceneRun run = scene_run(plan, scene, only);
+    SceneRun run(scene, plan.frame.value_or(SceneFrame::world), plan.step, only);
+    const std::optional<SampleTimes> sampled = times.input() ? std::nullopt : std::optional(times.all());
+    OutputFile output(plan.output, plan.inputs);
+    // The text formats read no motion; the context holds one for the glTF formats'. The rows are
+    // counted ahead for a format that needs them (which plan_eval refuses with --times).
     const DocumentInfo info{only ? scene.body(*only).name : scene.name(), window.t0, window.t1};
-    const auto open_writer = [&](std::ostream& out, std::optional<std::size_t> rows) {
-        // The text formats read no motion; the context holds one for the glTF formats'.
-        return plan.format->make(out, {scene.body(0).motion, writer_options, plan.gltf, info, rows});
-    };
-    if (plan.request.kind == SampleRequest::Kind::times) {
-        TimesInput input(plan.request.times);
-        OutputFile output(plan.output, inputs(plan));
-        auto writer = open_writer(output.stream(), std::nullopt);
-        answer_times(input, in_range, *plan.format, *writer, output, [&](double t) { run.next(t, *writer); });
-        writer->finish();
-        output.commit();
-        return kExitOk;
+    const std::optional<std::size_t> rows =
+        sampled ? std::optional(sampled->size() * run.bodies_per_time()) : std::nullopt;
+    auto writer = plan.format->make(output.stream(), {scene.body(0).motion, writer_options, plan.gltf, info, rows});
+    if (sampled) {
+        // Rows streamed to a terminal are not mixed with a progress line there.
+        const auto progress = progress_line(plan.progress, output_is_terminal(plan.output), "eval", "times");
+        run.run(*sampled, *writer, progress.get());
+    } else {
+        answer_times(times, *plan.format, *writer, output, [&](double t) { run.next(t, *writer); });
     }
-    const SampleTimes times = sample_times(plan, window, in_range, run.bodies_per_time());
-    OutputFile output(plan.output, inputs(plan));
-    auto writer = open_writer(output.stream(), times.size() * run.bodies_per_time());
-    // Rows streamed to a terminal are not mixed with a progress line there.
-    const auto progress = progress_line(plan.progress, output_is_terminal(plan.output), "eval", "times");
-    run.run(times, *writer, progress.get());
     writer->finish();
     output.commit();
     return kExitOk;

@@ -122,6 +122,8 @@ EvalPlan plan_eval(const EvalOptions& o) {
     EvalPlan plan;
     plan.spec = o.spec;
     plan.output = o.output;
+    plan.inputs = {{o.spec, "spec"}};
+    if (!o.times.empty()) plan.inputs.push_back({o.times, "--times file"});
     plan.overrides = o.overrides;
     plan.request = sample_request(o);
     plan_step(o, plan);

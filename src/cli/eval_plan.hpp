@@ -4,6 +4,7 @@
 // glTF writer's options. Nothing after plan_eval reads an option string.
 
 #include "eval_command.hpp"
+#include "output_file.hpp"
 
 #include <scriptmotion/base/units.hpp>
 #include <scriptmotion/output/formats.hpp>
@@ -34,7 +35,8 @@ struct SampleRequest {
 /// Everything eval does, as typed values.
 struct EvalPlan {
     std::string spec, output;
-    std::vector<std::string> overrides;  ///< --set KEY.PATH=VALUE, applied as the spec is read
+    std::vector<OutputFile::Input> inputs;  ///< the files eval reads (the spec, the --times file), which -o may not replace
+    std::vector<std::string> overrides;     ///< --set KEY.PATH=VALUE, applied as the spec is read
     SampleRequest request;
     std::optional<double> from, to;
     OutsideRange outside = OutsideRange::error;
@@ -51,6 +53,8 @@ struct EvalPlan {
     std::optional<bool> progress;  ///< --progress or --no-progress (progress_line.hpp)
 
     bool keyframes() const { return format->keyframes; }
+    /// The rows a sample time writes, which --max-samples counts: a body's (glTF: one per time).
+    std::size_t rows_per_time(std::size_t bodies) const { return keyframes() && !usd() ? 1 : bodies; }
     /// --format usda: written from the scene's stage (eval_usd).
     bool usd() const { return format == find_output_format("usda"); }
 };

@@ -34,8 +34,7 @@ void check_times_input(const std::string& path, const std::string& name) {
     if (status == 0 && S_ISDIR(info.st_mode)) throw IoFailure(name + ": cannot read: is a directory");
 }
 
-}  // namespace
-
+// The times of --at, --samples, --dt or --rate over window.
 SampleTimes sample_times(const EvalPlan& plan, TimeWindow window, const TimeCheck& in_range,
                          std::size_t rows_per_time) {
     const SampleRequest& r = plan.request;
@@ -63,6 +62,8 @@ SampleTimes sample_times(const EvalPlan& plan, TimeWindow window, const TimeChec
     }
     return SampleTimes::every(t0, t1, r.dt);
 }
+
+}  // namespace
 
 TimesInput::TimesInput(const std::string& path) : in_(&std::cin), name_(path == "-" ? "<stdin>" : path) {
     if (path != "-") {
@@ -93,14 +94,41 @@ void read_times(std::istream& in, const std::string& name, const TimeCheck& in_r
     if (in.bad()) throw IoFailure(name + ": cannot read");
 }
 
-void answer_times(TimesInput& input, const TimeCheck& in_range, const OutputFormat& format, Writer& writer,
-                  OutputFile& out, const std::function<void(double)>& answer) {
+EvalTimes::EvalTimes(const EvalPlan& plan, TimeWindow window, TimeCheck in_range, std::size_t rows_per_time)
+    : in_range_(std::move(in_range)) {
+    const SampleRequest::Kind kind = plan.request.kind;
+    if (kind == SampleRequest::Kind::times) {
+        input_ = std::make_unique<TimesInput>(plan.request.times);
+    } else if (kind != SampleRequest::Kind::tolerance) {
+        times_ = sample_times(plan, window, in_range_, rows_per_time);
+    }
+}
+
+SampleTimes EvalTimes::all() {
+    if (!input_) return *times_;
+    std::vector<double> listed;
+    read_times(input_->stream(), input_->name(), in_range_, [&](double t) { listed.push_back(t); });
+    return SampleTimes::listed(std::move(listed));
+}
+
+void answer_times(EvalTimes& times, const OutputFormat& format, Writer& writer, OutputFile& out,
+                  const std::function<void(double)>& answer) {
     writer.flush();
-    read_times(input.stream(), input.name(), in_range, [&](double t) {
+    read_times(times.input()->stream(), times.input()->name(), times.in_range(), [&](double t) {
         answer(t);
         if (format.streams) writer.flush();
         out.check();
     });
+}
+
+void check_asset_frame(const EvalPlan& plan) {
+    if (!plan.keyframes() || plan.frame != SceneFrame::parent || plan.body) return;
+    if (plan.usd()) {
+        throw UsageError("--frame parent with --format usda needs --body: the stage already gives each carried body "
+                         "in its parent's frame, as a child prim");
+    }
+    throw UsageError("--frame parent with --format gltf or glb needs --body: the scene's asset already gives "
+                     "each carried body in its parent's frame, as a child node");
 }
 
 void check_step(const EvalPlan& plan, const Scene& scene) {

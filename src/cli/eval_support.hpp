@@ -1,6 +1,6 @@
 #pragma once
 // What eval does around its sampling loop: the sample times of the plan's request, the --times
-// input (co-process mode), and what --verbose says about a glTF file. A time is taken into
+// input (co-process mode), the checks of frame and step, and what --verbose says about a glTF file. A time is taken into
 // range by a TimeCheck (time_in_range over the scene's range, with --outside's mode).
 
 #include "eval_plan.hpp"
@@ -16,6 +16,8 @@
 #include <fstream>
 #include <functional>
 #include <istream>
+#include <memory>
+#include <optional>
 #include <string>
 
 namespace scriptmotion::cli {
@@ -23,11 +25,6 @@ namespace scriptmotion::cli {
 /// The time at which to evaluate t (time_in_range with the --outside mode); `name` names t in
 /// the refusal ("at", "FILE:LINE:COL: t").
 using TimeCheck = std::function<double(double t, const std::string& name)>;
-
-/// The times of --at, --samples, --dt or --rate over window. rows_per_time: how many rows
-/// each time writes (1 for one body; a scene's bodies), which --max-samples counts.
-SampleTimes sample_times(const EvalPlan& plan, TimeWindow window, const TimeCheck& in_range,
-                         std::size_t rows_per_time = 1);
 
 /// The --times input, opened and checked before anything is written; "-" is standard input.
 class TimesInput {
@@ -49,10 +46,33 @@ private:
 void read_times(std::istream& in, const std::string& name, const TimeCheck& in_range,
                 const std::function<void(double)>& answer);
 
+/// The times of the plan's request over the window, resolved once, before anything is written:
+/// the --times input opened (answered as it is read), or the times of --at, --samples, --dt or
+/// --rate, counted against --max-samples; none for --tolerance (the key planners choose theirs).
+class EvalTimes {
+public:
+    /// rows_per_time: the rows each time writes (EvalPlan::rows_per_time), which --max-samples counts.
+    EvalTimes(const EvalPlan& plan, TimeWindow window, TimeCheck in_range, std::size_t rows_per_time);
+    /// The --times input, or null.
+    TimesInput* input() { return input_.get(); }
+    /// Every time: the --times input read to its end (for a file written whole), else the times.
+    SampleTimes all();
+    const TimeCheck& in_range() const { return in_range_; }
+
+private:
+    TimeCheck in_range_;
+    std::unique_ptr<TimesInput> input_;
+    std::optional<SampleTimes> times_;
+};
+
 /// Co-process mode: read_times, each answer written by `answer` to writer and flushed (when the
 /// format streams), the header flushed before the first line is read.
-void answer_times(TimesInput& input, const TimeCheck& in_range, const OutputFormat& format, Writer& writer,
-                  OutputFile& out, const std::function<void(double)>& answer);
+void answer_times(EvalTimes& times, const OutputFormat& format, Writer& writer, OutputFile& out,
+                  const std::function<void(double)>& answer);
+
+/// Refuses --frame parent without --body for a file written whole (glTF, USD), whose scene
+/// already gives each carried body in its parent's frame.
+void check_asset_frame(const EvalPlan& plan);
 
 /// Refuses the plan's step H where the scene's range cannot take it (Motion::check_step), a step
 /// taken from --dt or --rate named so.

@@ -13,15 +13,11 @@ namespace scriptmotion::cli {
 namespace {
 
 // The stage's options from the plan (check_usd_format refused those that do not apply).
-UsdOptions usd_options(const EvalPlan& plan, const Scene& scene, std::optional<std::size_t> only) {
+// (check_asset_frame and check_step have checked the frame and the step.)
+UsdOptions usd_options(const EvalPlan& plan, std::optional<std::size_t> only) {
     UsdOptions u;
     u.frame = plan.frame.value_or(SceneFrame::world);
     u.body = only;
-    if (u.frame == SceneFrame::parent && !u.body) {
-        throw UsageError("--frame parent with --format usda needs --body: the stage already gives each carried body "
-                         "in its parent's frame, as a child prim");
-    }
-    check_step(plan, scene);
     u.step = plan.step;
     u.length_unit = plan.length_unit;
     u.z_up = plan.gltf.z_up;
@@ -35,9 +31,8 @@ UsdOptions usd_options(const EvalPlan& plan, const Scene& scene, std::optional<s
 }  // namespace
 
 int eval_usd(const EvalPlan& plan, const Scene& scene, std::optional<std::size_t> only, TimeWindow window,
-             const TimeCheck& in_range) {
-    const UsdOptions options = usd_options(plan, scene, only);
-    const std::size_t prims = options.body ? 1 : scene.size();
+             EvalTimes& times) {
+    const UsdOptions options = usd_options(plan, only);
     const SampleRequest& r = plan.request;
     auto progress = progress_line(plan.progress, false, "building the USD stage", "");
     // The stage is built, every key counted and evaluated, before the file opens.
@@ -46,9 +41,9 @@ int eval_usd(const EvalPlan& plan, const Scene& scene, std::optional<std::size_t
             ? usd_stage_within(scene, window.t0, window.t1, r.tolerance,
                                static_cast<std::size_t>(std::clamp(plan.max_samples, 2.0, double(kMaxUsdKeys))), options,
                                progress.get())
-            : usd_stage_at(scene, sample_times(plan, window, in_range, prims), options, progress.get());
+            : usd_stage_at(scene, times.all(), options, progress.get());
     progress.reset();
-    OutputFile output(plan.output, {{plan.spec, "spec"}});
+    OutputFile output(plan.output, plan.inputs);
     write_usda(output.stream(), stage);
     output.commit();
     if (plan.verbose) {

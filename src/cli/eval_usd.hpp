@@ -13,6 +13,6 @@ namespace scriptmotion::cli {
 
 /// Writes the stage of every body, or of `only` (--body), over window; returns the exit status.
 int eval_usd(const EvalPlan& plan, const Scene& scene, std::optional<std::size_t> only, TimeWindow window,
-             const TimeCheck& in_range);
+             EvalTimes& times);
 
 }  // namespace scriptmotion::cli

@@ -3,6 +3,7 @@
 
 #include "curve/path_builder.hpp"
 #include "motion/scale_bounds.hpp"
+#include "motion/solved_timing_warnings.hpp"
 #include "timing/fastest_timing.hpp"
 #include "timing/timing_builder.hpp"
 
@@ -98,15 +99,16 @@ Motion build_motion(const Spec& spec) {
         motion.closed_path_ = spec.path->closed;
         motion.arc_length_ = ArcLength(path.path);
         speeds = std::move(path.speeds);
-        // timing.fastest is solved into a bspline timing, whose knots (the solver's) are not warned about.
+        // timing.fastest is solved into a bspline timing, whose warnings are said of timing.fastest.
         const bool fastest = spec.timing->form == TimingSpec::Form::fastest;
         if (fastest) motion.fastest_limits_ = spec.timing->fastest;
-        Diagnostics solver_knots;
+        Diagnostics solved;
         motion.timing_ = build_timing(fastest ? solve_fastest(*spec.timing, motion.arc_length_, spec.path->closed,
                                                               spec.rotation, source).timing
                                               : *spec.timing,
                                       motion.arc_length_.length(), spec.path->closed, source,
-                                      fastest ? solver_knots : motion.warnings_);
+                                      fastest ? solved : motion.warnings_);
+        add_solved_timing_warnings(solved, source, motion.warnings_);
         motion.cycle_advance_modulo_ = std::fmod(motion.timing_.cycle_advance(), motion.arc_length_.length());
     }
     // The rates the motion can reach, before anything samples it (NUMERIC RANGE).

@@ -12,7 +12,6 @@
 
 #include <scriptmotion/base/units.hpp>
 #include <scriptmotion/output/formats.hpp>
-#include <scriptmotion/output/gltf_scene.hpp>
 #include <scriptmotion/output/writers.hpp>
 #include <scriptmotion/sampling/sampling.hpp>
 #include <scriptmotion/scene/scene_run.hpp>
@@ -20,7 +19,6 @@
 #include <scriptmotion/scene/scene.hpp>
 #include <scriptmotion/spec/spec.hpp>
 
-#include <algorithm>
 #include <optional>
 #include <vector>
 

@@ -1,5 +1,6 @@
 #pragma once
-// eval --format gltf or glb: the scene's keys (output/gltf_scene.hpp), planned before the file opens.
+// eval --format gltf or glb: the scene's keys (output/gltf_scene.hpp), planned before the file opens,
+// and what --verbose says about them.
 
 #include "eval_plan.hpp"
 #include "eval_support.hpp"

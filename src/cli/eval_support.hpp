@@ -1,13 +1,12 @@
 #pragma once
 // What eval does around its sampling loop: the sample times of the plan's request, the --times
-// input (co-process mode), the checks of frame and step, and what --verbose says about a glTF file. A time is taken into
-// range by a TimeCheck (time_in_range over the scene's range, with --outside's mode).
+// input (co-process mode), the checks of frame and step. A time is taken into range by a
+// TimeCheck (time_in_range over the scene's range, with --outside's mode).
 
 #include "eval_plan.hpp"
 #include "output_file.hpp"
 
 #include <scriptmotion/output/formats.hpp>
-#include <scriptmotion/output/gltf_scene.hpp>
 #include <scriptmotion/output/writers.hpp>
 #include <scriptmotion/sampling/sampling.hpp>
 #include <scriptmotion/scene/scene.hpp>
@@ -77,9 +76,5 @@ void check_asset_frame(const EvalPlan& plan);
 /// Refuses the plan's step H where the scene's range cannot take it (Motion::check_step), a step
 /// taken from --dt or --rate named so.
 void check_step(const EvalPlan& plan, const Scene& scene);
-
-/// What --verbose prints about a glTF file, a line per node (one body's: no body named), and the
-/// warning for each node whose error is over --tolerance (float32 resolution).
-void report_gltf(const EvalPlan& plan, const Scene& scene, const GltfSceneKeys& keys);
 
 }  // namespace scriptmotion::cli

@@ -34,8 +34,7 @@ void check_times_input(const std::string& path, const std::string& name) {
     if (status == 0 && S_ISDIR(info.st_mode)) throw IoFailure(name + ": cannot read: is a directory");
 }
 
-}  // namespace
-
+// The times of --at, --samples, --dt or --rate over window.
 SampleTimes sample_times(const EvalPlan& plan, TimeWindow window, const TimeCheck& in_range,
                          std::size_t rows_per_time) {
     const SampleRequest& r = plan.request;
@@ -63,6 +62,8 @@ SampleTimes sample_times(const EvalPlan& plan, TimeWindow window, const TimeChec
     }
     return SampleTimes::every(t0, t1, r.dt);
 }
+
+}  // namespace
 
 TimesInput::TimesInput(const std::string& path) : in_(&std::cin), name_(path == "-" ? "<stdin>" : path) {
     if (path != "-") {
@@ -93,14 +94,41 @@ void read_times(std::istream& in, const std::string& name, const TimeCheck& in_r
     if (in.bad()) throw IoFailure(name + ": cannot read");
 }
 
-void answer_times(TimesInput& input, const TimeCheck& in_range, const OutputFormat& format, Writer& writer,
-                  OutputFile& out, const std::function<void(double)>& answer) {
+EvalTimes::EvalTimes(const EvalPlan& plan, TimeWindow window, TimeCheck in_range, std::size_t rows_per_time)
+    : in_range_(std::move(in_range)) {
+    const SampleRequest::Kind kind = plan.request.kind;
+    if (kind == SampleRequest::Kind::times) {
+        input_ = std::make_unique<TimesInput>(plan.request.times);
+    } else if (kind != SampleRequest::Kind::tolerance) {
+        times_ = sample_times(plan, window, in_range_, rows_per_time);
+    }
+}
+
+SampleTimes EvalTimes::all() {
+    if (!input_) return *times_;
+    std::vector<double> listed;
+    read_times(input_->stream(), input_->name(), in_range_, [&](double t) { listed.push_back(t); });
+    return SampleTimes::listed(std::move(listed));
+}
+
+void answer_times(EvalTimes& times, const OutputFormat& format, Writer& writer, OutputFile& out,
+                  const std::function<void(double)>& answer) {
     writer.flush();
-    read_times(input.stream(), input.name(), in_range, [&](double t) {
+    read_times(times.input()->stream(), times.input()->name(), times.in_range(), [&](double t) {
         answer(t);
         if (format.streams) writer.flush();
         out.check();
     });
+}
+
+void check_asset_frame(const EvalPlan& plan) {
+    if (!plan.keyframes() || plan.frame != SceneFrame::parent || plan.body) return;
+    if (plan.usd()) {
+        throw UsageError("--frame parent with --format usda needs --body: the stage already gives each carried body "
+                         "in its parent's frame, as a child prim");
+    }
+    throw UsageError("--frame parent with --format gltf or glb needs --body: the scene's asset already gives "
+                     "each carried body in its parent's frame, as a child node");
 }
 
 void check_step(const EvalPlan& plan, const Scene& scene) {
@@ -110,43 +138,6 @@ void check_step(const EvalPlan& plan, const Scene& scene) {
     } catch (const ArgumentError& e) {
         if (plan.implicit_step_name.empty()) throw;
         throw UsageError(e.message([&](std::string_view) { return plan.implicit_step_name; }));
-    }
-}
-
-void report_gltf(const EvalPlan& plan, const Scene& scene, const GltfSceneKeys& keys) {
-    const std::optional<double> tolerance =
-        plan.request.kind == SampleRequest::Kind::tolerance ? std::optional(plan.request.tolerance) : std::nullopt;
-    for (const GltfSceneNode& node : keys.nodes) {
-        const GltfReport& r = node.world;
-        const std::string& name = scene.body(node.body).name;
-        // A scene's nodes are named, their error is the world curve's; one body's is its motion's.
-        std::string verbose_label, warning_label;
-        const char* error = "error";
-        if (scene.has_bodies()) {
-            std::string channels = node.channels == GltfChannels::world    ? "world motion"
-                                   : node.channels == GltfChannels::parent ? "motion in its parent's frame"
-                                                                           : "own motion";
-            if (node.parent) channels += ", child of " + scene.body(keys.nodes[*node.parent].body).name;
-            verbose_label = "body " + name + " (" + channels + "): ";
-            warning_label = "body " + name + ": ";
-            error = "world error";
-        }
-        if (plan.verbose) {
-            std::cerr << "scriptmotion: glTF: " << verbose_label << r.keys << " keys"
-                      << (r.hold_key ? " and a hold key at t = 0" : "") << "; largest " << error
-                      << " found at 1/4, 1/2 and 3/4 of the key intervals: position " << number_text(r.position_error);
-            if (r.position_error > 0) std::cerr << " at t = " << number_text(r.position_error_time);
-            std::cerr << ", rotation " << number_text(r.rotation_error) << " rad";
-            if (r.rotation_error > 0) std::cerr << " at t = " << number_text(r.rotation_error_time);
-            if (r.time_offset != 0) std::cerr << "; glTF times are t - (" << number_text(r.time_offset) << ")";
-            std::cerr << '\n';
-        }
-        if (tolerance && (r.position_error > *tolerance || r.rotation_error > *tolerance)) {
-            std::cerr << "scriptmotion: warning: " << warning_label << "--tolerance " << number_text(*tolerance)
-                      << " not reached (float32 resolution): the largest " << error << " found is "
-                      << number_text(r.position_error) << " in position, " << number_text(r.rotation_error)
-                      << " rad in rotation\n";
-        }
     }
 }
 

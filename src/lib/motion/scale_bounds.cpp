@@ -113,9 +113,26 @@ PathBends path_bends(const PiecewisePolynomial<3>& path, const std::vector<Piece
 // (check_follow_path refuses 1e-6 rad): the roll terms of its rates (follow_path.cpp) go as 1/sin of it.
 constexpr Real kSmallestSine = 1e-6L;
 
+// The largest |C(x)| of the path: each piece's sum of |c_k| over x in [0, 1].
+Real path_reach(const PiecewisePolynomial<3>& path) {
+    Real out = 0;
+    for (const auto& piece : path.pieces) {
+        Real sum = 0;
+        for (int k = 0; k <= piece.degree; ++k) {
+            const Real x = piece.coefficients[k][0], y = piece.coefficients[k][1], z = piece.coefficients[k][2];
+            sum += std::sqrt(x * x + y * y + z * z);
+        }
+        out = std::max(out, sum);
+    }
+    return out;
+}
+
+// A double at least x (with a margin for the long double arithmetic that computed x).
+double upward(Real x) { return std::nextafter(static_cast<double>(x * (1 + 1e-12L)), HUGE_VAL); }
+
 }  // namespace
 
-double check_motion_rates(const PiecewisePolynomial<3>& path, const std::vector<PieceSpeeds>& speeds, const Timing& timing,
+MotionBounds check_motion_rates(const PiecewisePolynomial<3>& path, const std::vector<PieceSpeeds>& speeds, const Timing& timing,
                         bool follow_path, const std::string& path_key, const std::string& timing_key,
                         const SourceMap& source) {
     TimingRates most;
@@ -151,9 +168,12 @@ double check_motion_rates(const PiecewisePolynomial<3>& path, const std::vector<
         source.fail(timing_key, "the jerk S''' could reach " + magnitude_text(most.jerk) +
                                     " length units per time unit cubed" + squared + units);
     }
-    // Rounded up so that the double still bounds the long double sum.
-    const double acceleration = std::nextafter(static_cast<double>(most.acceleration + centripetal), HUGE_VAL);
-    if (!follow_path) return acceleration;
+    // Rounded up so that the doubles still bound the long double sums.
+    MotionBounds out;
+    out.acceleration = std::nextafter(static_cast<double>(most.acceleration + centripetal), HUGE_VAL);
+    out.speed = upward(most.speed);
+    out.reach = upward(path_reach(path));
+    if (!follow_path) return out;
     for (const PieceSpeeds& piece : speeds) {
         // dK/ds takes 1/|C'|^3 (motion.cpp), which stays a normal double within these bounds.
         const bool large = !(piece.largest <= kLargestFollowPathSpeed);
@@ -179,7 +199,9 @@ double check_motion_rates(const PiecewisePolynomial<3>& path, const std::vector<
         source.fail(timing_key, "the follow_path frame's angular " + rate +
                                     squared + "; choose smaller time units or widen the path's bends");
     }
-    return acceleration;
+    out.angular_velocity = upward(angular_velocity);
+    out.angular_acceleration = upward(angular_acceleration);
+    return out;
 }
 
 }  // namespace scriptmotion

@@ -4,6 +4,7 @@
 
 #include "rotation/look_at_checks.hpp"
 #include "rotation/rotation_builder.hpp"
+#include "scene/scene_motion_bounds.hpp"
 #include "spec/edit_distance.hpp"
 
 #include <scriptmotion/base/number_format.hpp>
@@ -207,19 +208,12 @@ Scene build_scene(const SceneSpec& spec) {
                     ": a scene is evaluated where every body is defined (the intersection of their time ranges), "
                     "so the ranges must overlap by more than an instant");
     }
-    // A bound on each body's world |a| where its chain carries it without turning it (parents
-    // with no rotation or a fixed one): its own bound plus its parents'. None under a turning
-    // parent: the look_at check then estimates it.
+    // Certified bounds on each body's world |a|, and on its world |omega| and |alpha| for the
+    // bodies it carries (scene_motion_bounds.hpp); none under an aimed parent, where the
+    // look_at check estimates.
+    const std::vector<WorldBounds> bounds = world_bounds(scene);
     std::vector<std::optional<double>> acceleration(scene.bodies_.size());
-    for (const std::size_t i : scene.order_) {
-        const SceneBody& body = scene.bodies_[i];
-        acceleration[i] = body.motion.acceleration_bound();
-        if (!body.parent) continue;
-        const auto form = spec.bodies[*body.parent].motion.rotation.form;
-        const bool turning = form != RotationSpec::Form::none && form != RotationSpec::Form::fixed;
-        if (turning || !acceleration[*body.parent]) acceleration[i].reset();
-        else *acceleration[i] += *acceleration[*body.parent];
-    }
+    for (std::size_t i = 0; i < bounds.size(); ++i) acceleration[i] = bounds[i].acceleration;
     // Every aim, over the whole range; each evaluation computes only the bodies the aim needs.
     std::vector<State> world(scene.bodies_.size());
     std::size_t aims = 0;

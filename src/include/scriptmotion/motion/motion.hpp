@@ -62,6 +62,15 @@ struct SampleHint {
     ArcLengthHint arc_length;
 };
 
+/// Bounds over the whole motion, each at least the largest value it bounds.
+struct MotionBounds {
+    double acceleration = 0;          ///< |a(t)|: S'' with the centripetal |K| S'^2 [L/T^2]
+    double speed = 0;                 ///< |v(t)| = |S'| [L/T]
+    double reach = 0;                 ///< |r(t)|: the path's largest |C| [L]
+    double angular_velocity = 0;      ///< |omega(t)| of follow_path (0 for other forms: see rotation_rate_bounds) [rad/T]
+    double angular_acceleration = 0;  ///< |alpha(t)| of follow_path (0 for other forms: see rotation_rate_bounds) [rad/T^2]
+};
+
 /// An immutable, ready-to-sample motion.
 class Motion {
 public:
@@ -129,7 +138,10 @@ public:
     std::optional<std::vector<double>> breakpoints(double t0, double t1, std::size_t max_count) const;
     /// A bound on |a(t)| over the whole time range, from the path's and timing's polynomial
     /// pieces (scriptmotion-spec(5) NUMERIC RANGE) [L/T^2].
-    double acceleration_bound() const { return acceleration_bound_; }
+    double acceleration_bound() const { return bounds_.acceleration; }
+    /// Bounds on |a|, |v|, |r| and, for follow_path, |omega| and |alpha| over the whole time
+    /// range, from the polynomial pieces (scriptmotion-spec(5) NUMERIC RANGE).
+    const MotionBounds& bounds() const { return bounds_; }
     /// The limits of `timing.fastest` the timing was solved for, or nullopt for another timing
     /// form (summary/timing_report.hpp measures them on the motion).
     const std::optional<FastestSpec>& fastest_limits() const { return fastest_limits_; }
@@ -148,7 +160,7 @@ private:
     Timing timing_;
     Rotation rotation_;
     bool closed_path_ = false;  // s is taken modulo the path length
-    double acceleration_bound_ = 0;
+    MotionBounds bounds_;
     std::optional<FastestSpec> fastest_limits_;
     double cycle_advance_modulo_ = 0;  // closed path: the timing's cycle advance modulo the length, exact
     std::vector<Diagnostic> warnings_;

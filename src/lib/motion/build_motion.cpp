@@ -121,7 +121,7 @@ Motion build_motion(const Spec& spec) {
             case TimingSpec::Form::fastest: timing_key = "timing.fastest"; break;
         }
     }
-    motion.bounds_ = check_motion_rates(motion.arc_length_.path(), speeds, motion.timing_, spec.rotation.form == RotationSpec::Form::follow_path,
+    motion.bounds_ = check_motion_rates(motion.arc_length_.path(), speeds, motion.timing_, spec.rotation.form == RotationSpec::Form::follow_path ? std::optional(spec.rotation.up) : std::nullopt,
                        path_key, timing_key, source);
     motion.rotation_ = build_rotation(spec, motion.arc_length_, motion.timing_, motion.closed_path_, motion.warnings_);
     if (const LookAtPoint* aim = motion.rotation_.get<LookAtPoint>()) {

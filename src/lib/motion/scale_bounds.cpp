@@ -127,13 +127,44 @@ Real path_reach(const PiecewisePolynomial<3>& path) {
     return out;
 }
 
+// A lower bound on sin(angle(T, u)) along the path (u a unit vector): per piece the smallest
+// |u x C'| (its square minimised exactly on [0, 1], less a bound on its rounding) over the
+// largest |C'|; kSmallestSine, which check_follow_path keeps the path above, where that is
+// no more.
+Real smallest_sine(const PiecewisePolynomial<3>& path, const std::vector<PieceSpeeds>& speeds, const Vec3& u) {
+    Real out = 1;
+    for (std::size_t i = 0; i < path.pieces.size(); ++i) {
+        const auto& piece = path.pieces[i];
+        if (!(speeds[i].largest > 0)) continue;  // a piece of zero length, which the path skips
+        Polynomial across[3];
+        for (Polynomial& p : across) p.degree = piece.degree - 1;
+        for (int k = 1; k <= piece.degree; ++k) {
+            const auto& c = piece.coefficients[k];
+            const Vec3 w = cross(u, Vec3{c[0], c[1], c[2]}) * double(k);
+            across[0].c[static_cast<std::size_t>(k - 1)] = w.x;
+            across[1].c[static_cast<std::size_t>(k - 1)] = w.y;
+            across[2].c[static_cast<std::size_t>(k - 1)] = w.z;
+        }
+        const Polynomial square = across[0] * across[0] + across[1] * across[1] + across[2] * across[2];
+        std::vector<double> where = real_roots(square.derivative(), 0, 1);
+        where.push_back(0);
+        where.push_back(1);
+        Real least = INFINITY, size = 0;
+        for (double x : where) least = std::min(least, static_cast<Real>(square(x)));
+        for (int k = 0; k <= square.degree; ++k) size += std::abs(static_cast<Real>(square.c[static_cast<std::size_t>(k)]));
+        least -= 1e-13L * size;
+        out = std::min(out, least > 0 ? std::sqrt(least) / static_cast<Real>(speeds[i].largest) : 0);
+    }
+    return out > kSmallestSine ? out : kSmallestSine;  // (a NaN from a zero up too)
+}
+
 // A double at least x (with a margin for the long double arithmetic that computed x).
 double upward(Real x) { return std::nextafter(static_cast<double>(x * (1 + 1e-12L)), HUGE_VAL); }
 
 }  // namespace
 
 MotionBounds check_motion_rates(const PiecewisePolynomial<3>& path, const std::vector<PieceSpeeds>& speeds, const Timing& timing,
-                        bool follow_path, const std::string& path_key, const std::string& timing_key,
+                        const std::optional<Vec3>& follow_path_up, const std::string& path_key, const std::string& timing_key,
                         const SourceMap& source) {
     TimingRates most;
     for (const auto& piece : timing.curve().pieces) {
@@ -173,7 +204,7 @@ MotionBounds check_motion_rates(const PiecewisePolynomial<3>& path, const std::v
     out.acceleration = std::nextafter(static_cast<double>(most.acceleration + centripetal), HUGE_VAL);
     out.speed = upward(most.speed);
     out.reach = upward(path_reach(path));
-    if (!follow_path) return out;
+    if (!follow_path_up) return out;
     for (const PieceSpeeds& piece : speeds) {
         // dK/ds takes 1/|C'|^3 (motion.cpp), which stays a normal double within these bounds.
         const bool large = !(piece.largest <= kLargestFollowPathSpeed);
@@ -199,8 +230,11 @@ MotionBounds check_motion_rates(const PiecewisePolynomial<3>& path, const std::v
         source.fail(timing_key, "the follow_path frame's angular " + rate +
                                     squared + "; choose smaller time units or widen the path's bends");
     }
-    out.angular_velocity = upward(angular_velocity);
-    out.angular_acceleration = upward(angular_acceleration);
+    // The bounds for the look_at check: the same with the path's own smallest sine.
+    const Real s = smallest_sine(path, speeds, *follow_path_up / norm(*follow_path_up));
+    const Real w = k * (1 + 1 / s), dw = dk + (2 * k * k + dk) / s + 2 * k * k / (s * s);
+    out.angular_velocity = upward(w * most.speed);
+    out.angular_acceleration = upward(dw * most.speed * most.speed + w * most.acceleration);
     return out;
 }
 

@@ -9,6 +9,7 @@
 #include <scriptmotion/spec/spec.hpp>
 #include <scriptmotion/timing/timing.hpp>
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -18,13 +19,13 @@ namespace scriptmotion {
 /// The rates the finished motion can reach (NUMERIC RANGE), bounded from its polynomial pieces:
 /// the distance over all cycles, the speed, the acceleration (with the centripetal |K| S'^2
 /// of the path's sharpest bend), the jerk and, with follow_path, the angular velocity and
-/// acceleration; and with follow_path the path's |dC/dx| within [1e-100, 1e100]. An error at
+/// acceleration (follow_path_up: the rotation's up, when it is follow_path); and with follow_path the path's |dC/dx| within [1e-100, 1e100]. An error at
 /// timing_key (the timing: "timing.through", "keys", ...) or path_key for what exceeds them.
 /// speeds: the extremes of |dC/dx| on each piece (CheckedPath::speeds, path_piece_speeds).
 /// Returns the bounds the look_at check uses to prove clearance between its samples (and, for a
 /// body carried by this motion's body, to bound its world acceleration).
 MotionBounds check_motion_rates(const PiecewisePolynomial<3>& path, const std::vector<PieceSpeeds>& speeds, const Timing& timing,
-                        bool follow_path, const std::string& path_key, const std::string& timing_key,
+                        const std::optional<Vec3>& follow_path_up, const std::string& path_key, const std::string& timing_key,
                         const SourceMap& source);
 
 }  // namespace scriptmotion

@@ -1,0 +1,184 @@
+// The look_at check under turning parents (issue 26): the world acceleration bound it proves
+// clearance with is certified under every parent rotation form (scriptmotion-spec(5) ROTATION,
+// look_at), so a pass through the target hidden between samples behind decoy dips is refused
+// under a `through` or follow_path parent too, a clear scene is accepted, and the bounds hold
+// against a dense sampling of the exact states.
+
+#include "test_support.hpp"
+
+#include "rotation/rotation_rate_bounds.hpp"
+#include "scene/scene_motion_bounds.hpp"
+
+#include <scriptmotion/scene/scene.hpp>
+
+#include <doctest/doctest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+#include <vector>
+
+using namespace scriptmotion;
+using namespace scriptmotion::test;
+
+namespace {
+
+// The turning hubs that carry the scenes below.
+const std::string kThroughHub = "    path: {through: [[0, 0, 0], [1, 0.5, 0], [2, 0, 0.3]]}\n"
+                                "    timing: {ease_in_out: {start: 0, duration: 4}}\n"
+                                "    rotation: {through: [{t: 0, axis: [0, 0, 1], angle_deg: 0}, {t: 1.3, axis: [0, 1, 1], angle_deg: 50}, "
+                                "{t: 4, axis: [0, 0, 1], angle_deg: 170}]}\n";
+const std::string kFollowHub = "    path: {through: [[0, 0, 0], [1, 1, 0], [2, 0, 0.5], [3, 1, 0]]}\n"
+                               "    timing: {constant_speed: {start: 0, duration: 4}}\n"
+                               "    rotation: {follow_path: {}}\n";
+
+// issue 26's hostile case (tests/test_scene_edges.cpp) carried by `hub`: a camera and a cart on
+// the same motion in the hub's frame; a probe carried by the cart turns back 12 times 1e-3 short
+// of the cart's origin (the decoys) before it passes through it fast at t ~ 3.7, between samples,
+// where the probe's world position is the camera's to the last bit. `miss` moves the probe's
+// line off the origin (a clear scene).
+std::string hidden_approach(const std::string& hub, const std::string& camera_rotation, double miss = 0) {
+    std::string timing = "[[0, 1.3]";
+    for (int k = 1; k < 25; ++k) timing += ", [" + std::to_string(k * 0.15) + ", " + (k % 2 ? "1.47" : "1.3") + "]";
+    timing += ", [3.65, 1.3], [3.7, 1.3], [3.705, 2.8], [3.75, 2.8], [4, 2.8]]";
+    const std::string off = std::to_string(miss);
+    return "scriptmotion: 1\nbodies:\n"
+           "  camera:\n"
+           "    parent: hub\n"
+           "    path: {through: [[10, 0, 0], [12, 0, 1]]}\n"
+           "    timing: {constant_speed: {start: 0, duration: 4}}\n" +
+           camera_rotation +
+           "  hub:\n" + hub +
+           "  cart:\n"
+           "    parent: hub\n"
+           "    path: {through: [[10, 0, 0], [12, 0, 1]]}\n"
+           "    timing: {constant_speed: {start: 0, duration: 4}}\n"
+           "  probe:\n"
+           "    parent: cart\n"
+           "    path: {through: [[-1, -1, " + off + "], [1, 1, " + off + "]]}\n"
+           "    timing: {bspline: {points: " + timing + "}}\n";
+}
+
+double reported_time(const std::string& message) {
+    const auto at = message.find(" at t = ");
+    REQUIRE(at != std::string::npos);
+    return std::stod(message.substr(at + 8));
+}
+
+// The largest |a|, |omega|, |alpha| of every body's world state and the largest |d''| of one
+// pair, over `samples` + 1 even times: an independent look at what the bounds bound.
+struct Sampled {
+    std::vector<double> acceleration, angular_velocity, angular_acceleration;
+    double relative = 0;
+};
+Sampled sample_densely(const Scene& scene, std::size_t a, std::size_t b, int samples) {
+    Sampled out{std::vector<double>(scene.size()), std::vector<double>(scene.size()), std::vector<double>(scene.size())};
+    std::vector<State> world(scene.size());
+    for (int k = 0; k <= samples; ++k) {
+        const double t = scene.start_time() + (scene.end_time() - scene.start_time()) * k / samples;
+        scene.at(t, world);
+        for (std::size_t i = 0; i < scene.size(); ++i) {
+            out.acceleration[i] = std::max(out.acceleration[i], norm(world[i].acceleration));
+            out.angular_velocity[i] = std::max(out.angular_velocity[i], norm(world[i].angular_velocity));
+            out.angular_acceleration[i] = std::max(out.angular_acceleration[i], norm(world[i].angular_acceleration));
+        }
+        out.relative = std::max(out.relative, norm(world[a].acceleration - world[b].acceleration));
+    }
+    return out;
+}
+
+// Every certified bound of `scene` at least the densely sampled largest value; and the sampled
+// values not far below the bounds (a bound of 1e300 would prove nothing).
+void check_bounds_hold(const Scene& scene, std::size_t a, std::size_t b) {
+    const std::vector<WorldBounds> bounds = world_bounds(scene);
+    const Sampled s = sample_densely(scene, a, b, 40000);
+    for (std::size_t i = 0; i < scene.size(); ++i) {
+        CAPTURE(scene.body(i).name);
+        REQUIRE(bounds[i].acceleration);
+        CHECK(s.acceleration[i] <= *bounds[i].acceleration);
+        CHECK(*bounds[i].acceleration < 1e4 * std::max(s.acceleration[i], 1e-3));
+        if (scene.body(i).aim) continue;  // an aimed body's rotation has no bound
+        REQUIRE(bounds[i].angular_velocity);
+        CHECK(s.angular_velocity[i] <= *bounds[i].angular_velocity);
+        CHECK(s.angular_acceleration[i] <= *bounds[i].angular_acceleration);
+    }
+    CHECK(s.relative <= *bounds[a].acceleration + *bounds[b].acceleration);
+}
+
+std::size_t index_of(const Scene& scene, const std::string& name) { return *scene.find(name); }
+
+}  // namespace
+
+TEST_CASE("look_at bound: the hidden pass under a turning parent (through, follow_path) is refused with its time") {
+    for (const std::string& hub : {kThroughHub, kFollowHub}) {
+        CAPTURE(hub);
+        const std::string message = scene_build_error(hidden_approach(hub, "    rotation: {look_at: {body: probe}}\n"));
+        CAPTURE(message);
+        CHECK(message.rfind("scene.yaml:7:25: error: bodies.camera.rotation.look_at: the target comes within ", 0) == 0);
+        // Independently, without the aim: at the reported time the probe is within the
+        // threshold (1e-9 of the scene's size, at most about 16) of the camera; the decoys
+        // stay farther than 5e-4.
+        const Scene plain = scene_from_yaml(hidden_approach(hub, ""));
+        const std::size_t camera = index_of(plain, "camera"), probe = index_of(plain, "probe");
+        const double t = reported_time(message);
+        CHECK(t > 3.6);
+        CHECK(t < 3.75);
+        std::vector<State> world(plain.size());
+        plain.at(t, world);
+        CHECK(norm(world[camera].position - world[probe].position) <= 1.7e-8);
+        double decoys = INFINITY;
+        for (int k = 0; k <= 3500; ++k) {
+            plain.at(k * 1e-3, world);
+            decoys = std::min(decoys, norm(world[camera].position - world[probe].position));
+        }
+        CHECK(decoys > 5e-4);
+        // The check used a certified bound, not the estimate: every body has one.
+        for (const WorldBounds& b : world_bounds(plain)) CHECK(b.acceleration.has_value());
+    }
+}
+
+TEST_CASE("look_at bound: a clear scene under turning parents is accepted") {
+    for (const std::string& hub : {kThroughHub, kFollowHub}) {
+        CAPTURE(hub);
+        // The probe's line 1e-3 off the cart's origin: it comes no nearer than 1e-3.
+        CHECK(scene_build_error(hidden_approach(hub, "    rotation: {look_at: {body: probe}}\n", 1e-3)) == "");
+        // An aim at a point from a body two turning parents deep.
+        CHECK(scene_build_error("scriptmotion: 1\nbodies:\n  hub:\n" + hub +
+                                "  arm:\n    parent: hub\n" + kThroughHub +
+                                "  eye:\n    parent: arm\n    keys: [{t: 0, p: [0.5, 0, 0]}, {t: 4, p: [0.7, 0.2, 0.1]}]\n"
+                                "    rotation: {look_at: {point: [0, 0, 9]}}\n") == "");
+    }
+}
+
+TEST_CASE("look_at bound: the certified bounds bound the densely sampled |a|, |omega|, |alpha| and |d''|") {
+    for (const std::string& hub : {kThroughHub, kFollowHub}) {
+        CAPTURE(hub);
+        const Scene clear = scene_from_yaml(hidden_approach(hub, "", 1e-3));
+        check_bounds_hold(clear, index_of(clear, "camera"), index_of(clear, "probe"));
+        // Three turning bodies deep, with `through` paths and timings.
+        const Scene deep = scene_from_yaml("scriptmotion: 1\nbodies:\n  hub:\n" + hub + "  arm:\n    parent: hub\n" + kThroughHub +
+                                           "  hand:\n    parent: arm\n" + kFollowHub +
+                                           "  eye:\n    parent: hand\n    keys: [{t: 0, p: [0.5, 0, 0]}, {t: 4, p: [0.7, 0.2, 0.1]}]\n"
+                                           "    rotation: {look_at: {body: hub}}\n");
+        check_bounds_hold(deep, index_of(deep, "eye"), index_of(deep, "hub"));
+    }
+}
+
+TEST_CASE("look_at bound: kks_rate_bounds bound the curve's |omega| and |alpha| on uneven knots") {
+    // Steps of up to 1.5 rad on knots from 0.01 to 2 apart, one of them double.
+    const std::vector<double> knots{0, 0, 0, 0, 0.01, 0.5, 0.5, 2.5, 2.6, 2.6, 2.6, 2.6};
+    const std::vector<Vec3> steps{{0.3, 0, 0}, {0, 1.5, 0.2}, {-0.4, 0.1, 0.9}, {0, 0, -1.2}, {0.5, 0.5, 0.5},
+                                  {0.01, 0, 0}, {0, -0.7, 0}};
+    const QuaternionSpline spline(knots, Quat{}, steps);
+    const AngularRateBounds bounds = kks_rate_bounds(spline);
+    double omega = 0, alpha = 0;
+    for (int k = 0; k <= 200000; ++k) {
+        const RotationState s = spline.at(2.6 * k / 200000);
+        omega = std::max(omega, norm(s.angular_velocity));
+        alpha = std::max(alpha, norm(s.angular_acceleration));
+    }
+    CHECK(omega <= bounds.velocity);
+    CHECK(alpha <= bounds.acceleration);
+    CHECK(bounds.velocity < 20 * omega);  // a bound, and not a useless one
+    CHECK(bounds.acceleration < 1e3 * alpha);
+}

@@ -11,7 +11,10 @@
 #include <scriptmotion/base/text_quote.hpp>
 
 #include <algorithm>
+#include <cstdint>
+#include <cstring>
 #include <string>
+#include <unordered_map>
 
 namespace scriptmotion {
 namespace {
@@ -108,6 +111,36 @@ bool same_motion(const Spec& built, const Spec& own, bool built_aimed) {
            rotation == own.rotation;
 }
 
+// A hash of the fields most likely to tell motions apart, equal for specs same_motion takes as
+// equal (0 and -0 hashed alike): the candidates a body's motion is compared with.
+class MotionHash {
+public:
+    std::size_t operator()(const Spec& s) const {
+        std::uint64_t h = 0xcbf29ce484222325ull;
+        const auto mix = [&h](std::uint64_t v) { h = (h ^ v) * 0x100000001b3ull; h ^= h >> 29; };
+        const auto number = [&mix](double x) {
+            std::uint64_t bits;
+            x = x == 0 ? 0.0 : x;
+            std::memcpy(&bits, &x, sizeof bits);
+            mix(bits);
+        };
+        const auto vector = [&number](const Vec3& v) { number(v.x), number(v.y), number(v.z); };
+        mix(static_cast<std::uint64_t>(s.length_unit));
+        mix(static_cast<std::uint64_t>(s.rotation.form));
+        if (s.path) {
+            mix(static_cast<std::uint64_t>(s.path->form));
+            for (const Vec3& p : s.path->points) vector(p);
+        }
+        if (s.timing) {
+            mix(static_cast<std::uint64_t>(s.timing->form));
+            for (const auto& p : s.timing->points) number(p[0]), number(p[1]);
+            number(s.timing->start), number(s.timing->duration);
+        }
+        for (const KeySpec& k : s.keys) number(k.t), vector(k.p);
+        return static_cast<std::size_t>(h);
+    }
+};
+
 std::string range_text(const Motion& m) { return "[" + number_text(m.start_time()) + ", " + number_text(m.end_time()) + "]"; }
 
 }  // namespace
@@ -170,7 +203,10 @@ Scene build_scene(const SceneSpec& spec) {
     // Each body's own motion; a look_at body's rotation is the scene's to compute. Bodies with
     // the same path, timing and rotation (a YAML alias, equal text) share the first one's built
     // motion, unless building it warned: the warnings name the body they were found in.
-    std::vector<std::size_t> built;  // bodies whose motion was built, without warnings
+    // Bodies whose motion was built, without warnings, by the hash of their motion's spec
+    // (each bucket in the file's order, so the first equal one is found).
+    std::unordered_map<std::size_t, std::vector<std::size_t>> built;
+    const MotionHash motion_hash;
     for (std::size_t i = 0; i < spec.bodies.size(); ++i) {
         const Spec* own = &spec.bodies[i].motion;
         Spec unaimed;  // a copy only for aimed bodies: a spec holds its source map
@@ -179,10 +215,11 @@ Scene build_scene(const SceneSpec& spec) {
             unaimed.rotation = RotationSpec{};
             own = &unaimed;
         }
-        const auto same = std::find_if(built.begin(), built.end(), [&](std::size_t k) {
+        std::vector<std::size_t>& bucket = built[motion_hash(*own)];
+        const auto same = std::find_if(bucket.begin(), bucket.end(), [&](std::size_t k) {
             return same_motion(spec.bodies[k].motion, *own, scene.bodies_[k].aim.has_value());
         });
-        if (same != built.end()) {
+        if (same != bucket.end()) {
             scene.bodies_[i].motion = scene.bodies_[*same].motion;  // the path's tables are shared by copies
             scene.bodies_[i].motion_of = *same;
             continue;
@@ -190,7 +227,7 @@ Scene build_scene(const SceneSpec& spec) {
         scene.bodies_[i].motion_of = i;
         scene.bodies_[i].motion = build_motion(*own);
         const auto& w = scene.bodies_[i].motion.warnings();
-        if (w.empty()) built.push_back(i);
+        if (w.empty()) bucket.push_back(i);
         scene.warnings_.insert(scene.warnings_.end(), w.begin(), w.end());
     }
     // The time range: where every body is defined.

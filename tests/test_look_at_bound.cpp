@@ -186,11 +186,11 @@ TEST_CASE("look_at bound: kks_rate_bounds bound the curve's |omega| and |alpha| 
 TEST_CASE("build_scene: bodies share the first equal motion (0 and -0 alike, an aimed one unaimed), others their own") {
     const Scene s = scene_from_yaml("scriptmotion: 1\nbodies:\n"
                                     "  a:\n    keys: [{t: 0, p: [0, 1, 0]}, {t: 1, p: [1, 0, 0]}]\n"
-                                    "  b:\n    keys: [{t: 0, p: [0, 1, 3]}, {t: 1, p: [1, 0, 2]}]\n"
+                                    "  b:\n    keys: [{t: 0, p: [3, 1, 3]}, {t: 1, p: [1, 4, 2]}]\n"
                                     "  c:\n    keys: [{t: 0, p: [-0.0, 1, 0]}, {t: 1, p: [1, 0, 0]}]\n"
                                     "  d:\n    keys: [{t: 0, p: [0, 1, 0]}, {t: 1, p: [1, 0, 0]}]\n"
                                     "    rotation: {look_at: {body: b}}\n"
-                                    "  e:\n    keys: [{t: 0, p: [0, 1, 3]}, {t: 1, p: [1, 0, 2]}]\n");
+                                    "  e:\n    keys: [{t: 0, p: [3, 1, 3]}, {t: 1, p: [1, 4, 2]}]\n");
     CHECK(s.body(0).motion_of == 0);
     CHECK(s.body(1).motion_of == 1);
     CHECK(s.body(2).motion_of == 0);

@@ -187,7 +187,7 @@ GltfKeys gltf_keys_within(const Motion& motion, double t0, double t1, double tol
 namespace scriptmotion::gltf {
 
 GltfKeys keys_within(const KeySource& source, double t0, double t1, double tolerance, GltfInterpolation interpolation,
-                     std::size_t max_keys, Progress* progress) {
+                     std::size_t max_keys, Progress* progress, PlanStability* stability) {
     if (!(tolerance > 0) || !std::isfinite(tolerance)) throw ArgumentError({"the tolerance must be a positive number"});
     // glTF times are not negative: a window starting before 0 is shifted to start at 0, as the
     // writer does (GltfReport::time_offset).
@@ -217,6 +217,8 @@ GltfKeys keys_within(const KeySource& source, double t0, double t1, double toler
         State state;
     };
     std::vector<Pending> pending;
+    double lowest = 0;
+    std::size_t peak = 0;
     for (std::size_t i = 1; i < fixed.size(); ++i) {
         pending.push_back({fixed[i], at->at(offset + fixed[i])});
         while (!pending.empty()) {
@@ -227,6 +229,10 @@ GltfKeys keys_within(const KeySource& source, double t0, double t1, double toler
             const double scale = std::max(norm(right.state.position), chain.translation_norm(left));
             const bool within = error.position <= std::max(tolerance, position_floor * scale) &&
                                 error.rotation <= std::max(tolerance, rotation_floor);
+            if (within && stability) {  // a smaller tolerance below these errors would split here
+                if (error.position > position_floor * scale) lowest = std::max(lowest, error.position);
+                if (error.rotation > rotation_floor) lowest = std::max(lowest, error.rotation);
+            }
             if (within || !(mid > left.time && mid < right.time)) {
                 chain.accept(key, error);
                 pending.pop_back();
@@ -234,9 +240,11 @@ GltfKeys keys_within(const KeySource& source, double t0, double t1, double toler
             } else {
                 pending.push_back({mid, at->at(offset + mid)});
             }
+            peak = std::max(peak, chain.keys().size() + pending.size());
             if (chain.keys().size() + pending.size() > max_keys) throw too_many();
         }
     }
+    if (stability) *stability = {lowest, peak};
     return chain.take();
 }
 

@@ -58,10 +58,18 @@ GltfKeys keys_at(const KeySource& source, const std::vector<double>& key_times, 
 GltfKeys keys_at(const Motion& motion, const std::vector<double>& key_times, double time_offset,
                  GltfInterpolation interpolation);
 
+/// Which other plans of the same source and window give the same keys: every one with a
+/// tolerance in [lowest_tolerance, the plan's] and max_keys at least peak_keys whose
+/// breakpoints call succeeds (the planner's decisions are the same there, so its keys and report).
+struct PlanStability {
+    double lowest_tolerance = 0;  ///< the largest error a split was spared for above the float32 floor
+    std::size_t peak_keys = 0;    ///< the most keys and pending keys held at once
+};
+
 /// gltf_keys_within (output/gltf.hpp) for any source; `progress`, when given, is told the
-/// time planned so far of t1 - t0.
+/// time planned so far of t1 - t0; `stability`, when given, is set.
 GltfKeys keys_within(const KeySource& source, double t0, double t1, double tolerance, GltfInterpolation interpolation,
-                     std::size_t max_keys, Progress* progress = nullptr);
+                     std::size_t max_keys, Progress* progress = nullptr, PlanStability* stability = nullptr);
 
 /// The breakpoints of `source` in (t0, t1), each one a key: throws ArgumentError past
 /// max_count (naming --max-samples).

@@ -15,6 +15,7 @@
 #include <algorithm>
 #include <cmath>
 #include <memory>
+#include <optional>
 #include <string>
 
 namespace scriptmotion {
@@ -190,19 +191,33 @@ GltfSceneKeys gltf_scene_keys_within(const Scene& scene, double t0, double t1, d
                               parameter("max_keys"), " up to glTF's limit of " + std::to_string(kMaxGltfKeys) + " keys)"});
     };
     // Each node is planned within what the others leave of max_keys, so that the keys in
-    // memory never pass it, whatever the number of nodes.
+    // memory never pass it, whatever the number of nodes. A node whose last plan is known to
+    // give the same keys at its new tolerance and budget keeps them (a deep chain's nodes at
+    // float32 resolution are tightened round after round to no effect); plan() says whether
+    // the keys were planned anew.
     std::size_t total = 0;
+    std::vector<std::optional<gltf::PlanStability>> stable(n);
     const auto plan = [&](std::size_t i) {
         total -= out.nodes[i].keys.keys.size();
         const std::size_t budget = max_keys - std::min(max_keys, total);
         if (budget < 2) throw too_many();
+        bool planned = true;
         try {
-            out.nodes[i].keys = gltf::keys_within(*sources[i], t0, t1, out.local_tolerance[i], interpolation, budget);
+            if (stable[i] && out.local_tolerance[i] >= stable[i]->lowest_tolerance && stable[i]->peak_keys <= budget) {
+                gltf::breakpoints(*sources[i], t0, t1, budget);  // (throws as the plan would)
+                planned = false;
+            } else {
+                gltf::PlanStability stability;
+                out.nodes[i].keys = gltf::keys_within(*sources[i], t0, t1, out.local_tolerance[i], interpolation, budget,
+                                                      nullptr, &stability);
+                stable[i] = stability;
+            }
         } catch (const ArgumentError&) {
             if (budget < max_keys) throw too_many();
             throw;
         }
         total += out.nodes[i].keys.keys.size();
+        return planned;
     };
     out.local_tolerance.assign(n, tolerance);
     if (lone_motion(scene)) {
@@ -219,10 +234,12 @@ GltfSceneKeys gltf_scene_keys_within(const Scene& scene, double t0, double t1, d
         if (key_count(out) > max_keys) throw too_many();
         measure_nodes(states, out, interpolation, offset, measured);
         std::vector<double> tightened = out.local_tolerance;
+        std::vector<double> reaches(n);  // once per node, not once per chain it is in
+        for (std::size_t i = 0; i < n; ++i) reaches[i] = reach(out.nodes[i], from_metres);
         for (std::size_t i = 0; i < n; ++i) {
             const std::vector<std::size_t> chain = chain_of(out.nodes, i);
             double scale = 0;
-            for (std::size_t c : chain) scale += reach(out.nodes[c], from_metres);
+            for (std::size_t c : chain) scale += reaches[c];
             // Float32 rounding of every node's values in the chain, which more keys cannot reduce.
             const GltfReport& w = out.nodes[i].world;
             const bool within = w.position_error <= std::max(tolerance, gltf::kPositionFloor * scale) &&
@@ -232,15 +249,17 @@ GltfSceneKeys gltf_scene_keys_within(const Scene& scene, double t0, double t1, d
         }
         if (tightened == out.local_tolerance || out.rounds == kMaxRounds) break;
         ++out.rounds;
-        for (std::size_t i = 0; i < n; ++i) {  // (before the tolerances change)
-            for (const std::size_t c : chain_of(out.nodes, i)) {
-                if (tightened[c] != out.local_tolerance[c]) measured[i] = false;
-            }
-        }
+        std::vector<bool> replanned(n, false);
         for (std::size_t i = 0; i < n; ++i) {
             if (tightened[i] == out.local_tolerance[i]) continue;
             out.local_tolerance[i] = tightened[i];
-            plan(i);
+            replanned[i] = plan(i);
+        }
+        // A node's world report stays unless a node of its chain has new keys.
+        for (std::size_t i = 0; i < n; ++i) {
+            for (const std::size_t c : chain_of(out.nodes, i)) {
+                if (replanned[c]) measured[i] = false;
+            }
         }
     }
     return out;

@@ -14,6 +14,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <iterator>
 #include <memory>
 #include <optional>
 #include <string>
@@ -67,32 +70,29 @@ Pose viewer_pose(const std::vector<GltfKey>& keys, double t, GltfInterpolation i
 }
 
 // Measures node n's world curve as a viewer composes its chain, against the exact states: the
-// node's body and what it depends on alone, shared through `states` with the other nodes.
+// node's body and what it depends on alone, shared through `states` with the other nodes. A
+// parent node's chain key times and its composed viewer poses are kept for its children, so
+// that measuring a node costs its own samples, not its samples times its depth.
 class WorldMeter {
 public:
-    WorldMeter(SceneStates& states, GltfInterpolation interpolation, double time_offset)
-        : states_(&states), interpolation_(interpolation), time_offset_(time_offset),
-          from_metres_(LengthUnit::m, states.scene().length_unit()), to_metres_(states.scene().length_unit(), LengthUnit::m) {}
+    WorldMeter(SceneStates& states, const std::vector<GltfSceneNode>& nodes, GltfInterpolation interpolation, double time_offset)
+        : states_(&states), nodes_(&nodes), interpolation_(interpolation), time_offset_(time_offset),
+          from_metres_(LengthUnit::m, states.scene().length_unit()), to_metres_(states.scene().length_unit(), LengthUnit::m),
+          is_parent_(nodes.size(), false), chain_times_(nodes.size()), poses_(kPoseSlots) {
+        for (const GltfSceneNode& node : nodes)
+            if (node.parent) is_parent_[*node.parent] = true;
+    }
 
-    IntervalError measure(const std::vector<GltfSceneNode>& nodes, std::size_t n) {
-        const std::vector<std::size_t> chain = chain_of(nodes, n);
-        times_.clear();
-        for (std::size_t c : chain)
-            for (const GltfKey& key : nodes[c].keys.keys) times_.push_back(key.time);
-        std::sort(times_.begin(), times_.end());
-        times_.erase(std::unique(times_.begin(), times_.end()), times_.end());
+    IntervalError measure(std::size_t n) {
+        const std::vector<double>& times = chain_times(n);
         IntervalError worst;
-        for (std::size_t k = 0; k + 1 < times_.size(); ++k) {
+        const GltfSceneNode& node = (*nodes_)[n];
+        for (std::size_t k = 0; k + 1 < times.size(); ++k) {
             for (int i = 1; i <= 3; ++i) {
-                const double t = times_[k] + (times_[k + 1] - times_[k]) * i / 4;
-                const GltfSceneNode& node = nodes[n];
+                const double t = times[k] + (times[k + 1] - times[k]) * i / 4;
                 const SceneStates::Pair states = states_->at(node.body, time_offset_ + t);
                 const State& exact = node.channels == GltfChannels::parent ? states.own : states.world;
-                Pose pose{{0, 0, 0}, Quat{}};
-                for (auto c = chain.rbegin(); c != chain.rend(); ++c) {  // from the root down
-                    const Pose local = viewer_pose(nodes[*c].keys.keys, t, interpolation_);
-                    pose = {pose.position + rotate(pose.orientation, local.position), pose.orientation * local.orientation};
-                }
+                const Pose pose = world_pose(n, t);
                 IntervalError e;
                 e.position = from_metres_(norm(gltf::converted(to_metres_, exact.position) - pose.position));
                 e.rotation = rotation_angle(exact.orientation, normalized(pose.orientation));
@@ -100,26 +100,77 @@ public:
                 worst.merge(e);
             }
         }
+        if (!is_parent_[n]) chain_times_[n].reset();
         return worst;
     }
 
 private:
+    static constexpr std::size_t kPoseSlots = 1 << 14;
+    struct PoseSlot {
+        std::size_t node = static_cast<std::size_t>(-1);
+        double time = 0;
+        Pose pose;
+    };
+
+    // The key times of node n and its ancestors, sorted, each once: its parent's merged with its own.
+    const std::vector<double>& chain_times(std::size_t n) {
+        if (chain_times_[n]) return *chain_times_[n];
+        const std::vector<GltfKey>& keys = (*nodes_)[n].keys.keys;
+        std::vector<double> own(keys.size());
+        for (std::size_t k = 0; k < keys.size(); ++k) own[k] = keys[k].time;
+        std::sort(own.begin(), own.end());
+        own.erase(std::unique(own.begin(), own.end()), own.end());
+        std::vector<double> out;
+        if (const auto parent = (*nodes_)[n].parent) {
+            const std::vector<double>& above = chain_times(*parent);
+            out.reserve(above.size() + own.size());
+            std::set_union(above.begin(), above.end(), own.begin(), own.end(), std::back_inserter(out));
+        } else {
+            out = std::move(own);
+        }
+        chain_times_[n] = std::move(out);
+        return *chain_times_[n];
+    }
+
+    // The viewer's composition of node n's chain at t, from the root down.
+    Pose world_pose(std::size_t n, double t) {
+        PoseSlot* slot = nullptr;
+        if (is_parent_[n]) {
+            std::uint64_t bits;
+            std::memcpy(&bits, &t, sizeof bits);
+            std::uint64_t h = bits + (std::uint64_t(n) + 1) * 0x9E3779B97F4A7C15ull;
+            h = (h ^ (h >> 30)) * 0xBF58476D1CE4E5B9ull;
+            h = (h ^ (h >> 27)) * 0x94D049BB133111EBull;
+            slot = &poses_[(h ^ (h >> 31)) & (kPoseSlots - 1)];
+            if (slot->node == n && slot->time == t) return slot->pose;
+        }
+        const GltfSceneNode& node = (*nodes_)[n];
+        const Pose above = node.parent ? world_pose(*node.parent, t) : Pose{{0, 0, 0}, Quat{}};
+        const Pose local = viewer_pose(node.keys.keys, t, interpolation_);
+        const Pose out{above.position + rotate(above.orientation, local.position), above.orientation * local.orientation};
+        if (slot) *slot = {n, t, out};
+        return out;
+    }
+
     SceneStates* states_;
+    const std::vector<GltfSceneNode>* nodes_;
     GltfInterpolation interpolation_;
     double time_offset_;
     LengthConversion from_metres_, to_metres_;
-    std::vector<double> times_;
+    std::vector<bool> is_parent_;
+    std::vector<std::optional<std::vector<double>>> chain_times_;  // while a child may need them
+    std::vector<PoseSlot> poses_;
 };
 
 // Measures the nodes n with measured[n] false (all of them when it is empty), and marks them.
 void measure_nodes(SceneStates& states, GltfSceneKeys& out, GltfInterpolation interpolation, double time_offset,
                    std::vector<bool>& measured) {
-    WorldMeter meter(states, interpolation, time_offset);
+    WorldMeter meter(states, out.nodes, interpolation, time_offset);
     measured.resize(out.nodes.size(), false);
     for (std::size_t n = 0; n < out.nodes.size(); ++n) {
         if (measured[n]) continue;
         measured[n] = true;
-        const IntervalError e = meter.measure(out.nodes, n);
+        const IntervalError e = meter.measure(n);
         GltfReport& r = out.nodes[n].world;
         r = out.nodes[n].keys.report;
         r.position_error = e.position;

@@ -49,13 +49,6 @@ std::vector<GltfSceneNode> layout(const Scene& scene, const GltfSceneSelection& 
     return nodes;
 }
 
-// The node and its ancestors, the node first.
-std::vector<std::size_t> chain_of(const std::vector<GltfSceneNode>& nodes, std::size_t n) {
-    std::vector<std::size_t> chain{n};
-    while (nodes[chain.back()].parent) chain.push_back(*nodes[chain.back()].parent);
-    return chain;
-}
-
 // The viewer's pose of one node at t (clamped into its keys' span), in metres.
 struct Pose {
     Vec3 position;
@@ -287,16 +280,22 @@ GltfSceneKeys gltf_scene_keys_within(const Scene& scene, double t0, double t1, d
         std::vector<double> tightened = out.local_tolerance;
         std::vector<double> reaches(n);  // once per node, not once per chain it is in
         for (std::size_t i = 0; i < n; ++i) reaches[i] = reach(out.nodes[i], from_metres);
+        std::vector<bool> over(n, false);  // a node of a chain whose body's world error is over
         for (std::size_t i = 0; i < n; ++i) {
-            const std::vector<std::size_t> chain = chain_of(out.nodes, i);
+            // The chain's reach, summed from the node up (a walk of additions, no allocation).
             double scale = 0;
-            for (std::size_t c : chain) scale += reaches[c];
+            std::size_t depth = 0;
+            for (std::optional<std::size_t> c = i; c; c = out.nodes[*c].parent, ++depth) scale += reaches[*c];
             // Float32 rounding of every node's values in the chain, which more keys cannot reduce.
             const GltfReport& w = out.nodes[i].world;
             const bool within = w.position_error <= std::max(tolerance, gltf::kPositionFloor * scale) &&
-                                w.rotation_error <= std::max(tolerance, gltf::kRotationFloor * double(chain.size()));
+                                w.rotation_error <= std::max(tolerance, gltf::kRotationFloor * double(depth));
             if (within) continue;
-            for (std::size_t c : chain) tightened[c] = std::min(tightened[c], out.local_tolerance[c] / 2);
+            // Up the chain to the first node already marked, whose ancestors are too.
+            for (std::optional<std::size_t> c = i; c && !over[*c]; c = out.nodes[*c].parent) {
+                over[*c] = true;
+                tightened[*c] = out.local_tolerance[*c] / 2;
+            }
         }
         if (tightened == out.local_tolerance || out.rounds == kMaxRounds) break;
         ++out.rounds;
@@ -307,10 +306,13 @@ GltfSceneKeys gltf_scene_keys_within(const Scene& scene, double t0, double t1, d
             replanned[i] = plan(i);
         }
         // A node's world report stays unless a node of its chain has new keys.
+        std::vector<signed char> stale(n, -1);  // -1: not yet known
+        const auto chain_replanned = [&](auto&& self, std::size_t i) -> bool {
+            if (stale[i] < 0) stale[i] = replanned[i] || (out.nodes[i].parent && self(self, *out.nodes[i].parent));
+            return stale[i] > 0;
+        };
         for (std::size_t i = 0; i < n; ++i) {
-            for (const std::size_t c : chain_of(out.nodes, i)) {
-                if (replanned[c]) measured[i] = false;
-            }
+            if (chain_replanned(chain_replanned, i)) measured[i] = false;
         }
     }
     return out;

@@ -197,3 +197,59 @@ TEST_CASE("build_scene: bodies share the first equal motion (0 and -0 alike, an 
     CHECK(s.body(3).motion_of == 0);
     CHECK(s.body(4).motion_of == 1);
 }
+
+namespace {
+
+// A hub aimed at a point far below it, turning as it moves.
+const std::string kAimedHub = "    path: {through: [[0, 0, 0], [1, 1, 0], [2, 0, 0.5]]}\n"
+                              "    timing: {ease_in_out: {start: 0, duration: 4}}\n"
+                              "    rotation: {look_at: {point: [1, 3, -20], up: [0, 1, 0]}}\n";
+
+}  // namespace
+
+TEST_CASE("look_at bound: under an aimed parent the hidden pass is refused and a clear scene accepted") {
+    const std::string message = scene_build_error(hidden_approach(kAimedHub, "    rotation: {look_at: {body: probe}}\n"));
+    CAPTURE(message);
+    CHECK(message.rfind("scene.yaml:7:25: error: bodies.camera.rotation.look_at: the target comes within ", 0) == 0);
+    const double t = reported_time(message);
+    CHECK(t > 3.6);
+    CHECK(t < 3.75);
+    CHECK(scene_build_error(hidden_approach(kAimedHub, "    rotation: {look_at: {body: probe}}\n", 1e-3)) == "");
+}
+
+TEST_CASE("look_at bound: aimed_rate_bounds bound an aimed body's densely sampled |omega| and |alpha|") {
+    // The hub aims at a body carried by a turning arm; its clearance is taken from a dense
+    // sampling (a little below it), and D1, D2 from the certified bounds of the two bodies.
+    const std::string yaml = "scriptmotion: 1\nbodies:\n  arm:\n" + kThroughHub +
+                             "  bird:\n    parent: arm\n    keys: [{t: 0, p: [3, 0, 2]}, {t: 2, p: [2, 2, 3]}, {t: 4, p: [0, 3, 2]}]\n"
+                             "  hub:\n    path: {through: [[0, 0, 0], [1, 1, 0], [2, 0, 0.5]]}\n"
+                             "    timing: {ease_in_out: {start: 0, duration: 4}}\n"
+                             "    rotation: {look_at: {body: bird, up: [0, 0, 1]}}\n";
+    const Scene scene = scene_from_yaml(yaml);
+    const std::size_t hub = index_of(scene, "hub"), bird = index_of(scene, "bird");
+    const std::vector<WorldBounds> bounds = world_bounds(scene);
+    LookAtClearance clearance{INFINITY, INFINITY};
+    double omega = 0, alpha = 0;
+    std::vector<State> world(scene.size());
+    for (int k = 0; k <= 40000; ++k) {
+        scene.at(4.0 * k / 40000, world);
+        const Vec3 d = world[bird].position - world[hub].position;
+        clearance.distance = std::min(clearance.distance, norm(d));
+        clearance.sine = std::min(clearance.sine, norm(cross(d / norm(d), Vec3{0, 0, 1})));
+        omega = std::max(omega, norm(world[hub].angular_velocity));
+        alpha = std::max(alpha, norm(world[hub].angular_acceleration));
+    }
+    clearance.distance *= 0.99, clearance.sine *= 0.99;
+    WorldBounds aimed = bounds[hub];
+    REQUIRE(aimed.speed);
+    REQUIRE(bounds[bird].speed);
+    aimed_rate_bounds(aimed, clearance, *aimed.speed + *bounds[bird].speed, *aimed.acceleration + *bounds[bird].acceleration);
+    REQUIRE(aimed.angular_velocity);
+    CHECK(omega <= *aimed.angular_velocity);
+    CHECK(alpha <= *aimed.angular_acceleration);
+    // The speed bounds hold too.
+    for (int k = 0; k <= 4000; ++k) {
+        scene.at(4.0 * k / 4000, world);
+        for (std::size_t i = 0; i < scene.size(); ++i) CHECK(norm(world[i].velocity) <= *bounds[i].speed);
+    }
+}

@@ -102,8 +102,9 @@ struct Found {
 
 // The first time found in [t0, t1] where q <= threshold, or none when every interval between
 // the samples is proven clear.
+// `proven`, when given, is lowered to the least lower bound of q over the intervals proven clear.
 std::optional<Found> first_below(const std::vector<Sample>& grid, const std::function<AimGeometry(double)>& geometry,
-                                 const Quantity& q, double threshold, std::optional<double> bound) {
+                                 const Quantity& q, double threshold, std::optional<double> bound, double* proven = nullptr) {
     auto entry = [&](double a, double b) {  // q(a) > threshold >= q(b)
         for (int i = 0; i < 100 && b - a > 0; ++i) {
             const double m = a + (b - a) / 2;
@@ -115,7 +116,9 @@ std::optional<Found> first_below(const std::vector<Sample>& grid, const std::fun
     auto clear = [&](const Sample& a, const Sample& b) {
         const double A = bound ? *bound : 4 * std::max(length(a.g.acceleration), length(b.g.acceleration));
         const double half = (b.t - a.t) / 2;
-        return std::min(q.lower(a.g, half, A, false), q.lower(b.g, half, A, true)) > threshold;
+        const double low = std::min(q.lower(a.g, half, A, false), q.lower(b.g, half, A, true));
+        if (low > threshold && proven) *proven = std::min(*proven, low);
+        return low > threshold;
     };
     struct Interval {
         Sample a, b;
@@ -144,7 +147,7 @@ std::optional<Found> first_below(const std::vector<Sample>& grid, const std::fun
 
 }  // namespace
 
-void check_look_at(const LookAtFrame& frame, const std::function<AimGeometry(double)>& geometry, double t0, double t1,
+std::optional<LookAtClearance> check_look_at(const LookAtFrame& frame, const std::function<AimGeometry(double)>& geometry, double t0, double t1,
                    std::span<const double> breakpoints, std::size_t samples, std::optional<double> acceleration_bound,
                    const SourceMap& source, const std::string& key, std::vector<Diagnostic>& warnings) {
     std::vector<Sample> grid;
@@ -168,8 +171,9 @@ void check_look_at(const LookAtFrame& frame, const std::function<AimGeometry(dou
     };
     const Vec3& up = frame.up();
     const double near = 1e-9 * size;
-    const auto coincide = first_below(grid, geometry, distance_quantity(), near, acceleration_bound);
-    const auto parallel = first_below(grid, geometry, sine_quantity(up), std::sin(1e-6), acceleration_bound);
+    LookAtClearance proven{INFINITY, INFINITY};
+    const auto coincide = first_below(grid, geometry, distance_quantity(), near, acceleration_bound, &proven.distance);
+    const auto parallel = first_below(grid, geometry, sine_quantity(up), std::sin(1e-6), acceleration_bound, &proven.sine);
     // The earlier of the two is refused (near a coincidence the angle to up is undecidable).
     if (coincide && (!parallel || coincide->t <= parallel->t)) {
         if (coincide->undecided) {
@@ -196,6 +200,8 @@ void check_look_at(const LookAtFrame& frame, const std::function<AimGeometry(dou
                                                (f->undecided ? " (or too nearly to tell)" : "") +
                                                ": the body rolls fast about its aim near there"));
     }
+    if (!acceleration_bound) return std::nullopt;
+    return proven;
 }
 
 }  // namespace scriptmotion

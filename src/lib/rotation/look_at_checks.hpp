@@ -26,6 +26,13 @@ struct AimGeometry {
     Vec3 acceleration;  ///< d'' [L/T^2]
 };
 
+/// What the check proved over the whole range, with a certified acceleration bound: lower
+/// bounds on |d| and on the sine of the aim's angle to up.
+struct LookAtClearance {
+    double distance = 0;  ///< [L]
+    double sine = 0;
+};
+
 /// The most intervals the check splits one range into before it refuses as undecided.
 inline constexpr std::size_t kLookAtCheckBudget = 1 << 18;
 
@@ -38,8 +45,8 @@ inline constexpr std::size_t kLookAtCheckBudget = 1 << 18;
 /// splits in all). Throws SpecError at `key` for the first time |d| <= 1e-9 times the scene's
 /// size (the largest |position|, |target| sampled) or the aim within 1e-6 rad of +-up, and when
 /// an interval can be neither proven clear nor refused; within 5 degrees of +-up it appends a
-/// warning.
-void check_look_at(const LookAtFrame& frame, const std::function<AimGeometry(double)>& geometry, double t0, double t1,
+/// warning. Returns the clearance proven when acceleration_bound is given (and finite).
+std::optional<LookAtClearance> check_look_at(const LookAtFrame& frame, const std::function<AimGeometry(double)>& geometry, double t0, double t1,
                    std::span<const double> breakpoints, std::size_t samples, std::optional<double> acceleration_bound,
                    const SourceMap& source, const std::string& key, std::vector<Diagnostic>& warnings);
 

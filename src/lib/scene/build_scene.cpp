@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <cstdint>
 #include <cstring>
+#include <exception>
 #include <string>
 #include <unordered_map>
 
@@ -245,37 +246,52 @@ Scene build_scene(const SceneSpec& spec) {
                     ": a scene is evaluated where every body is defined (the intersection of their time ranges), "
                     "so the ranges must overlap by more than an instant");
     }
-    // Certified bounds on each body's world |a|, and on its world |omega| and |alpha| for the
-    // bodies it carries (scene_motion_bounds.hpp); none under an aimed parent, where the
-    // look_at check estimates.
-    const std::vector<WorldBounds> bounds = world_bounds(scene);
-    std::vector<std::optional<double>> acceleration(scene.bodies_.size());
-    for (std::size_t i = 0; i < bounds.size(); ++i) acceleration[i] = bounds[i].acceleration;
-    // Every aim, over the whole range; each evaluation computes only the bodies the aim needs.
-    std::vector<State> world(scene.bodies_.size());
-    std::size_t aims = 0;
-    for (std::size_t i = 0; i < scene.bodies_.size(); ++i) {
+    // Every aim, over the whole range, in the order bodies depend on each other: an aimed
+    // body's proven clearance bounds its rates, and so the world acceleration of what it
+    // carries (scene_motion_bounds.hpp). Each evaluation computes only the bodies the aim needs.
+    // Past the first 16 aims in the file, fewer samples each: a scene of hundreds of aimed
+    // bodies is still checked in seconds. Failures and warnings are then given in the file's
+    // order, as the first failing aim in the file stops the build.
+    const std::size_t n = scene.bodies_.size();
+    std::vector<std::size_t> samples(n, 0);
+    for (std::size_t i = 0, aims = 0; i < n; ++i) {
+        if (scene.bodies_[i].aim) samples[i] = ++aims <= 16 ? 4096 : 512;
+    }
+    std::vector<WorldBounds> bounds(n);
+    std::vector<std::exception_ptr> failure(n);
+    std::vector<std::vector<Diagnostic>> aim_warnings(n);
+    std::vector<State> world(n);
+    for (const std::size_t i : scene.order_) {
+        bounds[i] = carried_bounds(scene, i, bounds);
         const SceneBody& body = scene.bodies_[i];
         if (!body.aim) continue;
         const std::vector<std::size_t> order = scene.evaluation_order(i);
         const auto breakpoints = scene.breakpoints(i, scene.t0_, scene.t1_, 16384);
-        // Past the first 16 aims, fewer samples each: a scene of hundreds of aimed bodies is
-        // still checked in seconds.
-        const std::size_t samples = ++aims <= 16 ? 4096 : 512;
-        std::optional<double> bound = acceleration[i];
-        if (bound && body.aim->body) bound = acceleration[*body.aim->body] ? std::optional(*bound + *acceleration[*body.aim->body]) : std::nullopt;
-        check_look_at(
-            body.aim->frame,
-            [&](double t) {
-                scene.at_only(order, t, world);
-                const State& self = world[i];
-                if (!body.aim->body) return AimGeometry{self.position, body.aim->point, -self.velocity, -self.acceleration};
-                const State& target = world[*body.aim->body];
-                return AimGeometry{self.position, target.position, target.velocity - self.velocity,
-                                   target.acceleration - self.acceleration};
-            },
-            scene.t0_, scene.t1_, breakpoints ? std::span<const double>(*breakpoints) : std::span<const double>(),
-            samples, bound, spec.bodies[i].motion.source, "rotation.look_at", scene.warnings_);
+        const WorldBounds* target = body.aim->body ? &bounds[*body.aim->body] : nullptr;
+        std::optional<double> bound = bounds[i].acceleration, speed = bounds[i].speed;
+        if (bound && target) bound = target->acceleration ? std::optional(*bound + *target->acceleration) : std::nullopt;
+        if (speed && target) speed = target->speed ? std::optional(*speed + *target->speed) : std::nullopt;
+        try {
+            const auto clearance = check_look_at(
+                body.aim->frame,
+                [&](double t) {
+                    scene.at_only(order, t, world);
+                    const State& self = world[i];
+                    if (!body.aim->body) return AimGeometry{self.position, body.aim->point, -self.velocity, -self.acceleration};
+                    const State& other = world[*body.aim->body];
+                    return AimGeometry{self.position, other.position, other.velocity - self.velocity,
+                                       other.acceleration - self.acceleration};
+                },
+                scene.t0_, scene.t1_, breakpoints ? std::span<const double>(*breakpoints) : std::span<const double>(),
+                samples[i], bound, spec.bodies[i].motion.source, "rotation.look_at", aim_warnings[i]);
+            if (clearance && speed) aimed_rate_bounds(bounds[i], *clearance, *speed, *bound);
+        } catch (...) {
+            failure[i] = std::current_exception();
+        }
+    }
+    for (std::size_t i = 0; i < n; ++i) {
+        if (failure[i]) std::rethrow_exception(failure[i]);
+        scene.warnings_.insert(scene.warnings_.end(), aim_warnings[i].begin(), aim_warnings[i].end());
     }
     return scene;
 }

@@ -253,3 +253,30 @@ TEST_CASE("look_at bound: aimed_rate_bounds bound an aimed body's densely sample
         for (std::size_t i = 0; i < scene.size(); ++i) CHECK(norm(world[i].velocity) <= *bounds[i].speed);
     }
 }
+
+TEST_CASE("look_at check: a spike between samples fools the estimate, never a certified bound") {
+    // d(t) = p - p g(t), g a bump of width 1e-5 between the samples (about 2.4e-4 apart), so that
+    // d = 0 at its top and d', d'' are 0 to rounding at every sample: the estimate (4 times the
+    // sampled |d''|) proves the range clear, the bound on |d''| (|p| max |g''| = 2 |p| / w^2) finds the pass.
+    const Vec3 p{1e-3, 2e-4, 0};
+    const double c = 0.500370001, w = 1e-5;
+    const auto geometry = [&](double t) {
+        const double x = (t - c) / w, g = std::exp(-x * x), g1 = -2 * x / w * g, g2 = (4 * x * x - 2) / (w * w) * g;
+        return AimGeometry{{0, 0, 0}, p - p * g, p * -g1, p * -g2};
+    };
+    const SourceMap source;
+    const LookAtFrame frame({1, 0, 0}, {0, 0, 1});
+    std::vector<Diagnostic> warnings;
+    CHECK_NOTHROW(check_look_at(frame, geometry, 0, 1, {}, 4096, std::nullopt, source, "rotation.look_at", warnings));
+    std::string message;
+    try {
+        check_look_at(frame, geometry, 0, 1, {}, 4096, 2 * norm(p) / (w * w), source, "rotation.look_at", warnings);
+    } catch (const SpecError& e) {
+        message = e.what();
+    }
+    CAPTURE(message);
+    CHECK(message.find("the target comes within ") != std::string::npos);
+    const double t = reported_time(message);
+    CHECK(std::abs(t - c) < 3 * w);
+    CHECK(norm(geometry(t).target) <= 1e-9 * norm(p) * 1.01);
+}

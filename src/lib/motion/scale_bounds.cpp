@@ -158,10 +158,10 @@ Real smallest_sine(const PiecewisePolynomial<3>& path, const std::vector<PieceSp
     return out > kSmallestSine ? out : kSmallestSine;  // (a NaN from a zero up too)
 }
 
-// A double at least x (with a margin for the long double arithmetic that computed x).
-double upward(Real x) { return std::nextafter(static_cast<double>(x * (1 + 1e-12L)), HUGE_VAL); }
 
 }  // namespace
+
+double upward_bound(long double x) { return std::nextafter(static_cast<double>(x * (1 + 1e-12L)), HUGE_VAL); }
 
 MotionBounds check_motion_rates(const PiecewisePolynomial<3>& path, const std::vector<PieceSpeeds>& speeds, const Timing& timing,
                         const std::optional<Vec3>& follow_path_up, const std::string& path_key, const std::string& timing_key,
@@ -202,8 +202,8 @@ MotionBounds check_motion_rates(const PiecewisePolynomial<3>& path, const std::v
     // Rounded up so that the doubles still bound the long double sums.
     MotionBounds out;
     out.acceleration = std::nextafter(static_cast<double>(most.acceleration + centripetal), HUGE_VAL);
-    out.speed = upward(most.speed);
-    out.reach = upward(path_reach(path));
+    out.speed = upward_bound(most.speed);
+    out.reach = upward_bound(path_reach(path));
     if (!follow_path_up) return out;
     for (const PieceSpeeds& piece : speeds) {
         // dK/ds takes 1/|C'|^3 (motion.cpp), which stays a normal double within these bounds.
@@ -233,8 +233,8 @@ MotionBounds check_motion_rates(const PiecewisePolynomial<3>& path, const std::v
     // The bounds for the look_at check: the same with the path's own smallest sine.
     const Real s = smallest_sine(path, speeds, *follow_path_up / norm(*follow_path_up));
     const Real w = k * (1 + 1 / s), dw = dk + (2 * k * k + dk) / s + 2 * k * k / (s * s);
-    out.angular_velocity = upward(w * most.speed);
-    out.angular_acceleration = upward(dw * most.speed * most.speed + w * most.acceleration);
+    out.angular_velocity = upward_bound(w * most.speed);
+    out.angular_acceleration = upward_bound(dw * most.speed * most.speed + w * most.acceleration);
     return out;
 }
 

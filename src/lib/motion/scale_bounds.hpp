@@ -16,6 +16,10 @@
 namespace scriptmotion {
 
 
+/// A double at least x, with a relative margin of 1e-12 for the arithmetic that computed x and
+/// the double arithmetic of what x bounds: how every bound of the look_at check is rounded.
+double upward_bound(long double x);
+
 /// The rates the finished motion can reach (NUMERIC RANGE), bounded from its polynomial pieces:
 /// the distance over all cycles, the speed, the acceleration (with the centripetal |K| S'^2
 /// of the path's sharpest bend), the jerk and, with follow_path, the angular velocity and

@@ -1,6 +1,8 @@
 #include "rotation/rotation_rate_bounds.hpp"
 
 #include <algorithm>
+#include "motion/scale_bounds.hpp"
+
 #include <cmath>
 
 namespace scriptmotion {
@@ -11,8 +13,6 @@ using Real = long double;
 // 1 / (b - a), or 0 for an empty knot span (its basis function is 0 there).
 Real inverse_width(double a, double b) { return b > a ? 1 / (static_cast<Real>(b) - a) : 0; }
 
-// A double at least x, with room for the double arithmetic of the curve's own evaluation.
-double upward(Real x) { return std::nextafter(static_cast<double>(x * (1 + 1e-12L)), HUGE_VAL); }
 
 }  // namespace
 
@@ -41,7 +41,7 @@ AngularRateBounds kks_rate_bounds(const QuaternionSpline& spline) {
         velocity = std::max(velocity, v);
         acceleration = std::max(acceleration, a);
     }
-    return {upward(velocity), upward(acceleration)};
+    return {upward_bound(velocity), upward_bound(acceleration)};
 }
 
 std::optional<AngularRateBounds> rotation_rate_bounds(const Motion& motion) {

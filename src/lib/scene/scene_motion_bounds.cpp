@@ -2,6 +2,8 @@
 
 #include "rotation/rotation_rate_bounds.hpp"
 
+#include "motion/scale_bounds.hpp"
+
 #include <cmath>
 
 namespace scriptmotion {
@@ -9,8 +11,6 @@ namespace {
 
 using Real = long double;
 
-// A double at least x.
-double upward(Real x) { return std::nextafter(static_cast<double>(x), HUGE_VAL); }
 
 }  // namespace
 
@@ -33,13 +33,13 @@ WorldBounds carried_bounds(const Scene& scene, std::size_t i, const std::vector<
     if (W == 0 && Al == 0) {
         b.acceleration = own.acceleration + *p.acceleration;  // carried without turning
     } else {
-        b.acceleration = upward(static_cast<Real>(own.acceleration) + 2 * W * own.speed + (Al + W * W) * own.reach +
+        b.acceleration = upward_bound(static_cast<Real>(own.acceleration) + 2 * W * own.speed + (Al + W * W) * own.reach +
                                 *p.acceleration);
     }
-    b.speed = upward(static_cast<Real>(*p.speed) + W * own.reach + own.speed);
+    b.speed = upward_bound(static_cast<Real>(*p.speed) + W * own.reach + own.speed);
     if (known) {
-        b.angular_velocity = upward(W + rates.velocity);
-        b.angular_acceleration = upward(Al + rates.acceleration + W * rates.velocity);
+        b.angular_velocity = upward_bound(W + rates.velocity);
+        b.angular_acceleration = upward_bound(Al + rates.acceleration + W * rates.velocity);
     }
     return b;
 }
@@ -57,8 +57,8 @@ void aimed_rate_bounds(WorldBounds& bounds, const LookAtClearance& clearance, do
     const Real t1 = D1 / n, t2 = (2 * static_cast<Real>(D2) + 3 * static_cast<Real>(D1) * D1 / n) / n;
     const Real w = t1 * (1 + 1 / s), a = t2 + (2 * t1 * t1 + t2) / s + 2 * t1 * t1 / (s * s);
     if (!(w <= 1e300L) || !(a <= 1e300L)) return;  // no use as a bound
-    bounds.angular_velocity = upward(w);
-    bounds.angular_acceleration = upward(a);
+    bounds.angular_velocity = upward_bound(w);
+    bounds.angular_acceleration = upward_bound(a);
 }
 
 }  // namespace scriptmotion

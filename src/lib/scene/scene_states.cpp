@@ -5,20 +5,15 @@
 #include <cstring>
 
 namespace scriptmotion {
-namespace {
 
-// SplitMix64's finaliser: every bit of x reaches the low bits. (A product alone leaves the low
-// bits of the index to the low bits of the time's, which are all 0 for times like 0.75: every
-// time of a body then took one slot, and nothing was ever found in the table.)
-std::uint64_t slot_hash(std::uint64_t x) {
-    x ^= x >> 30;
-    x *= 0xBF58476D1CE4E5B9ull;
-    x ^= x >> 27;
-    x *= 0x94D049BB133111EBull;
+std::uint64_t slot_hash(std::size_t i, double t) {
+    std::uint64_t x;
+    std::memcpy(&x, &t, sizeof x);
+    x += (std::uint64_t(i) + 1) * 0x9E3779B97F4A7C15ull;
+    x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ull;
+    x = (x ^ (x >> 27)) * 0x94D049BB133111EBull;
     return x ^ (x >> 31);
 }
-
-}  // namespace
 
 SceneStates::SceneStates(const Scene& scene, std::size_t capacity)
     : scene_(&scene), shared_(scene.size(), false), hints_(scene.size()),
@@ -36,9 +31,7 @@ SceneStates::Pair SceneStates::at(std::size_t i, double t) {
 SceneStates::Pair SceneStates::evaluate(std::size_t i, double t) {
     Slot* slot = nullptr;
     if (shared_[i]) {
-        std::uint64_t bits;
-        std::memcpy(&bits, &t, sizeof bits);
-        slot = &slots_[slot_hash(bits + (std::uint64_t(i) + 1) * 0x9E3779B97F4A7C15ull) & mask_];
+        slot = &slots_[slot_hash(i, t) & mask_];
         if (slot->body == i && slot->time == t) return slot->states;
     }
     const SceneBody& body = scene_->body(i);

@@ -12,6 +12,11 @@
 
 namespace scriptmotion {
 
+/// The hash of a table slot for (index i, time t): SplitMix64's finaliser, so that every bit of
+/// t reaches the low bits (a product alone leaves them to t's low bits, all 0 for times like
+/// 0.75, and every time of a body took one slot).
+std::uint64_t slot_hash(std::size_t i, double t);
+
 /// Body states of one scene at any times, the shared ones kept in a fixed table.
 class SceneStates {
 public:

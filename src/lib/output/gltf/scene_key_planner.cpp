@@ -14,8 +14,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdint>
-#include <cstring>
 #include <iterator>
 #include <memory>
 #include <optional>
@@ -129,12 +127,7 @@ private:
     Pose world_pose(std::size_t n, double t) {
         PoseSlot* slot = nullptr;
         if (is_parent_[n]) {
-            std::uint64_t bits;
-            std::memcpy(&bits, &t, sizeof bits);
-            std::uint64_t h = bits + (std::uint64_t(n) + 1) * 0x9E3779B97F4A7C15ull;
-            h = (h ^ (h >> 30)) * 0xBF58476D1CE4E5B9ull;
-            h = (h ^ (h >> 27)) * 0x94D049BB133111EBull;
-            slot = &poses_[(h ^ (h >> 31)) & (kPoseSlots - 1)];
+            slot = &poses_[slot_hash(n, t) & (kPoseSlots - 1)];
             if (slot->node == n && slot->time == t) return slot->pose;
         }
         const GltfSceneNode& node = (*nodes_)[n];

@@ -234,6 +234,7 @@ GltfSceneKeys gltf_scene_keys_within(const Scene& scene, double t0, double t1, d
     // the keys were planned anew.
     std::size_t total = 0;
     std::vector<std::optional<gltf::PlanStability>> stable(n);
+    std::vector<std::size_t> breakpoint_budget(n, static_cast<std::size_t>(-1));  // the least that took them
     const auto plan = [&](std::size_t i) {
         total -= out.nodes[i].keys.keys.size();
         const std::size_t budget = max_keys - std::min(max_keys, total);
@@ -241,13 +242,17 @@ GltfSceneKeys gltf_scene_keys_within(const Scene& scene, double t0, double t1, d
         bool planned = true;
         try {
             if (stable[i] && out.local_tolerance[i] >= stable[i]->lowest_tolerance && stable[i]->peak_keys <= budget) {
-                gltf::breakpoints(*sources[i], t0, t1, budget);  // (throws as the plan would)
+                // The breakpoints, as the plan would take them (and throw), unless a budget as
+                // large already took them.
+                if (budget < breakpoint_budget[i]) gltf::breakpoints(*sources[i], t0, t1, budget);
+                breakpoint_budget[i] = std::min(breakpoint_budget[i], budget);
                 planned = false;
             } else {
                 gltf::PlanStability stability;
                 out.nodes[i].keys = gltf::keys_within(*sources[i], t0, t1, out.local_tolerance[i], interpolation, budget,
                                                       nullptr, &stability);
                 stable[i] = stability;
+                breakpoint_budget[i] = budget;
             }
         } catch (const ArgumentError&) {
             if (budget < max_keys) throw too_many();

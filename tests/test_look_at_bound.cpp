@@ -6,7 +6,9 @@
 
 #include "test_support.hpp"
 
+#include "output/gltf/key_planner.hpp"
 #include "rotation/rotation_rate_bounds.hpp"
+#include "scene/scene_states.hpp"
 #include "scene/scene_motion_bounds.hpp"
 
 #include <scriptmotion/scene/scene.hpp>
@@ -279,4 +281,48 @@ TEST_CASE("look_at check: a spike between samples fools the estimate, never a ce
     const double t = reported_time(message);
     CHECK(std::abs(t - c) < 3 * w);
     CHECK(norm(geometry(t).target) <= 1e-9 * norm(p) * 1.01);
+}
+
+TEST_CASE("glTF planner: a plan's stability range gives the same keys, and a tolerance below it does not") {
+    const Motion motion = motion_from_yaml("scriptmotion: 1\npath: {through: [[0, 0, 0], [1, 2, 0], [3, 1, 1], [4, 3, 0]]}\n"
+                                           "timing: {ease_in_out: {start: 0, duration: 4}}\n"
+                                           "rotation: {through: [{t: 0, axis: [0, 0, 1], angle_deg: 0}, {t: 4, axis: [1, 0, 1], angle_deg: 200}]}\n");
+    const gltf::MotionSource source(motion);
+    gltf::PlanStability stability;
+    const GltfKeys first = gltf::keys_within(source, 0, 4, 1e-3, GltfInterpolation::cubic, 100000, nullptr, &stability);
+    REQUIRE(stability.lowest_tolerance > 0);
+    REQUIRE(stability.lowest_tolerance < 1e-3);
+    CHECK(stability.peak_keys >= first.keys.size());
+    const auto same = [&](const GltfKeys& other) {
+        if (other.keys.size() != first.keys.size()) return false;
+        for (std::size_t k = 0; k < first.keys.size(); ++k) {
+            if (other.keys[k].time != first.keys[k].time || other.keys[k].translation != first.keys[k].translation ||
+                other.keys[k].rotation != first.keys[k].rotation)
+                return false;
+        }
+        return other.report.position_error == first.report.position_error &&
+               other.report.rotation_error == first.report.rotation_error;
+    };
+    for (const double tolerance : {stability.lowest_tolerance, (stability.lowest_tolerance + 1e-3) / 2}) {
+        CAPTURE(tolerance);
+        CHECK(same(gltf::keys_within(source, 0, 4, tolerance, GltfInterpolation::cubic, 100000)));
+    }
+    // Just below the range a split spared before is made.
+    const GltfKeys finer = gltf::keys_within(source, 0, 4, std::nextafter(stability.lowest_tolerance, 0.0),
+                                             GltfInterpolation::cubic, 100000);
+    CHECK(finer.keys.size() > first.keys.size());
+}
+
+TEST_CASE("SceneStates: slot_hash spreads a body's round times (0.25 apart) over the table") {
+    // The old product hash gave every time like these one slot per body, so nothing was kept.
+    for (const std::size_t body : {std::size_t{0}, std::size_t{7}, std::size_t{63}}) {
+        std::vector<bool> used(1 << 15, false);
+        std::size_t distinct = 0;
+        for (int k = 0; k < 1024; ++k) {
+            const std::size_t slot = slot_hash(body, k * 0.25) & ((1 << 15) - 1);
+            distinct += !used[slot];
+            used[slot] = true;
+        }
+        CHECK(distinct > 990);  // about 1024 (1 - 1024 / 2^16) for a uniform hash
+    }
 }

@@ -15,16 +15,15 @@
 
 namespace scriptmotion {
 
-
 /// A double at least x, with a relative margin of 1e-12 for the arithmetic that computed x and
 /// the double arithmetic of what x bounds: how every bound of the look_at check is rounded.
 double upward_bound(long double x);
 
 /// The rates the finished motion can reach (NUMERIC RANGE), bounded from its polynomial pieces:
 /// the distance over all cycles, the speed, the acceleration (with the centripetal |K| S'^2
-/// of the path's sharpest bend), the jerk and, with follow_path, the angular velocity and
-/// acceleration (follow_path_up: the rotation's up, when it is follow_path); and with follow_path the path's |dC/dx| within [1e-100, 1e100]. An error at
-/// timing_key (the timing: "timing.through", "keys", ...) or path_key for what exceeds them.
+/// of the path's sharpest bend), the jerk and, with follow_path (follow_path_up: the rotation's
+/// up, when it is follow_path), the angular velocity and acceleration, and the path's |dC/dx|
+/// within [1e-100, 1e100]. An error at timing_key (the timing: "timing.through", "keys", ...) or path_key for what exceeds them.
 /// speeds: the extremes of |dC/dx| on each piece (CheckedPath::speeds, path_piece_speeds).
 /// Returns the bounds the look_at check uses to prove clearance between its samples (and, for a
 /// body carried by this motion's body, to bound its world acceleration).

@@ -4,13 +4,18 @@
 
 #include "rotation/look_at_checks.hpp"
 #include "rotation/rotation_builder.hpp"
+#include "scene/scene_motion_bounds.hpp"
 #include "spec/edit_distance.hpp"
 
 #include <scriptmotion/base/number_format.hpp>
 #include <scriptmotion/base/text_quote.hpp>
 
 #include <algorithm>
+#include <cstdint>
+#include <cstring>
+#include <exception>
 #include <string>
+#include <unordered_map>
 
 namespace scriptmotion {
 namespace {
@@ -107,6 +112,36 @@ bool same_motion(const Spec& built, const Spec& own, bool built_aimed) {
            rotation == own.rotation;
 }
 
+// A hash of the fields most likely to tell motions apart, equal for specs same_motion takes as
+// equal (0 and -0 hashed alike): the candidates a body's motion is compared with.
+class MotionHash {
+public:
+    std::size_t operator()(const Spec& s) const {
+        std::uint64_t h = 0xcbf29ce484222325ull;
+        const auto mix = [&h](std::uint64_t v) { h = (h ^ v) * 0x100000001b3ull; h ^= h >> 29; };
+        const auto number = [&mix](double x) {
+            std::uint64_t bits;
+            x = x == 0 ? 0.0 : x;
+            std::memcpy(&bits, &x, sizeof bits);
+            mix(bits);
+        };
+        const auto vector = [&number](const Vec3& v) { number(v.x), number(v.y), number(v.z); };
+        mix(static_cast<std::uint64_t>(s.length_unit));
+        mix(static_cast<std::uint64_t>(s.rotation.form));
+        if (s.path) {
+            mix(static_cast<std::uint64_t>(s.path->form));
+            for (const Vec3& p : s.path->points) vector(p);
+        }
+        if (s.timing) {
+            mix(static_cast<std::uint64_t>(s.timing->form));
+            for (const auto& p : s.timing->points) number(p[0]), number(p[1]);
+            number(s.timing->start), number(s.timing->duration);
+        }
+        for (const KeySpec& k : s.keys) number(k.t), vector(k.p);
+        return static_cast<std::size_t>(h);
+    }
+};
+
 std::string range_text(const Motion& m) { return "[" + number_text(m.start_time()) + ", " + number_text(m.end_time()) + "]"; }
 
 }  // namespace
@@ -169,7 +204,10 @@ Scene build_scene(const SceneSpec& spec) {
     // Each body's own motion; a look_at body's rotation is the scene's to compute. Bodies with
     // the same path, timing and rotation (a YAML alias, equal text) share the first one's built
     // motion, unless building it warned: the warnings name the body they were found in.
-    std::vector<std::size_t> built;  // bodies whose motion was built, without warnings
+    // Bodies whose motion was built, without warnings, by the hash of their motion's spec
+    // (each bucket in the file's order, so the first equal one is found).
+    std::unordered_map<std::size_t, std::vector<std::size_t>> built;
+    const MotionHash motion_hash;
     for (std::size_t i = 0; i < spec.bodies.size(); ++i) {
         const Spec* own = &spec.bodies[i].motion;
         Spec unaimed;  // a copy only for aimed bodies: a spec holds its source map
@@ -178,10 +216,11 @@ Scene build_scene(const SceneSpec& spec) {
             unaimed.rotation = RotationSpec{};
             own = &unaimed;
         }
-        const auto same = std::find_if(built.begin(), built.end(), [&](std::size_t k) {
+        std::vector<std::size_t>& bucket = built[motion_hash(*own)];
+        const auto same = std::find_if(bucket.begin(), bucket.end(), [&](std::size_t k) {
             return same_motion(spec.bodies[k].motion, *own, scene.bodies_[k].aim.has_value());
         });
-        if (same != built.end()) {
+        if (same != bucket.end()) {
             scene.bodies_[i].motion = scene.bodies_[*same].motion;  // the path's tables are shared by copies
             scene.bodies_[i].motion_of = *same;
             continue;
@@ -189,7 +228,7 @@ Scene build_scene(const SceneSpec& spec) {
         scene.bodies_[i].motion_of = i;
         scene.bodies_[i].motion = build_motion(*own);
         const auto& w = scene.bodies_[i].motion.warnings();
-        if (w.empty()) built.push_back(i);
+        if (w.empty()) bucket.push_back(i);
         scene.warnings_.insert(scene.warnings_.end(), w.begin(), w.end());
     }
     // The time range: where every body is defined.
@@ -207,44 +246,52 @@ Scene build_scene(const SceneSpec& spec) {
                     ": a scene is evaluated where every body is defined (the intersection of their time ranges), "
                     "so the ranges must overlap by more than an instant");
     }
-    // A bound on each body's world |a| where its chain carries it without turning it (parents
-    // with no rotation or a fixed one): its own bound plus its parents'. None under a turning
-    // parent: the look_at check then estimates it.
-    std::vector<std::optional<double>> acceleration(scene.bodies_.size());
-    for (const std::size_t i : scene.order_) {
-        const SceneBody& body = scene.bodies_[i];
-        acceleration[i] = body.motion.acceleration_bound();
-        if (!body.parent) continue;
-        const auto form = spec.bodies[*body.parent].motion.rotation.form;
-        const bool turning = form != RotationSpec::Form::none && form != RotationSpec::Form::fixed;
-        if (turning || !acceleration[*body.parent]) acceleration[i].reset();
-        else *acceleration[i] += *acceleration[*body.parent];
+    // Every aim, over the whole range, in the order bodies depend on each other: an aimed
+    // body's proven clearance bounds its rates, and so the world acceleration of what it
+    // carries (scene_motion_bounds.hpp). Each evaluation computes only the bodies the aim needs.
+    // Past the first 16 aims in the file, fewer samples each: a scene of hundreds of aimed
+    // bodies is still checked in seconds. Failures and warnings are then given in the file's
+    // order, as the first failing aim in the file stops the build.
+    const std::size_t n = scene.bodies_.size();
+    std::vector<std::size_t> samples(n, 0);
+    for (std::size_t i = 0, aims = 0; i < n; ++i) {
+        if (scene.bodies_[i].aim) samples[i] = ++aims <= 16 ? 4096 : 512;
     }
-    // Every aim, over the whole range; each evaluation computes only the bodies the aim needs.
-    std::vector<State> world(scene.bodies_.size());
-    std::size_t aims = 0;
-    for (std::size_t i = 0; i < scene.bodies_.size(); ++i) {
+    std::vector<WorldBounds> bounds(n);
+    std::vector<std::exception_ptr> failure(n);
+    std::vector<std::vector<Diagnostic>> aim_warnings(n);
+    std::vector<State> world(n);
+    for (const std::size_t i : scene.order_) {
+        bounds[i] = carried_bounds(scene, i, bounds);
         const SceneBody& body = scene.bodies_[i];
         if (!body.aim) continue;
         const std::vector<std::size_t> order = scene.evaluation_order(i);
         const auto breakpoints = scene.breakpoints(i, scene.t0_, scene.t1_, 16384);
-        // Past the first 16 aims, fewer samples each: a scene of hundreds of aimed bodies is
-        // still checked in seconds.
-        const std::size_t samples = ++aims <= 16 ? 4096 : 512;
-        std::optional<double> bound = acceleration[i];
-        if (bound && body.aim->body) bound = acceleration[*body.aim->body] ? std::optional(*bound + *acceleration[*body.aim->body]) : std::nullopt;
-        check_look_at(
-            body.aim->frame,
-            [&](double t) {
-                scene.at_only(order, t, world);
-                const State& self = world[i];
-                if (!body.aim->body) return AimGeometry{self.position, body.aim->point, -self.velocity, -self.acceleration};
-                const State& target = world[*body.aim->body];
-                return AimGeometry{self.position, target.position, target.velocity - self.velocity,
-                                   target.acceleration - self.acceleration};
-            },
-            scene.t0_, scene.t1_, breakpoints ? std::span<const double>(*breakpoints) : std::span<const double>(),
-            samples, bound, spec.bodies[i].motion.source, "rotation.look_at", scene.warnings_);
+        const WorldBounds* target = body.aim->body ? &bounds[*body.aim->body] : nullptr;
+        std::optional<double> bound = bounds[i].acceleration, speed = bounds[i].speed;
+        if (bound && target) bound = target->acceleration ? std::optional(*bound + *target->acceleration) : std::nullopt;
+        if (speed && target) speed = target->speed ? std::optional(*speed + *target->speed) : std::nullopt;
+        try {
+            const auto clearance = check_look_at(
+                body.aim->frame,
+                [&](double t) {
+                    scene.at_only(order, t, world);
+                    const State& self = world[i];
+                    if (!body.aim->body) return AimGeometry{self.position, body.aim->point, -self.velocity, -self.acceleration};
+                    const State& other = world[*body.aim->body];
+                    return AimGeometry{self.position, other.position, other.velocity - self.velocity,
+                                       other.acceleration - self.acceleration};
+                },
+                scene.t0_, scene.t1_, breakpoints ? std::span<const double>(*breakpoints) : std::span<const double>(),
+                samples[i], bound, spec.bodies[i].motion.source, "rotation.look_at", aim_warnings[i]);
+            if (clearance && speed) aimed_rate_bounds(bounds[i], *clearance, *speed, *bound);
+        } catch (...) {
+            failure[i] = std::current_exception();
+        }
+    }
+    for (std::size_t i = 0; i < n; ++i) {
+        if (failure[i]) std::rethrow_exception(failure[i]);
+        scene.warnings_.insert(scene.warnings_.end(), aim_warnings[i].begin(), aim_warnings[i].end());
     }
     return scene;
 }

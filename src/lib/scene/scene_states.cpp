@@ -6,6 +6,15 @@
 
 namespace scriptmotion {
 
+std::uint64_t slot_hash(std::size_t i, double t) {
+    std::uint64_t x;
+    std::memcpy(&x, &t, sizeof x);
+    x += (std::uint64_t(i) + 1) * 0x9E3779B97F4A7C15ull;
+    x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ull;
+    x = (x ^ (x >> 27)) * 0x94D049BB133111EBull;
+    return x ^ (x >> 31);
+}
+
 SceneStates::SceneStates(const Scene& scene, std::size_t capacity)
     : scene_(&scene), shared_(scene.size(), false), hints_(scene.size()),
       slots_(std::bit_ceil(std::max<std::size_t>(capacity, 2))), mask_(slots_.size() - 1) {
@@ -22,10 +31,7 @@ SceneStates::Pair SceneStates::at(std::size_t i, double t) {
 SceneStates::Pair SceneStates::evaluate(std::size_t i, double t) {
     Slot* slot = nullptr;
     if (shared_[i]) {
-        std::uint64_t bits;
-        std::memcpy(&bits, &t, sizeof bits);
-        std::uint64_t h = (bits ^ (std::uint64_t(i) * 0x9E3779B97F4A7C15ull)) * 0xBF58476D1CE4E5B9ull;
-        slot = &slots_[(h ^ (h >> 31)) & mask_];
+        slot = &slots_[slot_hash(i, t) & mask_];
         if (slot->body == i && slot->time == t) return slot->states;
     }
     const SceneBody& body = scene_->body(i);

@@ -1,5 +1,6 @@
 #include "timing/fastest_certificate.hpp"
 #include "timing/fastest_interval.hpp"
+#include "timing/fastest_jerk_certificate.hpp"
 
 #include <algorithm>
 #include <array>
@@ -133,7 +134,7 @@ Interval rate(const Check& c, const Box& b) {
         case Check::axis_speed: return b.a[c.axis];
         case Check::acceleration: return Interval::point(2) * dot(b.a, b.j);
         case Check::axis_acceleration: return b.j[c.axis];
-        case Check::jerk: break;  // (its rate, the snap, is not enclosed: the box's own bound serves)
+        case Check::jerk: break;  // (its rate, from the snap: jerk_squared_rate())
     }
     return {-INFINITY, INFINITY};
 }
@@ -246,7 +247,9 @@ private:
         for (std::size_t c = 0; c < checks_.size(); ++c) {
             if (!(pending >> c & 1)) continue;
             const Check& check = checks_[c];
-            const Interval g = quantity(check, whole), dg = rate(check, whole);
+            const Interval g = quantity(check, whole);
+            const Interval dg = check.kind == Check::jerk ? jerk_squared_rate(*timing_, {xa, xb}, *path_, {ua.lo, ub.hi}, line_)
+                                                          : rate(check, whole);
             double bound = g.magnitude();
             if (!dg.contains_zero()) {
                 bound = std::min(bound, std::max(quantity(check, a).magnitude(), quantity(check, b).magnitude()));

@@ -1,6 +1,7 @@
 #include "timing/fastest_timing.hpp"
 #include "timing/fastest_certificate.hpp"
 #include "timing/fastest_double_s.hpp"
+#include "timing/fastest_jerk.hpp"
 #include "timing/fastest_limits.hpp"
 #include "timing/timing_builder.hpp"
 #include "curve/path_builder.hpp"
@@ -340,10 +341,8 @@ FastestPlan solve_fastest(const TimingSpec& spec, const ArcLength& arc_length, b
     const FastestLimits given = limits;
     std::array<double, 3> line{};  // a straight line with jerk: its V, A and J
     if (limits.max_jerk < INFINITY) {
-        if (!straight) {
-            source.fail(kKey + ".max_jerk", "max_jerk is supported only on a straight path (zero curvature everywhere) so far "
-                                            "(scriptmotion-spec(5) TIMING)");
-        }
+        // A curved path: the no-jerk optimum smoothed and scaled (fastest_jerk.hpp).
+        if (!straight) return solve_curved_jerk(spec, arc_length, closed_path, rotation, source, limits);
         // A straight line: every limit is one on s alone.
         double V = limits.max_speed, A = limits.max_acceleration;
         for (int i = 0; i < 3; ++i) {

@@ -1,0 +1,331 @@
+#include "timing/fastest_jerk.hpp"
+#include "timing/fastest_certificate.hpp"
+#include "timing/fastest_timing.hpp"
+
+#include <scriptmotion/base/number_format.hpp>
+#include <scriptmotion/curve/bspline.hpp>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <string>
+
+namespace scriptmotion {
+namespace {
+
+const std::string kKey = "timing.fastest";
+constexpr double kRounding = 1e-12;  // the certificate's bound, relative (scriptmotion-spec(5) TIMING)
+// The widths: the no-jerk duration D0 times 2^(-k/2), k = 0..34 (down to 2^-17 D0, 8e-6 D0); a
+// width whose shortest phases could not carry its jerk (below) ends the list.
+constexpr int kWidths = 35;
+// The shortest phase kept: the rounding of a phase's control points (a few ulps of the length L)
+// over its duration cubed is jerk noise, kept below 1e-4 of the candidate's jerk scale
+// (range of s'' / width) by phases of at least cbrt(kNoise L / scale).
+constexpr double kNoise = 1e-10;
+
+// The no-jerk timing's speed: linear between its knots (the slope between consecutive
+// Greville control points of a quadratic B-spline is its derivative at the knot between them).
+struct BaseSpeed {
+    std::vector<double> t, v;  // knots t_0..t_n, speeds there (0 at both ends: rest to rest)
+
+    explicit BaseSpeed(const TimingSpec& base) {
+        const auto& p = base.points;
+        const std::size_t n = p.size() - 2;
+        for (std::size_t j = 0; j <= n; ++j) {
+            t.push_back(base.knots[j + 2]);
+            v.push_back(j == 0 || j == n ? 0.0 : (p[j + 1][1] - p[j][1]) / (p[j + 1][0] - p[j][0]));
+        }
+    }
+    // The speed at times that increase from call to call (cursor: the interval of the last one).
+    double at(double time, std::size_t& cursor) const {
+        if (!(time > t.front()) || !(time < t.back())) return 0;
+        while (t[cursor + 1] < time) ++cursor;
+        const double h = t[cursor + 1] - t[cursor];
+        return v[cursor] + (v[cursor + 1] - v[cursor]) * ((time - t[cursor]) / h);
+    }
+};
+
+// One constant-jerk phase and the state at its start.
+struct Phase {
+    double t = 0, h = 0, jerk = 0;
+    double s = 0, v = 0, a = 0;
+};
+
+// The state integrated over the phases from rest at s = 0; the end state (s, v, a).
+std::array<double, 3> integrate(std::vector<Phase>& phases) {
+    double s = 0, v = 0, a = 0;
+    for (Phase& p : phases) {
+        p.s = s, p.v = v, p.a = a;
+        const double h = p.h, j = p.jerk;
+        s += v * h + a * h * h / 2 + j * h * h * h / 6;
+        v += a * h + j * h * h / 2;
+        a += j * h;
+    }
+    return {s, v, a};
+}
+
+// The jerk of every phase corrected by c0 + c1 x + c2 x^2 (x: the phase's middle, 0..1 over
+// the motion) so that the end state is (length, 0, 0): three linear equations (the effect of
+// each term on the end acceleration, speed and position), by Cramer's rule.
+void correct_end(std::vector<Phase>& phases, double length, const std::array<double, 3>& end) {
+    const double t0 = phases.front().t, e = phases.back().t + phases.back().h, d = e - t0;
+    double m[3][3] = {};
+    for (const Phase& p : phases) {
+        const double mid = p.t + p.h / 2, x = (mid - t0) / d, left = e - mid;
+        const double effect[3] = {p.h, p.h * left, p.h * (left * left / 2 + p.h * p.h / 24)};
+        for (int r = 0; r < 3; ++r) {
+            double power = 1;
+            for (int c = 0; c < 3; ++c) m[r][c] += effect[r] * power, power *= x;
+        }
+    }
+    const double rhs[3] = {-end[2], -end[1], length - end[0]};
+    const auto det = [](const double a[3][3]) {
+        return a[0][0] * (a[1][1] * a[2][2] - a[1][2] * a[2][1]) - a[0][1] * (a[1][0] * a[2][2] - a[1][2] * a[2][0]) +
+               a[0][2] * (a[1][0] * a[2][1] - a[1][1] * a[2][0]);
+    };
+    const double whole = det(m);
+    if (!(std::abs(whole) > 0)) return;
+    double c[3];
+    for (int k = 0; k < 3; ++k) {
+        double a[3][3];
+        for (int r = 0; r < 3; ++r) {
+            for (int q = 0; q < 3; ++q) a[r][q] = q == k ? rhs[r] : m[r][q];
+        }
+        c[k] = det(a) / whole;
+    }
+    for (Phase& p : phases) {
+        const double x = (p.t + p.h / 2 - t0) / d;
+        p.jerk += c[0] + x * (c[1] + x * c[2]);
+    }
+}
+
+// The phases as a cubic B-spline in v = t with triple knots (each phase's Bezier points from
+// its start state; the last ends at the path's end; every s within its phase, in order).
+TimingSpec cubic_spline(const std::vector<Phase>& phases, double length) {
+    TimingSpec out;
+    out.form = TimingSpec::Form::bspline;
+    out.degree = 3;
+    out.knots.assign(4, phases.front().t);
+    out.points.push_back({phases.front().t, 0});
+    for (std::size_t k = 0; k < phases.size(); ++k) {
+        const Phase& p = phases[k];
+        const bool last = k + 1 == phases.size();
+        const double t1 = last ? p.t + p.h : phases[k + 1].t, h = p.h;
+        const double s1 = last ? length : std::clamp(phases[k + 1].s, p.s, length);
+        const double inner = std::clamp(p.s + p.v * h / 3, p.s, s1);
+        out.points.push_back({p.t + h / 3, inner});
+        out.points.push_back({t1 - h / 3, std::clamp(p.s + 2 * p.v * h / 3 + p.a * h * h / 6, inner, s1)});
+        out.points.push_back({t1, s1});
+        out.knots.insert(out.knots.end(), last ? 4 : 3, t1);
+    }
+    return out;
+}
+
+// The base smoothed by a box of width w: s_w'' = (s0'(t) - s0'(t - w)) / w, piecewise linear
+// with corners at the base's knots and at those + w; corners closer than the shortest phase to
+// the last kept one are dropped (s_w'' interpolated between the kept ones: within the range of
+// the exact one, and so is its jerk), then the end state corrected. Empty where the width is
+// too short for its own jerk (kNoise).
+std::vector<Phase> smoothed(const BaseSpeed& base, double w, double length) {
+    const std::vector<double>& t = base.t;
+    const std::size_t n = t.size() - 1;
+    double lo = 0, hi = 0;
+    for (std::size_t j = 0; j < n; ++j) {
+        const double u = (base.v[j + 1] - base.v[j]) / (t[j + 1] - t[j]);
+        lo = std::min(lo, u), hi = std::max(hi, u);
+    }
+    const double shortest = std::cbrt(kNoise * length * w / (hi - lo));
+    if (!(shortest <= w / 4)) return {};
+    const double end = t[n] + w;
+    std::vector<double> corners{t[0]};
+    for (std::size_t i = 1, k = 0; i <= n || k < n;) {
+        // The next corner of the two increasing lists t_i and t_k + w.
+        const double next = i <= n && (k >= n || t[i] <= t[k] + w) ? t[i++] : t[k++] + w;
+        if (next - corners.back() >= shortest && end - next >= shortest) corners.push_back(next);
+    }
+    corners.push_back(end);
+    std::vector<double> a(corners.size(), 0.0);
+    std::size_t now = 0, before = 0;
+    for (std::size_t q = 1; q + 1 < corners.size(); ++q) {
+        const double here = base.at(corners[q], now);
+        a[q] = (here - base.at(corners[q] - w, before)) / w;
+    }
+    std::vector<Phase> phases(corners.size() - 1);
+    for (std::size_t q = 0; q + 1 < corners.size(); ++q) {
+        phases[q].t = corners[q];
+        phases[q].h = corners[q + 1] - corners[q];
+        phases[q].jerk = (a[q + 1] - a[q]) / phases[q].h;
+    }
+    // (Two rounds: the second removes what the rounding of the first left.)
+    for (int round = 0; round < 2; ++round) correct_end(phases, length, integrate(phases));
+    integrate(phases);
+    return phases;
+}
+
+// The runtime Timing of a bspline timing, as build_timing() makes it (without its checks).
+Timing runtime(const TimingSpec& timing) {
+    BSpline<2> spline;
+    spline.degree = timing.degree;
+    spline.knots = timing.knots;
+    spline.points.assign(timing.points.begin(), timing.points.end());
+    return Timing(to_piecewise(spline), 1, true);
+}
+
+// t moved to start + lambda (t - start) in every knot and point.
+TimingSpec scaled(TimingSpec timing, double start, double lambda) {
+    for (auto& p : timing.points) p[0] = start + (p[0] - start) * lambda;
+    for (double& k : timing.knots) k = start + (k - start) * lambda;
+    return timing;
+}
+
+// The limits of one kind scaled by f (speed: max_speed and axis_speed; else the accelerations).
+void scale_kind(FastestLimits& l, bool speed, double f) {
+    if (speed) {
+        l.max_speed *= f;
+        for (double& v : l.axis_speed) v *= f;
+    } else {
+        l.max_acceleration *= f;
+        for (double& a : l.axis_acceleration) a *= f;
+    }
+}
+
+
+// The largest ratios at the ends and middle of every piece of the timing: lower bounds of the
+// proven ones (the jerk's by |j| >= |j . T| = |s''' - |K|^2 s'^3|, as L = C_sss has T . L = -|K|^2).
+SampledRatios sampled_ratios(const FastestLimits& l, const Timing& timing, const ArcLength& arc_length) {
+    SampledRatios out;
+    TimingHint hint;
+    const auto& pieces = timing.curve().pieces;
+    for (std::size_t p = 0; p < pieces.size(); ++p) {
+        const double t0 = pieces[p].coefficients[0][0];
+        const double t1 = p + 1 < pieces.size() ? pieces[p + 1].coefficients[0][0] : timing.end();
+        for (int q = 0; q < (p + 1 == pieces.size() ? 3 : 2); ++q) {
+            const bool end = q == 2;
+            const TimingJet jet = timing.at(end ? t1 : t0 + (t1 - t0) * q / 2, hint, end);
+            const PathGeometry g = path_geometry(arc_length, arc_location(arc_length, jet.distance, end));
+            const double v = jet.speed, v2 = v * v;
+            double k2 = 0;
+            for (int i = 0; i < 3; ++i) k2 += g.curvature[i] * g.curvature[i];
+            out.speed_ratio = std::max(out.speed_ratio, std::abs(v) / l.max_speed);
+            out.acceleration_ratio = std::max(out.acceleration_ratio, std::sqrt(jet.acceleration * jet.acceleration + k2 * v2 * v2) / l.max_acceleration);
+            for (int i = 0; i < 3; ++i) {
+                out.speed_ratio = std::max(out.speed_ratio, std::abs(g.tangent[i] * v) / l.axis_speed[i]);
+                out.acceleration_ratio =
+                    std::max(out.acceleration_ratio, std::abs(g.tangent[i] * jet.acceleration + g.curvature[i] * v2) / l.axis_acceleration[i]);
+            }
+            out.jerk = std::max(out.jerk, std::abs(jet.jerk - k2 * v2 * v));
+        }
+    }
+    return out;
+}
+
+}  // namespace
+
+double cube_root_above(double x) {
+    if (!(x > 0)) return 0;
+    double y = std::cbrt(x);
+    while (y * y * y < x) y = std::nextafter(y, INFINITY);
+    while (true) {
+        const double below = std::nextafter(y, 0.0);
+        if (!(below * below * below >= x)) return y;
+        y = below;
+    }
+}
+
+std::vector<JerkCandidate> jerk_candidates(const TimingSpec& base, const FastestLimits& limits, const ArcLength& arc_length) {
+    const BaseSpeed speed(base);
+    const double length = arc_length.length(), d0 = speed.t.back() - speed.t.front();
+    std::vector<JerkCandidate> out;
+    for (int k = 0; k < kWidths; ++k) {
+        const double w = d0 * std::exp2(-0.5 * k);
+        const std::vector<Phase> phases = smoothed(speed, w, length);
+        if (phases.empty()) break;
+        JerkCandidate c;
+        c.width = w;
+        c.timing = cubic_spline(phases, length);
+        const Timing timing = runtime(c.timing);
+        c.duration = timing.end() - timing.begin();
+        c.sampled = sampled_ratios(limits, timing, arc_length);
+        out.push_back(std::move(c));
+    }
+    return out;
+}
+
+void certify_candidate(JerkCandidate& c, const FastestLimits& limits, const ArcLength& arc_length) {
+    // Against limits just under the sampled maxima (a box above a limit refines to 1e-3 of the
+    // excess), so that its bounds are tight whatever the real limits are.
+    constexpr double kUnder = 1 - 1e-6;
+    FastestLimits reference = limits;
+    scale_kind(reference, true, c.sampled.speed_ratio * kUnder);
+    scale_kind(reference, false, c.sampled.acceleration_ratio * kUnder);
+    reference.max_jerk = c.sampled.jerk * kUnder;
+    const FastestCertificate proven = certify_fastest(reference, runtime(c.timing), arc_length);
+    c.speed_ratio = proven.speed_ratio * c.sampled.speed_ratio * kUnder;
+    c.acceleration_ratio = proven.acceleration_ratio * c.sampled.acceleration_ratio * kUnder;
+    c.jerk = proven.jerk_ratio * reference.max_jerk;
+    c.certified = true;
+}
+
+FastestPlan solve_curved_jerk(const TimingSpec& spec, const ArcLength& arc_length, bool closed_path, const RotationSpec& rotation,
+                              const SourceMap& source, const FastestLimits& limits) {
+    if (limits.start_speed != 0 || limits.end_speed != 0) {
+        source.fail(kKey + (limits.start_speed != 0 ? ".start_speed" : ".end_speed"),
+                    "max_jerk on a curved path is solved rest to rest only so far (a time scaling of the whole motion "
+                    "would change the end speeds; scriptmotion-spec(5) TIMING): remove the end speed or max_jerk");
+    }
+    if (!(std::min({limits.max_acceleration, limits.axis_acceleration[0], limits.axis_acceleration[1], limits.axis_acceleration[2]}) <
+          INFINITY)) {
+        source.fail(kKey + ".max_jerk", "max_jerk needs an acceleration limit too (max_acceleration or axis_acceleration)");
+    }
+    TimingSpec without = spec;
+    without.fastest.max_jerk.reset();
+    const FastestPlan base = solve_fastest(without, arc_length, closed_path, rotation, source);
+    const double start = spec.fastest.start, J = limits.max_jerk;
+    // The margin over the certified ratios covers the rounding of the scaled times (a phase's
+    // duration, rounded at the scale of the whole motion's).
+    double margin = 1e-9;
+    std::vector<JerkCandidate> family = jerk_candidates(base.timing, limits, arc_length);
+    for (int attempt = 0; attempt < 8; ++attempt, margin *= 4) {
+        // The scaled duration of a candidate: lambda = max(speed ratio, sqrt(acceleration ratio),
+        // cbrt(jerk / J)) x (1 + margin) times its duration, from its proven ratios, or from the
+        // sampled ones (lower bounds, less 1e-9 for rounding) before it is certified: candidates
+        // are certified in the order of the lower bounds, until the next cannot be shorter.
+        const auto lambda = [&](double v, double a, double j) {
+            return std::max({v, std::sqrt(a), cube_root_above(j / J)}) * (1 + margin);
+        };
+        const auto scaled_end = [&](const JerkCandidate& c, double l) { return start + (c.timing.knots.back() - start) * l; };
+        std::vector<std::pair<double, std::size_t>> order;
+        for (std::size_t k = 0; k < family.size(); ++k) {
+            const SampledRatios& r = family[k].sampled;
+            order.push_back({scaled_end(family[k], lambda(r.speed_ratio, r.acceleration_ratio, r.jerk) * (1 - 1e-9)), k});
+        }
+        std::sort(order.begin(), order.end());
+        std::size_t best = family.size();
+        double shortest = INFINITY, best_lambda = 1;
+        for (const auto& [bound, k] : order) {
+            if (bound > shortest) break;
+            JerkCandidate& c = family[k];
+            if (!c.certified) certify_candidate(c, limits, arc_length);
+            const double l = lambda(c.speed_ratio, c.acceleration_ratio, c.jerk), end = scaled_end(c, l);
+            if (end < shortest || (end == shortest && k < best)) shortest = end, best = k, best_lambda = l;
+        }
+        if (best == family.size()) break;
+        FastestPlan plan;
+        plan.timing = scaled(family[best].timing, start, best_lambda);
+        const Timing timing = runtime(plan.timing);
+        const FastestCertificate c = certify_fastest(limits, timing, arc_length);
+        if (c.speed_ratio <= 1 + kRounding && c.acceleration_ratio <= 1 + kRounding && c.jerk_ratio <= 1 + kRounding) {
+            plan.duration = timing.end() - timing.begin();
+            plan.maxima = c.maxima;
+            plan.method = "the no-jerk optimum (" + base.method + ", " + number_text(base.duration) +
+                          " s, a lower bound of the jerk-limited one) smoothed by a box of width " + number_text(family[best].width) +
+                          " (candidate " + std::to_string(best + 1) + " of " + std::to_string(family.size()) +
+                          ") and scaled in time by " + number_text(best_lambda) + ": at most " +
+                          number_text(plan.duration / base.duration) + " times the optimum";
+            return plan;
+        }
+    }
+    source.fail(kKey, "the solved timing could not be certified within the limits (a bug: please report the spec)");
+}
+
+}  // namespace scriptmotion

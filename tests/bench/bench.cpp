@@ -384,24 +384,29 @@ void print_setup_times(int rounds) {
 
 // timing.fastest on the 100-point random path (about 100 spans): build_motion with the solved
 // timing minus build_motion with constant_speed, the solve and its certificate alone (targets:
-// <= 10 ms without jerk; the jerk row is a straight line, the one path max_jerk takes so far).
+// <= 10 ms without jerk, <= 100 ms with it; and a straight line with jerk).
 void print_fastest_times(int rounds) {
     std::string curved = random_path_spec(100, 1);
     curved = curved.substr(0, curved.find("timing:")) + "timing:\n  fastest: {max_speed: 2, max_acceleration: 3, axis_acceleration: [2, 2, 2]}\n";
     const std::string plain = random_path_spec(100, 1);
     const std::string line = "scriptmotion: 1\npath: {bspline: {points: [[0,0,0], [1,1.3333333333333333,0], [2,2.6666666666666665,0], [3,4,0]]}}\n"
                              "timing: {fastest: {max_speed: 2, max_acceleration: 3, max_jerk: 20}}\n";
+    std::string jerky = curved;
+    jerky.replace(jerky.find("axis_acceleration: [2, 2, 2]"), std::string("axis_acceleration: [2, 2, 2]").size(), "max_jerk: 3000");
     const Spec curved_spec = parse_spec(curved, "fastest.yaml"), plain_spec = parse_spec(plain, "plain.yaml");
+    const Spec jerky_spec = parse_spec(jerky, "jerky.yaml");
     const Spec line_spec = parse_spec(line, "line.yaml");
-    std::vector<double> with, without, jerk;
+    std::vector<double> with, without, jerk, curved_jerk;
     double sink = 0;  // the durations, so that nothing is optimised away
     for (int r = 0; r < rounds; ++r) {
         with.push_back(seconds_of([&] { sink += build_motion(curved_spec).end_time(); }));
         without.push_back(seconds_of([&] { sink += build_motion(plain_spec).end_time(); }));
         jerk.push_back(seconds_of([&] { sink += build_motion(line_spec).end_time(); }));
+        curved_jerk.push_back(seconds_of([&] { sink += build_motion(jerky_spec).end_time(); }));
     }
     std::printf("\ntiming.fastest solve + certificate, 100-point random path, no jerk: %.2f ms (target <= 10); "
-                "straight line with jerk (whole build): %.3f ms (checksum %g)\n", (median(with) - median(without)) * 1e3,
+                "with max_jerk 3000 (1e4 A^2 / V is 45000): %.2f ms (target <= 100); straight line with jerk (whole build): "
+                "%.3f ms (checksum %g)\n", (median(with) - median(without)) * 1e3, (median(curved_jerk) - median(without)) * 1e3,
                 median(jerk) * 1e3, sink);
 }
 

@@ -190,31 +190,75 @@ void scale_kind(FastestLimits& l, bool speed, double f) {
 }
 
 
-// The largest ratios at the ends and middle of every piece of the timing: lower bounds of the
-// proven ones (the jerk's by |j| >= |j . T| = |s''' - |K|^2 s'^3|, as L = C_sss has T . L = -|K|^2).
-SampledRatios sampled_ratios(const FastestLimits& l, const Timing& timing, const ArcLength& arc_length) {
+// The candidate at a point of a phase tau into it: (s, s', s'', s''').
+std::array<double, 4> state_at(const Phase& p, double tau) {
+    return {p.s + tau * (p.v + tau * (p.a / 2 + tau * p.jerk / 6)), p.v + tau * (p.a + tau * p.jerk / 2), p.a + tau * p.jerk, p.jerk};
+}
+
+// The ratios of one state (s', s'', s''') where the path is g: v / limit, a / limit, and |j . T|
+// = |s''' - |K|^2 s'^3| (T . C_sss = -|K|^2), a lower bound of |j|.
+void sample(SampledRatios& out, const FastestLimits& l, const std::array<double, 4>& x, const PathGeometry& g) {
+    const double v = x[1], v2 = v * v, acceleration = x[2];
+    double k2 = 0;
+    for (int i = 0; i < 3; ++i) k2 += g.curvature[i] * g.curvature[i];
+    out.speed_ratio = std::max(out.speed_ratio, std::abs(v) / l.max_speed);
+    out.acceleration_ratio = std::max(out.acceleration_ratio, std::sqrt(acceleration * acceleration + k2 * v2 * v2) / l.max_acceleration);
+    for (int i = 0; i < 3; ++i) {
+        out.speed_ratio = std::max(out.speed_ratio, std::abs(g.tangent[i] * v) / l.axis_speed[i]);
+        out.acceleration_ratio = std::max(out.acceleration_ratio, std::abs(g.tangent[i] * acceleration + g.curvature[i] * v2) / l.axis_acceleration[i]);
+    }
+    out.jerk = std::max(out.jerk, std::abs(x[3] - k2 * v2 * v));
+}
+
+// The path at the base's knots (by arc length, once for every candidate).
+struct Nodes {
+    std::vector<double> s;
+    std::vector<PathGeometry> geometry;
+};
+Nodes path_nodes(const BaseSpeed& base, const ArcLength& arc_length) {
+    Nodes out;
+    double s = 0;
+    for (std::size_t j = 0; j < base.t.size(); ++j) {
+        if (j > 0) s += (base.v[j - 1] + base.v[j]) * (base.t[j] - base.t[j - 1]) / 2;
+        s = std::min(s, arc_length.length());
+        out.s.push_back(s);
+        out.geometry.push_back(path_geometry(arc_length, arc_location(arc_length, s)));
+    }
+    return out;
+}
+
+// Lower bounds of a candidate's ratios: its exact state where it passes each node (the time
+// within the phase by bisection on s, which increases), and the middles of its 8 phases of the
+// largest |s'''| (where the jerk peaks, between nodes when the width is short).
+SampledRatios sampled_ratios(const std::vector<Phase>& phases, const Nodes& nodes, const FastestLimits& l, const ArcLength& arc_length) {
     SampledRatios out;
-    TimingHint hint;
-    const auto& pieces = timing.curve().pieces;
-    for (std::size_t p = 0; p < pieces.size(); ++p) {
-        const double t0 = pieces[p].coefficients[0][0];
-        const double t1 = p + 1 < pieces.size() ? pieces[p + 1].coefficients[0][0] : timing.end();
-        for (int q = 0; q < (p + 1 == pieces.size() ? 3 : 2); ++q) {
-            const bool end = q == 2;
-            const TimingJet jet = timing.at(end ? t1 : t0 + (t1 - t0) * q / 2, hint, end);
-            const PathGeometry g = path_geometry(arc_length, arc_location(arc_length, jet.distance, end));
-            const double v = jet.speed, v2 = v * v;
-            double k2 = 0;
-            for (int i = 0; i < 3; ++i) k2 += g.curvature[i] * g.curvature[i];
-            out.speed_ratio = std::max(out.speed_ratio, std::abs(v) / l.max_speed);
-            out.acceleration_ratio = std::max(out.acceleration_ratio, std::sqrt(jet.acceleration * jet.acceleration + k2 * v2 * v2) / l.max_acceleration);
-            for (int i = 0; i < 3; ++i) {
-                out.speed_ratio = std::max(out.speed_ratio, std::abs(g.tangent[i] * v) / l.axis_speed[i]);
-                out.acceleration_ratio =
-                    std::max(out.acceleration_ratio, std::abs(g.tangent[i] * jet.acceleration + g.curvature[i] * v2) / l.axis_acceleration[i]);
-            }
-            out.jerk = std::max(out.jerk, std::abs(jet.jerk - k2 * v2 * v));
+    std::size_t k = 0;
+    for (std::size_t j = 0; j < nodes.s.size(); ++j) {
+        const double target = nodes.s[j];
+        while (k + 1 < phases.size() && phases[k + 1].s <= target) ++k;
+        const Phase& p = phases[k];
+        // Newton from the linear guess, kept within a bracket (bisection where it leaves it).
+        double lo = 0, hi = p.h, tau = std::clamp(p.v > 0 ? (target - p.s) / p.v : p.h / 2, 0.0, p.h);
+        std::array<double, 4> x = state_at(p, tau);
+        for (int q = 0; q < 60; ++q) {
+            (x[0] < target ? lo : hi) = tau;
+            double next = x[1] > 0 ? tau - (x[0] - target) / x[1] : lo + (hi - lo) / 2;
+            if (!(next > lo && next < hi)) next = lo + (hi - lo) / 2;
+            if (std::abs(next - tau) <= 1e-12 * p.h || !(hi > lo)) break;
+            tau = next;
+            x = state_at(p, tau);
         }
+        sample(out, l, x, nodes.geometry[j]);
+    }
+    std::vector<std::size_t> strongest(phases.size());
+    for (std::size_t q = 0; q < phases.size(); ++q) strongest[q] = q;
+    const std::size_t top = std::min<std::size_t>(8, phases.size());
+    std::partial_sort(strongest.begin(), strongest.begin() + static_cast<std::ptrdiff_t>(top), strongest.end(),
+                      [&](std::size_t x, std::size_t y) { return std::abs(phases[x].jerk) > std::abs(phases[y].jerk) || (std::abs(phases[x].jerk) == std::abs(phases[y].jerk) && x < y); });
+    for (std::size_t q = 0; q < top; ++q) {
+        const Phase& p = phases[strongest[q]];
+        const std::array<double, 4> x = state_at(p, p.h / 2);
+        sample(out, l, x, path_geometry(arc_length, arc_location(arc_length, std::clamp(x[0], 0.0, arc_length.length()))));
     }
     return out;
 }
@@ -235,6 +279,7 @@ double cube_root_above(double x) {
 std::vector<JerkCandidate> jerk_candidates(const TimingSpec& base, const FastestLimits& limits, const ArcLength& arc_length) {
     const BaseSpeed speed(base);
     const double length = arc_length.length(), d0 = speed.t.back() - speed.t.front();
+    const Nodes nodes = path_nodes(speed, arc_length);
     std::vector<JerkCandidate> out;
     for (int k = 0; k < kWidths; ++k) {
         const double w = d0 * std::exp2(-0.5 * k);
@@ -242,24 +287,26 @@ std::vector<JerkCandidate> jerk_candidates(const TimingSpec& base, const Fastest
         if (phases.empty()) break;
         JerkCandidate c;
         c.width = w;
-        c.timing = cubic_spline(phases, length);
-        const Timing timing = runtime(c.timing);
-        c.duration = timing.end() - timing.begin();
-        c.sampled = sampled_ratios(limits, timing, arc_length);
+        c.end = phases.back().t + phases.back().h;
+        c.sampled = sampled_ratios(phases, nodes, limits, arc_length);
         out.push_back(std::move(c));
     }
     return out;
 }
 
-void certify_candidate(JerkCandidate& c, const FastestLimits& limits, const ArcLength& arc_length) {
+TimingSpec candidate_timing(const TimingSpec& base, double width, double length) {
+    return cubic_spline(smoothed(BaseSpeed(base), width, length), length);
+}
+
+void certify_candidate(JerkCandidate& c, const TimingSpec& base, const FastestLimits& limits, const ArcLength& arc_length) {
     // Against limits just under the sampled maxima (a box above a limit refines to 1e-3 of the
     // excess), so that its bounds are tight whatever the real limits are.
-    constexpr double kUnder = 1 - 1e-6;
+    constexpr double kUnder = 1 - 1e-4;
     FastestLimits reference = limits;
     scale_kind(reference, true, c.sampled.speed_ratio * kUnder);
     scale_kind(reference, false, c.sampled.acceleration_ratio * kUnder);
     reference.max_jerk = c.sampled.jerk * kUnder;
-    const FastestCertificate proven = certify_fastest(reference, runtime(c.timing), arc_length);
+    const FastestCertificate proven = certify_fastest(reference, runtime(candidate_timing(base, c.width, arc_length.length())), arc_length);
     c.speed_ratio = proven.speed_ratio * c.sampled.speed_ratio * kUnder;
     c.acceleration_ratio = proven.acceleration_ratio * c.sampled.acceleration_ratio * kUnder;
     c.jerk = proven.jerk_ratio * reference.max_jerk;
@@ -293,7 +340,7 @@ FastestPlan solve_curved_jerk(const TimingSpec& spec, const ArcLength& arc_lengt
         const auto lambda = [&](double v, double a, double j) {
             return std::max({v, std::sqrt(a), cube_root_above(j / J)}) * (1 + margin);
         };
-        const auto scaled_end = [&](const JerkCandidate& c, double l) { return start + (c.timing.knots.back() - start) * l; };
+        const auto scaled_end = [&](const JerkCandidate& c, double l) { return start + (c.end - start) * l; };
         std::vector<std::pair<double, std::size_t>> order;
         for (std::size_t k = 0; k < family.size(); ++k) {
             const SampledRatios& r = family[k].sampled;
@@ -305,13 +352,13 @@ FastestPlan solve_curved_jerk(const TimingSpec& spec, const ArcLength& arc_lengt
         for (const auto& [bound, k] : order) {
             if (bound > shortest) break;
             JerkCandidate& c = family[k];
-            if (!c.certified) certify_candidate(c, limits, arc_length);
+            if (!c.certified) certify_candidate(c, base.timing, limits, arc_length);
             const double l = lambda(c.speed_ratio, c.acceleration_ratio, c.jerk), end = scaled_end(c, l);
             if (end < shortest || (end == shortest && k < best)) shortest = end, best = k, best_lambda = l;
         }
         if (best == family.size()) break;
         FastestPlan plan;
-        plan.timing = scaled(family[best].timing, start, best_lambda);
+        plan.timing = scaled(candidate_timing(base.timing, family[best].width, arc_length.length()), start, best_lambda);
         const Timing timing = runtime(plan.timing);
         const FastestCertificate c = certify_fastest(limits, timing, arc_length);
         if (c.speed_ratio <= 1 + kRounding && c.acceleration_ratio <= 1 + kRounding && c.jerk_ratio <= 1 + kRounding) {

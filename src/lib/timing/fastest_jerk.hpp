@@ -19,11 +19,11 @@ struct SampledRatios {
     double speed_ratio = 0, acceleration_ratio = 0, jerk = 0;
 };
 
-/// One candidate of the family: its timing, sampled ratios and (once certified) proven ones.
+/// One candidate of the family (its timing: candidate_timing()), sampled ratios and (once
+/// certified) proven ones.
 struct JerkCandidate {
     double width = 0;         ///< of the box [T]
-    TimingSpec timing;        ///< degree 3, triple knots, from start at rest to the path's end at rest
-    double duration = 0;      ///< before scaling [T]
+    double end = 0;           ///< its end time before scaling [T]
     double speed_ratio = 0;   ///< proven bound / limit, speed and axis speeds
     double acceleration_ratio = 0;
     double jerk = 0;          ///< proven bound of |j| [L/T^3]
@@ -35,8 +35,11 @@ struct JerkCandidate {
 /// knots) of the path: independent of max_jerk, so the solve's duration cannot grow with it.
 std::vector<JerkCandidate> jerk_candidates(const TimingSpec& base, const FastestLimits& limits, const ArcLength& arc_length);
 
-/// Sets the proven ratios of c (certify_fastest()).
-void certify_candidate(JerkCandidate& c, const FastestLimits& limits, const ArcLength& arc_length);
+/// The candidate of a width: degree 3, triple knots, from the base's start at rest to the path's end at rest.
+TimingSpec candidate_timing(const TimingSpec& base, double width, double length);
+
+/// Sets the proven ratios of c (certify_fastest() of its timing).
+void certify_candidate(JerkCandidate& c, const TimingSpec& base, const FastestLimits& limits, const ArcLength& arc_length);
 
 /// The solved timing of spec on a curved path with max_jerk (rest to rest; else an error at
 /// start_speed or end_speed): the no-jerk optimum by solve_fastest(), then the candidate whose

@@ -141,7 +141,9 @@ TEST_CASE("fastest jerk: the duration never grows with max_jerk, and is within 1
             INFO(yaml);
             const double d = duration(motion_from_yaml(yaml));
             CHECK(d <= previous);
-            CHECK(d >= d0);  // the no-jerk optimum is a lower bound (to the grid's resolution)
+            // The no-jerk solve is a lower bound to its grid's resolution (its own stretch, from an
+            // estimate taken 2% larger, leaves up to about 1e-4: a candidate may then be compressed).
+            CHECK(d >= d0 * (1 - 1e-3));
             previous = d;
             (f == 1 ? at_1 : f == 30 ? at_30 : f == 1000 ? at_1000 : at_1e4).push_back(d / d0);
         }

@@ -364,11 +364,11 @@ FastestPlan solve_curved_jerk(const TimingSpec& spec, const ArcLength& arc_lengt
         if (c.speed_ratio <= 1 + kRounding && c.acceleration_ratio <= 1 + kRounding && c.jerk_ratio <= 1 + kRounding) {
             plan.duration = timing.end() - timing.begin();
             plan.maxima = c.maxima;
-            plan.method = "the no-jerk optimum (" + base.method + ", " + number_text(base.duration) +
-                          " s, a lower bound of the jerk-limited one) smoothed by a box of width " + number_text(family[best].width) +
-                          " (candidate " + std::to_string(best + 1) + " of " + std::to_string(family.size()) +
-                          ") and scaled in time by " + number_text(best_lambda) + ": at most " +
-                          number_text(plan.duration / base.duration) + " times the optimum";
+            plan.method = "the no-jerk optimum (" + base.method + ", duration " + number_text(base.duration) +
+                          ", to the grid's resolution a lower bound of the jerk-limited one) smoothed by a box of width " +
+                          number_text(family[best].width) + " (candidate " + std::to_string(best + 1) + " of " +
+                          std::to_string(family.size()) + ") and scaled in time by " + number_text(best_lambda) + ": " +
+                          number_text(plan.duration / base.duration) + " times the no-jerk duration";
             return plan;
         }
     }

@@ -243,8 +243,8 @@ SampledRatios sampled_ratios(const std::vector<Phase>& phases, const Nodes& node
         for (int q = 0; q < 60; ++q) {
             (x[0] < target ? lo : hi) = tau;
             double next = x[1] > 0 ? tau - (x[0] - target) / x[1] : lo + (hi - lo) / 2;
-            if (!(next > lo && next < hi)) next = lo + (hi - lo) / 2;
             if (std::abs(next - tau) <= 1e-12 * p.h || !(hi > lo)) break;
+            if (!(next > lo && next < hi)) next = lo + (hi - lo) / 2;
             tau = next;
             x = state_at(p, tau);
         }

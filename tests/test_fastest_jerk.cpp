@@ -10,6 +10,7 @@
 #include <scriptmotion/base/number_format.hpp>
 #include <scriptmotion/timing/fastest.hpp>
 #include "timing/fastest_jerk.hpp"
+#include "timing/timing_builder.hpp"
 
 #include <doctest/doctest.h>
 
@@ -123,6 +124,12 @@ TEST_CASE("fastest jerk: random curved paths keep every limit, the whole jerk ve
         CHECK(r <= 1 + 1e-12);
         CHECK(r >= 0.99);  // some limit binds
         CHECK(m.timing().curve().pieces.size() > 100);
+        // s(t) never decreases, not even by the rounding into the stop at the end: the planned
+        // timing built as a spec giving it, without build_timing's "decreases" warning.
+        const Spec parsed = parse_spec(yaml, "test.yaml");
+        Diagnostics warnings;
+        build_timing(plan_fastest(parsed).timing, m.path_length(), false, parsed.source, warnings);
+        for (const Diagnostic& w : warnings) CHECK_MESSAGE(w.message.find("decreases") == std::string::npos, w.format());
     }
     MESSAGE("worst dense ratio - 1: " << worst - 1 << ", smallest binding ratio " << binding);
 }

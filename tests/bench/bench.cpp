@@ -385,14 +385,18 @@ void print_setup_times(int rounds) {
 // timing.fastest on the 100-point random path (about 100 spans): build_motion with the solved
 // timing minus build_motion with constant_speed, the solve and its certificate alone (targets:
 // <= 10 ms without jerk, <= 100 ms with it; and a straight line with jerk).
+// The 100-point random path with the fastest timing, without jerk or with max_jerk 3000.
+std::string fastest_spec(bool jerk) {
+    const std::string path = random_path_spec(100, 1);
+    return path.substr(0, path.find("timing:")) + "timing:\n  fastest: {max_speed: 2, max_acceleration: 3, " +
+           (jerk ? "max_jerk: 3000" : "axis_acceleration: [2, 2, 2]") + "}\n";
+}
+
 void print_fastest_times(int rounds) {
-    std::string curved = random_path_spec(100, 1);
-    curved = curved.substr(0, curved.find("timing:")) + "timing:\n  fastest: {max_speed: 2, max_acceleration: 3, axis_acceleration: [2, 2, 2]}\n";
+    const std::string curved = fastest_spec(false), jerky = fastest_spec(true);
     const std::string plain = random_path_spec(100, 1);
     const std::string line = "scriptmotion: 1\npath: {bspline: {points: [[0,0,0], [1,1.3333333333333333,0], [2,2.6666666666666665,0], [3,4,0]]}}\n"
                              "timing: {fastest: {max_speed: 2, max_acceleration: 3, max_jerk: 20}}\n";
-    std::string jerky = curved;
-    jerky.replace(jerky.find("axis_acceleration: [2, 2, 2]"), std::string("axis_acceleration: [2, 2, 2]").size(), "max_jerk: 3000");
     const Spec curved_spec = parse_spec(curved, "fastest.yaml"), plain_spec = parse_spec(plain, "plain.yaml");
     const Spec jerky_spec = parse_spec(jerky, "jerky.yaml");
     const Spec line_spec = parse_spec(line, "line.yaml");
@@ -414,6 +418,11 @@ void print_fastest_times(int rounds) {
 
 int main(int argc, char** argv) {
     // `bench --fastest [ROUNDS]`: the timing.fastest entry alone (for profiling it).
+    // `bench --fastest-spec [jerk]`: the spec it times, for `perf stat scriptmotion plan`.
+    if (argc > 1 && std::string(argv[1]) == "--fastest-spec") {
+        std::fputs(fastest_spec(argc > 2).c_str(), stdout);
+        return 0;
+    }
     if (argc > 1 && std::string(argv[1]) == "--fastest") {
         print_fastest_times(argc > 2 ? std::atoi(argv[2]) : 5);
         return 0;

@@ -1,9 +1,9 @@
 #include "timing/fastest_jerk.hpp"
 #include "timing/fastest_certificate.hpp"
 #include "timing/fastest_timing.hpp"
+#include "timing/timing_builder.hpp"
 
 #include <scriptmotion/base/number_format.hpp>
-#include <scriptmotion/curve/bspline.hpp>
 
 #include <algorithm>
 #include <array>
@@ -99,6 +99,29 @@ void correct_end(std::vector<Phase>& phases, double length, const std::array<dou
     }
 }
 
+// Into the stop at the end (s - L a triple root of the last piece), the rounding of its power
+// basis can make ds/dt a few ulps below 0 just before the end: its second inner point (and the
+// first, to keep them in order) is lowered by ulps, up to 64, until build_timing() no longer
+// warns that s decreases on it (a piece between triple knots depends on its own points alone;
+// its power basis on the times too, so this is done on the scaled timing).
+void settle_stop(TimingSpec& timing) {
+    const std::size_t n = timing.points.size();
+    TimingSpec last = timing;
+    last.points.assign(timing.points.end() - 4, timing.points.end());
+    last.knots.assign(timing.knots.end() - 8, timing.knots.end());
+    const double second = last.points[2][1];
+    for (int q = 0; q <= 64; ++q) {
+        last.points[2][1] = second;
+        for (int k = 0; k < q; ++k) last.points[2][1] = std::nextafter(last.points[2][1], -INFINITY);
+        last.points[1][1] = std::min(last.points[1][1], last.points[2][1]);
+        Diagnostics warnings;
+        build_timing(last, last.points[3][1], false, SourceMap{}, warnings);
+        if (warnings.empty()) break;
+    }
+    timing.points[n - 3] = last.points[1];
+    timing.points[n - 2] = last.points[2];
+}
+
 // The phases as a cubic B-spline in v = t with triple knots (each phase's Bezier points from
 // its start state; the last ends at the path's end; every s within its phase, in order).
 TimingSpec cubic_spline(const std::vector<Phase>& phases, double length) {
@@ -162,13 +185,11 @@ std::vector<Phase> smoothed(const BaseSpeed& base, double w, double length) {
     return phases;
 }
 
-// The runtime Timing of a bspline timing, as build_timing() makes it (without its checks).
-Timing runtime(const TimingSpec& timing) {
-    BSpline<2> spline;
-    spline.degree = timing.degree;
-    spline.knots = timing.knots;
-    spline.points.assign(timing.points.begin(), timing.points.end());
-    return Timing(to_piecewise(spline), 1, true);
+// The runtime Timing of a candidate, as build_motion() makes it (its warnings are build_motion's
+// to give, on the result).
+Timing runtime(const TimingSpec& timing, const ArcLength& arc_length, const SourceMap& source) {
+    Diagnostics warnings;
+    return build_timing(timing, arc_length.length(), false, source, warnings);
 }
 
 // t moved to start + lambda (t - start) in every knot and point.
@@ -298,7 +319,8 @@ TimingSpec candidate_timing(const TimingSpec& base, double width, double length)
     return cubic_spline(smoothed(BaseSpeed(base), width, length), length);
 }
 
-void certify_candidate(JerkCandidate& c, const TimingSpec& base, const FastestLimits& limits, const ArcLength& arc_length) {
+void certify_candidate(JerkCandidate& c, const TimingSpec& base, const FastestLimits& limits, const ArcLength& arc_length,
+                       const SourceMap& source) {
     // Against limits just under the sampled maxima (a box above a limit refines to 1e-3 of the
     // excess), so that its bounds are tight whatever the real limits are.
     constexpr double kUnder = 1 - 1e-4;
@@ -306,7 +328,7 @@ void certify_candidate(JerkCandidate& c, const TimingSpec& base, const FastestLi
     scale_kind(reference, true, c.sampled.speed_ratio * kUnder);
     scale_kind(reference, false, c.sampled.acceleration_ratio * kUnder);
     reference.max_jerk = c.sampled.jerk * kUnder;
-    const FastestCertificate proven = certify_fastest(reference, runtime(candidate_timing(base, c.width, arc_length.length())), arc_length);
+    const FastestCertificate proven = certify_fastest(reference, runtime(candidate_timing(base, c.width, arc_length.length()), arc_length, source), arc_length);
     c.speed_ratio = proven.speed_ratio * c.sampled.speed_ratio * kUnder;
     c.acceleration_ratio = proven.acceleration_ratio * c.sampled.acceleration_ratio * kUnder;
     c.jerk = proven.jerk_ratio * reference.max_jerk;
@@ -352,14 +374,15 @@ FastestPlan solve_curved_jerk(const TimingSpec& spec, const ArcLength& arc_lengt
         for (const auto& [bound, k] : order) {
             if (bound > shortest) break;
             JerkCandidate& c = family[k];
-            if (!c.certified) certify_candidate(c, base.timing, limits, arc_length);
+            if (!c.certified) certify_candidate(c, base.timing, limits, arc_length, source);
             const double l = lambda(c.speed_ratio, c.acceleration_ratio, c.jerk), end = scaled_end(c, l);
             if (end < shortest || (end == shortest && k < best)) shortest = end, best = k, best_lambda = l;
         }
         if (best == family.size()) break;
         FastestPlan plan;
         plan.timing = scaled(candidate_timing(base.timing, family[best].width, arc_length.length()), start, best_lambda);
-        const Timing timing = runtime(plan.timing);
+        settle_stop(plan.timing);
+        const Timing timing = runtime(plan.timing, arc_length, source);
         const FastestCertificate c = certify_fastest(limits, timing, arc_length);
         if (c.speed_ratio <= 1 + kRounding && c.acceleration_ratio <= 1 + kRounding && c.jerk_ratio <= 1 + kRounding) {
             plan.duration = timing.end() - timing.begin();

@@ -194,7 +194,7 @@ TEST_CASE("fastest jerk: on straight lines the family is never faster than the e
     std::mt19937_64 rng(2527);
     std::uniform_real_distribution<double> unit(0, 1);
     std::vector<std::pair<double, double>> excess;  // (J V / A^2, duration / optimum)
-    for (int k = 0; k < 12; ++k) {
+    for (int k = 0; k < 32; ++k) {
         const double L = std::pow(10.0, -1 + 2 * unit(rng)), V = 1, A = 2, f = std::pow(10.0, 4 * unit(rng)), J = f * A * A / V;
         const std::string yaml = "scriptmotion: 1\npath: {bspline: {points: [[0,0,0], " + triple(L / 3 * 0.6, L / 3 * 0.8, 0) + ", " +
                                  triple(2 * L / 3 * 0.6, 2 * L / 3 * 0.8, 0) + ", " + triple(L * 0.6, L * 0.8, 0) + "]}}\n" +
@@ -209,8 +209,17 @@ TEST_CASE("fastest jerk: on straight lines the family is never faster than the e
         excess.push_back({f, plan.duration / duration(m)});
         CHECK(plan.duration <= duration(m) * 1.3);
     }
-    std::sort(excess.begin(), excess.end());
+    // The worst and median excess per decade of J V / A^2.
     std::string table;
-    for (const auto& [f, r] : excess) table += " (" + four_digits(f) + ", " + four_digits(r) + ")";
-    MESSAGE("(J V / A^2, duration / exact optimum):" << table);
+    for (double decade = 1; decade < 1e4; decade *= 10) {
+        std::vector<double> r;
+        for (const auto& [f, ratio] : excess) {
+            if (f >= decade && f < 10 * decade) r.push_back(ratio);
+        }
+        if (r.empty()) continue;
+        std::sort(r.begin(), r.end());
+        table += " [" + four_digits(decade) + ", " + four_digits(10 * decade) + "): median " + four_digits(r[r.size() / 2]) +
+                 ", worst " + four_digits(r.back()) + " (" + std::to_string(r.size()) + " lines);";
+    }
+    MESSAGE("duration / exact optimum by J V / A^2:" << table);
 }

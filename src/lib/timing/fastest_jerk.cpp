@@ -185,13 +185,6 @@ std::vector<Phase> smoothed(const BaseSpeed& base, double w, double length) {
     return phases;
 }
 
-// The runtime Timing of a candidate, as build_motion() makes it (its warnings are build_motion's
-// to give, on the result).
-Timing runtime(const TimingSpec& timing, const ArcLength& arc_length, const SourceMap& source) {
-    Diagnostics warnings;
-    return build_timing(timing, arc_length.length(), false, source, warnings);
-}
-
 // t moved to start + lambda (t - start) in every knot and point.
 TimingSpec scaled(TimingSpec timing, double start, double lambda) {
     for (auto& p : timing.points) p[0] = start + (p[0] - start) * lambda;
@@ -319,8 +312,7 @@ TimingSpec candidate_timing(const TimingSpec& base, double width, double length)
     return cubic_spline(smoothed(BaseSpeed(base), width, length), length);
 }
 
-void certify_candidate(JerkCandidate& c, const TimingSpec& base, const FastestLimits& limits, const ArcLength& arc_length,
-                       const SourceMap& source) {
+void certify_candidate(JerkCandidate& c, const TimingSpec& base, const FastestLimits& limits, const ArcLength& arc_length) {
     // Against limits just under the sampled maxima (a box above a limit refines to 1e-3 of the
     // excess), so that its bounds are tight whatever the real limits are.
     constexpr double kUnder = 1 - 1e-4;
@@ -328,7 +320,7 @@ void certify_candidate(JerkCandidate& c, const TimingSpec& base, const FastestLi
     scale_kind(reference, true, c.sampled.speed_ratio * kUnder);
     scale_kind(reference, false, c.sampled.acceleration_ratio * kUnder);
     reference.max_jerk = c.sampled.jerk * kUnder;
-    const FastestCertificate proven = certify_fastest(reference, runtime(candidate_timing(base, c.width, arc_length.length()), arc_length, source), arc_length);
+    const FastestCertificate proven = certify_fastest(reference, runtime_timing(candidate_timing(base, c.width, arc_length.length())), arc_length);
     c.speed_ratio = proven.speed_ratio * c.sampled.speed_ratio * kUnder;
     c.acceleration_ratio = proven.acceleration_ratio * c.sampled.acceleration_ratio * kUnder;
     c.jerk = proven.jerk_ratio * reference.max_jerk;
@@ -374,7 +366,7 @@ FastestPlan solve_curved_jerk(const TimingSpec& spec, const ArcLength& arc_lengt
         for (const auto& [bound, k] : order) {
             if (bound > shortest) break;
             JerkCandidate& c = family[k];
-            if (!c.certified) certify_candidate(c, base.timing, limits, arc_length, source);
+            if (!c.certified) certify_candidate(c, base.timing, limits, arc_length);
             const double l = lambda(c.speed_ratio, c.acceleration_ratio, c.jerk), end = scaled_end(c, l);
             if (end < shortest || (end == shortest && k < best)) shortest = end, best = k, best_lambda = l;
         }
@@ -382,7 +374,7 @@ FastestPlan solve_curved_jerk(const TimingSpec& spec, const ArcLength& arc_lengt
         FastestPlan plan;
         plan.timing = scaled(candidate_timing(base.timing, family[best].width, arc_length.length()), start, best_lambda);
         settle_stop(plan.timing);
-        const Timing timing = runtime(plan.timing, arc_length, source);
+        const Timing timing = runtime_timing(plan.timing);
         const FastestCertificate c = certify_fastest(limits, timing, arc_length);
         if (c.speed_ratio <= 1 + kRounding && c.acceleration_ratio <= 1 + kRounding && c.jerk_ratio <= 1 + kRounding) {
             plan.duration = timing.end() - timing.begin();

@@ -39,8 +39,7 @@ std::vector<JerkCandidate> jerk_candidates(const TimingSpec& base, const Fastest
 TimingSpec candidate_timing(const TimingSpec& base, double width, double length);
 
 /// Sets the proven ratios of c (certify_fastest() of its timing).
-void certify_candidate(JerkCandidate& c, const TimingSpec& base, const FastestLimits& limits, const ArcLength& arc_length,
-                       const SourceMap& source);
+void certify_candidate(JerkCandidate& c, const TimingSpec& base, const FastestLimits& limits, const ArcLength& arc_length);
 
 /// The solved timing of spec on a curved path with max_jerk (rest to rest; else an error at
 /// start_speed or end_speed): the no-jerk optimum by solve_fastest(), then the candidate whose

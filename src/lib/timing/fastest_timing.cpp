@@ -272,16 +272,18 @@ void settle_monotone(TimingSpec& timing) {
     }
 }
 
-// The runtime Timing of a solved bspline timing, as build_timing() makes it (to_piecewise of
-// the spline: one cycle, so `returns` is moot) without its checks, which build_motion() runs
-// once on the result.
-Timing built(const TimingSpec& timing) {
+}  // namespace
+
+// (to_piecewise of the spline: one cycle, so `returns` is moot.)
+Timing runtime_timing(const TimingSpec& timing) {
     BSpline<2> spline;
     spline.degree = timing.degree;
     spline.knots = timing.knots;
     spline.points.assign(timing.points.begin(), timing.points.end());
     return Timing(to_piecewise(spline), 1, true);
 }
+
+namespace {
 
 // Every t of a bspline timing moved to start + lambda (t - start).
 void stretch(TimingSpec& timing, double start, double lambda) {
@@ -395,7 +397,7 @@ FastestPlan solve_fastest(const TimingSpec& spec, const ArcLength& arc_length, b
         if (rest_to_rest && limits.max_jerk == INFINITY && attempt == 0) {
             // The grid's excess between its nodes, estimated and stretched away before the
             // certificate (whose one pass is the cost), which then proves or corrects it.
-            const FastestCertificate e = estimate_fastest(given, built(plan.timing), arc_length);
+            const FastestCertificate e = estimate_fastest(given, runtime_timing(plan.timing), arc_length);
             // (Its excess taken 2% larger: the samples miss a little of the peaks, and a second
             // certificate pass costs more than the 1e-5 or so of the duration this gives away.)
             const auto larger = [](double r) { return 1 + 1.02 * std::max(0.0, r - 1); };
@@ -403,7 +405,7 @@ FastestPlan solve_fastest(const TimingSpec& spec, const ArcLength& arc_length, b
             if (lambda > 1) stretch(plan.timing, start, lambda * (1 + margin));
         }
         settle_monotone(plan.timing);
-        const Timing timing = built(plan.timing);
+        const Timing timing = runtime_timing(plan.timing);
         const FastestCertificate c =
             certify_fastest(given, timing, arc_length, timing.curve().pieces.size() == n && limits.max_jerk == INFINITY
                                                            ? std::span<const PathLocation>(nodes)  // one piece per interval

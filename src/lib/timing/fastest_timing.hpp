@@ -7,6 +7,7 @@
 #include <scriptmotion/curve/arclength.hpp>
 #include <scriptmotion/spec/spec.hpp>
 #include <scriptmotion/timing/fastest.hpp>
+#include <scriptmotion/timing/timing.hpp>
 
 namespace scriptmotion {
 
@@ -14,5 +15,9 @@ namespace scriptmotion {
 /// Throws SpecError through source.fail() for a bad or infeasible request.
 FastestPlan solve_fastest(const TimingSpec& spec, const ArcLength& arc_length, bool closed_path,
                           const RotationSpec& rotation, const SourceMap& source);
+
+/// The runtime Timing of a solved bspline timing, as build_timing() makes it, without its checks
+/// (which build_motion() runs once on the result).
+Timing runtime_timing(const TimingSpec& timing);
 
 }  // namespace scriptmotion

@@ -211,7 +211,7 @@ std::array<double, 4> state_at(const Phase& p, double tau) {
 
 // The ratios of one state (s', s'', s''') where the path is g: v / limit, a / limit, and |j . T|
 // = |s''' - |K|^2 s'^3| (T . C_sss = -|K|^2), a lower bound of |j|.
-void sample(SampledRatios& out, const FastestLimits& l, const std::array<double, 4>& x, const PathGeometry& g) {
+void sample(SampledRatios& out, const FastestLimits& l, const std::array<double, 4>& x, const PathGeometry& g, bool jerk) {
     const double v = x[1], v2 = v * v, acceleration = x[2];
     double k2 = 0;
     for (int i = 0; i < 3; ++i) k2 += g.curvature[i] * g.curvature[i];
@@ -221,7 +221,7 @@ void sample(SampledRatios& out, const FastestLimits& l, const std::array<double,
         out.speed_ratio = std::max(out.speed_ratio, std::abs(g.tangent[i] * v) / l.axis_speed[i]);
         out.acceleration_ratio = std::max(out.acceleration_ratio, std::abs(g.tangent[i] * acceleration + g.curvature[i] * v2) / l.axis_acceleration[i]);
     }
-    out.jerk = std::max(out.jerk, std::abs(x[3] - k2 * v2 * v));
+    if (jerk) out.jerk = std::max(out.jerk, std::abs(x[3] - k2 * v2 * v));
 }
 
 // The path at the base's knots (by arc length, once for every candidate).
@@ -241,10 +241,12 @@ Nodes path_nodes(const BaseSpeed& base, const ArcLength& arc_length) {
     return out;
 }
 
-// Lower bounds of a candidate's ratios: its exact state where it passes each node (the time
-// within the phase by bisection on s, which increases), and the middles of its 8 phases of the
-// largest |s'''| (where the jerk peaks, between nodes when the width is short).
-SampledRatios sampled_ratios(const std::vector<Phase>& phases, const Nodes& nodes, const FastestLimits& l, const ArcLength& arc_length) {
+// Lower bounds of a candidate's ratios: of speed and acceleration from its exact state where it
+// passes each node (the time within the phase by Newton on s, which increases), of the jerk at
+// the middles of the built pieces of its 8 phases of the largest |s'''| (where the jerk peaks,
+// between nodes when the width is short).
+SampledRatios sampled_ratios(const std::vector<Phase>& phases, const TimingSpec& timing, const Nodes& nodes, const FastestLimits& l,
+                             const ArcLength& arc_length) {
     SampledRatios out;
     std::size_t k = 0;
     for (std::size_t j = 0; j < nodes.s.size(); ++j) {
@@ -262,7 +264,7 @@ SampledRatios sampled_ratios(const std::vector<Phase>& phases, const Nodes& node
             tau = next;
             x = state_at(p, tau);
         }
-        sample(out, l, x, nodes.geometry[j]);
+        sample(out, l, x, nodes.geometry[j], false);
     }
     std::vector<std::size_t> strongest(phases.size());
     for (std::size_t q = 0; q < phases.size(); ++q) strongest[q] = q;
@@ -270,9 +272,20 @@ SampledRatios sampled_ratios(const std::vector<Phase>& phases, const Nodes& node
     std::partial_sort(strongest.begin(), strongest.begin() + static_cast<std::ptrdiff_t>(top), strongest.end(),
                       [&](std::size_t x, std::size_t y) { return std::abs(phases[x].jerk) > std::abs(phases[y].jerk) || (std::abs(phases[x].jerk) == std::abs(phases[y].jerk) && x < y); });
     for (std::size_t q = 0; q < top; ++q) {
-        const Phase& p = phases[strongest[q]];
-        const std::array<double, 4> x = state_at(p, p.h / 2);
-        sample(out, l, x, path_geometry(arc_length, arc_location(arc_length, std::clamp(x[0], 0.0, arc_length.length()))));
+        // The jerk of the built piece, not of the phase: the rounding of its control points is
+        // up to 1e-4 of it (kNoise), far more than the other samples' rounding.
+        const std::size_t which = strongest[q];
+        TimingSpec piece;
+        piece.form = TimingSpec::Form::bspline;
+        piece.degree = 3;
+        piece.points.assign(timing.points.begin() + static_cast<std::ptrdiff_t>(3 * which), timing.points.begin() + static_cast<std::ptrdiff_t>(3 * which + 4));
+        piece.knots.assign(4, piece.points.front()[0]);
+        piece.knots.insert(piece.knots.end(), 4, piece.points.back()[0]);
+        const Timing built = runtime_timing(piece);
+        TimingHint hint;
+        const TimingJet jet = built.at((built.begin() + built.end()) / 2, hint, false);
+        sample(out, l, {jet.distance, jet.speed, jet.acceleration, jet.jerk},
+               path_geometry(arc_length, arc_location(arc_length, std::clamp(jet.distance, 0.0, arc_length.length()))), true);
     }
     return out;
 }
@@ -302,7 +315,7 @@ std::vector<JerkCandidate> jerk_candidates(const TimingSpec& base, const Fastest
         JerkCandidate c;
         c.width = w;
         c.end = phases.back().t + phases.back().h;
-        c.sampled = sampled_ratios(phases, nodes, limits, arc_length);
+        c.sampled = sampled_ratios(phases, cubic_spline(phases, length), nodes, limits, arc_length);
         out.push_back(std::move(c));
     }
     return out;

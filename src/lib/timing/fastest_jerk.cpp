@@ -122,8 +122,19 @@ void settle_stop(TimingSpec& timing) {
     timing.points[n - 2] = last.points[2];
 }
 
-// The phases as a cubic B-spline in v = t with triple knots (each phase's Bezier points from
-// its start state; the last ends at the path's end; every s within its phase, in order).
+// The Bezier points (t, s) of phase k as cubic_spline() gives them: from its start state; the
+// last ends at the path's end; every s within its phase, in order.
+std::array<std::array<double, 2>, 4> bezier(const std::vector<Phase>& phases, std::size_t k, double length) {
+    const Phase& p = phases[k];
+    const bool last = k + 1 == phases.size();
+    const double t1 = last ? p.t + p.h : phases[k + 1].t, h = p.h;
+    const double s0 = k == 0 ? 0 : std::clamp(p.s, phases[k - 1].s, length);
+    const double s1 = last ? length : std::clamp(phases[k + 1].s, p.s, length);
+    const double inner = std::clamp(p.s + p.v * h / 3, p.s, s1);
+    return {{{p.t, s0}, {p.t + h / 3, inner}, {t1 - h / 3, std::clamp(p.s + 2 * p.v * h / 3 + p.a * h * h / 6, inner, s1)}, {t1, s1}}};
+}
+
+// The phases as a cubic B-spline in v = t with triple knots (bezier() of each).
 TimingSpec cubic_spline(const std::vector<Phase>& phases, double length) {
     TimingSpec out;
     out.form = TimingSpec::Form::bspline;
@@ -131,15 +142,9 @@ TimingSpec cubic_spline(const std::vector<Phase>& phases, double length) {
     out.knots.assign(4, phases.front().t);
     out.points.push_back({phases.front().t, 0});
     for (std::size_t k = 0; k < phases.size(); ++k) {
-        const Phase& p = phases[k];
-        const bool last = k + 1 == phases.size();
-        const double t1 = last ? p.t + p.h : phases[k + 1].t, h = p.h;
-        const double s1 = last ? length : std::clamp(phases[k + 1].s, p.s, length);
-        const double inner = std::clamp(p.s + p.v * h / 3, p.s, s1);
-        out.points.push_back({p.t + h / 3, inner});
-        out.points.push_back({t1 - h / 3, std::clamp(p.s + 2 * p.v * h / 3 + p.a * h * h / 6, inner, s1)});
-        out.points.push_back({t1, s1});
-        out.knots.insert(out.knots.end(), last ? 4 : 3, t1);
+        const auto b = bezier(phases, k, length);
+        out.points.insert(out.points.end(), b.begin() + 1, b.end());
+        out.knots.insert(out.knots.end(), k + 1 == phases.size() ? 4 : 3, b[3][0]);
     }
     return out;
 }
@@ -245,8 +250,7 @@ Nodes path_nodes(const BaseSpeed& base, const ArcLength& arc_length) {
 // passes each node (the time within the phase by Newton on s, which increases), of the jerk at
 // the middles of the built pieces of its 8 phases of the largest |s'''| (where the jerk peaks,
 // between nodes when the width is short).
-SampledRatios sampled_ratios(const std::vector<Phase>& phases, const TimingSpec& timing, const Nodes& nodes, const FastestLimits& l,
-                             const ArcLength& arc_length) {
+SampledRatios sampled_ratios(const std::vector<Phase>& phases, const Nodes& nodes, const FastestLimits& l, const ArcLength& arc_length) {
     SampledRatios out;
     std::size_t k = 0;
     for (std::size_t j = 0; j < nodes.s.size(); ++j) {
@@ -278,7 +282,8 @@ SampledRatios sampled_ratios(const std::vector<Phase>& phases, const TimingSpec&
         TimingSpec piece;
         piece.form = TimingSpec::Form::bspline;
         piece.degree = 3;
-        piece.points.assign(timing.points.begin() + static_cast<std::ptrdiff_t>(3 * which), timing.points.begin() + static_cast<std::ptrdiff_t>(3 * which + 4));
+        const auto b = bezier(phases, which, arc_length.length());
+        piece.points.assign(b.begin(), b.end());
         piece.knots.assign(4, piece.points.front()[0]);
         piece.knots.insert(piece.knots.end(), 4, piece.points.back()[0]);
         const Timing built = runtime_timing(piece);
@@ -315,7 +320,7 @@ std::vector<JerkCandidate> jerk_candidates(const TimingSpec& base, const Fastest
         JerkCandidate c;
         c.width = w;
         c.end = phases.back().t + phases.back().h;
-        c.sampled = sampled_ratios(phases, cubic_spline(phases, length), nodes, limits, arc_length);
+        c.sampled = sampled_ratios(phases, nodes, limits, arc_length);
         out.push_back(std::move(c));
     }
     return out;

@@ -10,6 +10,7 @@
 #include <scriptmotion/base/number_format.hpp>
 #include <scriptmotion/timing/fastest.hpp>
 #include "timing/fastest_jerk.hpp"
+#include "timing/fastest_jerk_certificate.hpp"
 #include "timing/timing_builder.hpp"
 
 #include <doctest/doctest.h>
@@ -66,11 +67,42 @@ std::string four_digits(double v) {
     return text;
 }
 
-// The largest ratio to its limit of |v|, |a|, a_i and |j| over 11 points of every piece of the
-// timing: v and a from the motion's own states, j = T s''' + 3 K s' s'' + C_sss s'^3 from the
-// path piece's C', C'', C''' at the state's u (by the closed forms of tests/math/).
-double dense_ratio(const Motion& m, const Limits& l) {
+// The path piece holding the global parameter u, and u within it.
+std::pair<std::size_t, double> path_piece(const Motion& m, double u) {
     const auto& path = m.arc_length().path().pieces;
+    std::size_t k = 0;
+    while (k + 1 < path.size() && path[k].end < u) ++k;
+    return {k, (u - path[k].begin) / (path[k].end - path[k].begin)};
+}
+
+// j = T s''' + 3 K s' s'' + C_sss s'^3 at t, from the path piece's C', C'', C''' at the
+// state's u by the closed forms of tests/math/ (sigma = |C'|, K = (C'' - T sigma') / sigma^2,
+// C_sss = (C''' - T sigma'') / sigma^3 - 3 K sigma' / sigma^2).
+std::array<double, 3> closed_form_jerk(const Motion& m, double t, TimingHint& hint, bool at_end) {
+    const auto& path = m.arc_length().path().pieces;
+    const State s = m.at(t);
+    const TimingJet jet = m.timing().at(t, hint, at_end);
+    const auto [k, x] = path_piece(m, s.path_parameter);
+    const double span = path[k].end - path[k].begin;
+    const auto c = path[k].jet(x);
+    double d1[3], d2[3], d3[3], n2 = 0, d12 = 0, d22 = 0, d13 = 0;
+    for (int i = 0; i < 3; ++i) {
+        d1[i] = c.d1[i] / span, d2[i] = c.d2[i] / (span * span), d3[i] = c.d3[i] / (span * span * span);
+        n2 += d1[i] * d1[i], d12 += d1[i] * d2[i], d22 += d2[i] * d2[i], d13 += d1[i] * d3[i];
+    }
+    const double sigma = std::sqrt(n2), ds = d12 / sigma, dds = (d22 + d13 - ds * ds) / sigma;
+    std::array<double, 3> out{};
+    for (int i = 0; i < 3; ++i) {
+        const double T = d1[i] / sigma, K = (d2[i] - T * ds) / n2;
+        const double L = (d3[i] - T * dds) / (n2 * sigma) - 3 * K * ds / n2;
+        out[static_cast<std::size_t>(i)] = T * jet.jerk + 3 * K * jet.speed * jet.acceleration + L * jet.speed * jet.speed * jet.speed;
+    }
+    return out;
+}
+
+// The largest ratio to its limit of |v|, |a|, a_i and |j| over 11 points of every piece of the
+// timing: v and a from the motion's own states, j by closed_form_jerk().
+double dense_ratio(const Motion& m, const Limits& l) {
     TimingHint hint;
     double worst = 0;
     for (const auto& piece : m.timing().curve().pieces) {
@@ -78,27 +110,10 @@ double dense_ratio(const Motion& m, const Limits& l) {
         for (int q = 0; q <= 10; ++q) {
             const double t = t0 + (t1 - t0) * q / 10;
             const State s = m.at(t);
-            const TimingJet jet = m.timing().at(t, hint, q == 10);
-            const double u = s.path_parameter;
-            std::size_t k = 0;
-            while (k + 1 < path.size() && path[k].end < u) ++k;
-            const double span = path[k].end - path[k].begin, x = (u - path[k].begin) / span;
-            const auto c = path[k].jet(x);
-            double d1[3], d2[3], d3[3], n2 = 0, d12 = 0, d22 = 0, d13 = 0;
-            for (int i = 0; i < 3; ++i) {
-                d1[i] = c.d1[i] / span, d2[i] = c.d2[i] / (span * span), d3[i] = c.d3[i] / (span * span * span);
-                n2 += d1[i] * d1[i], d12 += d1[i] * d2[i], d22 += d2[i] * d2[i], d13 += d1[i] * d3[i];
-            }
-            const double sigma = std::sqrt(n2), ds = d12 / sigma, dds = (d22 + d13 - ds * ds) / sigma;
-            double j2 = 0;
-            for (int i = 0; i < 3; ++i) {
-                const double T = d1[i] / sigma, K = (d2[i] - T * ds) / n2;
-                const double L = (d3[i] - T * dds) / (n2 * sigma) - 3 * K * ds / n2;
-                const double j = T * jet.jerk + 3 * K * jet.speed * jet.acceleration + L * jet.speed * jet.speed * jet.speed;
-                j2 += j * j;
-            }
+            const auto j = closed_form_jerk(m, t, hint, q == 10);
             const double a[3] = {s.acceleration.x, s.acceleration.y, s.acceleration.z};
-            worst = std::max({worst, norm(s.velocity) / l.speed, norm(s.acceleration) / l.acceleration, std::sqrt(j2) / l.jerk});
+            worst = std::max({worst, norm(s.velocity) / l.speed, norm(s.acceleration) / l.acceleration,
+                              std::sqrt(j[0] * j[0] + j[1] * j[1] + j[2] * j[2]) / l.jerk});
             for (int i = 0; i < 3; ++i) worst = std::max(worst, std::abs(a[i]) / l.axis_acceleration[i]);
         }
     }
@@ -222,4 +237,46 @@ TEST_CASE("fastest jerk: on straight lines the family is never faster than the e
                  ", worst " + four_digits(r.back()) + " (" + std::to_string(r.size()) + " lines);";
     }
     MESSAGE("duration / exact optimum by J V / A^2:" << table);
+}
+
+TEST_CASE("fastest jerk: the Taylor series enclose v, a, j and the snap of the built motion") {
+    // At points (x and u point intervals, u widened by 1e-14): v and a against the motion's
+    // states, j against closed_form_jerk(), the snap against its central difference.
+    const Motion m = motion_from_yaml("scriptmotion: 1\npath:\n  bspline:\n    points: [[0,0,0], [1,2,0], [3,3,1], [4,1,2], [5,0,0]]\n"
+                                      "timing:\n  fastest: {max_speed: 1.5, max_acceleration: 2, max_jerk: 40}\n");
+    const auto& pieces = m.timing().curve().pieces;
+    std::mt19937_64 rng(7);
+    std::uniform_real_distribution<double> unit(0.05, 0.95);
+    int checked = 0;
+    double largest = 0, worst = 0;
+    for (int n = 0; n < 200; ++n) {
+        const auto& piece = pieces[rng() % pieces.size()];
+        const double x = unit(rng), t = piece.jet(x).value[0];
+        const State s = m.at(t);
+        const auto [k, u] = path_piece(m, s.path_parameter);
+        const auto d = motion_derivatives(piece, Interval::point(x), m.arc_length().path().pieces[k], {u - 1e-14, u + 1e-14}, std::nullopt);
+        TimingHint hint;
+        const auto j = closed_form_jerk(m, t, hint, false);
+        const double h = (piece.jet(1).value[0] - piece.jet(0).value[0]) * 1e-3;
+        const auto before = closed_form_jerk(m, t - h, hint, false), after = closed_form_jerk(m, t + h, hint, false);
+        const double v[3] = {s.velocity.x, s.velocity.y, s.velocity.z}, a[3] = {s.acceleration.x, s.acceleration.y, s.acceleration.z};
+        const double jn = std::sqrt(j[0] * j[0] + j[1] * j[1] + j[2] * j[2]);
+        for (std::size_t i = 0; i < 3; ++i) {
+            const auto near = [](const Interval& e, double value, double scale, double tolerance) {
+                return e.lo - tolerance * scale <= value && value <= e.hi + tolerance * scale && e.hi - e.lo <= tolerance * scale;
+            };
+            CHECK(near(d[0][i], v[i], norm(s.velocity), 1e-9));
+            CHECK(near(d[1][i], a[i], norm(s.acceleration) + 1, 1e-9));
+            CHECK(near(d[2][i], j[i], jn + 1, 1e-8));
+            // The snap: the difference quotient is off by O(h^2) (and the jerk's rounding / h).
+            const double snap = (after[i] - before[i]) / (2 * h);
+            const double scale = 1 + std::max({std::abs(after[0] - before[0]), std::abs(after[1] - before[1]), std::abs(after[2] - before[2])}) / (2 * h);
+            CHECK(std::abs((d[3][i].lo + d[3][i].hi) / 2 - snap) <= 1e-5 * scale);
+            CHECK(d[3][i].hi - d[3][i].lo <= 1e-6 * scale);
+            largest = std::max(largest, std::abs(snap)), worst = std::max(worst, std::abs((d[3][i].lo + d[3][i].hi) / 2 - snap) / scale);
+        }
+        ++checked;
+    }
+    CHECK(checked == 200);
+    MESSAGE("largest snap " << largest << ", worst difference from the difference quotient / (1 + largest component) " << worst);
 }

@@ -178,11 +178,20 @@ std::vector<Phase> smoothed(const BaseSpeed& base, double w, double length) {
         const double here = base.at(corners[q], now);
         a[q] = (here - base.at(corners[q] - w, before)) / w;
     }
-    std::vector<Phase> phases(corners.size() - 1);
-    for (std::size_t q = 0; q + 1 < corners.size(); ++q) {
-        phases[q].t = corners[q];
-        phases[q].h = corners[q + 1] - corners[q];
-        phases[q].jerk = (a[q + 1] - a[q]) / phases[q].h;
+    // Corners where s'' does not bend (to 1e-9 of the jerk scale: a cruise, a stretch of one
+    // s'') are dropped too: fewer pieces, the same motion.
+    const double bend = 1e-9 * (hi - lo) / w;
+    std::vector<double> kept{corners[0]}, kept_a{a[0]};
+    for (std::size_t q = 1; q + 1 < corners.size(); ++q) {
+        const double left = (a[q] - kept_a.back()) / (corners[q] - kept.back()), right = (a[q + 1] - a[q]) / (corners[q + 1] - corners[q]);
+        if (std::abs(left - right) > bend) kept.push_back(corners[q]), kept_a.push_back(a[q]);
+    }
+    kept.push_back(corners.back()), kept_a.push_back(a.back());
+    std::vector<Phase> phases(kept.size() - 1);
+    for (std::size_t q = 0; q + 1 < kept.size(); ++q) {
+        phases[q].t = kept[q];
+        phases[q].h = kept[q + 1] - kept[q];
+        phases[q].jerk = (kept_a[q + 1] - kept_a[q]) / phases[q].h;
     }
     // (Two rounds: the second removes what the rounding of the first left.)
     for (int round = 0; round < 2; ++round) correct_end(phases, length, integrate(phases));

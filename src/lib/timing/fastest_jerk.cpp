@@ -370,8 +370,11 @@ FastestPlan solve_curved_jerk(const TimingSpec& spec, const ArcLength& arc_lengt
     const FastestPlan base = solve_fastest(without, arc_length, closed_path, rotation, source);
     const double start = spec.fastest.start, J = limits.max_jerk;
     // The margin over the certified ratios covers the rounding of the scaled times (a phase's
-    // duration, rounded at the scale of the whole motion's).
-    double margin = 1e-9;
+    // duration, rounded at the scale of the whole motion's) and what the final certificate, which
+    // must prove each bound within 1e-12 of its limit, cannot tighten within its box budget (up to
+    // 1e-5 of the jerk on a few of 260 random solves at 1e-9): a retry (a larger margin for that J
+    // alone) would break the monotony in J.
+    double margin = 1e-5;
     std::vector<JerkCandidate> family = jerk_candidates(base.timing, limits, arc_length);
     for (int attempt = 0; attempt < 8; ++attempt, margin *= 4) {
         // The scaled duration of a candidate: lambda = max(speed ratio, sqrt(acceleration ratio),

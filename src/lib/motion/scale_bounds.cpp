@@ -113,10 +113,58 @@ PathBends path_bends(const PiecewisePolynomial<3>& path, const std::vector<Piece
 // (check_follow_path refuses 1e-6 rad): the roll terms of its rates (follow_path.cpp) go as 1/sin of it.
 constexpr Real kSmallestSine = 1e-6L;
 
+// The largest |C(x)| of the path: each piece's sum of |c_k| over x in [0, 1].
+Real path_reach(const PiecewisePolynomial<3>& path) {
+    Real out = 0;
+    for (const auto& piece : path.pieces) {
+        Real sum = 0;
+        for (int k = 0; k <= piece.degree; ++k) {
+            const Real x = piece.coefficients[k][0], y = piece.coefficients[k][1], z = piece.coefficients[k][2];
+            sum += std::sqrt(x * x + y * y + z * z);
+        }
+        out = std::max(out, sum);
+    }
+    return out;
+}
+
+// A lower bound on sin(angle(T, u)) along the path (u a unit vector): per piece the smallest
+// |u x C'| (its square minimised exactly on [0, 1], less a bound on its rounding) over the
+// largest |C'|; kSmallestSine, which check_follow_path keeps the path above, where that is
+// no more.
+Real smallest_sine(const PiecewisePolynomial<3>& path, const std::vector<PieceSpeeds>& speeds, const Vec3& u) {
+    Real out = 1;
+    for (std::size_t i = 0; i < path.pieces.size(); ++i) {
+        const auto& piece = path.pieces[i];
+        if (!(speeds[i].largest > 0)) continue;  // a piece of zero length, which the path skips
+        Polynomial across[3];
+        for (Polynomial& p : across) p.degree = piece.degree - 1;
+        for (int k = 1; k <= piece.degree; ++k) {
+            const auto& c = piece.coefficients[k];
+            const Vec3 w = cross(u, Vec3{c[0], c[1], c[2]}) * double(k);
+            across[0].c[static_cast<std::size_t>(k - 1)] = w.x;
+            across[1].c[static_cast<std::size_t>(k - 1)] = w.y;
+            across[2].c[static_cast<std::size_t>(k - 1)] = w.z;
+        }
+        const Polynomial square = across[0] * across[0] + across[1] * across[1] + across[2] * across[2];
+        std::vector<double> where = real_roots(square.derivative(), 0, 1);
+        where.push_back(0);
+        where.push_back(1);
+        Real least = INFINITY, size = 0;
+        for (double x : where) least = std::min(least, static_cast<Real>(square(x)));
+        for (int k = 0; k <= square.degree; ++k) size += std::abs(static_cast<Real>(square.c[static_cast<std::size_t>(k)]));
+        least -= 1e-13L * size;
+        out = std::min(out, least > 0 ? std::sqrt(least) / static_cast<Real>(speeds[i].largest) : 0);
+    }
+    return out > kSmallestSine ? out : kSmallestSine;  // (a NaN from a zero up too)
+}
+
+
 }  // namespace
 
-double check_motion_rates(const PiecewisePolynomial<3>& path, const std::vector<PieceSpeeds>& speeds, const Timing& timing,
-                        bool follow_path, const std::string& path_key, const std::string& timing_key,
+double upward_bound(long double x) { return std::nextafter(static_cast<double>(x * (1 + 1e-12L)), HUGE_VAL); }
+
+MotionBounds check_motion_rates(const PiecewisePolynomial<3>& path, const std::vector<PieceSpeeds>& speeds, const Timing& timing,
+                        const std::optional<Vec3>& follow_path_up, const std::string& path_key, const std::string& timing_key,
                         const SourceMap& source) {
     TimingRates most;
     for (const auto& piece : timing.curve().pieces) {
@@ -151,9 +199,12 @@ double check_motion_rates(const PiecewisePolynomial<3>& path, const std::vector<
         source.fail(timing_key, "the jerk S''' could reach " + magnitude_text(most.jerk) +
                                     " length units per time unit cubed" + squared + units);
     }
-    // Rounded up so that the double still bounds the long double sum.
-    const double acceleration = std::nextafter(static_cast<double>(most.acceleration + centripetal), HUGE_VAL);
-    if (!follow_path) return acceleration;
+    // Rounded up so that the doubles still bound the long double sums.
+    MotionBounds out;
+    out.acceleration = std::nextafter(static_cast<double>(most.acceleration + centripetal), HUGE_VAL);
+    out.speed = upward_bound(most.speed);
+    out.reach = upward_bound(path_reach(path));
+    if (!follow_path_up) return out;
     for (const PieceSpeeds& piece : speeds) {
         // dK/ds takes 1/|C'|^3 (motion.cpp), which stays a normal double within these bounds.
         const bool large = !(piece.largest <= kLargestFollowPathSpeed);
@@ -179,7 +230,12 @@ double check_motion_rates(const PiecewisePolynomial<3>& path, const std::vector<
         source.fail(timing_key, "the follow_path frame's angular " + rate +
                                     squared + "; choose smaller time units or widen the path's bends");
     }
-    return acceleration;
+    // The bounds for the look_at check: the same with the path's own smallest sine.
+    const Real s = smallest_sine(path, speeds, *follow_path_up / norm(*follow_path_up));
+    const Real w = k * (1 + 1 / s), dw = dk + (2 * k * k + dk) / s + 2 * k * k / (s * s);
+    out.angular_velocity = upward_bound(w * most.speed);
+    out.angular_acceleration = upward_bound(dw * most.speed * most.speed + w * most.acceleration);
+    return out;
 }
 
 }  // namespace scriptmotion

@@ -1,6 +1,7 @@
 #include "timing/fastest_timing.hpp"
 #include "timing/fastest_certificate.hpp"
 #include "timing/fastest_double_s.hpp"
+#include "timing/fastest_jerk.hpp"
 #include "timing/fastest_limits.hpp"
 #include "timing/timing_builder.hpp"
 #include "curve/path_builder.hpp"
@@ -296,16 +297,18 @@ PiecewisePolynomial<2> settle_monotone(TimingSpec& timing) {
     return {};
 }
 
-// The runtime Timing of a solved bspline timing, as build_timing() makes it (to_piecewise of
-// the spline: one cycle, so `returns` is moot) without its checks, which build_motion() runs
-// once on the result.
-Timing built(const TimingSpec& timing) {
+}  // namespace
+
+// (to_piecewise of the spline: one cycle, so `returns` is moot.)
+Timing runtime_timing(const TimingSpec& timing) {
     BSpline<2> spline;
     spline.degree = timing.degree;
     spline.knots = timing.knots;
     spline.points.assign(timing.points.begin(), timing.points.end());
     return Timing(to_piecewise(spline), 1, true);
 }
+
+namespace {
 
 // Every t of a bspline timing moved to start + lambda (t - start).
 void stretch(TimingSpec& timing, double start, double lambda) {
@@ -366,10 +369,8 @@ FastestPlan solve_fastest(const TimingSpec& spec, const ArcLength& arc_length, b
     const FastestLimits given = limits;
     std::array<double, 3> line{};  // a straight line with jerk: its V, A and J
     if (limits.max_jerk < INFINITY) {
-        if (!straight) {
-            source.fail(kKey + ".max_jerk", "max_jerk is supported only on a straight path (zero curvature everywhere) so far "
-                                            "(scriptmotion-spec(5) TIMING)");
-        }
+        // A curved path: the no-jerk optimum smoothed and scaled (fastest_jerk.hpp).
+        if (!straight) return solve_curved_jerk(spec, arc_length, closed_path, rotation, source, limits);
         // A straight line: every limit is one on s alone.
         double V = limits.max_speed, A = limits.max_acceleration;
         for (int i = 0; i < 3; ++i) {
@@ -422,7 +423,7 @@ FastestPlan solve_fastest(const TimingSpec& spec, const ArcLength& arc_length, b
         if (rest_to_rest && limits.max_jerk == INFINITY && attempt == 0) {
             // The grid's excess between its nodes, estimated and stretched away before the
             // certificate (whose one pass is the cost), which then proves or corrects it.
-            const Timing solved = built(plan.timing);
+            const Timing solved = runtime_timing(plan.timing);
             const FastestCertificate e = estimate_fastest(given, solved, arc_length,
                                                           solved.curve().pieces.size() == n ? std::span<const PathGeometry>(grid)
                                                                                             : std::span<const PathGeometry>());
@@ -433,7 +434,7 @@ FastestPlan solve_fastest(const TimingSpec& spec, const ArcLength& arc_length, b
             if (lambda > 1) stretch(plan.timing, start, lambda * (1 + margin));
         }
         PiecewisePolynomial<2> settled = settle_monotone(plan.timing);
-        const Timing timing = settled.pieces.empty() ? built(plan.timing) : Timing(std::move(settled), 1, true);
+        const Timing timing = settled.pieces.empty() ? runtime_timing(plan.timing) : Timing(std::move(settled), 1, true);
         const FastestCertificate c =
             certify_fastest(given, timing, arc_length, timing.curve().pieces.size() == n && limits.max_jerk == INFINITY
                                                            ? std::span<const PathLocation>(nodes)  // one piece per interval

@@ -14,7 +14,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <memory>
+#include <optional>
 #include <string>
 
 namespace scriptmotion {
@@ -45,13 +47,6 @@ std::vector<GltfSceneNode> layout(const Scene& scene, const GltfSceneSelection& 
     return nodes;
 }
 
-// The node and its ancestors, the node first.
-std::vector<std::size_t> chain_of(const std::vector<GltfSceneNode>& nodes, std::size_t n) {
-    std::vector<std::size_t> chain{n};
-    while (nodes[chain.back()].parent) chain.push_back(*nodes[chain.back()].parent);
-    return chain;
-}
-
 // The viewer's pose of one node at t (clamped into its keys' span), in metres.
 struct Pose {
     Vec3 position;
@@ -66,32 +61,29 @@ Pose viewer_pose(const std::vector<GltfKey>& keys, double t, GltfInterpolation i
 }
 
 // Measures node n's world curve as a viewer composes its chain, against the exact states: the
-// node's body and what it depends on alone, shared through `states` with the other nodes.
+// node's body and what it depends on alone, shared through `states` with the other nodes. A
+// parent node's chain key times and its composed viewer poses are kept for its children, so
+// that measuring a node costs its own samples, not its samples times its depth.
 class WorldMeter {
 public:
-    WorldMeter(SceneStates& states, GltfInterpolation interpolation, double time_offset)
-        : states_(&states), interpolation_(interpolation), time_offset_(time_offset),
-          from_metres_(LengthUnit::m, states.scene().length_unit()), to_metres_(states.scene().length_unit(), LengthUnit::m) {}
+    WorldMeter(SceneStates& states, const std::vector<GltfSceneNode>& nodes, GltfInterpolation interpolation, double time_offset)
+        : states_(&states), nodes_(&nodes), interpolation_(interpolation), time_offset_(time_offset),
+          from_metres_(LengthUnit::m, states.scene().length_unit()), to_metres_(states.scene().length_unit(), LengthUnit::m),
+          is_parent_(nodes.size(), false), chain_times_(nodes.size()), poses_(kPoseSlots) {
+        for (const GltfSceneNode& node : nodes)
+            if (node.parent) is_parent_[*node.parent] = true;
+    }
 
-    IntervalError measure(const std::vector<GltfSceneNode>& nodes, std::size_t n) {
-        const std::vector<std::size_t> chain = chain_of(nodes, n);
-        times_.clear();
-        for (std::size_t c : chain)
-            for (const GltfKey& key : nodes[c].keys.keys) times_.push_back(key.time);
-        std::sort(times_.begin(), times_.end());
-        times_.erase(std::unique(times_.begin(), times_.end()), times_.end());
+    IntervalError measure(std::size_t n) {
+        const std::vector<double>& times = chain_times(n);
         IntervalError worst;
-        for (std::size_t k = 0; k + 1 < times_.size(); ++k) {
+        const GltfSceneNode& node = (*nodes_)[n];
+        for (std::size_t k = 0; k + 1 < times.size(); ++k) {
             for (int i = 1; i <= 3; ++i) {
-                const double t = times_[k] + (times_[k + 1] - times_[k]) * i / 4;
-                const GltfSceneNode& node = nodes[n];
+                const double t = times[k] + (times[k + 1] - times[k]) * i / 4;
                 const SceneStates::Pair states = states_->at(node.body, time_offset_ + t);
                 const State& exact = node.channels == GltfChannels::parent ? states.own : states.world;
-                Pose pose{{0, 0, 0}, Quat{}};
-                for (auto c = chain.rbegin(); c != chain.rend(); ++c) {  // from the root down
-                    const Pose local = viewer_pose(nodes[*c].keys.keys, t, interpolation_);
-                    pose = {pose.position + rotate(pose.orientation, local.position), pose.orientation * local.orientation};
-                }
+                const Pose pose = world_pose(n, t);
                 IntervalError e;
                 e.position = from_metres_(norm(gltf::converted(to_metres_, exact.position) - pose.position));
                 e.rotation = rotation_angle(exact.orientation, normalized(pose.orientation));
@@ -99,26 +91,72 @@ public:
                 worst.merge(e);
             }
         }
+        if (!is_parent_[n]) chain_times_[n].reset();
         return worst;
     }
 
 private:
+    static constexpr std::size_t kPoseSlots = 1 << 14;
+    struct PoseSlot {
+        std::size_t node = static_cast<std::size_t>(-1);
+        double time = 0;
+        Pose pose;
+    };
+
+    // The key times of node n and its ancestors, sorted, each once: its parent's merged with its own.
+    const std::vector<double>& chain_times(std::size_t n) {
+        if (chain_times_[n]) return *chain_times_[n];
+        const std::vector<GltfKey>& keys = (*nodes_)[n].keys.keys;
+        std::vector<double> own(keys.size());
+        for (std::size_t k = 0; k < keys.size(); ++k) own[k] = keys[k].time;
+        std::sort(own.begin(), own.end());
+        own.erase(std::unique(own.begin(), own.end()), own.end());
+        std::vector<double> out;
+        if (const auto parent = (*nodes_)[n].parent) {
+            const std::vector<double>& above = chain_times(*parent);
+            out.reserve(above.size() + own.size());
+            std::set_union(above.begin(), above.end(), own.begin(), own.end(), std::back_inserter(out));
+        } else {
+            out = std::move(own);
+        }
+        chain_times_[n] = std::move(out);
+        return *chain_times_[n];
+    }
+
+    // The viewer's composition of node n's chain at t, from the root down.
+    Pose world_pose(std::size_t n, double t) {
+        PoseSlot* slot = nullptr;
+        if (is_parent_[n]) {
+            slot = &poses_[slot_hash(n, t) & (kPoseSlots - 1)];
+            if (slot->node == n && slot->time == t) return slot->pose;
+        }
+        const GltfSceneNode& node = (*nodes_)[n];
+        const Pose above = node.parent ? world_pose(*node.parent, t) : Pose{{0, 0, 0}, Quat{}};
+        const Pose local = viewer_pose(node.keys.keys, t, interpolation_);
+        const Pose out{above.position + rotate(above.orientation, local.position), above.orientation * local.orientation};
+        if (slot) *slot = {n, t, out};
+        return out;
+    }
+
     SceneStates* states_;
+    const std::vector<GltfSceneNode>* nodes_;
     GltfInterpolation interpolation_;
     double time_offset_;
     LengthConversion from_metres_, to_metres_;
-    std::vector<double> times_;
+    std::vector<bool> is_parent_;
+    std::vector<std::optional<std::vector<double>>> chain_times_;  // while a child may need them
+    std::vector<PoseSlot> poses_;
 };
 
 // Measures the nodes n with measured[n] false (all of them when it is empty), and marks them.
 void measure_nodes(SceneStates& states, GltfSceneKeys& out, GltfInterpolation interpolation, double time_offset,
                    std::vector<bool>& measured) {
-    WorldMeter meter(states, interpolation, time_offset);
+    WorldMeter meter(states, out.nodes, interpolation, time_offset);
     measured.resize(out.nodes.size(), false);
     for (std::size_t n = 0; n < out.nodes.size(); ++n) {
         if (measured[n]) continue;
         measured[n] = true;
-        const IntervalError e = meter.measure(out.nodes, n);
+        const IntervalError e = meter.measure(n);
         GltfReport& r = out.nodes[n].world;
         r = out.nodes[n].keys.report;
         r.position_error = e.position;
@@ -190,19 +228,38 @@ GltfSceneKeys gltf_scene_keys_within(const Scene& scene, double t0, double t1, d
                               parameter("max_keys"), " up to glTF's limit of " + std::to_string(kMaxGltfKeys) + " keys)"});
     };
     // Each node is planned within what the others leave of max_keys, so that the keys in
-    // memory never pass it, whatever the number of nodes.
+    // memory never pass it, whatever the number of nodes. A node whose last plan is known to
+    // give the same keys at its new tolerance and budget keeps them (a deep chain's nodes at
+    // float32 resolution are tightened round after round to no effect); plan() says whether
+    // the keys were planned anew.
     std::size_t total = 0;
+    std::vector<std::optional<gltf::PlanStability>> stable(n);
+    std::vector<std::size_t> breakpoint_budget(n, static_cast<std::size_t>(-1));  // the least that took them
     const auto plan = [&](std::size_t i) {
         total -= out.nodes[i].keys.keys.size();
         const std::size_t budget = max_keys - std::min(max_keys, total);
         if (budget < 2) throw too_many();
+        bool planned = true;
         try {
-            out.nodes[i].keys = gltf::keys_within(*sources[i], t0, t1, out.local_tolerance[i], interpolation, budget);
+            if (stable[i] && out.local_tolerance[i] >= stable[i]->lowest_tolerance && stable[i]->peak_keys <= budget) {
+                // The breakpoints, as the plan would take them (and throw), unless a budget as
+                // large already took them.
+                if (budget < breakpoint_budget[i]) gltf::breakpoints(*sources[i], t0, t1, budget);
+                breakpoint_budget[i] = std::min(breakpoint_budget[i], budget);
+                planned = false;
+            } else {
+                gltf::PlanStability stability;
+                out.nodes[i].keys = gltf::keys_within(*sources[i], t0, t1, out.local_tolerance[i], interpolation, budget,
+                                                      nullptr, &stability);
+                stable[i] = stability;
+                breakpoint_budget[i] = budget;
+            }
         } catch (const ArgumentError&) {
             if (budget < max_keys) throw too_many();
             throw;
         }
         total += out.nodes[i].keys.keys.size();
+        return planned;
     };
     out.local_tolerance.assign(n, tolerance);
     if (lone_motion(scene)) {
@@ -219,28 +276,41 @@ GltfSceneKeys gltf_scene_keys_within(const Scene& scene, double t0, double t1, d
         if (key_count(out) > max_keys) throw too_many();
         measure_nodes(states, out, interpolation, offset, measured);
         std::vector<double> tightened = out.local_tolerance;
+        std::vector<double> reaches(n);  // once per node, not once per chain it is in
+        for (std::size_t i = 0; i < n; ++i) reaches[i] = reach(out.nodes[i], from_metres);
+        std::vector<bool> over(n, false);  // a node of a chain whose body's world error is over
         for (std::size_t i = 0; i < n; ++i) {
-            const std::vector<std::size_t> chain = chain_of(out.nodes, i);
+            // The chain's reach, summed from the node up (a walk of additions, no allocation).
             double scale = 0;
-            for (std::size_t c : chain) scale += reach(out.nodes[c], from_metres);
+            std::size_t depth = 0;
+            for (std::optional<std::size_t> c = i; c; c = out.nodes[*c].parent, ++depth) scale += reaches[*c];
             // Float32 rounding of every node's values in the chain, which more keys cannot reduce.
             const GltfReport& w = out.nodes[i].world;
             const bool within = w.position_error <= std::max(tolerance, gltf::kPositionFloor * scale) &&
-                                w.rotation_error <= std::max(tolerance, gltf::kRotationFloor * double(chain.size()));
+                                w.rotation_error <= std::max(tolerance, gltf::kRotationFloor * double(depth));
             if (within) continue;
-            for (std::size_t c : chain) tightened[c] = std::min(tightened[c], out.local_tolerance[c] / 2);
+            // Up the chain to the first node already marked, whose ancestors are too.
+            for (std::optional<std::size_t> c = i; c && !over[*c]; c = out.nodes[*c].parent) {
+                over[*c] = true;
+                tightened[*c] = out.local_tolerance[*c] / 2;
+            }
         }
         if (tightened == out.local_tolerance || out.rounds == kMaxRounds) break;
         ++out.rounds;
-        for (std::size_t i = 0; i < n; ++i) {  // (before the tolerances change)
-            for (const std::size_t c : chain_of(out.nodes, i)) {
-                if (tightened[c] != out.local_tolerance[c]) measured[i] = false;
-            }
-        }
+        std::vector<bool> replanned(n, false);
         for (std::size_t i = 0; i < n; ++i) {
             if (tightened[i] == out.local_tolerance[i]) continue;
             out.local_tolerance[i] = tightened[i];
-            plan(i);
+            replanned[i] = plan(i);
+        }
+        // A node's world report stays unless a node of its chain has new keys.
+        std::vector<signed char> stale(n, -1);  // -1: not yet known
+        const auto chain_replanned = [&](auto&& self, std::size_t i) -> bool {
+            if (stale[i] < 0) stale[i] = replanned[i] || (out.nodes[i].parent && self(self, *out.nodes[i].parent));
+            return stale[i] > 0;
+        };
+        for (std::size_t i = 0; i < n; ++i) {
+            if (chain_replanned(chain_replanned, i)) measured[i] = false;
         }
     }
     return out;

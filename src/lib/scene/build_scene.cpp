@@ -174,6 +174,16 @@ Scene build_scene(const SceneSpec& spec) {
         const Spec* own = &spec.bodies[i].motion;
         Spec unaimed;  // a copy only for aimed bodies: a spec holds its source map
         if (scene.bodies_[i].aim) {
+            // The scene aims the body from world positions (its parents', the target's): its
+            // rotation turns with time, not with the place along its own path alone.
+            const auto& timing = own->timing;
+            if (timing && timing->form == TimingSpec::Form::fastest &&
+                (timing->fastest.max_angular_speed || timing->fastest.max_angular_acceleration)) {
+                own->source.fail(std::string("timing.fastest.") + (timing->fastest.max_angular_speed ? "max_angular_speed" : "max_angular_acceleration"),
+                                 "a scene aims a look_at body from world positions, which move with time (its parents, its "
+                                 "target), not with the place along its own path alone: angular limits need follow_path, or "
+                                 "look_at a fixed point in a single-body spec");
+            }
             unaimed = *own;
             unaimed.rotation = RotationSpec{};
             own = &unaimed;

@@ -1,5 +1,6 @@
 #include "timing/fastest_certificate.hpp"
 #include "timing/fastest_interval.hpp"
+#include "timing/fastest_angular.hpp"
 
 #include <algorithm>
 #include <array>
@@ -55,9 +56,9 @@ constexpr int kBudget = 1 << 16;        // boxes per piece: then the bounds foun
 struct Check {
     std::string key;
     double limit = 0;
-    enum Kind { speed, axis_speed, acceleration, axis_acceleration, jerk } kind = speed;
+    enum Kind { speed, axis_speed, acceleration, axis_acceleration, jerk, angular_speed, angular_acceleration } kind = speed;
     int axis = 0;
-    bool squared() const { return kind == acceleration || kind == jerk; }
+    bool squared() const { return kind == acceleration || kind == jerk || kind == angular_speed || kind == angular_acceleration; }
 };
 
 // Derivative `order` of the polynomial sum_k c_k x^k of component i of a piece, over X.
@@ -77,12 +78,13 @@ Interval derivative(const PolynomialPiece<Dim>& p, int i, int order, Interval x)
 struct Box {
     Interval s1, s2;
     IntervalVec v, a, j;
+    AngularBox angular;  ///< omega, alpha, d alpha/dt, with angular limits (fastest_angular.hpp)
 };
 
 // `line`: the unit tangent of a straight path, where T is that constant and K = L = 0 exactly
 // (enclosing them from C' and C'' of an unevenly parametrised line would be needlessly loose).
 Box enclose(const PolynomialPiece<2>& timing, Interval x, const PolynomialPiece<3>& path, Interval u,
-            const std::optional<std::array<double, 3>>& line) {
+            const std::optional<std::array<double, 3>>& line, const AngularFrame& frame) {
     const Interval t1 = derivative(timing, 0, 1, x), t2 = derivative(timing, 0, 2, x), t3 = derivative(timing, 0, 3, x);
     const Interval d1 = derivative(timing, 1, 1, x), d2 = derivative(timing, 1, 2, x), d3 = derivative(timing, 1, 3, x);
     const Interval r = Interval::point(1) / t1, r2 = square(r), r3 = r2 * r, r4 = square(r2);
@@ -91,6 +93,7 @@ Box enclose(const PolynomialPiece<2>& timing, Interval x, const PolynomialPiece<
     out.s1 = d1 * r;
     out.s2 = cross * r3;
     const Interval s3 = (d3 * t1 - d1 * t3) * r4 - Interval::point(3) * t2 * cross * (r4 * r);
+    if (frame.aim != AngularFrame::Aim::none) out.angular = enclose_angular(frame, path, u, out.s1, out.s2, s3);
     IntervalVec c1, c2, c3;
     for (int i = 0; i < 3; ++i) c1[i] = derivative(path, i, 1, u), c2[i] = derivative(path, i, 2, u), c3[i] = derivative(path, i, 3, u);
     // sigma = |C'|, T = C' / sigma, K = C_ss, L = C_sss (d/ds = d/du / sigma).
@@ -124,6 +127,8 @@ Interval quantity(const Check& c, const Box& b) {
         case Check::acceleration: return norm2(b.a);
         case Check::axis_acceleration: return b.a[c.axis];
         case Check::jerk: return norm2(b.j);
+        case Check::angular_speed: return norm2(b.angular.omega);
+        case Check::angular_acceleration: return norm2(b.angular.alpha);
     }
     return {};
 }
@@ -134,6 +139,8 @@ Interval rate(const Check& c, const Box& b) {
         case Check::acceleration: return Interval::point(2) * dot(b.a, b.j);
         case Check::axis_acceleration: return b.j[c.axis];
         case Check::jerk: break;  // (its rate, the snap, is not enclosed: the box's own bound serves)
+        case Check::angular_speed: return Interval::point(2) * dot(b.angular.omega, b.angular.alpha);
+        case Check::angular_acceleration: return Interval::point(2) * dot(b.angular.alpha, b.angular.jerk);
     }
     return {-INFINITY, INFINITY};
 }
@@ -165,8 +172,9 @@ struct Segment {
 
 class Certifier {
 public:
-    Certifier(const std::vector<Check>& checks, const ArcLength& arc_length, std::optional<std::array<double, 3>> line)
-        : checks_(checks), arc_(arc_length), line_(line), upper_(checks.size(), 0), lower_(checks.size(), 0), when_(checks.size(), 0) {}
+    Certifier(const std::vector<Check>& checks, const ArcLength& arc_length, std::optional<std::array<double, 3>> line,
+              const AngularFrame& frame)
+        : checks_(checks), arc_(arc_length), line_(line), frame_(frame), upper_(checks.size(), 0), lower_(checks.size(), 0), when_(checks.size(), 0) {}
 
     void piece(const PolynomialPiece<2>& timing, const Segment& segment) {
         timing_ = &timing;
@@ -209,7 +217,7 @@ private:
         return {std::max(g.ua, u - radius), std::min(g.ub, u + radius)};
     }
     Box point(double x, Interval u) {
-        const Box b = enclose(*timing_, Interval::point(x), *path_, u, line_);
+        const Box b = enclose(*timing_, Interval::point(x), *path_, u, line_, frame_);
         const double t = horner(*timing_, 0, x);
         for (std::size_t c = 0; c < checks_.size(); ++c) {
             const Interval q = quantity(checks_[c], b);
@@ -230,7 +238,7 @@ private:
     }
     void refine(double xa, double xb, const Box& a, const Box& b, Interval ua, Interval ub, std::uint32_t pending, int depth) {
         ++boxes_;
-        const Box whole = enclose(*timing_, {xa, xb}, *path_, {ua.lo, ub.hi}, line_);
+        const Box whole = enclose(*timing_, {xa, xb}, *path_, {ua.lo, ub.hi}, line_, frame_);
         // The box's own enclosure first: it settles the checks far from their limits.
         for (std::size_t c = 0; c < checks_.size(); ++c) {
             if (!(pending >> c & 1)) continue;
@@ -266,6 +274,7 @@ private:
     const std::vector<Check>& checks_;
     const ArcLength& arc_;
     std::optional<std::array<double, 3>> line_;
+    AngularFrame frame_;
     const PolynomialPiece<2>* timing_ = nullptr;
     const PolynomialPiece<3>* path_ = nullptr;
     Segment segment_;
@@ -293,8 +302,12 @@ FastestCertificate certify_fastest(const FastestLimits& limits, const Timing& ti
         }
     }
     if (limits.max_jerk < INFINITY) checks.push_back({"max_jerk", limits.max_jerk, Check::jerk, 0});
+    if (limits.max_angular_speed < INFINITY) checks.push_back({"max_angular_speed", limits.max_angular_speed, Check::angular_speed, 0});
+    if (limits.max_angular_acceleration < INFINITY) {
+        checks.push_back({"max_angular_acceleration", limits.max_angular_acceleration, Check::angular_acceleration, 0});
+    }
 
-    Certifier certifier(checks, arc_length, line);
+    Certifier certifier(checks, arc_length, line, limits.frame);
     const auto& pieces = timing.curve().pieces;
     const auto& path = arc_length.path().pieces;
     const auto& starts = arc_length.piece_starts();
@@ -334,7 +347,9 @@ FastestCertificate certify_fastest(const FastestLimits& limits, const Timing& ti
     for (std::size_t c = 0; c < checks.size(); ++c) {
         out.maxima.push_back({checks[c].key, checks[c].limit, certifier.largest(c), certifier.when(c)});
         const double r = certifier.ratio(c);
-        double& kind = checks[c].kind == Check::speed || checks[c].kind == Check::axis_speed ? out.speed_ratio
+        // (omega scales as s', alpha as s'' and s'^2: they are corrected as speeds and accelerations.)
+        double& kind = checks[c].kind == Check::speed || checks[c].kind == Check::axis_speed || checks[c].kind == Check::angular_speed
+                           ? out.speed_ratio
                        : checks[c].kind == Check::jerk                                           ? out.jerk_ratio
                                                                                                  : out.acceleration_ratio;
         kind = std::max(kind, r);
@@ -345,8 +360,9 @@ FastestCertificate certify_fastest(const FastestLimits& limits, const Timing& ti
 FastestCertificate estimate_fastest(const FastestLimits& limits, const Timing& timing, const ArcLength& arc_length) {
     FastestCertificate out;
     TimingHint timing_hint;
-    // Per piece, the ratios at its ends and middle: speed, axis speeds, |a|, axis accelerations, jerk.
-    constexpr int kQuantities = 9;
+    // Per piece, the ratios at its ends and middle: speed, axis speeds, |a|, axis accelerations, jerk,
+    // |omega| (a speed, as it scales) and |alpha| (an acceleration).
+    constexpr int kQuantities = 11;
     for (const auto& piece : timing.curve().pieces) {
         const double t0 = piece.coefficients[0][0], t1 = piece.has_end_value ? piece.end_value[0] : horner(piece, 0, 1);
         double q[3][kQuantities];
@@ -364,6 +380,8 @@ FastestCertificate estimate_fastest(const FastestLimits& limits, const Timing& t
             }
             q[k][4] = std::sqrt(a2) / limits.max_acceleration;
             q[k][8] = std::abs(jet.jerk) / limits.max_jerk;
+            const auto w = angular_rates(limits.frame, arc_length, jet.distance, k == 2, jet.speed, jet.acceleration);
+            q[k][9] = w[0] / limits.max_angular_speed, q[k][10] = w[1] / limits.max_angular_acceleration;
         }
         for (int c = 0; c < kQuantities; ++c) {
             // The largest sample, or the vertex of the parabola through the three where it is a
@@ -374,7 +392,7 @@ FastestCertificate estimate_fastest(const FastestLimits& limits, const Timing& t
                 const double x = std::clamp((y0 - y2) / (2 * curvature), -1.0, 1.0);  // vertex, in half-widths from the middle
                 r = std::max(r, y1 + x * (y2 - y0) / 2 + curvature * x * x / 2);
             }
-            double& kind = c < 4 ? out.speed_ratio : c < 8 ? out.acceleration_ratio : out.jerk_ratio;
+            double& kind = c < 4 || c == 9 ? out.speed_ratio : c < 8 || c == 10 ? out.acceleration_ratio : out.jerk_ratio;
             kind = std::max(kind, r);
         }
     }

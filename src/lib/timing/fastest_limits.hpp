@@ -9,17 +9,30 @@
 
 namespace scriptmotion {
 
+/// The rotation the angular limits bound (fastest_angular.hpp): none, the follow_path frame
+/// (aiming D = T) or look_at a fixed point (D = target - C, normalised), with world up.
+struct AngularFrame {
+    enum class Aim { none, tangent, point } aim = Aim::none;
+    std::array<double, 3> up{0, 0, 1}, target{};
+};
+
 /// The limits of one fastest timing, in path units; an absent limit is infinite.
 struct FastestLimits {
     double max_speed = INFINITY, max_acceleration = INFINITY, max_jerk = INFINITY;
     std::array<double, 3> axis_speed{INFINITY, INFINITY, INFINITY};
     std::array<double, 3> axis_acceleration{INFINITY, INFINITY, INFINITY};
     double start_speed = 0, end_speed = 0;
+    double max_angular_speed = INFINITY, max_angular_acceleration = INFINITY;
+    AngularFrame frame;  ///< what the angular limits bound
 };
 
-/// The path at arc length s: T = C_s (unit) and K = C_ss (the curvature vector).
+/// The path at arc length s: T = C_s (unit) and K = C_ss (the curvature vector); with angular
+/// limits, the frame's Omega and Omega_s per unit arc length (zero without), and at a joint of
+/// the path the Omega_s of the piece that ends there and whether Omega jumps.
 struct PathGeometry {
     std::array<double, 3> tangent{}, curvature{};
+    std::array<double, 3> angular{}, angular_rate{}, angular_rate_before{};
+    bool angular_jump = false;
 };
 
 /// The speed limit of the path at one place alone: min(max_speed, axis_speed_i / |T_i|).

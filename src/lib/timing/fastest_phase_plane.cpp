@@ -1,4 +1,5 @@
 #include "timing/fastest_limits.hpp"
+#include "timing/fastest_angular.hpp"
 
 #include <algorithm>
 
@@ -10,7 +11,7 @@ double speed_bound(const FastestLimits& limits, const PathGeometry& g) {
         const double t = std::abs(g.tangent[i]);
         if (t > 0) v = std::min(v, limits.axis_speed[i] / t);
     }
-    return v;
+    return std::min(v, angular_speed_bound(limits, g));
 }
 
 AccelerationRange acceleration_range(const FastestLimits& limits, const PathGeometry& g, double x) {
@@ -36,6 +37,7 @@ AccelerationRange acceleration_range(const FastestLimits& limits, const PathGeom
             return {INFINITY, -INFINITY};
         }
     }
+    narrow_by_angular_acceleration(limits, g, x, r);
     return r;
 }
 

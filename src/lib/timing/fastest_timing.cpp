@@ -1,4 +1,5 @@
 #include "timing/fastest_timing.hpp"
+#include "timing/fastest_angular.hpp"
 #include "timing/fastest_certificate.hpp"
 #include "timing/fastest_double_s.hpp"
 #include "timing/fastest_limits.hpp"
@@ -45,6 +46,8 @@ FastestLimits checked_limits(const FastestSpec& f, const SourceMap& source) {
     positive(f.max_speed, "max_speed", limits.max_speed);
     positive(f.max_acceleration, "max_acceleration", limits.max_acceleration);
     positive(f.max_jerk, "max_jerk", limits.max_jerk);
+    positive(f.max_angular_speed, "max_angular_speed", limits.max_angular_speed);
+    positive(f.max_angular_acceleration, "max_angular_acceleration", limits.max_angular_acceleration);
     axes(f.axis_speed, "axis_speed", limits.axis_speed);
     axes(f.axis_acceleration, "axis_acceleration", limits.axis_acceleration);
     if (!f.max_speed && !f.axis_speed) {
@@ -57,11 +60,6 @@ FastestLimits checked_limits(const FastestSpec& f, const SourceMap& source) {
     }
     limits.start_speed = f.start_speed;
     limits.end_speed = f.end_speed;
-    if (f.max_angular_speed || f.max_angular_acceleration) {
-        source.fail(kKey + (f.max_angular_speed ? ".max_angular_speed" : ".max_angular_acceleration"),
-                    "angular limits are not supported yet by timing.fastest (scriptmotion-spec(5) TIMING): remove "
-                    "the key");
-    }
     return limits;
 }
 
@@ -72,7 +70,7 @@ FastestLimits checked_limits(const FastestSpec& f, const SourceMap& source) {
 // joints, all exact by arc length.
 constexpr double kTurn = 0.02;  // radians
 
-std::vector<double> grid_nodes(const ArcLength& arc_length) {
+std::vector<double> grid_nodes(const ArcLength& arc_length, const AngularFrame& frame) {
     const auto& pieces = arc_length.path().pieces;
     const double length = arc_length.length();
     const std::size_t n = std::max<std::size_t>(3000, 30 * pieces.size());
@@ -82,7 +80,8 @@ std::vector<double> grid_nodes(const ArcLength& arc_length) {
     for (std::size_t j = 0; j <= n; ++j) {
         const double here = j == n ? length : length * static_cast<double>(j) / static_cast<double>(n);
         const auto k = path_geometry(arc_length, arc_location(arc_length, here)).curvature;
-        const double kappa = std::sqrt(k[0] * k[0] + k[1] * k[1] + k[2] * k[2]);
+        // (With angular limits, the frame's turning rate too, and nodes where |Omega| is least.)
+        const double kappa = std::max(std::sqrt(k[0] * k[0] + k[1] * k[1] + k[2] * k[2]), angular_turning(frame, arc_length, here));
         if (j > 0) {
             // Where the path turns by more than kTurn over an interval, the interval is cut finer.
             const double previous = s.back(), parts = std::min(64.0, std::ceil(std::max(kappa, before) * even / kTurn));
@@ -100,6 +99,9 @@ std::vector<double> grid_nodes(const ArcLength& arc_length) {
             for (double x : real_roots(c.derivative(), 0, 1)) s.push_back(arc_length.at({p, x}));
         }
     }
+    std::sort(s.begin(), s.end());
+    const std::vector<double> least = angular_nodes(frame, arc_length, s);
+    s.insert(s.end(), least.begin(), least.end());
     std::sort(s.begin(), s.end());
     // Nodes closer than 1e-4 of an even interval are one (the first kept; the ends exact): a
     // shorter piece's duration would carry the rounding of its end times.
@@ -313,8 +315,9 @@ FastestPlan solve_fastest(const TimingSpec& spec, const ArcLength& arc_length, b
                                         "a known duration");
     }
     FastestLimits limits = checked_limits(spec.fastest, source);
+    limits.frame = angular_frame(spec.fastest, rotation, source);
     const double length = arc_length.length(), start = spec.fastest.start;
-    const std::vector<double> s = grid_nodes(arc_length);
+    const std::vector<double> s = grid_nodes(arc_length, limits.frame);
     const std::size_t n = s.size() - 1;
     std::vector<PathGeometry> grid(n + 1);
     std::vector<PathLocation> nodes(n + 1);  // where the grid's s are on the path
@@ -322,16 +325,19 @@ FastestPlan solve_fastest(const TimingSpec& spec, const ArcLength& arc_length, b
     for (std::size_t j = 0; j <= n; ++j) {
         nodes[j] = arc_location(arc_length, s[j]);
         grid[j] = path_geometry(arc_length, nodes[j]);
+        add_frame_rates(limits.frame, arc_length, s[j], grid[j]);
         const auto &k = grid[j].curvature, &t = grid[j].tangent, &t0 = grid[0].tangent;
         straight = straight && std::sqrt(k[0] * k[0] + k[1] * k[1] + k[2] * k[2]) * length <= 1e-12 &&
                    t[0] * t0[0] + t[1] * t0[1] + t[2] * t0[2] >= 1 - 1e-12;
     }
+    check_angular_frame(limits.frame, limits, arc_length, s, grid, source);
     for (const bool at_start : {true, false}) {
         const double v = at_start ? limits.start_speed : limits.end_speed, bound = speed_bound(limits, grid[at_start ? 0 : n]);
         if (v > bound) {
             source.fail(kKey + (at_start ? ".start_speed" : ".end_speed"),
                         "the speed " + number_text(v) + " is above the speed limit " + number_text(bound) +
-                            " of max_speed and axis_speed " + (at_start ? "at the start" : "at the end") + " of the path");
+                            " of max_speed and axis_speed" +
+                            (limits.frame.aim != AngularFrame::Aim::none ? std::string(" and max_angular_speed ") : " ") + (at_start ? "at the start" : "at the end") + " of the path");
         }
     }
 
@@ -430,6 +436,7 @@ FastestPlan solve_fastest(const TimingSpec& spec, const ArcLength& arc_length, b
             limits.max_speed *= vs;
             limits.max_acceleration *= as;
             for (int i = 0; i < 3; ++i) limits.axis_speed[i] *= vs, limits.axis_acceleration[i] *= as;
+            limits.max_angular_speed *= vs, limits.max_angular_acceleration *= as;
             limits.start_speed = std::min(limits.start_speed, speed_bound(limits, grid[0]));
             limits.end_speed = std::min(limits.end_speed, speed_bound(limits, grid[n]));
             solve = true;

@@ -1,0 +1,400 @@
+#include "timing/fastest_angular.hpp"
+#include "timing/fastest_certificate.hpp"
+
+#include <scriptmotion/base/math.hpp>
+#include <scriptmotion/base/number_format.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <string>
+
+namespace scriptmotion {
+namespace {
+
+const std::string kKey = "timing.fastest";
+
+// f and its first N derivatives, each enclosed over a box (Leibniz's rule for products, the
+// recurrences of 1/g and sqrt f): the rates of the frame by arc length without writing them out.
+template <int N>
+struct Jet {
+    std::array<Interval, N + 1> d{};
+};
+template <int N>
+using JetVec = std::array<Jet<N>, 3>;
+
+constexpr double binomial(int n, int k) {
+    double r = 1;
+    for (int i = 1; i <= k; ++i) r = r * (n - k + i) / i;  // small integers: exact
+    return r;
+}
+
+template <int N>
+Jet<N> operator+(const Jet<N>& a, const Jet<N>& b) {
+    Jet<N> r;
+    for (int k = 0; k <= N; ++k) r.d[k] = a.d[k] + b.d[k];
+    return r;
+}
+template <int N>
+Jet<N> operator-(const Jet<N>& a, const Jet<N>& b) {
+    Jet<N> r;
+    for (int k = 0; k <= N; ++k) r.d[k] = a.d[k] - b.d[k];
+    return r;
+}
+template <int N>
+Jet<N> operator*(const Jet<N>& a, const Jet<N>& b) {
+    Jet<N> r;
+    for (int k = 0; k <= N; ++k) {
+        Interval sum = a.d[0] * b.d[k];
+        for (int i = 1; i <= k; ++i) sum = sum + binomial(k, i) * (a.d[i] * b.d[k - i]);
+        r.d[k] = sum;
+    }
+    return r;
+}
+template <int N>
+Jet<N> reciprocal(const Jet<N>& g) {
+    Jet<N> h;
+    h.d[0] = Interval::point(1) / g.d[0];
+    for (int k = 1; k <= N; ++k) {
+        Interval sum = g.d[k] * h.d[0];
+        for (int i = 1; i < k; ++i) sum = sum + binomial(k, i) * (g.d[i] * h.d[k - i]);
+        h.d[k] = -(sum / g.d[0]);
+    }
+    return h;
+}
+template <int N>
+Jet<N> sqrt(const Jet<N>& f) {
+    Jet<N> h;
+    h.d[0] = sqrt(f.d[0]);
+    for (int k = 1; k <= N; ++k) {
+        Interval sum = f.d[k];
+        for (int i = 1; i < k; ++i) sum = sum - binomial(k, i) * (h.d[i] * h.d[k - i]);
+        h.d[k] = sum / (Interval::point(2) * h.d[0]);
+    }
+    return h;
+}
+// The jet of f' (one order less), and f's jet cut to order M.
+template <int N>
+Jet<N - 1> derivative(const Jet<N>& f) {
+    Jet<N - 1> r;
+    for (int k = 0; k < N; ++k) r.d[k] = f.d[k + 1];
+    return r;
+}
+template <int M, int N>
+Jet<M> truncated(const Jet<N>& f) {
+    Jet<M> r;
+    for (int k = 0; k <= M; ++k) r.d[k] = f.d[k];
+    return r;
+}
+template <int N>
+Jet<N> constant(double c) {
+    Jet<N> r;
+    r.d[0] = Interval::point(c);
+    return r;
+}
+
+template <int N>
+JetVec<N> operator*(const JetVec<N>& a, const Jet<N>& b) {
+    return {a[0] * b, a[1] * b, a[2] * b};
+}
+template <int N>
+JetVec<N> operator+(const JetVec<N>& a, const JetVec<N>& b) {
+    return {a[0] + b[0], a[1] + b[1], a[2] + b[2]};
+}
+template <int N>
+Jet<N> dot(const JetVec<N>& a, const JetVec<N>& b) {
+    return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+}
+// |a|^2, its value from the squares (tighter where a component's enclosure holds zero).
+template <int N>
+Jet<N> norm2(const JetVec<N>& a) {
+    Jet<N> r = dot(a, a);
+    r.d[0] = square(a[0].d[0]) + square(a[1].d[0]) + square(a[2].d[0]);
+    return r;
+}
+template <int N>
+JetVec<N> cross(const JetVec<N>& a, const JetVec<N>& b) {
+    return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
+}
+template <int N>
+JetVec<N> constant(const std::array<double, 3>& c) {
+    return {constant<N>(c[0]), constant<N>(c[1]), constant<N>(c[2])};
+}
+template <int N>
+JetVec<N - 1> derivative(const JetVec<N>& f) {
+    return {derivative(f[0]), derivative(f[1]), derivative(f[2])};
+}
+template <int M, int N>
+JetVec<M> truncated(const JetVec<N>& f) {
+    return {truncated<M>(f[0]), truncated<M>(f[1]), truncated<M>(f[2])};
+}
+
+// Derivative `order` of component i of a path piece, sum_k c_k u^k, over U (Horner).
+Interval path_derivative(const PolynomialPiece<3>& p, int i, int order, Interval u) {
+    Interval r = Interval::point(0);
+    for (int k = p.degree; k >= order; --k) {
+        double f = 1;
+        for (int m = 0; m < order; ++m) f *= k - m;
+        r = r * u + Interval::point(f * p.coefficients[static_cast<std::size_t>(k)][static_cast<std::size_t>(i)]);
+    }
+    return r;
+}
+
+// Omega(s) and its first two derivatives by arc length over the piece's u in U: the aimed
+// direction D by arc length (d/ds f(u) = f_u / |C'|, from C' to C'''' of the piece), then the
+// follow_path frame's rates per unit of its parameter (src/lib/rotation/follow_path.cpp):
+// Omega = D x D_s + rho D, rho = (up.D)(up.(D x D_s)) / |up x D|^2.
+JetVec<2> frame_rates(const AngularFrame& frame, const PolynomialPiece<3>& path, Interval u) {
+    JetVec<3> c1;  // C' and its derivatives in u
+    for (int i = 0; i < 3; ++i) {
+        for (int k = 0; k <= 3; ++k) c1[i].d[k] = path_derivative(path, i, k + 1, u);
+    }
+    const Jet<3> g = reciprocal(sqrt(norm2(c1)));  // du/ds = 1 / |C'|
+    const JetVec<3> f1 = c1 * g;                                      // C_s
+    const JetVec<2> f2 = derivative(f1) * truncated<2>(g);            // C_ss
+    const JetVec<1> f3 = derivative(f2) * truncated<1>(g);            // C_sss
+    JetVec<3> d;  // D by arc length
+    if (frame.aim == AngularFrame::Aim::tangent) {
+        const JetVec<0> f4 = derivative(f3) * truncated<0>(g);        // C_ssss
+        for (int i = 0; i < 3; ++i) d[i].d = {f1[i].d[0], f2[i].d[0], f3[i].d[0], f4[i].d[0]};
+    } else {
+        JetVec<3> r;  // target - C
+        for (int i = 0; i < 3; ++i) {
+            r[i].d = {Interval::point(frame.target[i]) - path_derivative(path, i, 0, u), -f1[i].d[0], -f2[i].d[0], -f3[i].d[0]};
+        }
+        d = r * reciprocal(sqrt(norm2(r)));
+    }
+    const JetVec<2> e = truncated<2>(d), e1 = derivative(d), up = constant<2>(frame.up);
+    const JetVec<2> w = cross(e, e1);
+    const Jet<2> rho = dot(up, e) * dot(up, w) * reciprocal(norm2(cross(up, e)));
+    return w + e * rho;
+}
+
+double middle(Interval a) { return a.lo + (a.hi - a.lo) / 2; }
+
+// Omega and Omega_s at a location (the middles of the point enclosures).
+std::array<std::array<double, 3>, 2> rates_at(const AngularFrame& frame, const ArcLength& arc_length, const PathLocation& at) {
+    const JetVec<2> w = frame_rates(frame, arc_length.path().pieces[at.piece], Interval::point(at.x));
+    std::array<std::array<double, 3>, 2> out;
+    for (int i = 0; i < 3; ++i) out[0][i] = middle(w[i].d[0]), out[1][i] = middle(w[i].d[1]);
+    return out;
+}
+
+double length3(const std::array<double, 3>& a) { return std::sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]); }
+double dot3(const std::array<double, 3>& a, const std::array<double, 3>& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+
+// True when s is a joint of two of the path's pieces (not its ends).
+bool at_joint(const ArcLength& arc_length, double s) {
+    const auto& starts = arc_length.piece_starts();
+    return s > starts.front() && s < starts.back() && std::binary_search(starts.begin(), starts.end(), s);
+}
+
+// The unit tangent at a location as the path arrives (left) or leaves: dC/du's direction, or
+// where dC/du = 0 (a point of the control polygon repeated) the first nonzero derivative's, whose
+// sign flips on the left for an even order (C' ~ C^(k) (u - u0)^(k-1) / (k-1)!).
+std::array<double, 3> limit_tangent(const ArcLength& arc_length, const PathLocation& at, bool left) {
+    const PolynomialPiece<3>& piece = arc_length.path().pieces[at.piece];
+    double scale = 0;
+    std::array<std::array<double, 3>, 6> d{};
+    for (int k = 1; k <= piece.degree; ++k) {
+        for (int i = 0; i < 3; ++i) d[k][i] = middle(path_derivative(piece, i, k, Interval::point(at.x)));
+        scale = std::max(scale, length3(d[k]));
+    }
+    for (int k = 1; k <= piece.degree; ++k) {
+        const double n = length3(d[k]);
+        if (n > 1e-12 * scale) {
+            const double sign = left && k % 2 == 0 ? -1 : 1;
+            return {sign * d[k][0] / n, sign * d[k][1] / n, sign * d[k][2] / n};
+        }
+    }
+    return {0, 0, 0};
+}
+
+std::string place(double s, double length) {
+    return "at s = " + number_text(s) + " of the path's " + number_text(length);
+}
+
+// The key of the angular limit given (max_angular_speed first).
+std::string angular_key(const FastestLimits& limits) {
+    return kKey + (limits.max_angular_speed < INFINITY ? ".max_angular_speed" : ".max_angular_acceleration");
+}
+
+}  // namespace
+
+AngularFrame angular_frame(const FastestSpec& fastest, const RotationSpec& rotation, const SourceMap& source) {
+    AngularFrame frame;
+    if (!fastest.max_angular_speed && !fastest.max_angular_acceleration) return frame;
+    const std::string key = kKey + (fastest.max_angular_speed ? ".max_angular_speed" : ".max_angular_acceleration");
+    if (fastest.max_jerk) {
+        source.fail(key, "angular limits cannot be combined with max_jerk yet (scriptmotion-spec(5) TIMING): remove one");
+    }
+    const Vec3 up = direction(rotation.up);
+    frame.up = {up.x, up.y, up.z};
+    switch (rotation.form) {
+        case RotationSpec::Form::none:
+        case RotationSpec::Form::fixed:
+        case RotationSpec::Form::through:  // (refused before: its keys are at absolute times)
+            return frame;                  // omega = alpha = 0: the limits hold
+        case RotationSpec::Form::follow_path:
+            frame.aim = AngularFrame::Aim::tangent;
+            return frame;
+        case RotationSpec::Form::look_at:
+            if (!rotation.look_at_point) {
+                source.fail(key, "the rotation looks at a body, so it turns with that body's motion in time, not with the "
+                                 "place along the path alone: angular limits need follow_path or look_at a fixed point");
+            }
+            frame.aim = AngularFrame::Aim::point;
+            frame.target = {rotation.look_at_point->x, rotation.look_at_point->y, rotation.look_at_point->z};
+            return frame;
+    }
+    return frame;
+}
+
+void add_frame_rates(const AngularFrame& frame, const ArcLength& arc_length, double s, PathGeometry& g) {
+    if (frame.aim == AngularFrame::Aim::none) return;
+    const auto here = rates_at(frame, arc_length, arc_location(arc_length, s));
+    g.angular = here[0], g.angular_rate = g.angular_rate_before = here[1];
+    if (!at_joint(arc_length, s)) return;
+    // At a joint Omega_s jumps (C''' does), and so may Omega itself (C'' of a path of degree 2, or
+    // the look_at frame at a corner): the body must then stop there, alpha holding Omega's jump s'.
+    const auto before = rates_at(frame, arc_length, arc_location(arc_length, s, true));
+    g.angular_rate_before = before[1];
+    const std::array<double, 3> jump{before[0][0] - here[0][0], before[0][1] - here[0][1], before[0][2] - here[0][2]};
+    g.angular_jump = length3(jump) > 1e-6 * std::max(length3(before[0]), length3(here[0])) + 1e-9 / arc_length.length();
+}
+
+double angular_turning(const AngularFrame& frame, const ArcLength& arc_length, double s) {
+    if (frame.aim == AngularFrame::Aim::none) return 0;
+    return length3(rates_at(frame, arc_length, arc_location(arc_length, s))[0]);
+}
+
+double angular_speed_bound(const FastestLimits& limits, const PathGeometry& g) {
+    const double w = length3(g.angular);
+    return w > 0 ? limits.max_angular_speed / w : INFINITY;
+}
+
+void narrow_by_angular_acceleration(const FastestLimits& limits, const PathGeometry& g, double x, AccelerationRange& r) {
+    const double A = limits.max_angular_acceleration;
+    if (!(A < INFINITY) || r.lo > r.hi) return;
+    if (g.angular_jump && x > 0) {
+        r = {INFINITY, -INFINITY};
+        return;
+    }
+    const double w = length3(g.angular);
+    for (const auto* rate : {&g.angular_rate, &g.angular_rate_before}) {
+        // |Omega u + Omega_s x| <= A: along e = Omega / |Omega|, |w u + (e.Omega_s) x| <= sqrt(A^2 - p^2 x^2),
+        // p = |Omega x Omega_s| / w the part of Omega_s across Omega (which u cannot offset).
+        const std::array<double, 3>& q = *rate;
+        if (!(w > 0)) {
+            if (length3(q) * x > A) r = {INFINITY, -INFINITY};
+            continue;
+        }
+        const std::array<double, 3> c{g.angular[1] * q[2] - g.angular[2] * q[1], g.angular[2] * q[0] - g.angular[0] * q[2],
+                                      g.angular[0] * q[1] - g.angular[1] * q[0]};
+        const double along = dot3(g.angular, q) / w * x, across = length3(c) / w * x, rest = A * A - across * across;
+        if (!(rest >= 0)) {
+            r = {INFINITY, -INFINITY};
+            return;
+        }
+        const double half = std::sqrt(rest);
+        r.lo = std::max(r.lo, (-along - half) / w);
+        r.hi = std::min(r.hi, (-along + half) / w);
+    }
+}
+
+std::vector<double> angular_nodes(const AngularFrame& frame, const ArcLength& arc_length, const std::vector<double>& s) {
+    std::vector<double> out;
+    if (frame.aim == AngularFrame::Aim::none) return out;
+    // d|Omega|^2/ds = 2 Omega.Omega_s: from below zero to above it, a minimum inside.
+    const auto slope = [&](double at) {
+        const auto r = rates_at(frame, arc_length, arc_location(arc_length, at));
+        return dot3(r[0], r[1]);
+    };
+    double before = slope(s[0]);
+    for (std::size_t j = 1; j < s.size(); ++j) {
+        const double here = slope(s[j]);
+        if (before < 0 && here > 0) {
+            double lo = s[j - 1], hi = s[j];
+            for (int k = 0; k < 60; ++k) {
+                const double mid = lo + (hi - lo) / 2;
+                if (!(mid > lo && mid < hi)) break;
+                (slope(mid) < 0 ? lo : hi) = mid;
+            }
+            out.push_back(lo + (hi - lo) / 2);
+        }
+        before = here;
+    }
+    return out;
+}
+
+void check_angular_frame(const AngularFrame& frame, const FastestLimits& limits, const ArcLength& arc_length,
+                         const std::vector<double>& s, const std::vector<PathGeometry>& grid, const SourceMap& source) {
+    if (frame.aim == AngularFrame::Aim::none) return;
+    const double length = arc_length.length();
+    const bool tangent = frame.aim == AngularFrame::Aim::tangent;
+    const std::string rotation_key = tangent ? "rotation.follow_path" : "rotation.look_at";
+    for (std::size_t j = 0; j < s.size(); ++j) {
+        if (tangent && at_joint(arc_length, s[j])) {
+            // A corner: the follow_path frame turns by the tangent's angle in no distance.
+            const auto a = limit_tangent(arc_length, arc_location(arc_length, s[j], true), true);
+            const auto b = limit_tangent(arc_length, arc_location(arc_length, s[j]), false);
+            const double angle = std::atan2(length3({a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]}),
+                                            dot3(a, b));
+            if (!(angle <= 1e-6)) {
+                source.fail(angular_key(limits), "the path has a corner " + place(s[j], length) + " (its tangent turns by " +
+                                                     number_text(angle) + " rad there in no distance): the follow_path frame "
+                                                     "jumps, which no timing keeps within an angular limit");
+            }
+        }
+        const PathGeometry& g = grid[j];
+        std::array<double, 3> d = g.tangent;
+        if (!tangent) {
+            const auto p = arc_length.path().pieces[arc_location(arc_length, s[j]).piece].jet<0>(arc_location(arc_length, s[j]).x).value;
+            d = {frame.target[0] - p[0], frame.target[1] - p[1], frame.target[2] - p[2]};
+            const double n = length3(d);
+            if (!(n > 1e-12 * length)) {
+                source.fail("rotation.look_at.point", "the path passes through the target " + place(s[j], length) +
+                                                          ": the aim is undefined there, and so are the angular limits");
+            }
+            for (double& c : d) c /= n;
+        }
+        const bool finite = std::isfinite(length3(g.angular)) && std::isfinite(length3(g.angular_rate)) &&
+                            std::isfinite(length3(g.angular_rate_before));
+        if (!finite) {
+            source.fail(angular_key(limits), "the path's parameter speed |dC/du| vanishes " + place(s[j], length) +
+                                                 " (a cusp): the frame's turning rate per unit length is unbounded there");
+        }
+        const std::array<double, 3> c{frame.up[1] * d[2] - frame.up[2] * d[1], frame.up[2] * d[0] - frame.up[0] * d[2],
+                                      frame.up[0] * d[1] - frame.up[1] * d[0]};
+        if (!(length3(c) > std::sin(1e-6))) {
+            source.fail(rotation_key, std::string(tangent ? "the path's tangent" : "the direction to the target") +
+                                          " comes within 1e-6 rad of the up direction " + place(s[j], length) +
+                                          ": the frame is undefined there, and so are the angular limits");
+        }
+    }
+}
+
+AngularBox enclose_angular(const AngularFrame& frame, const PolynomialPiece<3>& path, Interval u, Interval s1, Interval s2,
+                           Interval s3) {
+    AngularBox out;
+    if (frame.aim == AngularFrame::Aim::none) return out;
+    const JetVec<2> w = frame_rates(frame, path, u);
+    const Interval speed2 = square(s1), speed3 = speed2 * s1, three = Interval::point(3) * s1 * s2;
+    for (int i = 0; i < 3; ++i) {
+        out.omega[i] = w[i].d[0] * s1;
+        out.alpha[i] = w[i].d[1] * speed2 + w[i].d[0] * s2;
+        out.jerk[i] = w[i].d[2] * speed3 + w[i].d[1] * three + w[i].d[0] * s3;
+    }
+    return out;
+}
+
+std::array<double, 2> angular_rates(const AngularFrame& frame, const ArcLength& arc_length, double s, bool left, double speed,
+                                    double acceleration) {
+    if (frame.aim == AngularFrame::Aim::none) return {0, 0};
+    const auto r = rates_at(frame, arc_length, arc_location(arc_length, s, left));
+    std::array<double, 3> alpha;
+    for (int i = 0; i < 3; ++i) alpha[i] = r[0][i] * acceleration + r[1][i] * (speed * speed);
+    return {length3(r[0]) * std::abs(speed), length3(alpha)};
+}
+
+}  // namespace scriptmotion

@@ -1,0 +1,59 @@
+#pragma once
+// The angular limits of `timing.fastest` (max_angular_speed, max_angular_acceleration;
+// scriptmotion-spec(5) TIMING): where the rotation aims a direction D(s) that depends on the
+// place along the path alone (follow_path: D = T; look_at a fixed point P: D = (P - C) / |P - C|),
+// the frame turns at Omega(s) per unit arc length, so omega = Omega s' and
+// alpha = Omega s'' + Omega_s s'^2: a cap W^2 / |Omega|^2 on x = s'^2 and a convex band
+// |Omega u + Omega_s x| <= Al in (x, u = s''), beside the other limits of the phase plane.
+
+#include "timing/fastest_interval.hpp"
+#include "timing/fastest_limits.hpp"
+
+#include <scriptmotion/curve/arclength.hpp>
+#include <scriptmotion/spec/spec.hpp>
+
+#include <vector>
+
+namespace scriptmotion {
+
+/// The frame the angular limits of spec bound (none where they are absent, or where the rotation
+/// does not turn: none and fixed keep omega = alpha = 0); refuses the forms whose rotation does not
+/// depend on s alone, with the key.
+AngularFrame angular_frame(const FastestSpec& fastest, const RotationSpec& rotation, const SourceMap& source);
+
+/// Omega and Omega_s at one place (the grid's point values), set in g; `left`: at a joint, also
+/// the piece that ends there, whose Omega_s (and a jump of Omega) the phase plane takes too.
+void add_frame_rates(const AngularFrame& frame, const ArcLength& arc_length, double s, PathGeometry& g);
+
+/// |Omega| at s (0 without angular limits), for the grid's refinement where the frame turns fast.
+double angular_turning(const AngularFrame& frame, const ArcLength& arc_length, double s);
+
+/// The squared-speed cap of max_angular_speed at one place: W / |Omega| (infinite where Omega = 0).
+double angular_speed_bound(const FastestLimits& limits, const PathGeometry& g);
+
+/// r narrowed to the s'' allowed by max_angular_acceleration at x = s'^2 (emptied where none is).
+void narrow_by_angular_acceleration(const FastestLimits& limits, const PathGeometry& g, double x, AccelerationRange& r);
+
+/// Extra grid nodes for the angular limits: the local minima of |Omega| between the nodes s (where
+/// the band's cap |Omega_s| x <= Al alone binds, in a dip too narrow for the grid).
+std::vector<double> angular_nodes(const AngularFrame& frame, const ArcLength& arc_length, const std::vector<double>& s);
+
+/// Checks the frame along the grid before solving: defined (|up x D| above sin 1e-6, D = P - C
+/// nonzero) and continuous (a corner of the path where the follow_path frame would jump); throws
+/// SpecError through source.fail() naming the limit and the place.
+void check_angular_frame(const AngularFrame& frame, const FastestLimits& limits, const ArcLength& arc_length,
+                         const std::vector<double>& s, const std::vector<PathGeometry>& grid, const SourceMap& source);
+
+/// omega, alpha and d alpha / dt enclosed over a box: the path piece over u, the timing's
+/// s', s'', s''' over the box.
+struct AngularBox {
+    IntervalVec omega, alpha, jerk;
+};
+AngularBox enclose_angular(const AngularFrame& frame, const PolynomialPiece<3>& path, Interval u, Interval s1, Interval s2,
+                           Interval s3);
+
+/// |omega| and |alpha| at one place and speed (s', s''), for the certificate's quick estimate.
+std::array<double, 2> angular_rates(const AngularFrame& frame, const ArcLength& arc_length, double s, bool left, double speed,
+                                    double acceleration);
+
+}  // namespace scriptmotion

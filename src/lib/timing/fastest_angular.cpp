@@ -333,6 +333,10 @@ void check_angular_frame(const AngularFrame& frame, const FastestLimits& limits,
     const double length = arc_length.length();
     const bool tangent = frame.aim == AngularFrame::Aim::tangent;
     const std::string rotation_key = tangent ? "rotation.follow_path" : "rotation.look_at";
+    const auto cusp = [&](double at) {
+        source.fail(angular_key(limits), "the path's parameter speed |dC/du| vanishes " + place(at, length) +
+                                             " (a cusp): the frame's turning rate per unit length is unbounded there");
+    };
     for (std::size_t j = 0; j < s.size(); ++j) {
         if (tangent && at_joint(arc_length, s[j])) {
             // A corner: the follow_path frame turns by the tangent's angle in no distance.
@@ -358,11 +362,8 @@ void check_angular_frame(const AngularFrame& frame, const FastestLimits& limits,
             }
             for (double& c : d) c /= n;
         }
-        const bool finite = std::isfinite(length3(g.angular)) && std::isfinite(length3(g.angular_rate)) &&
-                            std::isfinite(length3(g.angular_rate_before));
-        if (!finite) {
-            source.fail(angular_key(limits), "the path's parameter speed |dC/du| vanishes " + place(s[j], length) +
-                                                 " (a cusp): the frame's turning rate per unit length is unbounded there");
+        if (!std::isfinite(length3(d))) {
+            cusp(s[j]);
         }
         const std::array<double, 3> c{frame.up[1] * d[2] - frame.up[2] * d[1], frame.up[2] * d[0] - frame.up[0] * d[2],
                                       frame.up[0] * d[1] - frame.up[1] * d[0]};
@@ -370,6 +371,11 @@ void check_angular_frame(const AngularFrame& frame, const FastestLimits& limits,
             source.fail(rotation_key, std::string(tangent ? "the path's tangent" : "the direction to the target") +
                                           " comes within 1e-6 rad of the up direction " + place(s[j], length) +
                                           ": the frame is undefined there, and so are the angular limits");
+        }
+        const bool finite = std::isfinite(length3(g.angular)) && std::isfinite(length3(g.angular_rate)) &&
+                            std::isfinite(length3(g.angular_rate_before));
+        if (!finite) {
+            cusp(s[j]);
         }
     }
 }

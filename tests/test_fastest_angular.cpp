@@ -1,0 +1,268 @@
+// The angular limits of timing.fastest (scriptmotion-spec(5) TIMING): the solved motion keeps
+// max_angular_speed and max_angular_acceleration when its omega and alpha are sampled densely
+// (an independent check of the certificate), binds, and refuses what no timing can meet with
+// the place; the certificate's enclosures of omega, alpha and d alpha/dt hold the motion's own
+// values and their finite differences.
+
+#include "test_support.hpp"
+
+#include <scriptmotion/base/number_format.hpp>
+#include <scriptmotion/summary/timing_report.hpp>
+#include <scriptmotion/timing/fastest.hpp>
+#include "timing/fastest_angular.hpp"
+
+#include <doctest/doctest.h>
+
+#include <algorithm>
+#include <optional>
+#include <random>
+
+using namespace scriptmotion;
+using namespace scriptmotion::test;
+
+namespace {
+
+// A camera dolly's path: 5 to 9 control points over the floor, z within 0.3 (its tangent stays
+// far from the up direction z, where the follow_path frame is undefined).
+std::string dolly_path(std::mt19937_64& rng) {
+    std::uniform_real_distribution<double> floor(-2, 2), height(-0.3, 0.3);
+    const int n = 5 + static_cast<int>(rng() % 5);
+    std::string out = "path: {bspline: {points: [";
+    for (int i = 0; i < n; ++i) {
+        out += std::string(i ? ", " : "") + "[" + number_text(floor(rng)) + ", " + number_text(floor(rng)) + ", " + number_text(height(rng)) + "]";
+    }
+    return out + "]}}\n";
+}
+
+struct AngularLimits {
+    double speed = INFINITY, acceleration = INFINITY, angular_speed = INFINITY, angular_acceleration = INFINITY;
+};
+
+// Random limits with at least one angular one; end speeds in 1 case of 4.
+std::string random_limits(std::mt19937_64& rng, AngularLimits& l) {
+    std::uniform_real_distribution<double> unit(0, 1);
+    l.speed = 0.5 + 2.5 * unit(rng);
+    std::string out = "timing:\n  fastest:\n    max_speed: " + number_text(l.speed) + "\n";
+    if (rng() % 2) l.acceleration = 1 + 5 * unit(rng), out += "    max_acceleration: " + number_text(l.acceleration) + "\n";
+    const int which = static_cast<int>(rng() % 3);
+    if (which != 1) l.angular_speed = 0.3 + 2.7 * unit(rng), out += "    max_angular_speed: " + number_text(l.angular_speed) + "\n";
+    if (which != 0) {
+        l.angular_acceleration = 0.5 + 9.5 * unit(rng);
+        out += "    max_angular_acceleration: " + number_text(l.angular_acceleration) + "\n";
+    }
+    if (rng() % 4 == 0) out += "    start_speed: " + number_text(0.1 * unit(rng)) + "\n    end_speed: " + number_text(0.1 * unit(rng)) + "\n";
+    return out;
+}
+
+// The largest value / limit of each quantity over n samples evenly over the motion.
+struct Ratios {
+    double speed = 0, acceleration = 0, angular_speed = 0, angular_acceleration = 0;
+};
+Ratios sampled(const Motion& m, const AngularLimits& l, std::size_t n) {
+    std::vector<double> times(n);
+    for (std::size_t i = 0; i < n; ++i) {
+        times[i] = m.start_time() + (m.end_time() - m.start_time()) * static_cast<double>(i) / static_cast<double>(n - 1);
+    }
+    std::vector<State> states(n);
+    m.sample(times, states);
+    Ratios r;
+    for (const State& s : states) {
+        r.speed = std::max(r.speed, norm(s.velocity) / l.speed);
+        r.acceleration = std::max(r.acceleration, norm(s.acceleration) / l.acceleration);
+        r.angular_speed = std::max(r.angular_speed, norm(s.angular_velocity) / l.angular_speed);
+        r.angular_acceleration = std::max(r.angular_acceleration, norm(s.angular_acceleration) / l.angular_acceleration);
+    }
+    return r;
+}
+
+std::string error_of(const std::string& yaml) {
+    try {
+        motion_from_yaml(yaml);
+    } catch (const SpecError& e) {
+        return e.what();
+    }
+    return "no error";
+}
+
+const char* kRotations[] = {"rotation: {follow_path: {forward: [1, 0, 0], up: [0, 0, 1]}}\n",
+                            "rotation: {look_at: {point: [0.5, -3.5, 1.5], forward: [1, 0, 0], up: [0, 0, 1]}}\n"};
+
+}  // namespace
+
+TEST_CASE("fastest angular: random dolly paths with follow_path and look_at keep the angular limits, sampled densely, and bind") {
+    std::mt19937_64 rng(2525);
+    int solved = 0, angular_binds = 0;
+    double worst = 0, loosest = 1;
+    for (int k = 0; k < 40; ++k) {
+        AngularLimits l;
+        const std::string yaml = "scriptmotion: 1\n" + dolly_path(rng) + random_limits(rng, l) + kRotations[k % 2];
+        INFO(yaml);
+        std::optional<Motion> built;
+        try {
+            built = motion_from_yaml(yaml);
+        } catch (const SpecError& e) {
+            // Only given end speeds that the path cannot meet may be refused.
+            const std::string what = e.what();
+            CHECK_MESSAGE((what.find("start_speed") != std::string::npos || what.find("end_speed") != std::string::npos), what);
+            continue;
+        }
+        ++solved;
+        const Motion& m = *built;
+        const Ratios r = sampled(m, l, 20001);
+        worst = std::max({worst, r.speed, r.acceleration, r.angular_speed, r.angular_acceleration});
+        CHECK(r.speed <= 1 + 1e-12);
+        CHECK(r.acceleration <= 1 + 1e-12);
+        CHECK(r.angular_speed <= 1 + 1e-12);
+        CHECK(r.angular_acceleration <= 1 + 1e-12);
+        // Binds: info's extreme finder puts some limit within 1e-6 of its value.
+        const std::optional<TimingReport> report = timing_report(m);
+        REQUIRE(report);
+        double top = 0, angular = 0;
+        for (const LimitReport& x : report->limits) {
+            CHECK(x.value <= x.limit * (1 + 1e-12));
+            top = std::max(top, x.value / x.limit);
+            if (x.key.find("angular") != std::string::npos) angular = std::max(angular, x.value / x.limit);
+        }
+        loosest = std::min(loosest, top);
+        CHECK(top >= 1 - 1e-6);
+        angular_binds += angular >= 1 - 1e-6;
+    }
+    MESSAGE("solved " << solved << " of 40; worst sampled ratio " << worst << ", smallest binding ratio " << loosest
+                      << "; an angular limit binds in " << angular_binds);
+    CHECK(solved >= 35);
+    CHECK(angular_binds >= solved / 2);
+}
+
+TEST_CASE("fastest angular: the enclosures of omega, alpha and d alpha/dt hold the motion's values and its finite differences") {
+    std::mt19937_64 rng(7);
+    std::uniform_real_distribution<double> unit(0, 1);
+    int compared = 0;
+    for (int k = 0; k < 8; ++k) {
+        const std::string yaml = "scriptmotion: 1\n" + dolly_path(rng) + "timing: {ease_in_out: {duration: 3}}\n" + kRotations[k % 2];
+        INFO(yaml);
+        const Motion m = motion_from_yaml(yaml);
+        const Spec spec = parse_spec(yaml, "test.yaml");
+        FastestSpec f;
+        f.max_angular_speed = 1;
+        const AngularFrame frame = angular_frame(f, spec.rotation, spec.source);
+        REQUIRE(frame.aim == (k % 2 ? AngularFrame::Aim::point : AngularFrame::Aim::tangent));
+        const ArcLength& arc = m.arc_length();
+        for (int q = 0; q < 50; ++q) {
+            const double t = 0.05 + 2.9 * unit(rng), h = 1e-5;
+            ArcLengthHint hint;
+            const State s = m.at(t), before = m.at(t - h), after = m.at(t + h);
+            const PathLocation at = arc.locate(s.distance, hint);
+            // (Away from the timing's knots and the path's joints, where s'' or C''' jump.)
+            if (!m.breakpoints(t - 2 * h, t + 2 * h).empty()) continue;
+            TimingHint th;
+            const TimingJet jet = m.timing().at(t, th);
+            const AngularBox box = enclose_angular(frame, arc.path().pieces[at.piece], Interval::point(at.x), Interval::point(jet.speed),
+                                                   Interval::point(jet.acceleration), Interval::point(jet.jerk));
+            const Vec3 omega = s.angular_velocity, alpha = s.angular_acceleration;
+            const Vec3 fd_alpha = (after.angular_velocity - before.angular_velocity) / (2 * h);
+            const Vec3 fd_jerk = (after.angular_acceleration - before.angular_acceleration) / (2 * h);
+            const double scale_w = norm(omega) + 1e-9, scale_a = norm(alpha) + norm(omega), scale_j = norm(fd_jerk) + scale_a;
+            const double w[3] = {omega.x, omega.y, omega.z}, a[3] = {alpha.x, alpha.y, alpha.z};
+            const double fa[3] = {fd_alpha.x, fd_alpha.y, fd_alpha.z}, fj[3] = {fd_jerk.x, fd_jerk.y, fd_jerk.z};
+            for (int i = 0; i < 3; ++i) {
+                // The runtime's own evaluation (other formulas, rounded) within 1e-12 of the enclosure ...
+                CHECK(box.omega[i].lo - 1e-12 * scale_w <= w[i]);
+                CHECK(w[i] <= box.omega[i].hi + 1e-12 * scale_w);
+                CHECK(box.alpha[i].lo - 1e-12 * scale_a <= a[i]);
+                CHECK(a[i] <= box.alpha[i].hi + 1e-12 * scale_a);
+                // ... and the finite differences of the built motion's rates.
+                CHECK(std::abs(fa[i] - (box.alpha[i].lo + box.alpha[i].hi) / 2) <= 1e-6 * scale_a);
+                CHECK(std::abs(fj[i] - (box.jerk[i].lo + box.jerk[i].hi) / 2) <= 1e-4 * scale_j);
+            }
+            ++compared;
+        }
+    }
+    CHECK(compared >= 300);
+}
+
+TEST_CASE("fastest angular: what no timing can meet is a located error naming the limit and the place") {
+    const std::string curve = "scriptmotion: 1\npath: {bspline: {points: [[0,0,0], [1,2,0], [3,3,0.5], [4,1,1], [6,2,1], [7,0,0]]}}\n";
+    const std::string follow = kRotations[0];
+    // A corner (a control point three times): the follow_path frame jumps by the tangent's turn.
+    CHECK(error_of("scriptmotion: 1\npath: {bspline: {points: [[0,0,0], [1,0,0], [2,0,0], [2,0,0], [2,0,0], [2,1,0.2], [2,2,0.5]]}}\n"
+                   "timing: {fastest: {max_speed: 2, max_angular_speed: 1}}\n" + follow) ==
+          "test.yaml:3:53: error: timing.fastest.max_angular_speed: the path has a corner at s = 1.9999999999999998 of the path's "
+          "4.06259924190033 (its tangent turns by 1.5707963267948961 rad there in no distance): the follow_path frame jumps, "
+          "which no timing keeps within an angular limit");
+    // A start speed above the angular speed's cap where the path starts turning.
+    const std::string corner = "scriptmotion: 1\npath: {bspline: {points: [[0,0,0], [1,0,0], [1,1,0], [2,1,0]]}}\n";
+    const std::string fast_start = error_of(corner + "timing: {fastest: {max_speed: 2, max_angular_speed: 0.1, start_speed: 1}}\n" + follow);
+    CHECK(fast_start.find("timing.fastest.start_speed: the speed 1 is above the speed limit") != std::string::npos);
+    CHECK(fast_start.find("of max_speed and axis_speed and max_angular_speed at the start of the path") != std::string::npos);
+    // A start speed the angular acceleration cannot brake before the path turns faster.
+    const std::string braking =
+        error_of(corner + "timing: {fastest: {max_speed: 2, max_angular_acceleration: 0.01, start_speed: 0.2}}\n" + follow);
+    CHECK(braking.find("timing.fastest.start_speed: the start speed 0.2 cannot be met at s = ") != std::string::npos);
+    // Undefined frames: the target on the path, the tangent along up.
+    CHECK(error_of(curve + "timing: {fastest: {max_speed: 2, max_angular_speed: 1}}\n"
+                           "rotation: {look_at: {point: [7, 0, 0], forward: [1, 0, 0], up: [0, 0, 1]}}\n")
+              .find("rotation.look_at.point: the path passes through the target at s = ") != std::string::npos);
+    CHECK(error_of("scriptmotion: 1\npath: {bspline: {points: [[0,0,0], [0,0,1], [0,0,2], [1,0,3]]}}\n"
+                   "timing: {fastest: {max_speed: 2, max_angular_speed: 1}}\n" + follow)
+              .find("rotation.follow_path: the path's tangent comes within 1e-6 rad of the up direction at s = 0 of the path's") !=
+          std::string::npos);
+    // Limits themselves, and combinations not supported.
+    CHECK(error_of(curve + "timing: {fastest: {max_speed: 2, max_angular_acceleration: -1}}\n" + follow)
+              .find("timing.fastest.max_angular_acceleration: expected a positive, finite limit, found -1") != std::string::npos);
+    CHECK(error_of(curve + "timing: {fastest: {max_speed: 2, max_acceleration: 1, max_jerk: 5, max_angular_speed: 1}}\n" + follow)
+              .find("timing.fastest.max_angular_speed: angular limits cannot be combined with max_jerk yet") != std::string::npos);
+    // A scene aims a look_at body from world positions: its rotation depends on time.
+    const std::string scene = scene_build_error(
+        "scriptmotion: 1\nbodies:\n"
+        "  target:\n    path: {bspline: {points: [[0,5,0], [1,5,0], [2,5,0], [3,5,0]]}}\n"
+        "    timing: {constant_speed: {duration: 2}}\n"
+        "  camera:\n    path: {bspline: {points: [[0,0,0], [1,2,0], [3,3,0.5], [4,1,1]]}}\n"
+        "    timing: {fastest: {max_speed: 1, max_angular_speed: 1}}\n"
+        "    rotation: {look_at: {body: target}}\n");
+    CHECK(scene.find("timing.fastest.max_angular_speed: a scene aims a look_at body from world positions") != std::string::npos);
+}
+
+TEST_CASE("fastest angular: without a turning rotation the limits hold with omega = 0 and change nothing") {
+    const std::string base = "scriptmotion: 1\npath: {bspline: {points: [[0,0,0], [1,2,0], [3,3,0.5], [4,1,1]]}}\n";
+    const Motion plain = motion_from_yaml(base + "timing: {fastest: {max_speed: 1, max_acceleration: 2}}\n");
+    for (const std::string rotation : {"", "rotation: {fixed: [1, 0, 0, 0]}\n"}) {
+        const Motion m = motion_from_yaml(base + "timing: {fastest: {max_speed: 1, max_acceleration: 2, max_angular_speed: 0.1, "
+                                                 "max_angular_acceleration: 0.1}}\n" + rotation);
+        CHECK(m.end_time() == plain.end_time());
+        const std::optional<TimingReport> report = timing_report(m);
+        REQUIRE(report);
+        for (const LimitReport& x : report->limits) {
+            if (x.key.find("angular") != std::string::npos) CHECK(x.value == 0);
+        }
+    }
+}
+
+TEST_CASE("fastest angular: a joint where Omega jumps (a path of degree 2) is passed at rest under max_angular_acceleration") {
+    const std::string yaml = "scriptmotion: 1\npath: {bspline: {degree: 2, points: [[0,0,0], [1,2,0], [3,3,0.2], [4,1,0.1], [6,2,0]]}}\n"
+                             "timing: {fastest: {max_speed: 1, max_angular_acceleration: 2}}\n" + std::string(kRotations[0]);
+    const Motion m = motion_from_yaml(yaml);
+    AngularLimits l;
+    l.speed = 1, l.angular_acceleration = 2;
+    const Ratios r = sampled(m, l, 40001);
+    CHECK(r.angular_acceleration <= 1 + 1e-12);
+    CHECK(std::max(r.speed, r.angular_acceleration) >= 0.99);
+    // At each interior joint the speed is zero: the time there found by bisection on s(t).
+    for (std::size_t j = 1; j + 1 < m.arc_length().piece_starts().size(); ++j) {
+        const double joint = m.arc_length().piece_starts()[j];
+        double lo = m.start_time(), hi = m.end_time();
+        for (int k = 0; k < 100; ++k) (m.at(lo + (hi - lo) / 2).distance < joint ? lo : hi) = lo + (hi - lo) / 2;
+        CHECK(norm(m.at(hi).velocity) <= 1e-6);
+    }
+}
+
+TEST_CASE("fastest angular: the same bits on every run") {
+    const std::string yaml = "scriptmotion: 1\npath: {bspline: {points: [[0,0,0], [1,2,0], [3,3,0.5], [4,1,1], [6,2,1], [7,0,0]]}}\n"
+                             "timing: {fastest: {max_speed: 2, max_acceleration: 4, max_angular_speed: 0.6, max_angular_acceleration: 1}}\n" +
+                             std::string(kRotations[1]);
+    const FastestPlan one = plan_fastest(parse_spec(yaml, "test.yaml")), two = plan_fastest(parse_spec(yaml, "test.yaml"));
+    CHECK(one.timing.points == two.timing.points);
+    CHECK(one.timing.knots == two.timing.knots);
+    REQUIRE(one.maxima.size() == 4);
+    CHECK(one.maxima[2].key == "max_angular_speed");
+    CHECK(one.maxima[3].key == "max_angular_acceleration");
+}

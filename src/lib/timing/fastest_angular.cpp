@@ -263,11 +263,6 @@ void add_frame_rates(const AngularFrame& frame, const ArcLength& arc_length, dou
     g.angular_jump = length3(jump) > 1e-6 * std::max(length3(before[0]), length3(here[0])) + 1e-9 / arc_length.length();
 }
 
-double angular_turning(const AngularFrame& frame, const ArcLength& arc_length, double s) {
-    if (frame.aim == AngularFrame::Aim::none) return 0;
-    return length3(rates_at(frame, arc_length, arc_location(arc_length, s))[0]);
-}
-
 double angular_speed_bound(const FastestLimits& limits, const PathGeometry& g) {
     const double w = length3(g.angular);
     return w > 0 ? limits.max_angular_speed / w : INFINITY;
@@ -305,22 +300,50 @@ void narrow_by_angular_acceleration(const FastestLimits& limits, const PathGeome
 std::vector<double> angular_nodes(const AngularFrame& frame, const ArcLength& arc_length, const std::vector<double>& s) {
     std::vector<double> out;
     if (frame.aim == AngularFrame::Aim::none) return out;
-    // d|Omega|^2/ds = 2 Omega.Omega_s: from below zero to above it, a minimum inside.
-    const auto slope = [&](double at) {
-        const auto r = rates_at(frame, arc_length, arc_location(arc_length, at));
-        return dot3(r[0], r[1]);
+    struct Node {
+        double s;
+        std::array<std::array<double, 3>, 2> rates;  // Omega, Omega_s
     };
-    double before = slope(s[0]);
+    const auto node = [&](double at) { return Node{at, rates_at(frame, arc_length, arc_location(arc_length, at))}; };
+    // (Down to the grid's finest, 1/64 of its even intervals, fastest_timing.cpp: a shorter
+    // piece's duration would carry the rounding of its end times, which alpha divides by h^2.)
+    const double length = arc_length.length();
+    const double smallest = length / (64.0 * static_cast<double>(std::max<std::size_t>(3000, 30 * arc_length.path().pieces.size())));
+    // The phase plane holds the limits at the nodes only: between them the excess grows with
+    // the frame's turning over an interval and with the relative change of Omega (the cap
+    // W^2 / |Omega|^2 curves; near a zero of Omega the band's s'' is large). An interval is
+    // halved until it turns by at most kTurn and Omega changes by at most a fifth of that,
+    // relative (|Omega| below 1e-3 / L counts as 1e-3 / L: a straight stretch's Omega is rounding).
+    const auto refine = [&](auto&& self, const Node& a, const Node& b) -> void {
+        const double h = b.s - a.s, w = std::max(length3(a.rates[0]), length3(b.rates[0]));
+        const double least = std::max(std::min(length3(a.rates[0]), length3(b.rates[0])), 1e-3 / length);
+        const double change = std::max(length3(a.rates[1]), length3(b.rates[1])) * h / least;
+        if (!(h >= 2 * smallest) || (w * h <= 0.02 && 5 * change <= 0.02)) return;
+        const Node m = node(a.s + h / 2);
+        out.push_back(m.s);
+        self(self, a, m);
+        self(self, m, b);
+    };
+    // The extremes of |Omega| between the nodes first (d|Omega|^2/ds = 2 Omega.Omega_s changes
+    // sign): a peak of the turning rate is a dip of the cap, a zero of Omega a kink of the band.
+    const auto slope = [](const Node& n) { return dot3(n.rates[0], n.rates[1]); };
+    Node before = node(s[0]);
     for (std::size_t j = 1; j < s.size(); ++j) {
-        const double here = slope(s[j]);
-        if (before < 0 && here > 0) {
-            double lo = s[j - 1], hi = s[j];
+        const Node here = node(s[j]);
+        if ((slope(before) < 0) != (slope(here) < 0)) {
+            double lo = before.s, hi = here.s;
+            const bool rising = slope(before) < 0;
             for (int k = 0; k < 60; ++k) {
                 const double mid = lo + (hi - lo) / 2;
                 if (!(mid > lo && mid < hi)) break;
-                (slope(mid) < 0 ? lo : hi) = mid;
+                ((slope(node(mid)) < 0) == rising ? lo : hi) = mid;
             }
-            out.push_back(lo + (hi - lo) / 2);
+            const Node extreme = node(lo + (hi - lo) / 2);
+            out.push_back(extreme.s);
+            refine(refine, before, extreme);
+            refine(refine, extreme, here);
+        } else {
+            refine(refine, before, here);
         }
         before = here;
     }

@@ -25,17 +25,15 @@ AngularFrame angular_frame(const FastestSpec& fastest, const RotationSpec& rotat
 /// the piece that ends there, whose Omega_s (and a jump of Omega) the phase plane takes too.
 void add_frame_rates(const AngularFrame& frame, const ArcLength& arc_length, double s, PathGeometry& g);
 
-/// |Omega| at s (0 without angular limits), for the grid's refinement where the frame turns fast.
-double angular_turning(const AngularFrame& frame, const ArcLength& arc_length, double s);
-
 /// The squared-speed cap of max_angular_speed at one place: W / |Omega| (infinite where Omega = 0).
 double angular_speed_bound(const FastestLimits& limits, const PathGeometry& g);
 
 /// r narrowed to the s'' allowed by max_angular_acceleration at x = s'^2 (emptied where none is).
 void narrow_by_angular_acceleration(const FastestLimits& limits, const PathGeometry& g, double x, AccelerationRange& r);
 
-/// Extra grid nodes for the angular limits: the local minima of |Omega| between the nodes s (where
-/// the band's cap |Omega_s| x <= Al alone binds, in a dip too narrow for the grid).
+/// Extra grid nodes for the angular limits between the nodes s: the extremes of |Omega| (a peak
+/// is a dip of the cap; at a zero the band's cap |Omega_s| x <= Al alone binds) and halvings where
+/// the frame turns by more than 0.02 rad over an interval or Omega changes fast.
 std::vector<double> angular_nodes(const AngularFrame& frame, const ArcLength& arc_length, const std::vector<double>& s);
 
 /// Checks the frame along the grid before solving: defined (|up x D| above sin 1e-6, D = P - C

@@ -388,7 +388,9 @@ FastestCertificate estimate_fastest(const FastestLimits& limits, const Timing& t
             // maximum inside (the excess of a grid solution peaks between its nodes).
             const double y0 = q[0][c], y1 = q[1][c], y2 = q[2][c], curvature = y0 - 2 * y1 + y2;
             double r = std::max({y0, y1, y2});
-            if (curvature < 0) {
+            // (Not for the angular rates: where Omega or s'' change fast they are far from a
+            // parabola, whose vertex then lies far above them; the certificate finds their peaks.)
+            if (curvature < 0 && c < 9) {
                 const double x = std::clamp((y0 - y2) / (2 * curvature), -1.0, 1.0);  // vertex, in half-widths from the middle
                 r = std::max(r, y1 + x * (y2 - y0) / 2 + curvature * x * x / 2);
             }

@@ -80,8 +80,7 @@ std::vector<double> grid_nodes(const ArcLength& arc_length, const AngularFrame& 
     for (std::size_t j = 0; j <= n; ++j) {
         const double here = j == n ? length : length * static_cast<double>(j) / static_cast<double>(n);
         const auto k = path_geometry(arc_length, arc_location(arc_length, here)).curvature;
-        // (With angular limits, the frame's turning rate too, and nodes where |Omega| is least.)
-        const double kappa = std::max(std::sqrt(k[0] * k[0] + k[1] * k[1] + k[2] * k[2]), angular_turning(frame, arc_length, here));
+        const double kappa = std::sqrt(k[0] * k[0] + k[1] * k[1] + k[2] * k[2]);
         if (j > 0) {
             // Where the path turns by more than kTurn over an interval, the interval is cut finer.
             const double previous = s.back(), parts = std::min(64.0, std::ceil(std::max(kappa, before) * even / kTurn));

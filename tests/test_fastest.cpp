@@ -220,8 +220,8 @@ TEST_CASE("fastest: bad and infeasible requests are located errors naming the ke
           std::string::npos);
     CHECK(message("{max_speed: 1, max_acceleration: 0.1, start_speed: 1}").find("timing.fastest.start_speed: the start speed 1 cannot be met") !=
           std::string::npos);
-    CHECK(message("{max_speed: 1, max_angular_speed: 1}").find("timing.fastest.max_angular_speed: angular limits are not supported yet") !=
-          std::string::npos);
+    // (Angular limits without a turning rotation hold with omega = 0: tests/test_fastest_angular.cpp.)
+    CHECK(message("{max_speed: 1, max_angular_speed: 1}") == "no error");
     CHECK(message("{max_speed: 1}", "rotation: {through: [{t: 0, q: [1,0,0,0]}, {t: 1, q: [1,0,0,0]}]}")
               .find("rotation.through: rotation keys at absolute times cannot be combined with timing.fastest") != std::string::npos);
 }

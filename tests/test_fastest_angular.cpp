@@ -159,8 +159,13 @@ TEST_CASE("fastest angular: the enclosures of omega, alpha and d alpha/dt hold t
             const AngularBox box = enclose_angular(frame, arc.path().pieces[at.piece], Interval::point(at.x), Interval::point(jet.speed),
                                                    Interval::point(jet.acceleration), Interval::point(jet.jerk));
             const Vec3 omega = s.angular_velocity, alpha = s.angular_acceleration;
-            const Vec3 fd_alpha = (after.angular_velocity - before.angular_velocity) / (2 * h);
-            const Vec3 fd_jerk = (after.angular_acceleration - before.angular_acceleration) / (2 * h);
+            // Central differences at h and h / 2, extrapolated (Richardson: error O(h^4), where the
+            // frame turns fast near the target and its rates' higher derivatives are large).
+            const State near_before = m.at(t - h / 2), near_after = m.at(t + h / 2);
+            const Vec3 fd_alpha = ((near_after.angular_velocity - near_before.angular_velocity) / h * 4 -
+                                   (after.angular_velocity - before.angular_velocity) / (2 * h)) / 3;
+            const Vec3 fd_jerk = ((near_after.angular_acceleration - near_before.angular_acceleration) / h * 4 -
+                                  (after.angular_acceleration - before.angular_acceleration) / (2 * h)) / 3;
             const double scale_w = norm(omega) + 1e-9, scale_a = norm(alpha) + norm(omega), scale_j = norm(fd_jerk) + scale_a;
             const double w[3] = {omega.x, omega.y, omega.z}, a[3] = {alpha.x, alpha.y, alpha.z};
             const double fa[3] = {fd_alpha.x, fd_alpha.y, fd_alpha.z}, fj[3] = {fd_jerk.x, fd_jerk.y, fd_jerk.z};

@@ -297,7 +297,8 @@ void narrow_by_angular_acceleration(const FastestLimits& limits, const PathGeome
     }
 }
 
-std::vector<double> angular_nodes(const AngularFrame& frame, const ArcLength& arc_length, const std::vector<double>& s) {
+std::vector<double> angular_nodes(const FastestLimits& limits, const ArcLength& arc_length, const std::vector<double>& s) {
+    const AngularFrame& frame = limits.frame;
     std::vector<double> out;
     if (frame.aim == AngularFrame::Aim::none) return out;
     struct Node {
@@ -312,14 +313,32 @@ std::vector<double> angular_nodes(const AngularFrame& frame, const ArcLength& ar
     // The phase plane holds the limits at the nodes only: between them the excess grows with
     // the frame's turning over an interval and with the relative change of Omega (the cap
     // W^2 / |Omega|^2 curves; near a zero of Omega the band's s'' is large). An interval is
-    // halved until it turns by at most kTurn and Omega changes by at most a fifth of that,
-    // relative (|Omega| below 1e-3 / L counts as 1e-3 / L: a straight stretch's Omega is rounding).
+    // halved until it turns by at most 0.02 rad and Omega changes by at most 2% of itself,
+    // |Omega| below which no angular limit can bind (counted as it, for the relative change): 1/20
+    // of W / V (the cap above the speed limit) or of Al / A (the band's s'' above the
+    // acceleration limit's), and at least 1e-3 / L (a straight stretch's Omega is rounding).
+    const double speed = std::min(limits.max_speed, length3(limits.axis_speed));
+    const double acceleration = std::min(limits.max_acceleration, length3(limits.axis_acceleration));
+    double floor = limits.max_angular_speed < INFINITY ? limits.max_angular_speed / speed : 0;
+    if (limits.max_angular_acceleration < INFINITY && acceleration < INFINITY) {
+        floor = std::min(floor > 0 ? floor : INFINITY, limits.max_angular_acceleration / acceleration);
+    }
+    floor = std::max(floor / 20, 1e-3 / length);
     const auto refine = [&](auto&& self, const Node& a, const Node& b) -> void {
         const double h = b.s - a.s, w = std::max(length3(a.rates[0]), length3(b.rates[0]));
-        const double least = std::max(std::min(length3(a.rates[0]), length3(b.rates[0])), 1e-3 / length);
+        const double least = std::max(std::min(length3(a.rates[0]), length3(b.rates[0])), floor);
         const double change = std::max(length3(a.rates[1]), length3(b.rates[1])) * h / least;
-        if (!(h >= 2 * smallest) || (w * h <= 0.02 && 5 * change <= 0.02)) return;
+        if (!(h >= 2 * smallest)) return;
         const Node m = node(a.s + h / 2);
+        // ... and until Omega is within 1e-5 of linear over it (its middle against the ends' mean):
+        // x is linear in s on an interval, the cap W^2 / |Omega|^2 curves (most at a peak of |Omega|).
+        std::array<double, 3> bend;
+        for (int i = 0; i < 3; ++i) bend[i] = m.rates[0][i] - (a.rates[0][i] + b.rates[0][i]) / 2;
+        // (Only where the cap is below the other speed limits, the most an axis_speed gives being
+        // |axis_speed|: elsewhere it cannot bind.)
+        const double curving = length3(bend) / std::max(length3(m.rates[0]), floor);
+        const bool capped = limits.max_angular_speed < std::min(limits.max_speed, length3(limits.axis_speed)) * length3(m.rates[0]);
+        if (w * h <= 0.02 && change <= 0.02 && (curving <= 1e-5 || !capped)) return;
         out.push_back(m.s);
         self(self, a, m);
         self(self, m, b);

@@ -33,8 +33,9 @@ void narrow_by_angular_acceleration(const FastestLimits& limits, const PathGeome
 
 /// Extra grid nodes for the angular limits between the nodes s: the extremes of |Omega| (a peak
 /// is a dip of the cap; at a zero the band's cap |Omega_s| x <= Al alone binds) and halvings where
-/// the frame turns by more than 0.02 rad over an interval or Omega changes fast.
-std::vector<double> angular_nodes(const AngularFrame& frame, const ArcLength& arc_length, const std::vector<double>& s);
+/// the frame turns by more than 0.02 rad over an interval or Omega changes fast, or (where the
+/// angular speed's cap may bind) Omega departs from linear by more than 1e-5.
+std::vector<double> angular_nodes(const FastestLimits& limits, const ArcLength& arc_length, const std::vector<double>& s);
 
 /// Checks the frame along the grid before solving: defined (|up x D| above sin 1e-6, D = P - C
 /// nonzero) and continuous (a corner of the path where the follow_path frame would jump); throws

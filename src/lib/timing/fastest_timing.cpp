@@ -70,7 +70,7 @@ FastestLimits checked_limits(const FastestSpec& f, const SourceMap& source) {
 // joints, all exact by arc length.
 constexpr double kTurn = 0.02;  // radians
 
-std::vector<double> grid_nodes(const ArcLength& arc_length, const AngularFrame& frame) {
+std::vector<double> grid_nodes(const ArcLength& arc_length, const FastestLimits& limits) {
     const auto& pieces = arc_length.path().pieces;
     const double length = arc_length.length();
     const std::size_t n = std::max<std::size_t>(3000, 30 * pieces.size());
@@ -99,7 +99,7 @@ std::vector<double> grid_nodes(const ArcLength& arc_length, const AngularFrame& 
         }
     }
     std::sort(s.begin(), s.end());
-    const std::vector<double> least = angular_nodes(frame, arc_length, s);
+    const std::vector<double> least = angular_nodes(limits, arc_length, s);
     s.insert(s.end(), least.begin(), least.end());
     std::sort(s.begin(), s.end());
     // Nodes closer than 1e-4 of an even interval are one (the first kept; the ends exact): a
@@ -316,7 +316,7 @@ FastestPlan solve_fastest(const TimingSpec& spec, const ArcLength& arc_length, b
     FastestLimits limits = checked_limits(spec.fastest, source);
     limits.frame = angular_frame(spec.fastest, rotation, source);
     const double length = arc_length.length(), start = spec.fastest.start;
-    const std::vector<double> s = grid_nodes(arc_length, limits.frame);
+    const std::vector<double> s = grid_nodes(arc_length, limits);
     const std::size_t n = s.size() - 1;
     std::vector<PathGeometry> grid(n + 1);
     std::vector<PathLocation> nodes(n + 1);  // where the grid's s are on the path

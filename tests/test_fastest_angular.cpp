@@ -93,6 +93,7 @@ TEST_CASE("fastest angular: random dolly paths with follow_path and look_at keep
     std::mt19937_64 rng(2525);
     int solved = 0, angular_binds = 0, close = 0;
     double worst = 0, loosest = 1;
+    std::vector<double> seconds;  // each case's second largest ratio, of two limits or more
     for (int k = 0; k < 40; ++k) {
         AngularLimits l;
         const std::string yaml = "scriptmotion: 1\n" + dolly_path(rng) + random_limits(rng, l) + kRotations[k % 2];
@@ -119,19 +120,28 @@ TEST_CASE("fastest angular: random dolly paths with follow_path and look_at keep
         // timing, so the other limits keep that much below theirs), an angular one often.
         const std::optional<TimingReport> report = timing_report(m);
         REQUIRE(report);
-        double top = 0, angular = 0;
+        double top = 0, angular = 0, second = 0;
         for (const LimitReport& x : report->limits) {
             CHECK(x.value <= x.limit * (1 + 1e-12));
+            second = std::max(second, std::min(top, x.value / x.limit));
             top = std::max(top, x.value / x.limit);
             if (x.key.find("angular") != std::string::npos) angular = std::max(angular, x.value / x.limit);
         }
         loosest = std::min(loosest, top);
         CHECK(top >= 1 - 1e-3);
         close += top >= 1 - 1e-5;
+        // (A timing stretched as a whole for one limit's excess keeps every other limit below
+        // its value by that much: the second largest ratio shows it.)
+        if (report->limits.size() >= 2) seconds.push_back(second);
         angular_binds += angular >= 1 - 1e-5;
     }
     MESSAGE("solved " << solved << " of 40; worst sampled ratio " << worst << ", smallest binding ratio " << loosest
                       << "; within 1e-5 in " << close << ", an angular limit within 1e-5 in " << angular_binds);
+    std::sort(seconds.begin(), seconds.end());
+    REQUIRE(!seconds.empty());
+    MESSAGE("second largest ratio: median " << seconds[seconds.size() / 2] << ", lower quartile " << seconds[seconds.size() / 4] << ", least "
+                                            << seconds.front());
+    CHECK(seconds[seconds.size() / 2] >= 1 - 1e-4);
     CHECK(solved >= 35);
     CHECK(close >= solved * 3 / 4);
     CHECK(angular_binds >= solved / 3);

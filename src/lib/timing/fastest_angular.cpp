@@ -309,7 +309,8 @@ std::vector<double> angular_nodes(const FastestLimits& limits, const ArcLength& 
     // (Down to the grid's finest, 1/64 of its even intervals, fastest_timing.cpp: a shorter
     // piece's duration would carry the rounding of its end times, which alpha divides by h^2.)
     const double length = arc_length.length();
-    const double smallest = length / (64.0 * static_cast<double>(std::max<std::size_t>(3000, 30 * arc_length.path().pieces.size())));
+    const double even = length / static_cast<double>(std::max<std::size_t>(3000, 30 * arc_length.path().pieces.size()));
+    const double smallest = even / 64;
     // The phase plane holds the limits at the nodes only: between them the excess grows with
     // the frame's turning over an interval and with the relative change of Omega (the cap
     // W^2 / |Omega|^2 curves; near a zero of Omega the band's s'' is large). An interval is
@@ -323,12 +324,16 @@ std::vector<double> angular_nodes(const FastestLimits& limits, const ArcLength& 
     if (limits.max_angular_acceleration < INFINITY && acceleration < INFINITY) {
         floor = std::min(floor > 0 ? floor : INFINITY, limits.max_angular_acceleration / acceleration);
     }
+    const double binding = floor;
     floor = std::max(floor / 20, 1e-3 / length);
     const auto refine = [&](auto&& self, const Node& a, const Node& b) -> void {
         const double h = b.s - a.s, w = std::max(length3(a.rates[0]), length3(b.rates[0]));
         const double least = std::max(std::min(length3(a.rates[0]), length3(b.rates[0])), floor);
         const double change = std::max(length3(a.rates[1]), length3(b.rates[1])) * h / least;
-        if (!(h >= 2 * smallest)) return;
+        // (Where the frame turns fast the body is slow, its pieces last longer: they may be
+        // shorter in s by the cap's W / (V |Omega|), down to the grid's merging distance.)
+        const double shortest = std::max(2e-4 * even, smallest * std::min(1.0, binding > 0 ? binding / w : 1.0));
+        if (!(h >= 2 * shortest)) return;
         const Node m = node(a.s + h / 2);
         // ... and until Omega is within 1e-5 of linear over it (its middle against the ends' mean):
         // x is linear in s on an interval, the cap W^2 / |Omega|^2 curves (most at a peak of |Omega|).

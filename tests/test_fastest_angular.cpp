@@ -285,3 +285,20 @@ TEST_CASE("fastest angular: the same bits on every run") {
     CHECK(one.maxima[2].key == "max_angular_speed");
     CHECK(one.maxima[3].key == "max_angular_acceleration");
 }
+
+TEST_CASE("fastest angular: the camera dolly example keeps its pan limits and its pan rate binds") {
+    const Motion m = build_motion(load_spec(std::string(SCRIPTMOTION_SOURCE_DIR) + "/specs/fastest/dolly_follow_path.yaml"));
+    CHECK(m.warnings().empty());
+    AngularLimits l;
+    l.speed = 1.2, l.acceleration = 1.5, l.angular_speed = 0.5, l.angular_acceleration = 1;
+    const Ratios r = sampled(m, l, 100001);
+    CHECK(r.speed <= 1 + 1e-12);
+    CHECK(r.acceleration <= 1 + 1e-12);
+    CHECK(r.angular_speed <= 1 + 1e-12);
+    CHECK(r.angular_acceleration <= 1 + 1e-12);
+    const std::optional<TimingReport> report = timing_report(m);
+    REQUIRE(report);
+    REQUIRE(report->limits.size() == 4);
+    CHECK(report->limits[2].key == "max_angular_speed");
+    CHECK(report->limits[2].value >= 0.5 * (1 - 1e-6));
+}

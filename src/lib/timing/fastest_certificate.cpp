@@ -388,11 +388,13 @@ FastestCertificate estimate_fastest(const FastestLimits& limits, const Timing& t
             // maximum inside (the excess of a grid solution peaks between its nodes).
             const double y0 = q[0][c], y1 = q[1][c], y2 = q[2][c], curvature = y0 - 2 * y1 + y2;
             double r = std::max({y0, y1, y2});
-            // (Not for the angular rates: where Omega or s'' change fast they are far from a
-            // parabola, whose vertex then lies far above them; the certificate finds their peaks.)
-            if (curvature < 0 && c < 9) {
+            if (curvature < 0) {
                 const double x = std::clamp((y0 - y2) / (2 * curvature), -1.0, 1.0);  // vertex, in half-widths from the middle
-                r = std::max(r, y1 + x * (y2 - y0) / 2 + curvature * x * x / 2);
+                const double vertex = y1 + x * (y2 - y0) / 2 + curvature * x * x / 2;
+                // (The angular rates' vertex at most as far above the samples as the middle is above
+                // the ends: where Omega or s'' change fast they are far from a parabola, whose vertex
+                // then lies far above them; the certificate finds their peaks.)
+                r = std::max(r, c < 9 ? vertex : std::min(vertex, r + std::max(0.0, y1 - std::max(y0, y2))));
             }
             double& kind = c < 4 || c == 9 ? out.speed_ratio : c < 8 || c == 10 ? out.acceleration_ratio : out.jerk_ratio;
             kind = std::max(kind, r);

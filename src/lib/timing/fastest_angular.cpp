@@ -438,6 +438,17 @@ AngularBox enclose_angular(const AngularFrame& frame, const PolynomialPiece<3>& 
         out.alpha[i] = w[i].d[1] * speed2 + w[i].d[0] * s2;
         out.jerk[i] = w[i].d[2] * speed3 + w[i].d[1] * three + w[i].d[0] * s3;
     }
+    // Where the box reaches a zero of |C'| or of |up x D|, an enclosure divides by an interval
+    // holding zero ([-inf, inf]) and a product of it with zero is NaN: the whole line then, which
+    // no bound accepts (a NaN would be passed over by the comparisons, never a bound).
+    for (IntervalVec* v : {&out.omega, &out.alpha, &out.jerk}) {
+        for (const Interval& c : *v) {
+            if (std::isnan(c.lo) || std::isnan(c.hi)) {
+                out.omega.fill({-INFINITY, INFINITY}), out.alpha.fill({-INFINITY, INFINITY}), out.jerk.fill({-INFINITY, INFINITY});
+                return out;
+            }
+        }
+    }
     return out;
 }
 

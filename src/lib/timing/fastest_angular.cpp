@@ -265,7 +265,7 @@ void add_frame_rates(const AngularFrame& frame, const ArcLength& arc_length, dou
 
 double angular_speed_bound(const FastestLimits& limits, const PathGeometry& g) {
     const double w = length3(g.angular);
-    return w > 0 ? limits.max_angular_speed / w : INFINITY;
+    return w > 0 ? limits.max_angular_speed * std::sqrt(g.angular_cap) / w : INFINITY;
 }
 
 void narrow_by_angular_acceleration(const FastestLimits& limits, const PathGeometry& g, double x, AccelerationRange& r) {
@@ -374,8 +374,8 @@ std::vector<double> angular_nodes(const FastestLimits& limits, const ArcLength& 
     return out;
 }
 
-void check_angular_frame(const AngularFrame& frame, const FastestLimits& limits, const ArcLength& arc_length,
-                         const std::vector<double>& s, const std::vector<PathGeometry>& grid, const SourceMap& source) {
+void prepare_angular_grid(const AngularFrame& frame, const FastestLimits& limits, const ArcLength& arc_length,
+                          const std::vector<double>& s, std::vector<PathGeometry>& grid, const SourceMap& source) {
     if (frame.aim == AngularFrame::Aim::none) return;
     const double length = arc_length.length();
     const bool tangent = frame.aim == AngularFrame::Aim::tangent;
@@ -424,6 +424,24 @@ void check_angular_frame(const AngularFrame& frame, const FastestLimits& limits,
         if (!finite) {
             cusp(s[j]);
         }
+    }
+    if (!(limits.max_angular_speed < INFINITY)) return;
+    // The cap in units of W^2: c = 1 / |Omega|^2 at the nodes and the middles of the intervals;
+    // a node takes c less the largest bend (c_a + c_b) / 2 - c_middle of its two intervals (at
+    // least a quarter of c: a sharper bend is an extreme the grid has a node at, and the
+    // certificate has the last word).
+    std::vector<double> bend(s.size(), 0);
+    const auto cap = [](const std::array<double, 3>& w) { return 1 / dot3(w, w); };
+    for (std::size_t j = 0; j + 1 < s.size(); ++j) {
+        const double middle = cap(rates_at(frame, arc_length, arc_location(arc_length, s[j] + (s[j + 1] - s[j]) / 2))[0]);
+        const double a = cap(grid[j].angular), b = cap(grid[j + 1].angular);
+        if (!(std::isfinite(a) && std::isfinite(b) && std::isfinite(middle))) continue;
+        const double excess = std::max(0.0, (a + b) / 2 - middle);
+        bend[j] = std::max(bend[j], excess), bend[j + 1] = std::max(bend[j + 1], excess);
+    }
+    for (std::size_t j = 0; j < s.size(); ++j) {
+        const double c = cap(grid[j].angular);
+        if (std::isfinite(c) && c > 0) grid[j].angular_cap = std::max(0.25, 1 - bend[j] / c);
     }
 }
 

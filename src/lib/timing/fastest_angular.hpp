@@ -38,10 +38,12 @@ void narrow_by_angular_acceleration(const FastestLimits& limits, const PathGeome
 std::vector<double> angular_nodes(const FastestLimits& limits, const ArcLength& arc_length, const std::vector<double>& s);
 
 /// Checks the frame along the grid before solving: defined (|up x D| above sin 1e-6, D = P - C
-/// nonzero) and continuous (a corner of the path where the follow_path frame would jump); throws
-/// SpecError through source.fail() naming the limit and the place.
-void check_angular_frame(const AngularFrame& frame, const FastestLimits& limits, const ArcLength& arc_length,
-                         const std::vector<double>& s, const std::vector<PathGeometry>& grid, const SourceMap& source);
+/// nonzero) and continuous (a corner of the path where the follow_path frame would jump), else
+/// throws SpecError through source.fail() naming the limit and the place; then lowers each node's
+/// angular speed cap by the cap's bend over its intervals (x is linear in s on each: its chord
+/// then stays under the cap at the middle, where it would pass above a convex cap most).
+void prepare_angular_grid(const AngularFrame& frame, const FastestLimits& limits, const ArcLength& arc_length,
+                          const std::vector<double>& s, std::vector<PathGeometry>& grid, const SourceMap& source);
 
 /// omega, alpha and d alpha / dt enclosed over a box: the path piece over u, the timing's
 /// s', s'', s''' over the box.

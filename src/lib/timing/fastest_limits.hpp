@@ -27,12 +27,14 @@ struct FastestLimits {
 };
 
 /// The path at arc length s: T = C_s (unit) and K = C_ss (the curvature vector); with angular
-/// limits, the frame's Omega and Omega_s per unit arc length (zero without), and at a joint of
-/// the path the Omega_s of the piece that ends there and whether Omega jumps.
+/// limits, the frame's Omega and Omega_s per unit arc length (zero without), at a joint of the
+/// path the Omega_s of the piece that ends there and whether Omega jumps, and the fraction of the
+/// angular speed's cap W^2 / |Omega|^2 the node takes (fastest_angular.hpp).
 struct PathGeometry {
     std::array<double, 3> tangent{}, curvature{};
     std::array<double, 3> angular{}, angular_rate{}, angular_rate_before{};
     bool angular_jump = false;
+    double angular_cap = 1;
 };
 
 /// The speed limit of the path at one place alone: min(max_speed, axis_speed_i / |T_i|).

@@ -329,7 +329,7 @@ FastestPlan solve_fastest(const TimingSpec& spec, const ArcLength& arc_length, b
         straight = straight && std::sqrt(k[0] * k[0] + k[1] * k[1] + k[2] * k[2]) * length <= 1e-12 &&
                    t[0] * t0[0] + t[1] * t0[1] + t[2] * t0[2] >= 1 - 1e-12;
     }
-    check_angular_frame(limits.frame, limits, arc_length, s, grid, source);
+    prepare_angular_grid(limits.frame, limits, arc_length, s, grid, source);
     for (const bool at_start : {true, false}) {
         const double v = at_start ? limits.start_speed : limits.end_speed, bound = speed_bound(limits, grid[at_start ? 0 : n]);
         if (v > bound) {

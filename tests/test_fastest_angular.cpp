@@ -274,7 +274,7 @@ TEST_CASE("fastest angular: a joint where Omega jumps (a path of degree 2) is pa
     }
 }
 
-TEST_CASE("fastest angular: the same bits on every run") {
+TEST_CASE("fastest angular: the same bits on every run, and plan's spec evaluates to the same bytes") {
     const std::string yaml = "scriptmotion: 1\npath: {bspline: {points: [[0,0,0], [1,2,0], [3,3,0.5], [4,1,1], [6,2,1], [7,0,0]]}}\n"
                              "timing: {fastest: {max_speed: 2, max_acceleration: 4, max_angular_speed: 0.6, max_angular_acceleration: 1}}\n" +
                              std::string(kRotations[1]);
@@ -284,6 +284,19 @@ TEST_CASE("fastest angular: the same bits on every run") {
     REQUIRE(one.maxima.size() == 4);
     CHECK(one.maxima[2].key == "max_angular_speed");
     CHECK(one.maxima[3].key == "max_angular_acceleration");
+    // plan's explicit spline evaluates to the same bytes, omega and alpha included.
+    const std::string dolly = std::string(SCRIPTMOTION_SOURCE_DIR) + "/specs/fastest/dolly_follow_path.yaml";
+    ScratchDir dir("fastest-angular-plan");
+    const CommandResult plan = run_cli("plan '" + dolly + "' -o '" + (dir / "planned.yaml").string() + "'");
+    REQUIRE(plan.status == 0);
+    const std::string planned = read_file(dir / "planned.yaml");
+    CHECK(planned.find("max_angular_speed") != std::string::npos);  // the comments give each limit's maximum
+    const CommandResult a = run_cli("eval '" + dolly + "' --samples 2001");
+    const CommandResult b = run_cli("eval '" + (dir / "planned.yaml").string() + "' --samples 2001");
+    REQUIRE(a.status == 0);
+    REQUIRE(b.status == 0);
+    CHECK(a.out.size() > 100000);
+    CHECK(a.out == b.out);
 }
 
 TEST_CASE("fastest angular: the camera dolly example keeps its pan limits and its pan rate binds") {

@@ -29,7 +29,8 @@ std::string dolly_path(std::mt19937_64& rng) {
     const int n = 5 + static_cast<int>(rng() % 5);
     std::string out = "path: {bspline: {points: [";
     for (int i = 0; i < n; ++i) {
-        out += std::string(i ? ", " : "") + "[" + number_text(floor(rng)) + ", " + number_text(floor(rng)) + ", " + number_text(height(rng)) + "]";
+        const double x = floor(rng), y = floor(rng), z = height(rng);  // (in this order: operands of + are unsequenced)
+        out += std::string(i ? ", " : "") + "[" + number_text(x) + ", " + number_text(y) + ", " + number_text(z) + "]";
     }
     return out + "]}}\n";
 }
@@ -50,7 +51,10 @@ std::string random_limits(std::mt19937_64& rng, AngularLimits& l) {
         l.angular_acceleration = 0.5 + 9.5 * unit(rng);
         out += "    max_angular_acceleration: " + number_text(l.angular_acceleration) + "\n";
     }
-    if (rng() % 4 == 0) out += "    start_speed: " + number_text(0.1 * unit(rng)) + "\n    end_speed: " + number_text(0.1 * unit(rng)) + "\n";
+    if (rng() % 4 == 0) {
+        const double v0 = 0.1 * unit(rng), v1 = 0.1 * unit(rng);
+        out += "    start_speed: " + number_text(v0) + "\n    end_speed: " + number_text(v1) + "\n";
+    }
     return out;
 }
 

@@ -179,7 +179,8 @@ Scene build_scene(const SceneSpec& spec) {
             const auto& timing = own->timing;
             if (timing && timing->form == TimingSpec::Form::fastest &&
                 (timing->fastest.max_angular_speed || timing->fastest.max_angular_acceleration)) {
-                own->source.fail(std::string("timing.fastest.") + (timing->fastest.max_angular_speed ? "max_angular_speed" : "max_angular_acceleration"),
+                const char* key = timing->fastest.max_angular_speed ? "max_angular_speed" : "max_angular_acceleration";
+                own->source.fail(std::string("timing.fastest.") + key,
                                  "a scene aims a look_at body from world positions, which move with time (its parents, its "
                                  "target), not with the place along its own path alone: angular limits need follow_path, or "
                                  "look_at a fixed point in a single-body spec");

@@ -400,7 +400,8 @@ void prepare_angular_grid(const AngularFrame& frame, const FastestLimits& limits
         const PathGeometry& g = grid[j];
         std::array<double, 3> d = g.tangent;
         if (!tangent) {
-            const auto p = arc_length.path().pieces[arc_location(arc_length, s[j]).piece].jet<0>(arc_location(arc_length, s[j]).x).value;
+            const PathLocation at = arc_location(arc_length, s[j]);
+            const auto p = arc_length.path().pieces[at.piece].jet<0>(at.x).value;
             d = {frame.target[0] - p[0], frame.target[1] - p[1], frame.target[2] - p[2]};
             const double n = length3(d);
             if (!(n > 1e-12 * length)) {
@@ -462,7 +463,7 @@ AngularBox enclose_angular(const AngularFrame& frame, const PolynomialPiece<3>& 
     for (IntervalVec* v : {&out.omega, &out.alpha, &out.jerk}) {
         for (const Interval& c : *v) {
             if (std::isnan(c.lo) || std::isnan(c.hi)) {
-                out.omega.fill({-INFINITY, INFINITY}), out.alpha.fill({-INFINITY, INFINITY}), out.jerk.fill({-INFINITY, INFINITY});
+                for (IntervalVec* all : {&out.omega, &out.alpha, &out.jerk}) all->fill({-INFINITY, INFINITY});
                 return out;
             }
         }

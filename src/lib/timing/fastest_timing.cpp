@@ -336,7 +336,8 @@ FastestPlan solve_fastest(const TimingSpec& spec, const ArcLength& arc_length, b
             source.fail(kKey + (at_start ? ".start_speed" : ".end_speed"),
                         "the speed " + number_text(v) + " is above the speed limit " + number_text(bound) +
                             " of max_speed and axis_speed" +
-                            (limits.frame.aim != AngularFrame::Aim::none ? std::string(" and max_angular_speed ") : " ") + (at_start ? "at the start" : "at the end") + " of the path");
+                            (limits.frame.aim != AngularFrame::Aim::none ? " and max_angular_speed " : " ") +
+                            (at_start ? "at the start" : "at the end") + " of the path");
         }
     }
 

@@ -8,20 +8,33 @@
 #include <cmath>
 #include <numbers>
 #include <string>
+#include <type_traits>
 
 namespace scriptmotion {
 namespace {
 
 const std::string kKey = "timing.fastest";
 
-// f and its first N derivatives, each enclosed over a box (Leibniz's rule for products, the
-// recurrences of 1/g and sqrt f): the rates of the frame by arc length without writing them out.
-template <int N>
+// f and its first N derivatives, enclosed over a box (T = Interval) or at a point (T = double,
+// the grid's values), by Leibniz's rule for products and the recurrences of 1/g and sqrt f: the
+// rates of the frame by arc length without writing them out.
+template <int N, class T = Interval>
 struct Jet {
-    std::array<Interval, N + 1> d{};
+    std::array<T, N + 1> d{};
 };
-template <int N>
-using JetVec = std::array<Jet<N>, 3>;
+template <int N, class T = Interval>
+using JetVec = std::array<Jet<N, T>, 3>;
+
+// c as a T: a point interval, or the double itself (the grid's point values).
+template <class T>
+T lift(double c) {
+    if constexpr (std::is_same_v<T, Interval>) {
+        return Interval::point(c);
+    } else {
+        return c;
+    }
+}
+double square(double x) { return x * x; }
 
 constexpr double binomial(int n, int k) {
     double r = 1;
@@ -29,113 +42,115 @@ constexpr double binomial(int n, int k) {
     return r;
 }
 
-template <int N>
-Jet<N> operator+(const Jet<N>& a, const Jet<N>& b) {
-    Jet<N> r;
+template <int N, class T>
+Jet<N, T> operator+(const Jet<N, T>& a, const Jet<N, T>& b) {
+    Jet<N, T> r;
     for (int k = 0; k <= N; ++k) r.d[k] = a.d[k] + b.d[k];
     return r;
 }
-template <int N>
-Jet<N> operator-(const Jet<N>& a, const Jet<N>& b) {
-    Jet<N> r;
+template <int N, class T>
+Jet<N, T> operator-(const Jet<N, T>& a, const Jet<N, T>& b) {
+    Jet<N, T> r;
     for (int k = 0; k <= N; ++k) r.d[k] = a.d[k] - b.d[k];
     return r;
 }
-template <int N>
-Jet<N> operator*(const Jet<N>& a, const Jet<N>& b) {
-    Jet<N> r;
+template <int N, class T>
+Jet<N, T> operator*(const Jet<N, T>& a, const Jet<N, T>& b) {
+    Jet<N, T> r;
     for (int k = 0; k <= N; ++k) {
-        Interval sum = a.d[0] * b.d[k];
+        T sum = a.d[0] * b.d[k];
         for (int i = 1; i <= k; ++i) sum = sum + binomial(k, i) * (a.d[i] * b.d[k - i]);
         r.d[k] = sum;
     }
     return r;
 }
-template <int N>
-Jet<N> reciprocal(const Jet<N>& g) {
-    Jet<N> h;
-    h.d[0] = Interval::point(1) / g.d[0];
+template <int N, class T>
+Jet<N, T> reciprocal(const Jet<N, T>& g) {
+    Jet<N, T> h;
+    h.d[0] = lift<T>(1) / g.d[0];
     for (int k = 1; k <= N; ++k) {
-        Interval sum = g.d[k] * h.d[0];
+        T sum = g.d[k] * h.d[0];
         for (int i = 1; i < k; ++i) sum = sum + binomial(k, i) * (g.d[i] * h.d[k - i]);
         h.d[k] = -(sum / g.d[0]);
     }
     return h;
 }
-template <int N>
-Jet<N> sqrt(const Jet<N>& f) {
-    Jet<N> h;
+template <int N, class T>
+Jet<N, T> sqrt(const Jet<N, T>& f) {
+    using std::sqrt;  // (for doubles; an Interval's sqrt is found by its namespace)
+    Jet<N, T> h;
     h.d[0] = sqrt(f.d[0]);
     for (int k = 1; k <= N; ++k) {
-        Interval sum = f.d[k];
+        T sum = f.d[k];
         for (int i = 1; i < k; ++i) sum = sum - binomial(k, i) * (h.d[i] * h.d[k - i]);
-        h.d[k] = sum / (Interval::point(2) * h.d[0]);
+        h.d[k] = sum / (lift<T>(2) * h.d[0]);
     }
     return h;
 }
 // The jet of f' (one order less), and f's jet cut to order M.
-template <int N>
-Jet<N - 1> derivative(const Jet<N>& f) {
-    Jet<N - 1> r;
+template <int N, class T>
+Jet<N - 1, T> derivative(const Jet<N, T>& f) {
+    Jet<N - 1, T> r;
     for (int k = 0; k < N; ++k) r.d[k] = f.d[k + 1];
     return r;
 }
-template <int M, int N>
-Jet<M> truncated(const Jet<N>& f) {
-    Jet<M> r;
+template <int M, int N, class T>
+Jet<M, T> truncated(const Jet<N, T>& f) {
+    Jet<M, T> r;
     for (int k = 0; k <= M; ++k) r.d[k] = f.d[k];
     return r;
 }
-template <int N>
-Jet<N> constant(double c) {
-    Jet<N> r;
-    r.d[0] = Interval::point(c);
+template <int N, class T>
+Jet<N, T> constant(double c) {
+    Jet<N, T> r;
+    r.d[0] = lift<T>(c);
     return r;
 }
 
-template <int N>
-JetVec<N> operator*(const JetVec<N>& a, const Jet<N>& b) {
+template <int N, class T>
+JetVec<N, T> operator*(const JetVec<N, T>& a, const Jet<N, T>& b) {
     return {a[0] * b, a[1] * b, a[2] * b};
 }
-template <int N>
-JetVec<N> operator+(const JetVec<N>& a, const JetVec<N>& b) {
+template <int N, class T>
+JetVec<N, T> operator+(const JetVec<N, T>& a, const JetVec<N, T>& b) {
     return {a[0] + b[0], a[1] + b[1], a[2] + b[2]};
 }
-template <int N>
-Jet<N> dot(const JetVec<N>& a, const JetVec<N>& b) {
+template <int N, class T>
+Jet<N, T> dot(const JetVec<N, T>& a, const JetVec<N, T>& b) {
     return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
 }
 // |a|^2, its value from the squares (tighter where a component's enclosure holds zero).
-template <int N>
-Jet<N> norm2(const JetVec<N>& a) {
-    Jet<N> r = dot(a, a);
+template <int N, class T>
+Jet<N, T> norm2(const JetVec<N, T>& a) {
+    Jet<N, T> r = dot(a, a);
     r.d[0] = square(a[0].d[0]) + square(a[1].d[0]) + square(a[2].d[0]);
     return r;
 }
-template <int N>
-JetVec<N> cross(const JetVec<N>& a, const JetVec<N>& b) {
+template <int N, class T>
+JetVec<N, T> cross(const JetVec<N, T>& a, const JetVec<N, T>& b) {
     return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
 }
-template <int N>
-JetVec<N> constant(const std::array<double, 3>& c) {
-    return {constant<N>(c[0]), constant<N>(c[1]), constant<N>(c[2])};
+template <int N, class T>
+JetVec<N, T> constant(const std::array<double, 3>& c) {
+    return {constant<N, T>(c[0]), constant<N, T>(c[1]), constant<N, T>(c[2])};
 }
-template <int N>
-JetVec<N - 1> derivative(const JetVec<N>& f) {
+template <int N, class T>
+JetVec<N - 1, T> derivative(const JetVec<N, T>& f) {
     return {derivative(f[0]), derivative(f[1]), derivative(f[2])};
 }
-template <int M, int N>
-JetVec<M> truncated(const JetVec<N>& f) {
+template <int M, int N, class T>
+JetVec<M, T> truncated(const JetVec<N, T>& f) {
     return {truncated<M>(f[0]), truncated<M>(f[1]), truncated<M>(f[2])};
 }
 
 // Derivative `order` of component i of a path piece, sum_k c_k u^k, over U (Horner).
-Interval path_derivative(const PolynomialPiece<3>& p, int i, int order, Interval u) {
-    Interval r = Interval::point(0);
+template <class T>
+T path_derivative(const PolynomialPiece<3>& p, int i, int order, T u) {
+    T r = lift<T>(0);
     for (int k = p.degree; k >= order; --k) {
         double f = 1;
         for (int m = 0; m < order; ++m) f *= k - m;
-        r = r * u + Interval::point(f * p.coefficients[static_cast<std::size_t>(k)][static_cast<std::size_t>(i)]);
+        r = r * u + lift<T>(f * p.coefficients[static_cast<std::size_t>(k)][static_cast<std::size_t>(i)]);
     }
     return r;
 }
@@ -144,39 +159,38 @@ Interval path_derivative(const PolynomialPiece<3>& p, int i, int order, Interval
 // direction D by arc length (d/ds f(u) = f_u / |C'|, from C' to C'''' of the piece), then the
 // follow_path frame's rates per unit of its parameter (src/lib/rotation/follow_path.cpp):
 // Omega = D x D_s + rho D, rho = (up.D)(up.(D x D_s)) / |up x D|^2.
-JetVec<2> frame_rates(const AngularFrame& frame, const PolynomialPiece<3>& path, Interval u) {
-    JetVec<3> c1;  // C' and its derivatives in u
+template <class T>
+JetVec<2, T> frame_rates(const AngularFrame& frame, const PolynomialPiece<3>& path, T u) {
+    JetVec<3, T> c1;  // C' and its derivatives in u
     for (int i = 0; i < 3; ++i) {
         for (int k = 0; k <= 3; ++k) c1[i].d[k] = path_derivative(path, i, k + 1, u);
     }
-    const Jet<3> g = reciprocal(sqrt(norm2(c1)));  // du/ds = 1 / |C'|
-    const JetVec<3> f1 = c1 * g;                                      // C_s
-    const JetVec<2> f2 = derivative(f1) * truncated<2>(g);            // C_ss
-    const JetVec<1> f3 = derivative(f2) * truncated<1>(g);            // C_sss
-    JetVec<3> d;  // D by arc length
+    const Jet<3, T> g = reciprocal(sqrt(norm2(c1)));  // du/ds = 1 / |C'|
+    const JetVec<3, T> f1 = c1 * g;                                      // C_s
+    const JetVec<2, T> f2 = derivative(f1) * truncated<2>(g);            // C_ss
+    const JetVec<1, T> f3 = derivative(f2) * truncated<1>(g);            // C_sss
+    JetVec<3, T> d;  // D by arc length
     if (frame.aim == AngularFrame::Aim::tangent) {
-        const JetVec<0> f4 = derivative(f3) * truncated<0>(g);        // C_ssss
+        const JetVec<0, T> f4 = derivative(f3) * truncated<0>(g);        // C_ssss
         for (int i = 0; i < 3; ++i) d[i].d = {f1[i].d[0], f2[i].d[0], f3[i].d[0], f4[i].d[0]};
     } else {
-        JetVec<3> r;  // target - C
+        JetVec<3, T> r;  // target - C
         for (int i = 0; i < 3; ++i) {
-            r[i].d = {Interval::point(frame.target[i]) - path_derivative(path, i, 0, u), -f1[i].d[0], -f2[i].d[0], -f3[i].d[0]};
+            r[i].d = {lift<T>(frame.target[i]) - path_derivative(path, i, 0, u), -f1[i].d[0], -f2[i].d[0], -f3[i].d[0]};
         }
         d = r * reciprocal(sqrt(norm2(r)));
     }
-    const JetVec<2> e = truncated<2>(d), e1 = derivative(d), up = constant<2>(frame.up);
-    const JetVec<2> w = cross(e, e1);
-    const Jet<2> rho = dot(up, e) * dot(up, w) * reciprocal(norm2(cross(up, e)));
+    const JetVec<2, T> e = truncated<2>(d), e1 = derivative(d), up = constant<2, T>(frame.up);
+    const JetVec<2, T> w = cross(e, e1);
+    const Jet<2, T> rho = dot(up, e) * dot(up, w) * reciprocal(norm2(cross(up, e)));
     return w + e * rho;
 }
 
-double middle(Interval a) { return a.lo + (a.hi - a.lo) / 2; }
-
-// Omega and Omega_s at a location (the middles of the point enclosures).
+// Omega and Omega_s at a location, in double precision.
 std::array<std::array<double, 3>, 2> rates_at(const AngularFrame& frame, const ArcLength& arc_length, const PathLocation& at) {
-    const JetVec<2> w = frame_rates(frame, arc_length.path().pieces[at.piece], Interval::point(at.x));
+    const JetVec<2, double> w = frame_rates(frame, arc_length.path().pieces[at.piece], at.x);
     std::array<std::array<double, 3>, 2> out;
-    for (int i = 0; i < 3; ++i) out[0][i] = middle(w[i].d[0]), out[1][i] = middle(w[i].d[1]);
+    for (int i = 0; i < 3; ++i) out[0][i] = w[i].d[0], out[1][i] = w[i].d[1];
     return out;
 }
 
@@ -197,7 +211,7 @@ std::array<double, 3> limit_tangent(const ArcLength& arc_length, const PathLocat
     double scale = 0;
     std::array<std::array<double, 3>, 6> d{};
     for (int k = 1; k <= piece.degree; ++k) {
-        for (int i = 0; i < 3; ++i) d[k][i] = middle(path_derivative(piece, i, k, Interval::point(at.x)));
+        for (int i = 0; i < 3; ++i) d[k][i] = path_derivative(piece, i, k, at.x);
         scale = std::max(scale, length3(d[k]));
     }
     for (int k = 1; k <= piece.degree; ++k) {

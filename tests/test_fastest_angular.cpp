@@ -269,6 +269,11 @@ TEST_CASE("fastest angular: a joint where Omega jumps (a path of degree 2) is pa
     const Ratios r = sampled(m, l, 40001);
     CHECK(r.angular_acceleration <= 1 + 1e-12);
     CHECK(std::max(r.speed, r.angular_acceleration) >= 0.99);
+    // info's extreme finder too, which evaluates at the joints' instants themselves (where the
+    // runtime may pair the piece of the path before the joint with the timing's piece after it).
+    const std::optional<TimingReport> report = timing_report(m);
+    REQUIRE(report);
+    for (const LimitReport& x : report->limits) CHECK(x.value <= x.limit * (1 + 1e-12));
     // At each interior joint the speed is zero: the time there found by bisection on s(t).
     for (std::size_t j = 1; j + 1 < m.arc_length().piece_starts().size(); ++j) {
         const double joint = m.arc_length().piece_starts()[j];

@@ -267,12 +267,12 @@ AngularFrame angular_frame(const FastestSpec& fastest, const RotationSpec& rotat
 void add_frame_rates(const AngularFrame& frame, const ArcLength& arc_length, double s, PathGeometry& g) {
     if (frame.aim == AngularFrame::Aim::none) return;
     const auto here = rates_at(frame, arc_length, arc_location(arc_length, s));
-    g.angular = here[0], g.angular_rate = g.angular_rate_before = here[1];
+    g.angular = g.angular_before = here[0], g.angular_rate = g.angular_rate_before = here[1];
     if (!at_joint(arc_length, s)) return;
     // At a joint Omega_s jumps (C''' does), and so may Omega itself (C'' of a path of degree 2, or
     // the look_at frame at a corner): the body must then stop there, alpha holding Omega's jump s'.
     const auto before = rates_at(frame, arc_length, arc_location(arc_length, s, true));
-    g.angular_rate_before = before[1];
+    g.angular_before = before[0], g.angular_rate_before = before[1];
     const std::array<double, 3> jump{before[0][0] - here[0][0], before[0][1] - here[0][1], before[0][2] - here[0][2]};
     g.angular_jump = length3(jump) > 1e-6 * std::max(length3(before[0]), length3(here[0])) + 1e-9 / arc_length.length();
 }
@@ -289,18 +289,21 @@ void narrow_by_angular_acceleration(const FastestLimits& limits, const PathGeome
         r = {INFINITY, -INFINITY};
         return;
     }
-    const double w = length3(g.angular);
-    for (const auto* rate : {&g.angular_rate, &g.angular_rate_before}) {
+    // Both sides of a joint: there the runtime may pair either piece of the path with either
+    // piece of the timing at the one instant of the joint.
+    for (const bool before : {false, true}) {
         // |Omega u + Omega_s x| <= A: along e = Omega / |Omega|, |w u + (e.Omega_s) x| <= sqrt(A^2 - p^2 x^2),
         // p = |Omega x Omega_s| / w the part of Omega_s across Omega (which u cannot offset).
-        const std::array<double, 3>& q = *rate;
+        const std::array<double, 3>& omega = before ? g.angular_before : g.angular;
+        const std::array<double, 3>& q = before ? g.angular_rate_before : g.angular_rate;
+        const double w = length3(omega);
         if (!(w > 0)) {
             if (length3(q) * x > A) r = {INFINITY, -INFINITY};
             continue;
         }
-        const std::array<double, 3> c{g.angular[1] * q[2] - g.angular[2] * q[1], g.angular[2] * q[0] - g.angular[0] * q[2],
-                                      g.angular[0] * q[1] - g.angular[1] * q[0]};
-        const double along = dot3(g.angular, q) / w * x, across = length3(c) / w * x, rest = A * A - across * across;
+        const std::array<double, 3> c{omega[1] * q[2] - omega[2] * q[1], omega[2] * q[0] - omega[0] * q[2],
+                                      omega[0] * q[1] - omega[1] * q[0]};
+        const double along = dot3(omega, q) / w * x, across = length3(c) / w * x, rest = A * A - across * across;
         if (!(rest >= 0)) {
             r = {INFINITY, -INFINITY};
             return;
@@ -319,7 +322,9 @@ std::vector<double> angular_nodes(const FastestLimits& limits, const ArcLength& 
         double s;
         std::array<std::array<double, 3>, 2> rates;  // Omega, Omega_s
     };
-    const auto node = [&](double at) { return Node{at, rates_at(frame, arc_length, arc_location(arc_length, at))}; };
+    const auto node = [&](double at, bool left = false) {
+        return Node{at, rates_at(frame, arc_length, arc_location(arc_length, at, left))};
+    };
     // (Down to the grid's finest, 1/64 of its even intervals, fastest_timing.cpp: a shorter
     // piece's duration would carry the rounding of its end times, which alpha divides by h^2.)
     const double length = arc_length.length();
@@ -357,7 +362,16 @@ std::vector<double> angular_nodes(const FastestLimits& limits, const ArcLength& 
         // |axis_speed|: elsewhere it cannot bind.)
         const double curving = length3(bend) / std::max(length3(m.rates[0]), floor);
         const bool capped = limits.max_angular_speed < std::min(limits.max_speed, length3(limits.axis_speed)) * length3(m.rates[0]);
-        if (w * h <= 0.02 && change <= 0.02 && (curving <= 1e-5 || !capped)) return;
+        // The band's alpha = Omega u + Omega_s x bends with Omega and with Omega_s (x u-linear):
+        // both within 1e-5 of linear where the band may bind (|Omega| above the floor).
+        std::array<double, 3> bend_rate;
+        for (int i = 0; i < 3; ++i) bend_rate[i] = m.rates[1][i] - (a.rates[1][i] + b.rates[1][i]) / 2;
+        const double rate_curving = length3(bend_rate) / std::max(length3(m.rates[1]), floor / length);
+        const bool banded = limits.max_angular_acceleration < INFINITY && length3(m.rates[0]) >= floor;
+        if (w * h <= 0.02 && change <= 0.02 && (curving <= 1e-5 || !capped) &&
+            (std::max(curving, rate_curving) <= 1e-5 || !banded)) {
+            return;
+        }
         out.push_back(m.s);
         self(self, a, m);
         self(self, m, b);
@@ -367,9 +381,10 @@ std::vector<double> angular_nodes(const FastestLimits& limits, const ArcLength& 
     const auto slope = [](const Node& n) { return dot3(n.rates[0], n.rates[1]); };
     Node before = node(s[0]);
     for (std::size_t j = 1; j < s.size(); ++j) {
-        const Node here = node(s[j]);
-        if ((slope(before) < 0) != (slope(here) < 0)) {
-            double lo = before.s, hi = here.s;
+        // (An interval that ends at a joint of the path takes the rates of the piece it is on.)
+        const Node here = node(s[j]), end = at_joint(arc_length, s[j]) ? node(s[j], true) : here;
+        if ((slope(before) < 0) != (slope(end) < 0)) {
+            double lo = before.s, hi = end.s;
             const bool rising = slope(before) < 0;
             for (int k = 0; k < 60; ++k) {
                 const double mid = lo + (hi - lo) / 2;
@@ -377,11 +392,16 @@ std::vector<double> angular_nodes(const FastestLimits& limits, const ArcLength& 
                 ((slope(node(mid)) < 0) == rising ? lo : hi) = mid;
             }
             const Node extreme = node(lo + (hi - lo) / 2);
-            out.push_back(extreme.s);
-            refine(refine, before, extreme);
-            refine(refine, extreme, here);
+            // (Not at a node: the grid would merge the two, and might keep this one for a joint.)
+            if (extreme.s - before.s >= 2e-4 * even && end.s - extreme.s >= 2e-4 * even) {
+                out.push_back(extreme.s);
+                refine(refine, before, extreme);
+                refine(refine, extreme, end);
+            } else {
+                refine(refine, before, end);
+            }
         } else {
-            refine(refine, before, here);
+            refine(refine, before, end);
         }
         before = here;
     }
@@ -435,7 +455,7 @@ void prepare_angular_grid(const AngularFrame& frame, const FastestLimits& limits
                                           ": the frame is undefined there, and so are the angular limits");
         }
         const bool finite = std::isfinite(length3(g.angular)) && std::isfinite(length3(g.angular_rate)) &&
-                            std::isfinite(length3(g.angular_rate_before));
+                            std::isfinite(length3(g.angular_before)) && std::isfinite(length3(g.angular_rate_before));
         if (!finite) {
             cusp(s[j]);
         }

@@ -32,7 +32,7 @@ struct FastestLimits {
 /// angular speed's cap W^2 / |Omega|^2 the node takes (fastest_angular.hpp).
 struct PathGeometry {
     std::array<double, 3> tangent{}, curvature{};
-    std::array<double, 3> angular{}, angular_rate{}, angular_rate_before{};
+    std::array<double, 3> angular{}, angular_rate{}, angular_before{}, angular_rate_before{};
     bool angular_jump = false;
     double angular_cap = 1;
 };

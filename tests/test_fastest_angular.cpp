@@ -79,6 +79,14 @@ Ratios sampled(const Motion& m, const AngularLimits& l, std::size_t n) {
     return r;
 }
 
+// Every sampled quantity within 1e-12 of its limit, relative (the certificate's bound).
+void check_within_limits(const Ratios& r) {
+    CHECK(r.speed <= 1 + 1e-12);
+    CHECK(r.acceleration <= 1 + 1e-12);
+    CHECK(r.angular_speed <= 1 + 1e-12);
+    CHECK(r.angular_acceleration <= 1 + 1e-12);
+}
+
 std::string error_of(const std::string& yaml) {
     try {
         motion_from_yaml(yaml);
@@ -115,10 +123,7 @@ TEST_CASE("fastest angular: random dolly paths with follow_path and look_at keep
         const Motion& m = *built;
         const Ratios r = sampled(m, l, 20001);
         worst = std::max({worst, r.speed, r.acceleration, r.angular_speed, r.angular_acceleration});
-        CHECK(r.speed <= 1 + 1e-12);
-        CHECK(r.acceleration <= 1 + 1e-12);
-        CHECK(r.angular_speed <= 1 + 1e-12);
-        CHECK(r.angular_acceleration <= 1 + 1e-12);
+        check_within_limits(r);
         // Binds: info's extreme finder puts some limit at its value, within 1e-3 always and
         // within 1e-5 mostly (the grid's excess between nodes is stretched away over the whole
         // timing, so the other limits keep that much below theirs), an angular one often.
@@ -267,7 +272,7 @@ TEST_CASE("fastest angular: a joint where Omega jumps (a path of degree 2) is pa
     AngularLimits l;
     l.speed = 1, l.angular_acceleration = 2;
     const Ratios r = sampled(m, l, 40001);
-    CHECK(r.angular_acceleration <= 1 + 1e-12);
+    check_within_limits(r);
     CHECK(std::max(r.speed, r.angular_acceleration) >= 0.99);
     // info's extreme finder too, which evaluates at the joints' instants themselves (where the
     // runtime may pair the piece of the path before the joint with the timing's piece after it).
@@ -314,10 +319,7 @@ TEST_CASE("fastest angular: the camera dolly example keeps its pan limits and it
     AngularLimits l;
     l.speed = 1.2, l.acceleration = 1.5, l.angular_speed = 0.5, l.angular_acceleration = 1;
     const Ratios r = sampled(m, l, 100001);
-    CHECK(r.speed <= 1 + 1e-12);
-    CHECK(r.acceleration <= 1 + 1e-12);
-    CHECK(r.angular_speed <= 1 + 1e-12);
-    CHECK(r.angular_acceleration <= 1 + 1e-12);
+    check_within_limits(r);
     const std::optional<TimingReport> report = timing_report(m);
     REQUIRE(report);
     REQUIRE(report->limits.size() == 4);

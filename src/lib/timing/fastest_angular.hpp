@@ -21,11 +21,12 @@ namespace scriptmotion {
 /// depend on s alone, with the key.
 AngularFrame angular_frame(const FastestSpec& fastest, const RotationSpec& rotation, const SourceMap& source);
 
-/// Omega and Omega_s at one place (the grid's point values), set in g; `left`: at a joint, also
-/// the piece that ends there, whose Omega_s (and a jump of Omega) the phase plane takes too.
+/// Omega and Omega_s at one place (the grid's point values), set in g; at a joint of the path also
+/// those of the piece that ends there (the phase plane takes both) and whether Omega jumps.
 void add_frame_rates(const AngularFrame& frame, const ArcLength& arc_length, double s, PathGeometry& g);
 
-/// The squared-speed cap of max_angular_speed at one place: W / |Omega| (infinite where Omega = 0).
+/// The speed cap of max_angular_speed at one place: W sqrt(g.angular_cap) / |Omega| (infinite
+/// where Omega = 0).
 double angular_speed_bound(const FastestLimits& limits, const PathGeometry& g);
 
 /// r narrowed to the s'' allowed by max_angular_acceleration at x = s'^2 (emptied where none is).
@@ -33,8 +34,8 @@ void narrow_by_angular_acceleration(const FastestLimits& limits, const PathGeome
 
 /// Extra grid nodes for the angular limits between the nodes s: the extremes of |Omega| (a peak
 /// is a dip of the cap; at a zero the band's cap |Omega_s| x <= Al alone binds) and halvings where
-/// the frame turns by more than 0.02 rad over an interval or Omega changes fast, or (where the
-/// angular speed's cap may bind) Omega departs from linear by more than 1e-5.
+/// the frame turns by more than 0.02 rad over an interval or Omega changes fast, or (where an
+/// angular limit may bind) Omega or Omega_s departs from linear by more than 1e-5.
 std::vector<double> angular_nodes(const FastestLimits& limits, const ArcLength& arc_length, const std::vector<double>& s);
 
 /// Checks the frame along the grid before solving: defined (|up x D| above sin 1e-6, D = P - C
@@ -46,7 +47,7 @@ void prepare_angular_grid(const AngularFrame& frame, const FastestLimits& limits
                           const std::vector<double>& s, std::vector<PathGeometry>& grid, const SourceMap& source);
 
 /// omega, alpha and d alpha / dt enclosed over a box: the path piece over u, the timing's
-/// s', s'', s''' over the box.
+/// s', s'', s''' over the box (the whole line where an enclosure is undefined).
 struct AngularBox {
     IntervalVec omega, alpha, jerk;
 };

@@ -1,5 +1,6 @@
 #include "timing/fastest_certificate.hpp"
 #include "timing/fastest_interval.hpp"
+#include "timing/fastest_angular.hpp"
 #include "timing/fastest_jerk_certificate.hpp"
 
 #include <algorithm>
@@ -56,9 +57,9 @@ constexpr int kBudget = 1 << 16;        // boxes per piece: then the bounds foun
 struct Check {
     std::string key;
     double limit = 0;
-    enum Kind { speed, axis_speed, acceleration, axis_acceleration, jerk } kind = speed;
+    enum Kind { speed, axis_speed, acceleration, axis_acceleration, jerk, angular_speed, angular_acceleration } kind = speed;
     int axis = 0;
-    bool squared() const { return kind == acceleration || kind == jerk; }
+    bool squared() const { return kind == acceleration || kind == jerk || kind == angular_speed || kind == angular_acceleration; }
     /// Whether its quantity (jerk) or its rate (the accelerations') takes the box's j.
     bool takes_jerk() const { return kind == acceleration || kind == axis_acceleration || kind == jerk; }
 };
@@ -100,6 +101,7 @@ private:
 struct Box {
     Interval s1, s2;
     IntervalVec v, a, j;
+    AngularBox angular;  ///< omega, alpha, d alpha/dt, with angular limits (fastest_angular.hpp)
 };
 
 // The path's T = C_s, K = C_ss and (with `jerk`) L = C_sss enclosed over u.
@@ -142,9 +144,10 @@ PathBox enclose_path(const Derivatives<3>& derivative, Interval u, bool jerk) {
 // (enclosing them from C' and C'' of an unevenly parametrised line would be needlessly loose);
 // else `path`, the path's enclosure over the box's u. `jerk`: j enclosed too (else left
 // empty): a box's jerk is needed only by a jerk limit and, as the rate of |a| and a_i, by a box
-// that its own enclosure does not settle.
+// that its own enclosure does not settle. With a turning frame (angular limits), omega, alpha
+// and d alpha/dt over the path piece `piece` at the box's u.
 Box enclose(const Derivatives<2>& derivative, Interval x, const PathBox* path, const std::optional<std::array<double, 3>>& line,
-            bool jerk) {
+            bool jerk, const AngularFrame& frame, const PolynomialPiece<3>& piece, Interval u) {
     const Interval t1 = derivative(0, 1, x), t2 = derivative(0, 2, x);
     const Interval d1 = derivative(1, 1, x), d2 = derivative(1, 2, x);
     const Interval r = Interval::point(1) / t1, r2 = square(r), r3 = r2 * r;
@@ -152,11 +155,13 @@ Box enclose(const Derivatives<2>& derivative, Interval x, const PathBox* path, c
     Box out;
     out.s1 = d1 * r;
     out.s2 = cross * r3;
+    const bool angular = frame.aim != AngularFrame::Aim::none;
     Interval s3;
-    if (jerk) {
+    if (jerk || angular) {
         const Interval t3 = derivative(0, 3, x), d3 = derivative(1, 3, x), r4 = square(r2);
         s3 = (d3 * t1 - d1 * t3) * r4 - Interval::point(3) * t2 * cross * (r4 * r);
     }
+    if (angular) out.angular = enclose_angular(frame, piece, u, out.s1, out.s2, s3);
     if (line) {
         for (int i = 0; i < 3; ++i) {
             const Interval t = Interval::point((*line)[static_cast<std::size_t>(i)]);
@@ -183,6 +188,8 @@ Interval quantity(const Check& c, const Box& b) {
         case Check::acceleration: return norm2(b.a);
         case Check::axis_acceleration: return b.a[c.axis];
         case Check::jerk: return norm2(b.j);
+        case Check::angular_speed: return norm2(b.angular.omega);
+        case Check::angular_acceleration: return norm2(b.angular.alpha);
     }
     return {};
 }
@@ -193,6 +200,8 @@ Interval rate(const Check& c, const Box& b) {
         case Check::acceleration: return Interval::point(2) * dot(b.a, b.j);
         case Check::axis_acceleration: return b.j[c.axis];
         case Check::jerk: break;  // (its rate, from the snap: jerk_squared_rate())
+        case Check::angular_speed: return Interval::point(2) * dot(b.angular.omega, b.angular.alpha);
+        case Check::angular_acceleration: return Interval::point(2) * dot(b.angular.alpha, b.angular.jerk);
     }
     return {-INFINITY, INFINITY};
 }
@@ -224,8 +233,10 @@ struct Segment {
 
 class Certifier {
 public:
-    Certifier(const std::vector<Check>& checks, const ArcLength& arc_length, std::optional<std::array<double, 3>> line)
-        : checks_(checks), arc_(arc_length), line_(line), upper_(checks.size(), 0), lower_(checks.size(), 0), when_(checks.size(), 0) {
+    Certifier(const std::vector<Check>& checks, const ArcLength& arc_length, std::optional<std::array<double, 3>> line,
+              const AngularFrame& frame)
+        : checks_(checks), arc_(arc_length), line_(line), frame_(frame), upper_(checks.size(), 0), lower_(checks.size(), 0),
+          when_(checks.size(), 0) {
         for (const Check& c : checks) jerk_limit_ = jerk_limit_ || c.kind == Check::jerk;
     }
 
@@ -256,7 +267,7 @@ public:
         PathBox path_b;
         if (!line_) path_b = enclose_path(path_d_, ub, jerk_limit_);
         carry_ = {joins, segment.piece, joins ? timing.end_value[1] : 0, ub, path_b};
-        const Box a = point(segment.xa, path_a), b = point(segment.xb, path_b);
+        const Box a = point(segment.xa, path_a, ua), b = point(segment.xb, path_b, ub);
         const std::uint32_t all = (1u << checks_.size()) - 1;
         boxes_ = 0;
         refine(segment.xa, segment.xb, a, b, ua, ub, all, 0);
@@ -296,8 +307,8 @@ private:
         if (!(radius < INFINITY)) return {g.ua, g.ub};
         return {std::max(g.ua, u - radius), std::min(g.ub, u + radius)};
     }
-    Box point(double x, const PathBox& path) {
-        const Box b = enclose(timing_d_, Interval::point(x), &path, line_, jerk_limit_);
+    Box point(double x, const PathBox& path, Interval u) {
+        const Box b = enclose(timing_d_, Interval::point(x), &path, line_, jerk_limit_, frame_, *path_, u);
         const double t = horner(*timing_, 0, x);
         for (std::size_t c = 0; c < checks_.size(); ++c) {
             const Interval q = quantity(checks_[c], b);
@@ -319,7 +330,7 @@ private:
     void refine(double xa, double xb, const Box& a, const Box& b, Interval ua, Interval ub, std::uint32_t pending, int depth) {
         ++boxes_;
         PathBox path = line_ ? PathBox{} : enclose_path(path_d_, {ua.lo, ub.hi}, jerk_limit_);
-        Box whole = enclose(timing_d_, {xa, xb}, &path, line_, jerk_limit_);
+        Box whole = enclose(timing_d_, {xa, xb}, &path, line_, jerk_limit_, frame_, *path_, {ua.lo, ub.hi});
         // The box's own enclosure first: it settles the checks far from their limits.
         bool rates_take_jerk = false;
         for (std::size_t c = 0; c < checks_.size(); ++c) {
@@ -331,7 +342,7 @@ private:
         if (!pending) return;
         if (rates_take_jerk && !jerk_limit_) {
             if (!line_) add_jerk(path, path_d_, {ua.lo, ub.hi});
-            whole = enclose(timing_d_, {xa, xb}, &path, line_, true);
+            whole = enclose(timing_d_, {xa, xb}, &path, line_, true, frame_, *path_, {ua.lo, ub.hi});
         }
         // The middle, where a check's rate changes sign or the box is halved.
         const double xm = xa + (xb - xa) / 2;
@@ -342,7 +353,7 @@ private:
             if (middle) return;
             middle = true;
             um = u_at(xm);
-            m = point(xm, line_ ? PathBox{} : enclose_path(path_d_, um, jerk_limit_));
+            m = point(xm, line_ ? PathBox{} : enclose_path(path_d_, um, jerk_limit_), um);
         };
         // Half the box's duration: t' over the box times half its width in x.
         const double half = timing_d_(0, 1, {xa, xb}).hi * (xb - xa) / 2;
@@ -374,6 +385,7 @@ private:
     const ArcLength& arc_;
     std::optional<std::array<double, 3>> line_;
     bool jerk_limit_ = false;  // a jerk check: every box encloses j
+    AngularFrame frame_;
     // The last segment's end, where it joins the next piece of the timing.
     struct Carry {
         bool valid = false;
@@ -411,8 +423,12 @@ FastestCertificate certify_fastest(const FastestLimits& limits, const Timing& ti
         }
     }
     if (limits.max_jerk < INFINITY) checks.push_back({"max_jerk", limits.max_jerk, Check::jerk, 0});
+    if (limits.max_angular_speed < INFINITY) checks.push_back({"max_angular_speed", limits.max_angular_speed, Check::angular_speed, 0});
+    if (limits.max_angular_acceleration < INFINITY) {
+        checks.push_back({"max_angular_acceleration", limits.max_angular_acceleration, Check::angular_acceleration, 0});
+    }
 
-    Certifier certifier(checks, arc_length, line);
+    Certifier certifier(checks, arc_length, line, limits.frame);
     const auto& pieces = timing.curve().pieces;
     const auto& starts = arc_length.piece_starts();
     ArcLengthHint hint;
@@ -451,7 +467,9 @@ FastestCertificate certify_fastest(const FastestLimits& limits, const Timing& ti
     for (std::size_t c = 0; c < checks.size(); ++c) {
         out.maxima.push_back({checks[c].key, checks[c].limit, certifier.largest(c), certifier.when(c)});
         const double r = certifier.ratio(c);
-        double& kind = checks[c].kind == Check::speed || checks[c].kind == Check::axis_speed ? out.speed_ratio
+        // (omega scales as s', alpha as s'' and s'^2: they are corrected as speeds and accelerations.)
+        double& kind = checks[c].kind == Check::speed || checks[c].kind == Check::axis_speed || checks[c].kind == Check::angular_speed
+                           ? out.speed_ratio
                        : checks[c].kind == Check::jerk                                           ? out.jerk_ratio
                                                                                                  : out.acceleration_ratio;
         kind = std::max(kind, r);
@@ -463,8 +481,9 @@ FastestCertificate estimate_fastest(const FastestLimits& limits, const Timing& t
                                    std::span<const PathGeometry> ends) {
     FastestCertificate out;
     TimingHint timing_hint;
-    // Per piece, the ratios at its ends and middle: speed, axis speeds, |a|, axis accelerations, jerk.
-    constexpr int kQuantities = 9;
+    // Per piece, the ratios at its ends and middle: speed, axis speeds, |a|, axis accelerations, jerk,
+    // |omega| (a speed, as it scales) and |alpha| (an acceleration).
+    constexpr int kQuantities = 11;
     const auto& pieces = timing.curve().pieces;
     for (std::size_t p = 0; p < pieces.size(); ++p) {
         const auto& piece = pieces[p];
@@ -485,6 +504,8 @@ FastestCertificate estimate_fastest(const FastestLimits& limits, const Timing& t
             }
             q[k][4] = std::sqrt(a2) / limits.max_acceleration;
             q[k][8] = std::abs(jet.jerk) / limits.max_jerk;
+            const auto w = angular_rates(limits.frame, arc_length, jet.distance, k == 2, jet.speed, jet.acceleration);
+            q[k][9] = w[0] / limits.max_angular_speed, q[k][10] = w[1] / limits.max_angular_acceleration;
         }
         for (int c = 0; c < kQuantities; ++c) {
             // The largest sample, or the vertex of the parabola through the three where it is a
@@ -493,9 +514,13 @@ FastestCertificate estimate_fastest(const FastestLimits& limits, const Timing& t
             double r = std::max({y0, y1, y2});
             if (curvature < 0) {
                 const double x = std::clamp((y0 - y2) / (2 * curvature), -1.0, 1.0);  // vertex, in half-widths from the middle
-                r = std::max(r, y1 + x * (y2 - y0) / 2 + curvature * x * x / 2);
+                const double vertex = y1 + x * (y2 - y0) / 2 + curvature * x * x / 2;
+                // (The angular rates' vertex at most as far above the samples as the middle is above
+                // the ends: where Omega or s'' change fast they are far from a parabola, whose vertex
+                // then lies far above them; the certificate finds their peaks.)
+                r = std::max(r, c < 9 ? vertex : std::min(vertex, r + std::max(0.0, y1 - std::max(y0, y2))));
             }
-            double& kind = c < 4 ? out.speed_ratio : c < 8 ? out.acceleration_ratio : out.jerk_ratio;
+            double& kind = c < 4 || c == 9 ? out.speed_ratio : c < 8 || c == 10 ? out.acceleration_ratio : out.jerk_ratio;
             kind = std::max(kind, r);
         }
     }

@@ -1,4 +1,5 @@
 #include "timing/fastest_limits.hpp"
+#include "timing/fastest_angular.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -11,7 +12,7 @@ double speed_bound(const FastestLimits& limits, const PathGeometry& g) {
         const double t = std::abs(g.tangent[i]);
         if (t > 0) v = std::min(v, limits.axis_speed[i] / t);
     }
-    return v;
+    return std::min(v, angular_speed_bound(limits, g));
 }
 
 namespace {
@@ -49,6 +50,7 @@ Allowed allowed_at(const FastestLimits& limits, const PathGeometry& g, double x)
             out.margin = std::min(out.margin, A - std::abs(c));
         }
     }
+    narrow_by_angular_acceleration(limits, g, x, r);
     out.margin = std::min(out.margin, r.hi - r.lo);
     return out;
 }

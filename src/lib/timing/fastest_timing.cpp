@@ -1,4 +1,5 @@
 #include "timing/fastest_timing.hpp"
+#include "timing/fastest_angular.hpp"
 #include "timing/fastest_certificate.hpp"
 #include "timing/fastest_double_s.hpp"
 #include "timing/fastest_jerk.hpp"
@@ -46,6 +47,8 @@ FastestLimits checked_limits(const FastestSpec& f, const SourceMap& source) {
     positive(f.max_speed, "max_speed", limits.max_speed);
     positive(f.max_acceleration, "max_acceleration", limits.max_acceleration);
     positive(f.max_jerk, "max_jerk", limits.max_jerk);
+    positive(f.max_angular_speed, "max_angular_speed", limits.max_angular_speed);
+    positive(f.max_angular_acceleration, "max_angular_acceleration", limits.max_angular_acceleration);
     axes(f.axis_speed, "axis_speed", limits.axis_speed);
     axes(f.axis_acceleration, "axis_acceleration", limits.axis_acceleration);
     if (!f.max_speed && !f.axis_speed) {
@@ -58,11 +61,6 @@ FastestLimits checked_limits(const FastestSpec& f, const SourceMap& source) {
     }
     limits.start_speed = f.start_speed;
     limits.end_speed = f.end_speed;
-    if (f.max_angular_speed || f.max_angular_acceleration) {
-        source.fail(kKey + (f.max_angular_speed ? ".max_angular_speed" : ".max_angular_acceleration"),
-                    "angular limits are not supported yet by timing.fastest (scriptmotion-spec(5) TIMING): remove "
-                    "the key");
-    }
     return limits;
 }
 
@@ -84,7 +82,8 @@ struct GridNode {
     bool operator<(const GridNode& o) const { return s < o.s || (s == o.s && located && !o.located); }
 };
 
-std::vector<double> grid_nodes(const ArcLength& arc_length, std::vector<GridNode>* located = nullptr) {
+std::vector<double> grid_nodes(const ArcLength& arc_length, const FastestLimits& limits,
+                               std::vector<GridNode>* located = nullptr) {
     const auto& pieces = arc_length.path().pieces;
     const double length = arc_length.length();
     const std::size_t n = std::max<std::size_t>(3000, 30 * pieces.size());
@@ -117,6 +116,12 @@ std::vector<double> grid_nodes(const ArcLength& arc_length, std::vector<GridNode
         }
     }
     std::sort(s.begin(), s.end());
+    if (limits.frame.aim != AngularFrame::Aim::none) {
+        std::vector<double> at(s.size());
+        for (std::size_t j = 0; j < s.size(); ++j) at[j] = s[j].s;
+        for (const double v : angular_nodes(limits, arc_length, at)) s.push_back({v, false, {}, {}});
+        std::sort(s.begin(), s.end());
+    }
     // Nodes closer than 1e-4 of an even interval are one (the first kept; the ends exact): a
     // shorter piece's duration would carry the rounding of its end times.
     const double close = 1e-4 * even;
@@ -341,9 +346,10 @@ FastestPlan solve_fastest(const TimingSpec& spec, const ArcLength& arc_length, b
                                         "a known duration");
     }
     FastestLimits limits = checked_limits(spec.fastest, source);
+    limits.frame = angular_frame(spec.fastest, rotation, source);
     const double length = arc_length.length(), start = spec.fastest.start;
     std::vector<GridNode> located;
-    const std::vector<double> s = grid_nodes(arc_length, &located);
+    const std::vector<double> s = grid_nodes(arc_length, limits, &located);
     const std::size_t n = s.size() - 1;
     std::vector<PathGeometry> grid(n + 1);
     std::vector<PathLocation> nodes(n + 1);  // where the grid's s are on the path
@@ -351,16 +357,20 @@ FastestPlan solve_fastest(const TimingSpec& spec, const ArcLength& arc_length, b
     for (std::size_t j = 0; j <= n; ++j) {
         nodes[j] = located[j].located ? located[j].where : arc_location(arc_length, s[j]);
         grid[j] = located[j].located ? located[j].geometry : path_geometry(arc_length, nodes[j]);
+        add_frame_rates(limits.frame, arc_length, s[j], grid[j]);
         const auto &k = grid[j].curvature, &t = grid[j].tangent, &t0 = grid[0].tangent;
         straight = straight && std::sqrt(k[0] * k[0] + k[1] * k[1] + k[2] * k[2]) * length <= 1e-12 &&
                    t[0] * t0[0] + t[1] * t0[1] + t[2] * t0[2] >= 1 - 1e-12;
     }
+    prepare_angular_grid(limits.frame, limits, arc_length, s, grid, source);
     for (const bool at_start : {true, false}) {
         const double v = at_start ? limits.start_speed : limits.end_speed, bound = speed_bound(limits, grid[at_start ? 0 : n]);
         if (v > bound) {
             source.fail(kKey + (at_start ? ".start_speed" : ".end_speed"),
                         "the speed " + number_text(v) + " is above the speed limit " + number_text(bound) +
-                            " of max_speed and axis_speed " + (at_start ? "at the start" : "at the end") + " of the path");
+                            " of max_speed and axis_speed" +
+                            (limits.frame.aim != AngularFrame::Aim::none ? " and max_angular_speed " : " ") +
+                            (at_start ? "at the start" : "at the end") + " of the path");
         }
     }
 
@@ -460,6 +470,7 @@ FastestPlan solve_fastest(const TimingSpec& spec, const ArcLength& arc_length, b
             limits.max_speed *= vs;
             limits.max_acceleration *= as;
             for (int i = 0; i < 3; ++i) limits.axis_speed[i] *= vs, limits.axis_acceleration[i] *= as;
+            limits.max_angular_speed *= vs, limits.max_angular_acceleration *= as;
             limits.start_speed = std::min(limits.start_speed, speed_bound(limits, grid[0]));
             limits.end_speed = std::min(limits.end_speed, speed_bound(limits, grid[n]));
             solve = true;

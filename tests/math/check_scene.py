@@ -13,41 +13,21 @@ composed positions, quaternions or frames at steps h and h/2: the FD error must 
 
 Usage: check_scene.py
 """
+import os
 import random
 import sys
 
 import mpmath as mp
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "checks"))
+from common import add, cross, dot, norm, scl, sub  # noqa: E402
 
 mp.mp.dps = 50
 H = mp.mpf("1e-3")
 FAILURES = []
 
 
-# --- vectors and quaternions (w, x, y, z; Hamilton product; x -> q x q*) -----------------------
-def add(*vs):
-    return [sum(c) for c in zip(*vs)]
-
-
-def sub(a, b):
-    return [x - y for x, y in zip(a, b)]
-
-
-def scl(s, a):
-    return [s * x for x in a]
-
-
-def dot(a, b):
-    return sum(x * y for x, y in zip(a, b))
-
-
-def norm(a):
-    return mp.sqrt(dot(a, a))
-
-
-def cross(a, b):
-    return [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]]
-
-
+# --- vectors (tests/math/checks/common.py) and quaternions (w, x, y, z; Hamilton product; x -> q x q*)
 def qmul(a, b):
     aw, ax, ay, az = a
     bw, bx, by, bz = b

@@ -71,12 +71,7 @@ struct Sampled {
     double speed = 0, acceleration = 0;
 };
 Sampled sampled_ratios(const Motion& m, const Limits& l, std::size_t n) {
-    std::vector<double> times(n);
-    for (std::size_t i = 0; i < n; ++i) {
-        times[i] = m.start_time() + (m.end_time() - m.start_time()) * static_cast<double>(i) / static_cast<double>(n - 1);
-    }
-    std::vector<State> states(n);
-    m.sample(times, states);
+    const std::vector<State> states = even_states(m, n);
     Sampled out;
     for (const State& s : states) {
         const double v[3] = {s.velocity.x, s.velocity.y, s.velocity.z}, a[3] = {s.acceleration.x, s.acceleration.y, s.acceleration.z};

@@ -63,12 +63,7 @@ struct Ratios {
     double speed = 0, acceleration = 0, angular_speed = 0, angular_acceleration = 0;
 };
 Ratios sampled(const Motion& m, const AngularLimits& l, std::size_t n) {
-    std::vector<double> times(n);
-    for (std::size_t i = 0; i < n; ++i) {
-        times[i] = m.start_time() + (m.end_time() - m.start_time()) * static_cast<double>(i) / static_cast<double>(n - 1);
-    }
-    std::vector<State> states(n);
-    m.sample(times, states);
+    const std::vector<State> states = even_states(m, n);
     Ratios r;
     for (const State& s : states) {
         r.speed = std::max(r.speed, norm(s.velocity) / l.speed);

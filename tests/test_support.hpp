@@ -102,6 +102,17 @@ inline Motion motion_from_yaml(const std::string& yaml, const std::string& name 
     return build_motion(parse_spec(yaml, name));
 }
 
+/// The motion's states at n times evenly over its time range, the first and last its ends.
+inline std::vector<State> even_states(const Motion& m, std::size_t n) {
+    std::vector<double> times(n);
+    for (std::size_t i = 0; i < n; ++i) {
+        times[i] = m.start_time() + (m.end_time() - m.start_time()) * static_cast<double>(i) / static_cast<double>(n - 1);
+    }
+    std::vector<State> states(n);
+    m.sample(times, states);
+    return states;
+}
+
 /// The scene of an inline YAML text, named "scene.yaml" in messages.
 inline Scene scene_from_yaml(const std::string& yaml) { return build_scene(parse_scene(yaml, "scene.yaml")); }
 

@@ -429,6 +429,16 @@ int main(int argc, char** argv) {
         std::fputs(fastest_spec(argc > 2).c_str(), stdout);
         return 0;
     }
+    // `bench --fastest-once fastest|constant`: one build_motion of the 100-span path with the
+    // fastest timing or with constant_speed, for the instruction count of each, e.g.
+    // valgrind --tool=callgrind --toggle-collect='scriptmotion::build_motion*' (the figure of
+    // --fastest is the difference).
+    if (argc > 2 && std::string(argv[1]) == "--fastest-once") {
+        const bool fastest = std::string(argv[2]) == "fastest";
+        const Spec spec = parse_spec(fastest ? fastest_spec(false) : random_path_spec(100, 1), "once.yaml");
+        std::printf("%.17g\n", build_motion(spec).end_time());
+        return 0;
+    }
     if (argc > 1 && std::string(argv[1]) == "--fastest") {
         print_fastest_times(argc > 2 ? std::atoi(argv[2]) : 5);
         return 0;

@@ -102,13 +102,20 @@ Motion build_motion(const Spec& spec) {
         // timing.fastest is solved into a bspline timing, whose warnings are said of timing.fastest.
         const bool fastest = spec.timing->form == TimingSpec::Form::fastest;
         if (fastest) motion.fastest_limits_ = spec.timing->fastest;
-        Diagnostics solved;
-        motion.timing_ = build_timing(fastest ? solve_fastest(*spec.timing, motion.arc_length_, spec.path->closed,
-                                                              spec.rotation, source).timing
-                                              : *spec.timing,
-                                      motion.arc_length_.length(), spec.path->closed, source,
-                                      fastest ? solved : motion.warnings_);
-        add_solved_timing_warnings(solved, source, motion.warnings_);
+        const double length = motion.arc_length_.length();
+        if (fastest) {
+            // The solver's velocity curve, checked, where it keeps it (build_timing would build
+            // the same from the solved timing.bspline).
+            PiecewisePolynomial<2> curve;
+            const FastestPlan plan = solve_fastest(*spec.timing, motion.arc_length_, spec.path->closed, spec.rotation,
+                                                   source, &curve);
+            Diagnostics solved;
+            motion.timing_ = curve.pieces.empty() ? build_timing(plan.timing, length, spec.path->closed, source, solved)
+                                                  : checked_timing(std::move(curve), length, spec.path->closed, source, solved);
+            add_solved_timing_warnings(solved, source, motion.warnings_);
+        } else {
+            motion.timing_ = build_timing(*spec.timing, length, spec.path->closed, source, motion.warnings_);
+        }
         motion.cycle_advance_modulo_ = std::fmod(motion.timing_.cycle_advance(), motion.arc_length_.length());
     }
     // The rates the motion can reach, before anything samples it (NUMERIC RANGE).

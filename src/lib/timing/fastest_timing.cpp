@@ -330,7 +330,7 @@ std::string location(double s, double length) {
 }  // namespace
 
 FastestPlan solve_fastest(const TimingSpec& spec, const ArcLength& arc_length, bool closed_path,
-                          const RotationSpec& rotation, const SourceMap& source) {
+                          const RotationSpec& rotation, const SourceMap& source, PiecewisePolynomial<2>* curve) {
     (void)closed_path;
     if (spec.repeat != 1) {
         source.fail("timing.repeat", "repeat is not allowed with timing.fastest (it solves one motion from start to end)");
@@ -444,6 +444,7 @@ FastestPlan solve_fastest(const TimingSpec& spec, const ArcLength& arc_length, b
         if (c.speed_ratio <= 1 + kRounding && c.acceleration_ratio <= 1 + kRounding && c.jerk_ratio <= 1 + kRounding) {
             plan.duration = timing.end() - timing.begin();
             plan.maxima = c.maxima;
+            if (curve) *curve = timing.curve();
             return plan;
         }
         if (rest_to_rest && limits.max_jerk == INFINITY) {

@@ -331,4 +331,10 @@ Timing build_timing(const TimingSpec& spec, double length, bool closed_path, con
     return Timing(std::move(curve), spec.repeat, /*returns=*/!closed_path);
 }
 
+Timing checked_timing(PiecewisePolynomial<2> curve, double length, bool closed_path, const SourceMap& source,
+                      Diagnostics& warnings) {
+    check_velocity_curve(curve, length, closed_path, PieceNames{"timing.bspline", ""}, source, warnings);
+    return Timing(std::move(curve), 1, /*returns=*/!closed_path);
+}
+
 }  // namespace scriptmotion

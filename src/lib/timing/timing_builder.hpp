@@ -17,4 +17,10 @@ namespace scriptmotion {
 Timing build_timing(const TimingSpec& spec, double length, bool closed_path, const SourceMap& source,
                     Diagnostics& warnings, const std::string& through_key = "timing.through");
 
+/// The velocity curve of a solved timing.bspline with one cycle (timing.fastest's, built from
+/// its points and knots already), checked as build_timing() checks that timing: the same Timing
+/// and warnings, less the knots' (the solver's own, whose multiplicities build_motion() omits).
+Timing checked_timing(PiecewisePolynomial<2> curve, double length, bool closed_path, const SourceMap& source,
+                      Diagnostics& warnings);
+
 }  // namespace scriptmotion

@@ -39,6 +39,12 @@ std::vector<double> real_roots(const Polynomial& p, double a, double b,
     Polynomial q = p;
     while (q.degree >= 0 && q.c[q.degree] == 0) --q.degree;  // drop leading zeros
     if (q.degree < 1) return {};
+    if (q.degree == 1 && !evaluate) {
+        // A line whose ends are of one sign has no root, which the search below would find
+        // only after its allocations (a frequent case in the build's checks).
+        const double fa = q(a), fb = q(b);
+        if (fa != 0 && fb != 0 && (fa < 0) == (fb < 0)) return {};
+    }
     const auto f = evaluate ? evaluate : std::function<double(double)>([&q](double x) { return q(x); });
     std::vector<double> breaks{a};
     if (q.degree >= 2) {

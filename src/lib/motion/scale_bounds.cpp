@@ -36,15 +36,17 @@ std::array<Real, 4> largest_derivatives(Polynomial p) {
     std::array<Real, 4> out{};
     bool finite = true;
     for (int k = 0; k <= p.degree; ++k) finite = finite && std::isfinite(p.c[static_cast<std::size_t>(k)]);
-    for (std::size_t d = 0; d < out.size(); ++d, p = p.derivative()) {
+    for (std::size_t d = 0; d < out.size(); ++d) {
+        const Polynomial next = p.derivative();
         if (!finite) {
             out[d] = INFINITY;
-            continue;
+        } else if (p.degree >= 0) {  // (the zero polynomial's is 0)
+            const auto take = [&](double x) { out[d] = std::max(out[d], std::abs(static_cast<Real>(p(x)))); };
+            for (double x : real_roots(next, 0, 1)) take(x);
+            take(0);
+            take(1);
         }
-        std::vector<double> where = real_roots(p.derivative(), 0, 1);
-        where.push_back(0);
-        where.push_back(1);
-        for (double x : where) out[d] = std::max(out[d], std::abs(static_cast<Real>(p(x))));
+        p = next;
     }
     return out;
 }
@@ -67,11 +69,11 @@ struct TimingRates {
 TimingRates timing_rates(const PolynomialPiece<2>& piece) {
     const Polynomial t = coordinate(piece, 0), dt = t.derivative();
     const auto bt = largest_derivatives(t), bs = largest_derivatives(coordinate(piece, 1));
-    std::vector<double> where = real_roots(dt.derivative(), 0, 1);
-    where.push_back(0);
-    where.push_back(1);
     Real slowest = INFINITY;
-    for (double x : where) slowest = std::min(slowest, static_cast<Real>(dt(x)));
+    const auto take = [&](double x) { slowest = std::min(slowest, static_cast<Real>(dt(x))); };
+    for (double x : real_roots(dt.derivative(), 0, 1)) take(x);
+    take(0);
+    take(1);
     TimingRates out;
     const Real fastest = bt[1], r = 1 / slowest, cross = bs[2] * fastest + bs[1] * bt[2];
     out.distance = bs[0];

@@ -77,18 +77,19 @@ void check_time_scale(const PiecewisePolynomial<2>& curve, const PieceNames& nam
     for (std::size_t j = 0; j < curve.pieces.size(); ++j) {
         const auto& piece = curve.pieces[j];
         const Polynomial dt = coordinate(piece, 0).derivative();
-        std::vector<double> where = real_roots(dt.derivative(), 0, 1);
-        where.push_back(0);
-        where.push_back(1);
         double lo = INFINITY, hi = -INFINITY;
         bool overflowed = false;  // a NaN coefficient
-        for (double x : where) {
+        const auto take = [&](double x) {
             const double v = dt(x);
             overflowed = overflowed || std::isnan(v);
             lo = std::min(lo, v);
             hi = std::max(hi, v);
-        }
+        };
+        for (double x : real_roots(dt.derivative(), 0, 1)) take(x);
+        take(0);
+        take(1);
         if (overflowed) hi = NAN;
+        if (hi < INFINITY && !(hi > kLongestTime) && !(lo > 0 && lo < kShortestTime)) continue;  // (the messages' text only where one fails)
         // The ends as given (a jet would sum an overflowed coefficient into them).
         const double t0 = piece.coefficients[0][0], t1 = piece.has_end_value ? piece.end_value[0] : piece.jet(1).value[0];
         bool linear = true;  // t(x) linear: dt/dx is the piece's duration
@@ -138,42 +139,43 @@ void check_velocity_curve(const PiecewisePolynomial<2>& curve, double length, bo
         const auto& piece = curve.pieces[j];
         const Polynomial t = coordinate(piece, 0), s = coordinate(piece, 1);
         const Polynomial dt = t.derivative(), ds = s.derivative();
-        std::vector<double> where = real_roots(dt.derivative(), 0, 1);
-        where.push_back(0);
-        where.push_back(1);
-        for (double x : where) {
+        const auto increasing = [&](double x) {
             if (!(dt(x) > 1e-9 * mean_slope)) {
                 source.fail(names.key, "time must increase strictly along the velocity spline, but dt/dv = " +
                                            number_text(dt(x) / (piece.end - piece.begin)) + " at v = " +
                                            number_text(piece.parameter(x)) + " (t = " + number_text(t(x)) +
                                            "): make the t values of the control points strictly increasing");
             }
-        }
+        };
+        for (double x : real_roots(dt.derivative(), 0, 1)) increasing(x);
+        increasing(0);
+        increasing(1);
+        const std::vector<double> roots = real_roots(ds, 0, 1);  // (no allocation where there are none)
         if (!reverses) {
-            // Where s starts to decrease: the start of the first interval between roots of ds/dv
-            // on which it is negative (a double root, a stop, is not a reversal).
-            std::vector<double> cuts = real_roots(ds, 0, 1);
-            cuts.insert(cuts.begin(), 0.0);
-            cuts.push_back(1.0);
-            for (std::size_t i = 0; i + 1 < cuts.size() && !reverses; ++i) {
-                if (cuts[i + 1] > cuts[i] && ds((cuts[i] + cuts[i + 1]) / 2) < 0) {
+            // Where s starts to decrease: the start of the first interval between the cuts 0,
+            // the roots of ds/dv and 1 on which it is negative (a double root, a stop, is not a reversal).
+            const auto interval = [&](double a, double b) {
+                if (!reverses && b > a && ds((a + b) / 2) < 0) {
                     reverses = j;
-                    reverse_time = t(cuts[i]);
+                    reverse_time = t(a);
                 }
-            }
+            };
+            double a = 0;
+            for (double x : roots) interval(a, x), a = x;
+            interval(a, 1);
         }
         if (closed_path) continue;  // s is taken modulo the length
-        std::vector<double> extremes = real_roots(ds, 0, 1);
-        extremes.push_back(0);
-        extremes.push_back(1);
-        for (double x : extremes) {
+        const auto within = [&](double x) {
             const double value = x == 1 ? piece.jet(1).value[1] : s(x);
             if (value < -slack || value > length + slack) {
                 source.fail(names.piece_key(j), "s = " + number_text(value) + " at t = " + number_text(t(x)) +
                                                     names.between(j) + " leaves the path, whose length is " +
                                                     number_text(length) + " (s must stay within [0, length])");
             }
-        }
+        };
+        for (double x : roots) within(x);
+        within(0);
+        within(1);
     }
     if (reverses) {
         warnings.push_back(source.diagnose(Severity::warning, names.piece_key(*reverses),

@@ -341,3 +341,34 @@ TEST_CASE("fastest: the certificate's bound is above every densely sampled value
     CHECK(regular >= 15);
     CHECK(tight_count >= regular - 1);
 }
+
+TEST_CASE("fastest: build_motion's timing is build_timing's of the planned spline, bit for bit") {
+    // build_motion takes the solver's own velocity curve (checked_timing) where it keeps one;
+    // the planned timing.bspline, built as a user's, must give the same pieces, ends and cycle.
+    const std::string path = "path: {bspline: {points: [[0,0,0], [1,2,0], [3,3,1], [4,1,2], [5,0,0]";
+    for (const std::string& yaml :
+         {"scriptmotion: 1\n" + path + "]}}\ntiming: {fastest: {max_speed: 1.5, max_acceleration: 2}}\n",
+          "scriptmotion: 1\n" + path + "], closed: true}}\ntiming: {fastest: {max_speed: 1.5, max_acceleration: 2}}\n",
+          "scriptmotion: 1\n" + path + "]}}\ntiming: {fastest: {max_speed: 1, axis_acceleration: [1, 1, 1], end_speed: 0.2}}\n",
+          std::string("scriptmotion: 1\npath: {bspline: {points: [[0,0,0], [1,1,0], [2,2,0], [3,3,0]]}}\n"
+                      "timing: {fastest: {max_speed: 2, max_acceleration: 3, max_jerk: 20}}\n"),
+          "scriptmotion: 1\n" + path + "]}}\ntiming: {fastest: {max_speed: 1.5, max_acceleration: 2, max_jerk: 100}}\n"}) {
+        CAPTURE(yaml);
+        const Spec spec = parse_spec(yaml, "test.yaml");
+        const Motion m = build_motion(spec);
+        Diagnostics warnings;
+        const Timing built = build_timing(plan_fastest(spec).timing, m.path_length(), spec.path->closed, spec.source, warnings);
+        const auto &a = m.timing().curve().pieces, &b = built.curve().pieces;
+        REQUIRE(a.size() == b.size());
+        bool same = true;
+        for (std::size_t k = 0; k < a.size(); ++k) {
+            same = same && a[k].degree == b[k].degree && a[k].begin == b[k].begin && a[k].end == b[k].end &&
+                   a[k].end_value == b[k].end_value && a[k].has_end_value == b[k].has_end_value;
+            for (int c = 0; c <= a[k].degree; ++c) same = same && a[k].coefficients[c] == b[k].coefficients[c];
+        }
+        CHECK(same);
+        CHECK(m.timing().begin() == built.begin());
+        CHECK(m.timing().end() == built.end());
+        CHECK(m.timing().cycle_advance() == built.cycle_advance());
+    }
+}

@@ -120,6 +120,7 @@ PiecewisePolynomial<Dim> to_piecewise(const BSpline<Dim>& spline) {
     PiecewisePolynomial<Dim> out;
     out.degree = spline.degree;
     const std::size_t p = static_cast<std::size_t>(spline.degree);
+    if (spline.points.size() > p) out.pieces.reserve(spline.points.size() - p);
     for (std::size_t span = p; span < spline.points.size(); ++span) {
         const double begin = spline.knots[span], end = spline.knots[span + 1];
         if (!(end > begin)) continue;

@@ -2,6 +2,7 @@
 
 #include "motion/scale_bounds.hpp"
 #include "curve/path_builder.hpp"
+#include "curve/piece_polynomial.hpp"
 #include "curve/polynomial.hpp"
 #include "spec/numeric_range.hpp"
 
@@ -32,17 +33,17 @@ std::array<Real, 4> derivative_bounds(const std::array<Real, kMaxDegree + 1>& c,
 
 // The largest |p^(d)(x)| on [0, 1] for d = 0 .. 3: at an end or a root of p^(d+1), found
 // exactly (curve/polynomial.hpp), in long double. Infinite when a coefficient is not finite.
-std::array<Real, 4> largest_derivatives(Polynomial p) {
+std::array<Real, 4> largest_derivatives(PiecePolynomial p) {
     std::array<Real, 4> out{};
     bool finite = true;
     for (int k = 0; k <= p.degree; ++k) finite = finite && std::isfinite(p.c[static_cast<std::size_t>(k)]);
     for (std::size_t d = 0; d < out.size(); ++d) {
-        const Polynomial next = p.derivative();
+        const PiecePolynomial next = p.derivative();
         if (!finite) {
             out[d] = INFINITY;
         } else if (p.degree >= 0) {  // (the zero polynomial's is 0)
             const auto take = [&](double x) { out[d] = std::max(out[d], std::abs(static_cast<Real>(p(x)))); };
-            for (double x : real_roots(next, 0, 1)) take(x);
+            for_each_root(next, take);
             take(0);
             take(1);
         }
@@ -51,12 +52,6 @@ std::array<Real, 4> largest_derivatives(Polynomial p) {
     return out;
 }
 
-Polynomial coordinate(const PolynomialPiece<2>& piece, int i) {
-    Polynomial p;
-    p.degree = piece.degree;
-    for (int k = 0; k <= piece.degree; ++k) p.c[static_cast<std::size_t>(k)] = piece.coefficients[k][i];
-    return p;
-}
 
 // The timing's rates on one piece, from S' = s'/t', S'' = (s''t' - s't'')/t'^3 and
 // S''' = (s'''t' - s't''')/t'^4 - 3t''(s''t' - s't'')/t'^5 (timing.hpp): each bounded by the
@@ -67,11 +62,11 @@ struct TimingRates {
 };
 
 TimingRates timing_rates(const PolynomialPiece<2>& piece) {
-    const Polynomial t = coordinate(piece, 0), dt = t.derivative();
-    const auto bt = largest_derivatives(t), bs = largest_derivatives(coordinate(piece, 1));
+    const PiecePolynomial t = piece_coordinate(piece, 0), dt = t.derivative();
+    const auto bt = largest_derivatives(t), bs = largest_derivatives(piece_coordinate(piece, 1));
     Real slowest = INFINITY;
     const auto take = [&](double x) { slowest = std::min(slowest, static_cast<Real>(dt(x))); };
-    for (double x : real_roots(dt.derivative(), 0, 1)) take(x);
+    for_each_root(dt.derivative(), take);
     take(0);
     take(1);
     TimingRates out;

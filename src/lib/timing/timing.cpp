@@ -13,6 +13,8 @@ Timing::Timing(PiecewisePolynomial<2> curve, int repeat, bool returns) : curve_(
     for (auto& piece : curve_.pieces) {
         while (piece.degree > 1 && piece.coefficients[piece.degree] == std::array<double, 2>{}) --piece.degree;
     }
+    piece_begin_.reserve(curve_.pieces.size());
+    spans_.reserve(curve_.pieces.size());
     for (const auto& piece : curve_.pieces) piece_begin_.push_back(piece.jet(0).value[0]);
     const auto first = curve_.pieces.front().jet(0).value;
     const auto last = curve_.pieces.back().jet(1).value;

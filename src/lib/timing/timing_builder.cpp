@@ -3,6 +3,7 @@
 #include "spec/numeric_range.hpp"
 #include "curve/cubic_interpolation.hpp"
 #include "curve/piecewise_eval.hpp"
+#include "curve/piece_polynomial.hpp"
 #include "curve/polynomial.hpp"
 
 #include <scriptmotion/base/number_format.hpp>
@@ -15,13 +16,6 @@
 
 namespace scriptmotion {
 namespace {
-
-Polynomial coordinate(const PolynomialPiece<2>& piece, int i) {
-    Polynomial p;
-    p.degree = piece.degree;
-    for (int k = 0; k <= piece.degree; ++k) p.c[k] = piece.coefficients[k][i];
-    return p;
-}
 
 // A single polynomial piece over time [start, end] with s given in x, end = start + duration
 // rounded. s_end: the exact value at the end (the power-basis sum may round away from it).
@@ -76,7 +70,7 @@ struct PieceNames {
 void check_time_scale(const PiecewisePolynomial<2>& curve, const PieceNames& names, const SourceMap& source) {
     for (std::size_t j = 0; j < curve.pieces.size(); ++j) {
         const auto& piece = curve.pieces[j];
-        const Polynomial dt = coordinate(piece, 0).derivative();
+        const PiecePolynomial dt = piece_coordinate(piece, 0).derivative();
         double lo = INFINITY, hi = -INFINITY;
         bool overflowed = false;  // a NaN coefficient
         const auto take = [&](double x) {
@@ -85,7 +79,7 @@ void check_time_scale(const PiecewisePolynomial<2>& curve, const PieceNames& nam
             lo = std::min(lo, v);
             hi = std::max(hi, v);
         };
-        for (double x : real_roots(dt.derivative(), 0, 1)) take(x);
+        for_each_root(dt.derivative(), take);
         take(0);
         take(1);
         if (overflowed) hi = NAN;
@@ -137,8 +131,8 @@ void check_velocity_curve(const PiecewisePolynomial<2>& curve, double length, bo
     double reverse_time = 0;
     for (std::size_t j = 0; j < curve.pieces.size(); ++j) {
         const auto& piece = curve.pieces[j];
-        const Polynomial t = coordinate(piece, 0), s = coordinate(piece, 1);
-        const Polynomial dt = t.derivative(), ds = s.derivative();
+        const PiecePolynomial t = piece_coordinate(piece, 0), s = piece_coordinate(piece, 1);
+        const PiecePolynomial dt = t.derivative(), ds = s.derivative();
         const auto increasing = [&](double x) {
             if (!(dt(x) > 1e-9 * mean_slope)) {
                 source.fail(names.key, "time must increase strictly along the velocity spline, but dt/dv = " +
@@ -147,10 +141,9 @@ void check_velocity_curve(const PiecewisePolynomial<2>& curve, double length, bo
                                            "): make the t values of the control points strictly increasing");
             }
         };
-        for (double x : real_roots(dt.derivative(), 0, 1)) increasing(x);
+        for_each_root(dt.derivative(), increasing);
         increasing(0);
         increasing(1);
-        const std::vector<double> roots = real_roots(ds, 0, 1);  // (no allocation where there are none)
         if (!reverses) {
             // Where s starts to decrease: the start of the first interval between the cuts 0,
             // the roots of ds/dv and 1 on which it is negative (a double root, a stop, is not a reversal).
@@ -161,7 +154,7 @@ void check_velocity_curve(const PiecewisePolynomial<2>& curve, double length, bo
                 }
             };
             double a = 0;
-            for (double x : roots) interval(a, x), a = x;
+            for_each_root(ds, [&](double x) { interval(a, x), a = x; });
             interval(a, 1);
         }
         if (closed_path) continue;  // s is taken modulo the length
@@ -173,7 +166,7 @@ void check_velocity_curve(const PiecewisePolynomial<2>& curve, double length, bo
                                                     number_text(length) + " (s must stay within [0, length])");
             }
         };
-        for (double x : roots) within(x);
+        for_each_root(ds, within);
         within(0);
         within(1);
     }

@@ -48,8 +48,12 @@ std::array<std::array<double, Dim>, kMaxOrder> derivatives_on_span(const BSpline
 
 }  // namespace
 
-void basis_derivatives(const std::vector<double>& knots, int p, std::size_t span, double u,
-                       double ders[kMaxOrder][kMaxOrder]) {
+namespace {
+
+// (Inlined with p a constant below, so that its loops unroll: the same operations in the same
+// order, the same bits.)
+[[gnu::always_inline]] inline void basis_derivatives_of(const std::vector<double>& knots, const int p, std::size_t span,
+                                                        double u, double ders[kMaxOrder][kMaxOrder]) {
     double ndu[kMaxOrder][kMaxOrder] = {};
     double left[kMaxOrder] = {}, right[kMaxOrder] = {};
     ndu[0][0] = 1;
@@ -95,6 +99,17 @@ void basis_derivatives(const std::vector<double>& knots, int p, std::size_t span
     for (int k = 1; k <= p; ++k) {
         for (int j = 0; j <= p; ++j) ders[k][j] *= factor;
         factor *= p - k;
+    }
+}
+
+}  // namespace
+
+void basis_derivatives(const std::vector<double>& knots, int p, std::size_t span, double u,
+                       double ders[kMaxOrder][kMaxOrder]) {
+    switch (p) {
+        case 2: basis_derivatives_of(knots, 2, span, u, ders); break;
+        case 3: basis_derivatives_of(knots, 3, span, u, ders); break;
+        default: basis_derivatives_of(knots, p, span, u, ders); break;
     }
 }
 

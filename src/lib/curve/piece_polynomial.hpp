@@ -44,14 +44,16 @@ PiecePolynomial piece_coordinate(const PolynomialPiece<Dim>& piece, int i) {
 /// where p is a line whose ends share a sign (as real_roots() says).
 template <class F>
 void for_each_root(const PiecePolynomial& p, F f) {
-    int degree = p.degree;
-    while (degree >= 0 && p.c[static_cast<std::size_t>(degree)] == 0) --degree;
-    if (degree < 1) return;
+    PiecePolynomial r = p;  // without leading zeros, as real_roots() takes it
+    while (r.degree >= 0 && r.c[static_cast<std::size_t>(r.degree)] == 0) --r.degree;
+    if (r.degree < 1) return;
+    if (r.degree == 1) {
+        const double a = r(0), b = r(1);
+        if (a != 0 && b != 0 && (a < 0) == (b < 0)) return;
+    }
     Polynomial q;
-    q.degree = degree;
-    std::copy(p.c.begin(), p.c.begin() + degree + 1, q.c.begin());
-    const double a = q(0), b = q(1);
-    if (degree == 1 && a != 0 && b != 0 && (a < 0) == (b < 0)) return;
+    q.degree = r.degree;
+    std::copy(r.c.begin(), r.c.begin() + r.degree + 1, q.c.begin());
     for (double x : real_roots(q, 0, 1)) f(x);
 }
 

@@ -107,6 +107,7 @@ std::vector<double> grid_nodes(const ArcLength& arc_length, std::vector<GridNode
         before = kappa;
         if (j == n) last = s.back();
     }
+    const std::size_t even_part = s.size();  // (in order, to rounding)
     for (std::size_t p = 0; p < pieces.size(); ++p) {
         s.push_back({arc_length.piece_starts()[p], false, {}, {}});
         for (int i = 0; i < 3; ++i) {
@@ -116,7 +117,14 @@ std::vector<double> grid_nodes(const ArcLength& arc_length, std::vector<GridNode
             for (double x : real_roots(c.derivative(), 0, 1)) s.push_back({arc_length.at({p, x}), false, {}, {}});
         }
     }
-    std::sort(s.begin(), s.end());
+    // (Nodes at equal s that neither comes first in are equal, so any sort gives these.)
+    const auto middle = s.begin() + static_cast<std::ptrdiff_t>(even_part);
+    if (std::is_sorted(s.begin(), middle)) {
+        std::sort(middle, s.end());
+        std::inplace_merge(s.begin(), middle, s.end());
+    } else {
+        std::sort(s.begin(), s.end());
+    }
     // Nodes closer than 1e-4 of an even interval are one (the first kept; the ends exact): a
     // shorter piece's duration would carry the rounding of its end times.
     const double close = 1e-4 * even;

@@ -18,11 +18,13 @@ struct PiecePolynomial {
     int degree = -1;  ///< -1 for the zero polynomial
     std::array<double, kMaxDegree + 1> c{};
 
+    /// The value at x, by Horner's rule.
     double operator()(double x) const {
         double v = 0;
         for (int k = degree; k >= 0; --k) v = v * x + c[static_cast<std::size_t>(k)];
         return v;
     }
+    /// d/dx, each k c_k as Polynomial::derivative() rounds it.
     PiecePolynomial derivative() const {
         PiecePolynomial d;
         d.degree = degree - 1;

@@ -48,8 +48,12 @@ std::array<std::array<double, Dim>, kMaxOrder> derivatives_on_span(const BSpline
 
 }  // namespace
 
-void basis_derivatives(const std::vector<double>& knots, int p, std::size_t span, double u,
-                       double ders[kMaxOrder][kMaxOrder]) {
+namespace {
+
+// (Inlined with p a constant below, so that its loops unroll: the same operations in the same
+// order, the same bits.)
+[[gnu::always_inline]] inline void basis_derivatives_of(const std::vector<double>& knots, const int p, std::size_t span,
+                                                        double u, double ders[kMaxOrder][kMaxOrder]) {
     double ndu[kMaxOrder][kMaxOrder] = {};
     double left[kMaxOrder] = {}, right[kMaxOrder] = {};
     ndu[0][0] = 1;
@@ -98,6 +102,17 @@ void basis_derivatives(const std::vector<double>& knots, int p, std::size_t span
     }
 }
 
+}  // namespace
+
+void basis_derivatives(const std::vector<double>& knots, int p, std::size_t span, double u,
+                       double ders[kMaxOrder][kMaxOrder]) {
+    switch (p) {
+        case 2: basis_derivatives_of(knots, 2, span, u, ders); break;
+        case 3: basis_derivatives_of(knots, 3, span, u, ders); break;
+        default: basis_derivatives_of(knots, p, span, u, ders); break;
+    }
+}
+
 std::vector<double> clamped_uniform_knots(std::size_t count, int degree) {
     const std::size_t p = static_cast<std::size_t>(degree);
     const std::size_t interior = count - p - 1;  // count >= degree + 1 is checked by the caller
@@ -120,6 +135,7 @@ PiecewisePolynomial<Dim> to_piecewise(const BSpline<Dim>& spline) {
     PiecewisePolynomial<Dim> out;
     out.degree = spline.degree;
     const std::size_t p = static_cast<std::size_t>(spline.degree);
+    if (spline.points.size() > p) out.pieces.reserve(spline.points.size() - p);
     for (std::size_t span = p; span < spline.points.size(); ++span) {
         const double begin = spline.knots[span], end = spline.knots[span + 1];
         if (!(end > begin)) continue;

@@ -106,6 +106,7 @@ std::vector<double> grid_nodes(const ArcLength& arc_length, const FastestLimits&
         before = kappa;
         if (j == n) last = s.back();
     }
+    const std::size_t even_part = s.size();  // (in order, to rounding)
     for (std::size_t p = 0; p < pieces.size(); ++p) {
         s.push_back({arc_length.piece_starts()[p], false, {}, {}});
         for (int i = 0; i < 3; ++i) {
@@ -115,7 +116,14 @@ std::vector<double> grid_nodes(const ArcLength& arc_length, const FastestLimits&
             for (double x : real_roots(c.derivative(), 0, 1)) s.push_back({arc_length.at({p, x}), false, {}, {}});
         }
     }
-    std::sort(s.begin(), s.end());
+    // (Nodes at equal s that neither comes first in are equal, so any sort gives these.)
+    const auto middle = s.begin() + static_cast<std::ptrdiff_t>(even_part);
+    if (std::is_sorted(s.begin(), middle)) {
+        std::sort(middle, s.end());
+        std::inplace_merge(s.begin(), middle, s.end());
+    } else {
+        std::sort(s.begin(), s.end());
+    }
     if (limits.frame.aim != AngularFrame::Aim::none) {
         std::vector<double> at(s.size());
         for (std::size_t j = 0; j < s.size(); ++j) at[j] = s[j].s;
@@ -335,7 +343,7 @@ std::string location(double s, double length) {
 }  // namespace
 
 FastestPlan solve_fastest(const TimingSpec& spec, const ArcLength& arc_length, bool closed_path,
-                          const RotationSpec& rotation, const SourceMap& source) {
+                          const RotationSpec& rotation, const SourceMap& source, PiecewisePolynomial<2>* curve) {
     (void)closed_path;
     if (spec.repeat != 1) {
         source.fail("timing.repeat", "repeat is not allowed with timing.fastest (it solves one motion from start to end)");
@@ -454,6 +462,7 @@ FastestPlan solve_fastest(const TimingSpec& spec, const ArcLength& arc_length, b
         if (c.speed_ratio <= 1 + kRounding && c.acceleration_ratio <= 1 + kRounding && c.jerk_ratio <= 1 + kRounding) {
             plan.duration = timing.end() - timing.begin();
             plan.maxima = c.maxima;
+            if (curve) *curve = timing.curve();
             return plan;
         }
         if (rest_to_rest && limits.max_jerk == INFINITY) {

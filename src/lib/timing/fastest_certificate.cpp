@@ -181,7 +181,8 @@ Box enclose(const Derivatives<2>& derivative, Interval x, const PathBox* path, c
 }
 
 // The quantity of a check over a box and its time derivative.
-Interval quantity(const Check& c, const Box& b) {
+// (Always inlined: called per check per box, and its switch grew past what the compiler inlines.)
+[[gnu::always_inline]] inline Interval quantity(const Check& c, const Box& b) {
     switch (c.kind) {
         case Check::speed: return b.s1;
         case Check::axis_speed: return b.v[c.axis];
@@ -193,7 +194,7 @@ Interval quantity(const Check& c, const Box& b) {
     }
     return {};
 }
-Interval rate(const Check& c, const Box& b) {
+[[gnu::always_inline]] inline Interval rate(const Check& c, const Box& b) {
     switch (c.kind) {
         case Check::speed: return b.s2;
         case Check::axis_speed: return b.a[c.axis];

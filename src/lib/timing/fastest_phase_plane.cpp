@@ -50,7 +50,7 @@ Allowed allowed_at(const FastestLimits& limits, const PathGeometry& g, double x)
             out.margin = std::min(out.margin, A - std::abs(c));
         }
     }
-    narrow_by_angular_acceleration(limits, g, x, r);
+    if (limits.max_angular_acceleration < INFINITY) narrow_by_angular_acceleration(limits, g, x, r);
     out.margin = std::min(out.margin, r.hi - r.lo);
     return out;
 }

@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <type_traits>
 
 namespace scriptmotion {
 
@@ -98,10 +99,14 @@ private:
 
 // S' to S''' of the timing and v, a, j of the motion, enclosed over a box of the timing's x and
 // the path's u (article eqs. 1.4.37, 1.4.38; tests/math/ for the jerk of a path by arc length).
+// `Angular`: a turning frame's omega, alpha and d alpha/dt too (fastest_angular.hpp); without
+// it the box stays lean (one is built and copied per box).
+struct NoAngular {};
+template <bool Angular>
 struct Box {
     Interval s1, s2;
     IntervalVec v, a, j;
-    AngularBox angular;  ///< omega, alpha, d alpha/dt, with angular limits (fastest_angular.hpp)
+    [[no_unique_address]] std::conditional_t<Angular, AngularBox, NoAngular> angular;
 };
 
 // The path's T = C_s, K = C_ss and (with `jerk`) L = C_sss enclosed over u.
@@ -114,7 +119,7 @@ struct PathBox {
 };
 
 // L added to a path enclosure over the same u.
-void add_jerk(PathBox& p, const Derivatives<3>& derivative, Interval u) {
+[[gnu::flatten]] void add_jerk(PathBox& p, const Derivatives<3>& derivative, Interval u) {
     if (p.jerk) return;
     p.jerk = true;
     IntervalVec c3;
@@ -125,7 +130,7 @@ void add_jerk(PathBox& p, const Derivatives<3>& derivative, Interval u) {
     }
 }
 
-PathBox enclose_path(const Derivatives<3>& derivative, Interval u, bool jerk) {
+[[gnu::flatten]] PathBox enclose_path(const Derivatives<3>& derivative, Interval u, bool jerk) {
     PathBox out;
     IntervalVec &c1 = out.c1, &c2 = out.c2;
     for (int i = 0; i < 3; ++i) c1[i] = derivative(i, 1, u), c2[i] = derivative(i, 2, u);
@@ -146,22 +151,23 @@ PathBox enclose_path(const Derivatives<3>& derivative, Interval u, bool jerk) {
 // empty): a box's jerk is needed only by a jerk limit and, as the rate of |a| and a_i, by a box
 // that its own enclosure does not settle. With a turning frame (angular limits), omega, alpha
 // and d alpha/dt over the path piece `piece` at the box's u.
-Box enclose(const Derivatives<2>& derivative, Interval x, const PathBox* path, const std::optional<std::array<double, 3>>& line,
+template <bool Angular>
+[[gnu::flatten]] Box<Angular> enclose(const Derivatives<2>& derivative, Interval x, const PathBox* path, const std::optional<std::array<double, 3>>& line,
             bool jerk, const AngularFrame& frame, const PolynomialPiece<3>& piece, Interval u) {
     const Interval t1 = derivative(0, 1, x), t2 = derivative(0, 2, x);
     const Interval d1 = derivative(1, 1, x), d2 = derivative(1, 2, x);
     const Interval r = Interval::point(1) / t1, r2 = square(r), r3 = r2 * r;
     const Interval cross = d2 * t1 - d1 * t2;
-    Box out;
+    Box<Angular> out;
     out.s1 = d1 * r;
     out.s2 = cross * r3;
-    const bool angular = frame.aim != AngularFrame::Aim::none;
+    constexpr bool angular = Angular;
     Interval s3;
     if (jerk || angular) {
         const Interval t3 = derivative(0, 3, x), d3 = derivative(1, 3, x), r4 = square(r2);
         s3 = (d3 * t1 - d1 * t3) * r4 - Interval::point(3) * t2 * cross * (r4 * r);
     }
-    if (angular) out.angular = enclose_angular(frame, piece, u, out.s1, out.s2, s3);
+    if constexpr (Angular) out.angular = enclose_angular(frame, piece, u, out.s1, out.s2, s3);
     if (line) {
         for (int i = 0; i < 3; ++i) {
             const Interval t = Interval::point((*line)[static_cast<std::size_t>(i)]);
@@ -182,27 +188,37 @@ Box enclose(const Derivatives<2>& derivative, Interval x, const PathBox* path, c
 
 // The quantity of a check over a box and its time derivative.
 // (Always inlined: called per check per box, and its switch grew past what the compiler inlines.)
-[[gnu::always_inline]] inline Interval quantity(const Check& c, const Box& b) {
+template <bool Angular>
+[[gnu::always_inline]] inline Interval quantity(const Check& c, const Box<Angular>& b) {
     switch (c.kind) {
         case Check::speed: return b.s1;
         case Check::axis_speed: return b.v[c.axis];
         case Check::acceleration: return norm2(b.a);
         case Check::axis_acceleration: return b.a[c.axis];
         case Check::jerk: return norm2(b.j);
-        case Check::angular_speed: return norm2(b.angular.omega);
-        case Check::angular_acceleration: return norm2(b.angular.alpha);
+        case Check::angular_speed:
+            if constexpr (Angular) return norm2(b.angular.omega);
+            break;
+        case Check::angular_acceleration:
+            if constexpr (Angular) return norm2(b.angular.alpha);
+            break;
     }
     return {};
 }
-[[gnu::always_inline]] inline Interval rate(const Check& c, const Box& b) {
+template <bool Angular>
+[[gnu::always_inline]] inline Interval rate(const Check& c, const Box<Angular>& b) {
     switch (c.kind) {
         case Check::speed: return b.s2;
         case Check::axis_speed: return b.a[c.axis];
         case Check::acceleration: return Interval::point(2) * dot(b.a, b.j);
         case Check::axis_acceleration: return b.j[c.axis];
         case Check::jerk: break;  // (its rate, from the snap: jerk_squared_rate())
-        case Check::angular_speed: return Interval::point(2) * dot(b.angular.omega, b.angular.alpha);
-        case Check::angular_acceleration: return Interval::point(2) * dot(b.angular.alpha, b.angular.jerk);
+        case Check::angular_speed:
+            if constexpr (Angular) return Interval::point(2) * dot(b.angular.omega, b.angular.alpha);
+            break;
+        case Check::angular_acceleration:
+            if constexpr (Angular) return Interval::point(2) * dot(b.angular.alpha, b.angular.jerk);
+            break;
     }
     return {-INFINITY, INFINITY};
 }
@@ -232,7 +248,11 @@ struct Segment {
     double sigma_min = 0;
 };
 
+// (`Angular`: whether the frame turns; the boxes then carry its rates.)
+template <bool Angular>
 class Certifier {
+    using Box = scriptmotion::Box<Angular>;
+
 public:
     Certifier(const std::vector<Check>& checks, const ArcLength& arc_length, std::optional<std::array<double, 3>> line,
               const AngularFrame& frame)
@@ -309,7 +329,7 @@ private:
         return {std::max(g.ua, u - radius), std::min(g.ub, u + radius)};
     }
     Box point(double x, const PathBox& path, Interval u) {
-        const Box b = enclose(timing_d_, Interval::point(x), &path, line_, jerk_limit_, frame_, *path_, u);
+        const Box b = enclose<Angular>(timing_d_, Interval::point(x), &path, line_, jerk_limit_, frame_, *path_, u);
         const double t = horner(*timing_, 0, x);
         for (std::size_t c = 0; c < checks_.size(); ++c) {
             const Interval q = quantity(checks_[c], b);
@@ -331,7 +351,7 @@ private:
     void refine(double xa, double xb, const Box& a, const Box& b, Interval ua, Interval ub, std::uint32_t pending, int depth) {
         ++boxes_;
         PathBox path = line_ ? PathBox{} : enclose_path(path_d_, {ua.lo, ub.hi}, jerk_limit_);
-        Box whole = enclose(timing_d_, {xa, xb}, &path, line_, jerk_limit_, frame_, *path_, {ua.lo, ub.hi});
+        Box whole = enclose<Angular>(timing_d_, {xa, xb}, &path, line_, jerk_limit_, frame_, *path_, {ua.lo, ub.hi});
         // The box's own enclosure first: it settles the checks far from their limits.
         bool rates_take_jerk = false;
         for (std::size_t c = 0; c < checks_.size(); ++c) {
@@ -343,7 +363,7 @@ private:
         if (!pending) return;
         if (rates_take_jerk && !jerk_limit_) {
             if (!line_) add_jerk(path, path_d_, {ua.lo, ub.hi});
-            whole = enclose(timing_d_, {xa, xb}, &path, line_, true, frame_, *path_, {ua.lo, ub.hi});
+            whole = enclose<Angular>(timing_d_, {xa, xb}, &path, line_, true, frame_, *path_, {ua.lo, ub.hi});
         }
         // The middle, where a check's rate changes sign or the box is halved.
         const double xm = xa + (xb - xa) / 2;
@@ -429,53 +449,57 @@ FastestCertificate certify_fastest(const FastestLimits& limits, const Timing& ti
         checks.push_back({"max_angular_acceleration", limits.max_angular_acceleration, Check::angular_acceleration, 0});
     }
 
-    Certifier certifier(checks, arc_length, line, limits.frame);
-    const auto& pieces = timing.curve().pieces;
-    const auto& starts = arc_length.piece_starts();
-    ArcLengthHint hint;
-    for (std::size_t p = 0; p < pieces.size(); ++p) {
-        const PolynomialPiece<2>& piece = pieces[p];
-        const double s0 = piece.coefficients[0][1], s1 = piece.has_end_value ? piece.end_value[1] : horner(piece, 1, 1);
-        PathLocation a = ends.empty() ? arc_length.locate(s0, hint) : ends[p];
-        PathLocation b = ends.empty() ? arc_length.locate(s1, hint, true) : ends[p + 1];
-        if (b.piece > a.piece && b.x == 0) b = {b.piece - 1, 1};
-        // One segment per path piece the timing piece crosses; x at each joint by bisection on s(x).
-        double xa = 0;
-        for (std::size_t q = a.piece; q <= b.piece; ++q) {
-            double xb = 1;
-            if (q < b.piece) {
-                double lo = xa, hi = 1;
-                for (int k = 0; k < 200 && hi - lo > 0; ++k) {
-                    const double mid = lo + (hi - lo) / 2;
-                    if (mid <= lo || mid >= hi) break;
-                    (horner(piece, 1, mid) < starts[q + 1] ? lo : hi) = mid;
+    // (The boxes carry the frame's rates only where it turns.)
+    const auto run = [&](auto&& certifier) {
+        const auto& pieces = timing.curve().pieces;
+        const auto& starts = arc_length.piece_starts();
+        ArcLengthHint hint;
+        for (std::size_t p = 0; p < pieces.size(); ++p) {
+            const PolynomialPiece<2>& piece = pieces[p];
+            const double s0 = piece.coefficients[0][1], s1 = piece.has_end_value ? piece.end_value[1] : horner(piece, 1, 1);
+            PathLocation a = ends.empty() ? arc_length.locate(s0, hint) : ends[p];
+            PathLocation b = ends.empty() ? arc_length.locate(s1, hint, true) : ends[p + 1];
+            if (b.piece > a.piece && b.x == 0) b = {b.piece - 1, 1};
+            // One segment per path piece the timing piece crosses; x at each joint by bisection on s(x).
+            double xa = 0;
+            for (std::size_t q = a.piece; q <= b.piece; ++q) {
+                double xb = 1;
+                if (q < b.piece) {
+                    double lo = xa, hi = 1;
+                    for (int k = 0; k < 200 && hi - lo > 0; ++k) {
+                        const double mid = lo + (hi - lo) / 2;
+                        if (mid <= lo || mid >= hi) break;
+                        (horner(piece, 1, mid) < starts[q + 1] ? lo : hi) = mid;
+                    }
+                    xb = hi;
                 }
-                xb = hi;
+                Segment g;
+                g.xa = xa, g.xb = xb, g.piece = q;
+                g.ua = q == a.piece ? a.x : 0, g.ub = q == b.piece ? b.x : 1;
+                // (s at the ends, for Newton's first guess: the piece's own, or the path piece's joints.)
+                g.sa = q == a.piece ? s0 : starts[q], g.sb = q == b.piece ? s1 : starts[q + 1];
+                // The ends of u widened by the rounding of the arc length's inverse.
+                const double slack = 1e-12 * (g.ub - g.ua) + 1e-15;
+                g.ua = std::max(0.0, g.ua - slack), g.ub = std::min(1.0, g.ub + slack);
+                certifier.piece(piece, g);
+                xa = xb;
             }
-            Segment g;
-            g.xa = xa, g.xb = xb, g.piece = q;
-            g.ua = q == a.piece ? a.x : 0, g.ub = q == b.piece ? b.x : 1;
-            // (s at the ends, for Newton's first guess: the piece's own, or the path piece's joints.)
-            g.sa = q == a.piece ? s0 : starts[q], g.sb = q == b.piece ? s1 : starts[q + 1];
-            // The ends of u widened by the rounding of the arc length's inverse.
-            const double slack = 1e-12 * (g.ub - g.ua) + 1e-15;
-            g.ua = std::max(0.0, g.ua - slack), g.ub = std::min(1.0, g.ub + slack);
-            certifier.piece(piece, g);
-            xa = xb;
         }
-    }
-    FastestCertificate out;
-    for (std::size_t c = 0; c < checks.size(); ++c) {
-        out.maxima.push_back({checks[c].key, checks[c].limit, certifier.largest(c), certifier.when(c)});
-        const double r = certifier.ratio(c);
-        // (omega scales as s', alpha as s'' and s'^2: they are corrected as speeds and accelerations.)
-        double& kind = checks[c].kind == Check::speed || checks[c].kind == Check::axis_speed || checks[c].kind == Check::angular_speed
-                           ? out.speed_ratio
-                       : checks[c].kind == Check::jerk                                           ? out.jerk_ratio
-                                                                                                 : out.acceleration_ratio;
-        kind = std::max(kind, r);
-    }
-    return out;
+        FastestCertificate out;
+        for (std::size_t c = 0; c < checks.size(); ++c) {
+            out.maxima.push_back({checks[c].key, checks[c].limit, certifier.largest(c), certifier.when(c)});
+            const double r = certifier.ratio(c);
+            // (omega scales as s', alpha as s'' and s'^2: they are corrected as speeds and accelerations.)
+            double& kind = checks[c].kind == Check::speed || checks[c].kind == Check::axis_speed || checks[c].kind == Check::angular_speed
+                               ? out.speed_ratio
+                           : checks[c].kind == Check::jerk                                           ? out.jerk_ratio
+                                                                                                     : out.acceleration_ratio;
+            kind = std::max(kind, r);
+        }
+        return out;
+    };
+    if (limits.frame.aim != AngularFrame::Aim::none) return run(Certifier<true>(checks, arc_length, line, limits.frame));
+    return run(Certifier<false>(checks, arc_length, line, limits.frame));
 }
 
 FastestCertificate estimate_fastest(const FastestLimits& limits, const Timing& timing, const ArcLength& arc_length,

@@ -145,44 +145,70 @@ struct PathBox {
     return out;
 }
 
+// What a box's s''' takes from the timing besides its t''' and s''' over x: t', t'', s', the
+// cross term t' s'' - s' t'' and 1/t', 1/t'^2.
+struct TimingParts {
+    Interval t1, t2, d1, cross, r, r2;
+};
+
+// S''' over x (the timing's s''' and t''' with the parts).
+Interval third_rate(const Derivatives<2>& derivative, Interval x, const TimingParts& p) {
+    const Interval t3 = derivative(0, 3, x), d3 = derivative(1, 3, x), r4 = square(p.r2);
+    return (d3 * p.t1 - p.d1 * t3) * r4 - Interval::point(3) * p.t2 * p.cross * (r4 * p.r);
+}
+
+// A box's j from its S''' and, as in enclose(), the line's tangent or the path's enclosure.
+template <bool Angular>
+void add_motion_jerk(Box<Angular>& out, Interval s3, const PathBox* path, const std::optional<std::array<double, 3>>& line) {
+    if (line) {
+        for (int i = 0; i < 3; ++i) out.j[i] = Interval::point((*line)[static_cast<std::size_t>(i)]) * s3;
+        return;
+    }
+    const Interval speed3 = square(out.s1) * out.s1;
+    for (int i = 0; i < 3; ++i) {
+        out.j[i] = path->t[i] * s3 + Interval::point(3) * path->k[i] * out.s1 * out.s2 + path->l[i] * speed3;
+    }
+}
+
 // `line`: the unit tangent of a straight path, where T is that constant and K = L = 0 exactly
 // (enclosing them from C' and C'' of an unevenly parametrised line would be needlessly loose);
 // else `path`, the path's enclosure over the box's u. `jerk`: j enclosed too (else left
 // empty): a box's jerk is needed only by a jerk limit and, as the rate of |a| and a_i, by a box
-// that its own enclosure does not settle. With a turning frame (angular limits), omega, alpha
-// and d alpha/dt over the path piece `piece` at the box's u.
+// that its own enclosure does not settle (`parts`, where given, keeps what it takes then). With
+// a turning frame (angular limits), omega, alpha and d alpha/dt over the path piece `piece` at
+// the box's u.
 template <bool Angular>
-[[gnu::flatten]] Box<Angular> enclose(const Derivatives<2>& derivative, Interval x, const PathBox* path, const std::optional<std::array<double, 3>>& line,
-            bool jerk, const AngularFrame& frame, const PolynomialPiece<3>& piece, Interval u) {
-    const Interval t1 = derivative(0, 1, x), t2 = derivative(0, 2, x);
-    const Interval d1 = derivative(1, 1, x), d2 = derivative(1, 2, x);
-    const Interval r = Interval::point(1) / t1, r2 = square(r), r3 = r2 * r;
-    const Interval cross = d2 * t1 - d1 * t2;
+[[gnu::flatten]] Box<Angular> enclose(const Derivatives<2>& derivative, Interval x, const PathBox* path,
+                                      const std::optional<std::array<double, 3>>& line, bool jerk, const AngularFrame& frame,
+                                      const PolynomialPiece<3>& piece, Interval u, TimingParts* parts = nullptr) {
+    TimingParts p;
+    p.t1 = derivative(0, 1, x), p.t2 = derivative(0, 2, x);
+    p.d1 = derivative(1, 1, x);
+    const Interval d2 = derivative(1, 2, x);
+    p.r = Interval::point(1) / p.t1, p.r2 = square(p.r);
+    const Interval r3 = p.r2 * p.r;
+    p.cross = d2 * p.t1 - p.d1 * p.t2;
+    if (parts) *parts = p;
     Box<Angular> out;
-    out.s1 = d1 * r;
-    out.s2 = cross * r3;
-    constexpr bool angular = Angular;
+    out.s1 = p.d1 * p.r;
+    out.s2 = p.cross * r3;
     Interval s3;
-    if (jerk || angular) {
-        const Interval t3 = derivative(0, 3, x), d3 = derivative(1, 3, x), r4 = square(r2);
-        s3 = (d3 * t1 - d1 * t3) * r4 - Interval::point(3) * t2 * cross * (r4 * r);
-    }
+    if (jerk || Angular) s3 = third_rate(derivative, x, p);
     if constexpr (Angular) out.angular = enclose_angular(frame, piece, u, out.s1, out.s2, s3);
     if (line) {
         for (int i = 0; i < 3; ++i) {
             const Interval t = Interval::point((*line)[static_cast<std::size_t>(i)]);
             out.v[i] = t * out.s1, out.a[i] = t * out.s2;
-            if (jerk) out.j[i] = t * s3;
         }
-        return out;
+    } else {
+        const Interval speed2 = square(out.s1);
+        for (int i = 0; i < 3; ++i) {
+            const Interval &t = path->t[i], &k = path->k[i];
+            out.v[i] = t * out.s1;
+            out.a[i] = t * out.s2 + k * speed2;
+        }
     }
-    const Interval speed2 = square(out.s1), speed3 = jerk ? speed2 * out.s1 : Interval{};
-    for (int i = 0; i < 3; ++i) {
-        const Interval &t = path->t[i], &k = path->k[i];
-        out.v[i] = t * out.s1;
-        out.a[i] = t * out.s2 + k * speed2;
-        if (jerk) out.j[i] = t * s3 + Interval::point(3) * k * out.s1 * out.s2 + path->l[i] * speed3;
-    }
+    if (jerk) add_motion_jerk(out, s3, path, line);
     return out;
 }
 
@@ -351,7 +377,8 @@ private:
     void refine(double xa, double xb, const Box& a, const Box& b, Interval ua, Interval ub, std::uint32_t pending, int depth) {
         ++boxes_;
         PathBox path = line_ ? PathBox{} : enclose_path(path_d_, {ua.lo, ub.hi}, jerk_limit_);
-        Box whole = enclose<Angular>(timing_d_, {xa, xb}, &path, line_, jerk_limit_, frame_, *path_, {ua.lo, ub.hi});
+        TimingParts parts;
+        Box whole = enclose<Angular>(timing_d_, {xa, xb}, &path, line_, jerk_limit_, frame_, *path_, {ua.lo, ub.hi}, &parts);
         // The box's own enclosure first: it settles the checks far from their limits.
         bool rates_take_jerk = false;
         for (std::size_t c = 0; c < checks_.size(); ++c) {
@@ -363,7 +390,7 @@ private:
         if (!pending) return;
         if (rates_take_jerk && !jerk_limit_) {
             if (!line_) add_jerk(path, path_d_, {ua.lo, ub.hi});
-            whole = enclose<Angular>(timing_d_, {xa, xb}, &path, line_, true, frame_, *path_, {ua.lo, ub.hi});
+            add_motion_jerk(whole, third_rate(timing_d_, {xa, xb}, parts), &path, line_);
         }
         // The middle, where a check's rate changes sign or the box is halved.
         const double xm = xa + (xb - xa) / 2;

@@ -27,12 +27,17 @@ struct Allowed {
     bool ok() const { return margin >= 0; }
 };
 
-Allowed allowed_at(const FastestLimits& limits, const PathGeometry& g, double x) {
+// |K|^2 at a node (once per node: the searches below try many x there).
+double curvature2(const PathGeometry& g) {
+    return g.curvature[0] * g.curvature[0] + g.curvature[1] * g.curvature[1] + g.curvature[2] * g.curvature[2];
+}
+
+// `k2`: curvature2(g).
+Allowed allowed_at(const FastestLimits& limits, const PathGeometry& g, double k2, double x) {
     Allowed out;
     AccelerationRange& r = out.range;
     if (limits.max_acceleration < INFINITY) {
         // |a|^2 = u^2 + |K|^2 x^2 <= A^2 (the tangent and K are orthogonal).
-        const double k2 = g.curvature[0] * g.curvature[0] + g.curvature[1] * g.curvature[1] + g.curvature[2] * g.curvature[2];
         const double rest = limits.max_acceleration * limits.max_acceleration - k2 * x * x;
         const double w = rest < 0 ? -std::sqrt(-rest) : std::sqrt(rest);
         r = {-w, w};
@@ -58,7 +63,7 @@ Allowed allowed_at(const FastestLimits& limits, const PathGeometry& g, double x)
 }  // namespace
 
 AccelerationRange acceleration_range(const FastestLimits& limits, const PathGeometry& g, double x) {
-    const Allowed a = allowed_at(limits, g, x);
+    const Allowed a = allowed_at(limits, g, curvature2(g), x);
     return a.ok() ? a.range : AccelerationRange{INFINITY, -INFINITY};
 }
 
@@ -117,12 +122,14 @@ double largest(double top, Condition trial, double guess = -1) {
 PhasePlaneProfile solve_phase_plane(const FastestLimits& limits, const std::vector<PathGeometry>& grid,
                                     const std::vector<double>& s, PhasePlaneFailure& failure) {
     const std::size_t n = grid.size() - 1;
+    std::vector<double> k2(n + 1);
+    for (std::size_t j = 0; j <= n; ++j) k2[j] = curvature2(grid[j]);
     // The maximum velocity curve: the largest x with some u allowed.
     std::vector<double> mvc(n + 1);
     for (std::size_t j = 0; j <= n; ++j) {
         const double v = speed_bound(limits, grid[j]);
         mvc[j] = largest(v * v, [&](double x) {
-            const Allowed a = allowed_at(limits, grid[j], x);
+            const Allowed a = allowed_at(limits, grid[j], k2[j], x);
             return Trial{a.ok(), a.margin};
         }, j > 0 ? mvc[j - 1] : -1);
     }
@@ -142,12 +149,12 @@ PhasePlaneProfile solve_phase_plane(const FastestLimits& limits, const std::vect
         // is allowed there too when u(yb) >= lo(yb) and u(ya) <= hi(ya).
         // (The margin: the least of the four conditions' slacks, in s'' units.)
         beta[j] = largest(mvc[j], [&](double x) {
-            const Allowed here = allowed_at(limits, grid[j], x);
+            const Allowed here = allowed_at(limits, grid[j], k2[j], x);
             if (!here.ok()) return Trial{false, here.margin};
             const AccelerationRange& r = here.range;
             const double ya = std::max(0.0, x + 2 * ds * r.lo), yb = std::min(beta[j + 1], x + 2 * ds * r.hi);
             if (!(ya <= yb)) return Trial{false, (yb - ya) / (2 * ds)};
-            const Allowed at_b = allowed_at(limits, grid[j + 1], yb), at_a = allowed_at(limits, grid[j + 1], ya);
+            const Allowed at_b = allowed_at(limits, grid[j + 1], k2[j + 1], yb), at_a = allowed_at(limits, grid[j + 1], k2[j + 1], ya);
             const double ub = (yb - x) / (2 * ds), ua = (ya - x) / (2 * ds);
             return Trial{at_b.ok() && ub >= at_b.range.lo && at_a.ok() && ua <= at_a.range.hi,
                          std::min({here.margin, (yb - ya) / (2 * ds), at_b.margin, ub - at_b.range.lo, at_a.margin,
@@ -164,12 +171,13 @@ PhasePlaneProfile solve_phase_plane(const FastestLimits& limits, const std::vect
     out.squared_speed[0] = std::min(start2, beta[0]);
     for (std::size_t j = 0; j < n; ++j) {
         const double x = out.squared_speed[j], ds = s[j + 1] - s[j];
-        const AccelerationRange r = acceleration_range(limits, grid[j], x);
+        const Allowed here = allowed_at(limits, grid[j], k2[j], x);
+        const AccelerationRange r = here.ok() ? here.range : AccelerationRange{INFINITY, -INFINITY};
         const double up = r.lo <= r.hi ? x + 2 * ds * r.hi : x;
         double y = std::max(0.0, std::min(beta[j + 1], up));
         // The same u must be allowed at s_{j+1}: lower y until it is (u grows with y).
         const auto allowed = [&](double z) {
-            const Allowed a = allowed_at(limits, grid[j + 1], z);
+            const Allowed a = allowed_at(limits, grid[j + 1], k2[j + 1], z);
             const double u = (z - x) / (2 * ds);
             return Trial{a.ok() && u <= a.range.hi, std::min(a.margin, a.range.hi - u)};
         };

@@ -88,7 +88,10 @@ public:
     Interval operator()(int i, int order, Interval x) const {
         const auto& c = c_[static_cast<std::size_t>(i)][static_cast<std::size_t>(order - 1)];
         Interval r = Interval::point(0);
-        for (int k = degree_; k >= order; --k) r = r * x + c[static_cast<std::size_t>(k)];
+        int k = degree_;
+        // (The first step's 0 x, for a finite x, is the widened zero [-tiny, tiny]: taken as that.)
+        if (k >= order && std::isfinite(x.lo) && std::isfinite(x.hi)) r = Interval{-0x1p-1074, 0x1p-1074} + c[static_cast<std::size_t>(k--)];
+        for (; k >= order; --k) r = r * x + c[static_cast<std::size_t>(k)];
         return r;
     }
 

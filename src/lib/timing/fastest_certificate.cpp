@@ -89,8 +89,17 @@ public:
         const auto& c = c_[static_cast<std::size_t>(i)][static_cast<std::size_t>(order - 1)];
         Interval r = Interval::point(0);
         int k = degree_;
-        // (The first step's 0 x, for a finite x, is the widened zero [-tiny, tiny]: taken as that.)
-        if (k >= order && std::isfinite(x.lo) && std::isfinite(x.hi)) r = Interval{-0x1p-1074, 0x1p-1074} + c[static_cast<std::size_t>(k--)];
+        if (k >= order && x.lo >= 0 && x.hi < INFINITY) {
+            // The product r x as Interval's operator* rounds it, cheaper where x >= 0 (every x and u
+            // but a few radii): the first step's 0 x is the widened zero [-tiny, tiny], and r x is
+            // least at r.lo and largest at r.hi, the four rounded products' extremes among two.
+            r = Interval{-0x1p-1074, 0x1p-1074} + c[static_cast<std::size_t>(k--)];
+            for (; k >= order; --k) {
+                r = Interval::widened(std::min(r.lo * x.lo, r.lo * x.hi), std::max(r.hi * x.lo, r.hi * x.hi)) +
+                    c[static_cast<std::size_t>(k)];
+            }
+            return r;
+        }
         for (; k >= order; --k) r = r * x + c[static_cast<std::size_t>(k)];
         return r;
     }

@@ -71,8 +71,9 @@ struct Check {
 template <int Dim>
 class Derivatives {
 public:
-    Derivatives() = default;
-    explicit Derivatives(const PolynomialPiece<Dim>& p) : degree_(p.degree) {
+    /// Those of p (in place: set per piece of the timing, no temporary copied in).
+    void assign(const PolynomialPiece<Dim>& p) {
+        degree_ = p.degree;
         for (std::size_t i = 0; i < static_cast<std::size_t>(Dim); ++i) {
             for (int order = 1; order <= 3; ++order) {
                 for (int k = p.degree; k >= order; --k) {
@@ -301,8 +302,8 @@ public:
 
     // A segment; its sigma_min is set here.
     void piece(const PolynomialPiece<2>& timing, Segment segment) {
-        if (timing_ != &timing) timing_d_ = Derivatives<2>(timing);
-        if (path_ != &arc_.path().pieces[segment.piece]) path_d_ = Derivatives<3>(arc_.path().pieces[segment.piece]);
+        if (timing_ != &timing) timing_d_.assign(timing);
+        if (path_ != &arc_.path().pieces[segment.piece]) path_d_.assign(arc_.path().pieces[segment.piece]);
         timing_ = &timing;
         path_ = &arc_.path().pieces[segment.piece];
         segment.sigma_min = smallest_rate(path_d_, segment.ua, segment.ub);

@@ -232,8 +232,6 @@ TEST_CASE("fastest angular: what no timing can meet is a located error naming th
     // Limits themselves, and combinations not supported.
     CHECK(error_of(curve + "timing: {fastest: {max_speed: 2, max_angular_acceleration: -1}}\n" + follow)
               .find("timing.fastest.max_angular_acceleration: expected a positive, finite limit, found -1") != std::string::npos);
-    CHECK(error_of(curve + "timing: {fastest: {max_speed: 2, max_acceleration: 1, max_jerk: 5, max_angular_speed: 1}}\n" + follow)
-              .find("timing.fastest.max_angular_speed: angular limits cannot be combined with max_jerk yet") != std::string::npos);
     // A scene aims a look_at body from world positions: its rotation depends on time.
     const std::string scene = scene_build_error(
         "scriptmotion: 1\nbodies:\n"
@@ -320,4 +318,43 @@ TEST_CASE("fastest angular: the camera dolly example keeps its pan limits and it
     REQUIRE(report->limits.size() == 4);
     CHECK(report->limits[2].key == "max_angular_speed");
     CHECK(report->limits[2].value >= 0.5 * (1 - 1e-6));
+}
+
+TEST_CASE("fastest angular: with max_jerk too, every limit holds sampled densely, and the duration never grows with max_jerk") {
+    // Rest to rest (a curved path with max_jerk takes no end speeds); the jerk of the test's
+    // own: central differences of the motion's exact acceleration, h = 1e-6 of the duration.
+    std::mt19937_64 rng(2527);
+    std::uniform_real_distribution<double> unit(0, 1);
+    int solved = 0;
+    double worst = 0;
+    for (int k = 0; k < 8; ++k) {
+        AngularLimits l;
+        l.speed = 0.5 + 2.5 * unit(rng), l.acceleration = 1 + 5 * unit(rng);
+        l.angular_speed = 0.3 + 2.7 * unit(rng), l.angular_acceleration = 0.5 + 9.5 * unit(rng);
+        const std::string head = "scriptmotion: 1\n" + dolly_path(rng) + "timing:\n  fastest:\n    max_speed: " + number_text(l.speed) +
+                                 "\n    max_acceleration: " + number_text(l.acceleration) + "\n    max_angular_speed: " +
+                                 number_text(l.angular_speed) + "\n    max_angular_acceleration: " + number_text(l.angular_acceleration) + "\n";
+        double previous = INFINITY;
+        for (const double factor : {3.0, 100.0, 1e4}) {
+            const double jerk = factor * l.acceleration * l.acceleration / l.speed;
+            const std::string yaml = head + "    max_jerk: " + number_text(jerk) + "\n" + kRotations[k % 2];
+            INFO(yaml);
+            const Motion m = motion_from_yaml(yaml);
+            ++solved;
+            const Ratios r = sampled(m, l, 20001);
+            check_within_limits(r);
+            worst = std::max({worst, r.speed, r.acceleration, r.angular_speed, r.angular_acceleration});
+            const double d = m.end_time() - m.start_time(), h = 1e-6 * d;
+            double largest = 0;
+            for (int q = 1; q < 2000; ++q) {
+                const double t = m.start_time() + d * q / 2000;
+                const Vec3 a0 = m.at(t - h).acceleration, a1 = m.at(t + h).acceleration;
+                largest = std::max(largest, norm(Vec3{a1.x - a0.x, a1.y - a0.y, a1.z - a0.z}) / (2 * h));
+            }
+            CHECK(largest <= jerk * (1 + 1e-4));  // (the difference quotient's own error)
+            CHECK(d <= previous);
+            previous = d;
+        }
+    }
+    MESSAGE("angular limits with max_jerk: " << solved << " solved, worst sampled ratio " << worst);
 }

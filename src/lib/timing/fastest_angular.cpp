@@ -239,9 +239,6 @@ AngularFrame angular_frame(const FastestSpec& fastest, const RotationSpec& rotat
     AngularFrame frame;
     if (!fastest.max_angular_speed && !fastest.max_angular_acceleration) return frame;
     const std::string key = kKey + (fastest.max_angular_speed ? ".max_angular_speed" : ".max_angular_acceleration");
-    if (fastest.max_jerk) {
-        source.fail(key, "angular limits cannot be combined with max_jerk yet (scriptmotion-spec(5) TIMING): remove one");
-    }
     const Vec3 up = direction(rotation.up);
     frame.up = {up.x, up.y, up.z};
     switch (rotation.form) {

@@ -1,4 +1,5 @@
 #include "timing/fastest_jerk.hpp"
+#include "timing/fastest_angular.hpp"
 #include "timing/fastest_certificate.hpp"
 #include "timing/fastest_timing.hpp"
 #include "timing/timing_builder.hpp"
@@ -206,14 +207,17 @@ TimingSpec scaled(TimingSpec timing, double start, double lambda) {
     return timing;
 }
 
-// The limits of one kind scaled by f (speed: max_speed and axis_speed; else the accelerations).
+// The limits of one kind scaled by f (speed: max_speed, axis_speed and max_angular_speed; else
+// the accelerations, max_angular_acceleration among them: alpha scales as s'' and s'^2).
 void scale_kind(FastestLimits& l, bool speed, double f) {
     if (speed) {
         l.max_speed *= f;
         for (double& v : l.axis_speed) v *= f;
+        l.max_angular_speed *= f;
     } else {
         l.max_acceleration *= f;
         for (double& a : l.axis_acceleration) a *= f;
+        l.max_angular_acceleration *= f;
     }
 }
 
@@ -235,6 +239,14 @@ void sample(SampledRatios& out, const FastestLimits& l, const std::array<double,
         out.speed_ratio = std::max(out.speed_ratio, std::abs(g.tangent[i] * v) / l.axis_speed[i]);
         out.acceleration_ratio = std::max(out.acceleration_ratio, std::abs(g.tangent[i] * acceleration + g.curvature[i] * v2) / l.axis_acceleration[i]);
     }
+    // omega = Omega s', alpha = Omega s'' + Omega_s s'^2 (zero without a turning frame).
+    double w2 = 0, alpha2 = 0;
+    for (int i = 0; i < 3; ++i) {
+        const double alpha = g.angular[i] * acceleration + g.angular_rate[i] * v2;
+        w2 += g.angular[i] * g.angular[i], alpha2 += alpha * alpha;
+    }
+    out.speed_ratio = std::max(out.speed_ratio, std::sqrt(w2) * std::abs(v) / l.max_angular_speed);
+    out.acceleration_ratio = std::max(out.acceleration_ratio, std::sqrt(alpha2) / l.max_angular_acceleration);
     if (jerk) out.jerk = std::max(out.jerk, std::abs(x[3] - k2 * v2 * v));
 }
 
@@ -243,7 +255,7 @@ struct Nodes {
     std::vector<double> s;
     std::vector<PathGeometry> geometry;
 };
-Nodes path_nodes(const BaseSpeed& base, const ArcLength& arc_length) {
+Nodes path_nodes(const BaseSpeed& base, const ArcLength& arc_length, const AngularFrame& frame) {
     Nodes out;
     double s = 0;
     for (std::size_t j = 0; j < base.t.size(); ++j) {
@@ -251,6 +263,7 @@ Nodes path_nodes(const BaseSpeed& base, const ArcLength& arc_length) {
         s = std::min(s, arc_length.length());
         out.s.push_back(s);
         out.geometry.push_back(path_geometry(arc_length, arc_location(arc_length, s)));
+        add_frame_rates(frame, arc_length, s, out.geometry.back());
     }
     return out;
 }
@@ -298,8 +311,10 @@ SampledRatios sampled_ratios(const std::vector<Phase>& phases, const Nodes& node
         const Timing built = runtime_timing(piece);
         TimingHint hint;
         const TimingJet jet = built.at((built.begin() + built.end()) / 2, hint, false);
-        sample(out, l, {jet.distance, jet.speed, jet.acceleration, jet.jerk},
-               path_geometry(arc_length, arc_location(arc_length, std::clamp(jet.distance, 0.0, arc_length.length()))), true);
+        const double at = std::clamp(jet.distance, 0.0, arc_length.length());
+        PathGeometry g = path_geometry(arc_length, arc_location(arc_length, at));
+        add_frame_rates(l.frame, arc_length, at, g);
+        sample(out, l, {jet.distance, jet.speed, jet.acceleration, jet.jerk}, g, true);
     }
     return out;
 }
@@ -320,7 +335,7 @@ double cube_root_above(double x) {
 std::vector<JerkCandidate> jerk_candidates(const TimingSpec& base, const FastestLimits& limits, const ArcLength& arc_length) {
     const BaseSpeed speed(base);
     const double length = arc_length.length(), d0 = speed.t.back() - speed.t.front();
-    const Nodes nodes = path_nodes(speed, arc_length);
+    const Nodes nodes = path_nodes(speed, arc_length, limits.frame);
     std::vector<JerkCandidate> out;
     for (int k = 0; k < kWidths; ++k) {
         const double w = d0 * std::exp2(-0.5 * k);
